@@ -8,6 +8,12 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# ccache (scripts/setup.sh installs it) makes rebuilds of a fresh clone cheap.
+find_program(SEMTA_CCACHE ccache)
+if(SEMTA_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SEMTA_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${SEMTA_CCACHE})
+endif()
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
@@ -67,7 +73,7 @@ add_library(semta STATIC ${SEMTA_LIB_SOURCES} ${CMAKE_BINARY_DIR}/generated/embe
 target_include_directories(semta PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels
   PRIVATE ${VKFFT_INCLUDE_DIR})
 target_include_directories(semta SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR} ${HDF5_C_INCLUDE_DIRS})
-target_compile_definitions(semta PUBLIC CL_TARGET_OPENCL_VERSION=120 SEMTA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(semta PUBLIC CL_TARGET_OPENCL_VERSION=120)
 target_compile_options(semta PRIVATE -Wall -Wextra -Wpedantic -Wno-restrict)
 target_link_libraries(semta PUBLIC OpenCL::OpenCL Eigen3::Eigen tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json clFFT ${HDF5_C_LIBRARIES} PkgConfig::FFTW3
@@ -85,7 +91,9 @@ if(SEMTA_BUILD_TESTS)
   file(GLOB_RECURSE SEMTA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
   add_executable(semta_tests ${SEMTA_TEST_SOURCES})
   target_include_directories(semta_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-  target_compile_definitions(semta_tests PRIVATE SEMTA_BINARY="$<TARGET_FILE:semta_cli>")
+  # Paths go into one file only, so the other test objects are the same in any checkout.
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/support/paths.cpp PROPERTIES COMPILE_DEFINITIONS
+    "SEMTA_BINARY=\"$<TARGET_FILE:semta_cli>\";SEMTA_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
   target_link_libraries(semta_tests PRIVATE semta GTest::gtest GTest::gmock)
   add_dependencies(semta_tests semta_cli)
   # One ctest entry per label: the suites are named Unit*, Kernel*, System*, Stability*.

@@ -16,7 +16,7 @@
 #include <random>
 #include <vector>
 
-#include "detect/clustering.hpp"
+#include "measure/clustering.hpp"
 
 namespace {
 
@@ -58,7 +58,7 @@ void BM_ClusterDense(benchmark::State& state) {
   const auto n_doppler = static_cast<std::size_t>(state.range(0));
   const auto n_range = static_cast<std::size_t>(state.range(1));
   const auto cells = bernoulli_list(n_doppler, n_range, static_cast<double>(state.range(2)) / 100.0);
-  semta::detect::Clusterer clusterer;
+  semta::measure::Clusterer clusterer;
   std::uint32_t clusters = 0;
   for (auto _ : state) {
     const auto labels = clusterer.label(cells, n_doppler, n_range);
@@ -78,7 +78,7 @@ BENCHMARK(BM_ClusterDense)
 void BM_ClusterSparse(benchmark::State& state) {
   const std::size_t n_doppler = 64, n_range = 2000;
   const auto cells = scattered_list(n_doppler, n_range, static_cast<std::size_t>(state.range(0)));
-  semta::detect::Clusterer clusterer;
+  semta::measure::Clusterer clusterer;
   std::uint32_t clusters = 0;
   for (auto _ : state) {
     const auto labels = clusterer.label(cells, n_doppler, n_range);

@@ -57,7 +57,7 @@ BENCHMARK(BM_TrackKalmanPredictUpdate);
 
 void BM_TrackConvertMeasurement(benchmark::State& state) {
   const ConvertedMeasurementModel model(bench_unit(), 500);
-  semta::detect::Measurement m;
+  semta::measure::Measurement m;
   m.range_m = 4100;
   m.angle_rad = 0.05;
   m.range_var_m2 = 25;
@@ -90,11 +90,11 @@ void BM_TrackManagerStep(benchmark::State& state) {
   std::uniform_real_distribution<double> u01(0, 1);
   const double dt = 0.0256, sigma_r = 5, sigma_th = 0.0175;
   constexpr int kFrames = 256;
-  std::vector<std::vector<semta::detect::Measurement>> frames(kFrames);
+  std::vector<std::vector<semta::measure::Measurement>> frames(kFrames);
   for (int f = 0; f < kFrames; ++f) {
     const double t = f * dt;
     auto add = [&](double range, double angle) {
-      semta::detect::Measurement m;
+      semta::measure::Measurement m;
       m.frame = f;
       m.time_s = t;
       m.range_m = range + sigma_r * n01(rng);

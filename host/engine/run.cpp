@@ -82,7 +82,12 @@ RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
           {s.position.x(), s.position.y(), s.position.z(), s.velocity.x(), s.velocity.y(), s.velocity.z()});
     }
   }
-  for (const auto& u : result.units) report.errors.push_back(multi::unit_errors(u, scene, setup.radar));
+  for (const auto& u : result.units) {
+    std::vector<char> simulated;
+    for (const auto& f : u.frames) simulated.push_back(f.integration != "skipped");
+    report.errors.push_back(metrics::unit_errors({u.unit, u.truth, u.measurements, u.tracks, u.smoothed, simulated},
+                                                 scene, setup.radar));
+  }
   result.wall_s = wall.seconds();
   return report;
 }

@@ -5,13 +5,13 @@
 #include "dsp/device_chain.hpp"
 #include "engine/run_setup.hpp"
 #include "engine/run_types.hpp"
-#include "multi/error_estimation.hpp"
+#include "metrics/unit_errors.hpp"
 
 namespace semta::engine {
 
 struct RunReport {
   RunResult result;
-  std::vector<multi::UnitErrors> errors;  // per unit
+  std::vector<metrics::UnitErrors> errors;  // per unit
 };
 
 // The device chain's configuration for a scene: the stages and buffers its

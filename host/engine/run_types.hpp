@@ -9,25 +9,17 @@
 #include <vector>
 
 #include "core/timing.hpp"
-#include "detect/measurement.hpp"
+#include "measure/measurement.hpp"
 #include "dsp/device_chain.hpp"
 #include "engine/plan.hpp"
 #include "scenario/scene.hpp"
 #include "sim/geometry.hpp"
 #include "sim/radar_parameters.hpp"
 #include "sim/rcs_model.hpp"
+#include "sim/truth.hpp"
 #include "track/track.hpp"
 
 namespace semta::engine {
-
-// truth.csv: the true target seen from one unit at a frame's measurement time.
-struct TruthRow {
-  int unit = 0, frame = 0;
-  double time_s = 0;
-  double x_m = 0, y_m = 0, z_m = 0, vx_mps = 0, vy_mps = 0;
-  double range_m = 0, radial_velocity_mps = 0, angle_rad = 0;
-  double snr_db = 0;  // radar-equation SNR of one CPI for ave_rcs, beam on target (CalculateSNR)
-};
 
 struct FrameRecord {
   int frame = 0;
@@ -49,8 +41,8 @@ struct SavedFrame {
 
 struct UnitResult {
   sim::RadarUnit unit;
-  std::vector<TruthRow> truth;
-  std::vector<detect::Measurement> measurements;
+  std::vector<sim::TruthRow> truth;
+  std::vector<measure::Measurement> measurements;
   std::vector<track::TrackRecord> tracks;    // forward filter history
   std::vector<track::TrackRecord> smoothed;  // bidirectional pass (bi_single), else empty
   std::vector<FrameRecord> frames;
@@ -81,8 +73,8 @@ struct FrameProgress {
   int unit = 0, units = 0, frame = 0, frames = 0;
   double sim_time_s = 0, simulation_time_s = 0;
   const FrameRecord* record = nullptr;
-  const TruthRow* truth = nullptr;
-  const detect::Measurement* best_measurement = nullptr;  // nearest to truth, if any
+  const sim::TruthRow* truth = nullptr;
+  const measure::Measurement* best_measurement = nullptr;  // nearest to truth, if any
   const track::TrackRecord* track = nullptr;              // primary track after the frame, if any
 };
 

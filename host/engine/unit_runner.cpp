@@ -4,10 +4,10 @@
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
-#include "detect/error_curves.hpp"
-#include "detect/range_offset_curve.hpp"
-#include "detect/variance_model.hpp"
-#include "engine/truth.hpp"
+#include "sim/error_curves.hpp"
+#include "sim/range_offset_curve.hpp"
+#include "sim/variance_model.hpp"
+#include "sim/truth.hpp"
 #include "sim/echo_table.hpp"
 #include "track/beam_scheduler.hpp"
 #include "track/mode_control.hpp"
@@ -17,17 +17,17 @@
 namespace semta::engine {
 namespace {
 
-std::optional<detect::RangeOffsetCurve> range_offset_curve(const scenario::Scene& scene) {
+std::optional<sim::RangeOffsetCurve> range_offset_curve(const scenario::Scene& scene) {
   if (!scene.radar.range_off) return std::nullopt;
-  auto curve = detect::RangeOffsetCurve::embedded();
+  auto curve = sim::RangeOffsetCurve::embedded();
   if (!curve)
     throw ConfigError("[radar] range_off = true: this build holds no range offset curve (" +
-                      std::string(detect::RangeOffsetCurve::kEmbeddedName) + ")");
+                      std::string(sim::RangeOffsetCurve::kEmbeddedName) + ")");
   return curve;
 }
 
-const detect::Measurement* nearest(const std::vector<detect::Measurement>& ms, std::size_t from, const TruthRow& t) {
-  const detect::Measurement* best = nullptr;
+const measure::Measurement* nearest(const std::vector<measure::Measurement>& ms, std::size_t from, const sim::TruthRow& t) {
+  const measure::Measurement* best = nullptr;
   double best_d = 0;
   for (std::size_t i = from; i < ms.size(); ++i) {
     const double d = std::abs(ms[i].range_m - t.range_m);
@@ -46,7 +46,7 @@ UnitRunner::UnitRunner(const RunSetup& setup, dsp::DeviceChain& chain, const sim
       chain_(chain),
       unit_(unit),
       echo_model_(setup.radar, setup.trajectory, setup.rcs, setup.plan.per_element_synthesis),
-      estimator_(setup.radar, detect::VarianceModel(setup.radar, detect::ErrorCurves::best_available()),
+      estimator_(setup.radar, sim::VarianceModel(setup.radar, sim::ErrorCurves::best_available()),
                  range_offset_curve(setup.scene)) {}
 
 dsp::FrameIntegration UnitRunner::integration_for(bool track_mode) const {
@@ -80,7 +80,7 @@ UnitResult UnitRunner::run(const RunOptions& options, std::optional<SavedFrame>*
     const auto integration = integration_for(track_mode);
     const bool incoherent = integration == dsp::FrameIntegration::incoherent;
     const double t_meas = setup_.clock.measurement_time(unit_.index, f, incoherent);
-    const TruthRow truth = truth_at(unit_, f, t_meas, setup_.trajectory, radar, ave_rcs);
+    const sim::TruthRow truth = sim::truth_at(unit_, f, t_meas, setup_.trajectory, radar, ave_rcs);
     result.truth.push_back(truth);
 
     double steer = command.steer_angle_rad;
@@ -135,7 +135,7 @@ UnitResult UnitRunner::run(const RunOptions& options, std::optional<SavedFrame>*
         cells = chain_.end_frame(tap);
       }
       rec.detected_cells = static_cast<int>(cells.size());
-      std::vector<detect::Measurement> ms;
+      std::vector<measure::Measurement> ms;
       {
         ScopedStage s(result.host_seconds, "clustering + estimation (host)");
         const auto labels = clusterer_.label(cells, static_cast<std::size_t>(radar.n_p),

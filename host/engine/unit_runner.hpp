@@ -4,8 +4,8 @@
 // estimate, track, and steer the next frame.
 #include <optional>
 
-#include "detect/clustering.hpp"
-#include "detect/estimator.hpp"
+#include "measure/clustering.hpp"
+#include "measure/estimator.hpp"
 #include "dsp/device_chain.hpp"
 #include "engine/run_setup.hpp"
 #include "engine/run_types.hpp"
@@ -28,8 +28,8 @@ class UnitRunner {
   dsp::DeviceChain& chain_;
   sim::RadarUnit unit_;
   sim::EchoModel echo_model_;
-  detect::Clusterer clusterer_;
-  detect::CentroidEstimator estimator_;
+  measure::Clusterer clusterer_;
+  measure::CentroidEstimator estimator_;
 };
 
 }  // namespace semta::engine

@@ -15,9 +15,9 @@ std::string format_double(double v) {
   return std::string(buf, res.ptr);
 }
 
-CsvTable::CsvTable(std::vector<std::string> columns) : columns_(std::move(columns)) {}
+NumericCsv::NumericCsv(std::vector<std::string> columns) : columns_(std::move(columns)) {}
 
-CsvTable& CsvTable::row() {
+NumericCsv& NumericCsv::row() {
   if (rows_ > 0 && fields_in_row_ != columns_.size()) bad_row_ = true;
   if (rows_ > 0) body_ += '\n';
   ++rows_;
@@ -25,7 +25,7 @@ CsvTable& CsvTable::row() {
   return *this;
 }
 
-CsvTable& CsvTable::add(const std::string& v) {
+NumericCsv& NumericCsv::add(const std::string& v) {
   if (fields_in_row_ > 0) body_ += ',';
   const bool quote = v.find_first_of(",\"\n") != std::string::npos;
   if (quote) {
@@ -39,11 +39,11 @@ CsvTable& CsvTable::add(const std::string& v) {
   return *this;
 }
 
-CsvTable& CsvTable::add(double v) { return add(format_double(v)); }
-CsvTable& CsvTable::add(int v) { return add(std::to_string(v)); }
-CsvTable& CsvTable::add(long long v) { return add(std::to_string(v)); }
+NumericCsv& NumericCsv::add(double v) { return add(format_double(v)); }
+NumericCsv& NumericCsv::add(int v) { return add(std::to_string(v)); }
+NumericCsv& NumericCsv::add(long long v) { return add(std::to_string(v)); }
 
-std::string CsvTable::text() const {
+std::string NumericCsv::text() const {
   if (bad_row_ || (rows_ > 0 && fields_in_row_ != columns_.size()))
     throw Error("CSV table with columns " + std::to_string(columns_.size()) + " got a row of another width");
   std::string s;
@@ -54,6 +54,6 @@ std::string CsvTable::text() const {
   return s;
 }
 
-void CsvTable::write(const std::filesystem::path& path) const { write_file_atomic(path, text()); }
+void NumericCsv::write(const std::filesystem::path& path) const { write_file_atomic(path, text()); }
 
 }  // namespace semta::io

@@ -8,16 +8,16 @@
 
 namespace semta::io {
 
-class CsvTable {
+class NumericCsv {
  public:
-  explicit CsvTable(std::vector<std::string> columns);
+  explicit NumericCsv(std::vector<std::string> columns);
 
-  CsvTable& row();  // starts a row; then add() each field in column order
-  CsvTable& add(double v);
-  CsvTable& add(int v);
-  CsvTable& add(long long v);
-  CsvTable& add(const std::string& v);
-  CsvTable& add(const char* v) { return add(std::string(v)); }
+  NumericCsv& row();  // starts a row; then add() each field in column order
+  NumericCsv& add(double v);
+  NumericCsv& add(int v);
+  NumericCsv& add(long long v);
+  NumericCsv& add(const std::string& v);
+  NumericCsv& add(const char* v) { return add(std::string(v)); }
 
   std::size_t rows() const { return rows_; }
   std::string text() const;  // throws Error when a row has the wrong number of fields

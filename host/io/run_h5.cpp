@@ -47,7 +47,7 @@ std::vector<double> column(const std::vector<Row>& rows, Get get) {
 }
 
 void write_truth(H5Writer& h5, const engine::RunResult& r) {
-  std::vector<engine::TruthRow> all;
+  std::vector<sim::TruthRow> all;
   for (const auto& u : r.units) all.insert(all.end(), u.truth.begin(), u.truth.end());
   h5.group("/truth");
   h5.doubles("/truth/unit", column(all, [](const auto& t) { return static_cast<double>(t.unit); }));
@@ -65,7 +65,7 @@ void write_truth(H5Writer& h5, const engine::RunResult& r) {
 }
 
 void write_measurements(H5Writer& h5, const engine::RunResult& r) {
-  std::vector<detect::Measurement> all;
+  std::vector<measure::Measurement> all;
   for (const auto& u : r.units) all.insert(all.end(), u.measurements.begin(), u.measurements.end());
   h5.group("/detections");
   h5.doubles("/detections/unit", column(all, [](const auto& m) { return static_cast<double>(m.unit); }));
@@ -168,7 +168,7 @@ void write_errors(H5Writer& h5, const RunReport& report) {
   for (const auto& e : report.errors) {
     const std::string g = "/errors/unit_" + std::to_string(e.unit);
     h5.group(g);
-    auto put = [&](const std::string& prefix, const multi::ErrorSummary& s) {
+    auto put = [&](const std::string& prefix, const metrics::ErrorSummary& s) {
       h5.attribute(g, prefix + "_samples", static_cast<std::int64_t>(s.samples));
       h5.attribute(g, prefix + "_rmse_range_m", s.rmse_range_m);
       h5.attribute(g, prefix + "_rmse_radial_velocity_mps", s.rmse_radial_velocity_mps);

@@ -9,7 +9,7 @@
 namespace semta::io {
 namespace {
 
-nlohmann::json summary_json(const multi::ErrorSummary& s) {
+nlohmann::json summary_json(const metrics::ErrorSummary& s) {
   return {{"samples", s.samples},
           {"rmse_range_m", s.rmse_range_m},
           {"rmse_radial_velocity_mps", s.rmse_radial_velocity_mps},
@@ -26,7 +26,7 @@ void write_scenario(const RunDirectory& dir, const scenario::Scene& scene) {
 }
 
 void write_units(const RunDirectory& dir, const engine::RunResult& r) {
-  CsvTable t({"unit", "x_m", "y_m", "z_m", "boresight_deg"});
+  NumericCsv t({"unit", "x_m", "y_m", "z_m", "boresight_deg"});
   for (const auto& u : r.units)
     t.row().add(u.unit.index).add(u.unit.position.x()).add(u.unit.position.y()).add(u.unit.position.z())
         .add(rad_to_deg(u.unit.boresight_rad));
@@ -34,7 +34,7 @@ void write_units(const RunDirectory& dir, const engine::RunResult& r) {
 }
 
 void write_truth(const RunDirectory& dir, const engine::RunResult& r) {
-  CsvTable t({"unit", "frame", "time_s", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "range_m", "radial_velocity_mps",
+  NumericCsv t({"unit", "frame", "time_s", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "range_m", "radial_velocity_mps",
               "angle_deg", "snr_db"});
   for (const auto& u : r.units)
     for (const auto& v : u.truth)
@@ -44,7 +44,7 @@ void write_truth(const RunDirectory& dir, const engine::RunResult& r) {
 }
 
 void write_detections(const RunDirectory& dir, const engine::RunResult& r) {
-  CsvTable t({"unit", "frame", "time_s", "range_m", "radial_velocity_mps", "angle_deg", "power_db", "snr_db", "cells"});
+  NumericCsv t({"unit", "frame", "time_s", "range_m", "radial_velocity_mps", "angle_deg", "power_db", "snr_db", "cells"});
   for (const auto& u : r.units)
     for (const auto& m : u.measurements)
       t.row().add(m.unit).add(m.frame).add(m.time_s).add(m.range_m).add(m.radial_velocity_mps)
@@ -54,8 +54,8 @@ void write_detections(const RunDirectory& dir, const engine::RunResult& r) {
 }
 
 namespace {
-CsvTable track_table(const std::vector<engine::UnitResult>& units, bool smoothed) {
-  CsvTable t({"unit", "track", "frame", "time_s", "x_m", "y_m", "vx_mps", "vy_mps", "var_x", "var_y", "status"});
+NumericCsv track_table(const std::vector<engine::UnitResult>& units, bool smoothed) {
+  NumericCsv t({"unit", "track", "frame", "time_s", "x_m", "y_m", "vx_mps", "vy_mps", "var_x", "var_y", "status"});
   for (const auto& u : units)
     for (const auto& row : track::track_rows(smoothed ? u.smoothed : u.tracks))
       t.row().add(row.unit).add(row.track).add(row.frame).add(row.time_s).add(row.x_m).add(row.y_m).add(row.vx_mps)
@@ -117,7 +117,7 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
                        {"false_measurements", e.false_measurements},
                        {"false_per_100_frames", e.false_per_100_frames}};
     je["definitions"] = {{"track_on_target", "nearest confirmed track within " +
-                                                 format_double(multi::kOnTargetDistanceM) + " m of the truth"},
+                                                 format_double(metrics::kOnTargetDistanceM) + " m of the truth"},
                          {"measurement_on_target", "within 3 range bins and 2 Doppler bins of the truth"},
                          {"high_snr", "truth snr_db above 15 dB"}};
     ju["errors"] = je;

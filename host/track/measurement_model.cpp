@@ -56,7 +56,7 @@ Eigen::Matrix2d ConvertedMeasurementModel::jacobian(double range_m, double angle
   return to_global_ * local;
 }
 
-ConvertedMeasurement ConvertedMeasurementModel::convert(const detect::Measurement& m, int index) const {
+ConvertedMeasurement ConvertedMeasurementModel::convert(const measure::Measurement& m, int index) const {
   if (!positive_finite(m.range_m)) throw NumericalError("track: measurement range must be finite and > 0");
   if (!std::isfinite(m.angle_rad) || std::abs(m.angle_rad) >= 0.5 * kPi)
     throw NumericalError("track: measurement angle must be finite and within (-90, 90) deg");

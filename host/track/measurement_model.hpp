@@ -30,7 +30,7 @@
 // positions instead.
 #include <Eigen/Core>
 
-#include "detect/measurement.hpp"
+#include "measure/measurement.hpp"
 #include "sim/geometry.hpp"
 #include "track/state.hpp"
 
@@ -50,7 +50,7 @@ class ConvertedMeasurementModel {
 
   // Throws NumericalError for a non-finite range or angle or a variance that
   // is not finite and > 0 (corrupt input: the filter cannot weigh it).
-  ConvertedMeasurement convert(const detect::Measurement& m, int index) const;
+  ConvertedMeasurement convert(const measure::Measurement& m, int index) const;
 
   // The position (x, y) for a range and cone angle, and its Jacobian
   // d(x, y) / d(R, theta).

@@ -25,7 +25,7 @@ TrackManager::TrackManager(const sim::RadarUnit& unit, const TrackerConfig& conf
       initiator_(config.max_vel_mps),
       confirmer_(config.confirm_hits) {}
 
-void TrackManager::step(int frame, double time_s, std::span<const detect::Measurement> measurements) {
+void TrackManager::step(int frame, double time_s, std::span<const measure::Measurement> measurements) {
   if (!std::isfinite(time_s)) throw InputError("track: frame " + std::to_string(frame) + " has a non-finite time");
   if (stepped_ && time_s < last_time_s_)
     throw InputError("track: frame " + std::to_string(frame) + " at " + std::to_string(time_s) +

@@ -16,7 +16,7 @@
 #include <span>
 #include <vector>
 
-#include "detect/measurement.hpp"
+#include "measure/measurement.hpp"
 #include "sim/geometry.hpp"
 #include "track/associator.hpp"
 #include "track/deleter.hpp"
@@ -43,7 +43,7 @@ class TrackManager {
   // are not used (the converted-position filter needs one). Times must not
   // decrease from frame to frame (InputError). Throws NumericalError for a
   // corrupt measurement (see ConvertedMeasurementModel::convert).
-  void step(int frame, double time_s, std::span<const detect::Measurement> measurements);
+  void step(int frame, double time_s, std::span<const measure::Measurement> measurements);
 
   // Tracks not deleted, in id order.
   std::span<const Track> active_tracks() const { return tracks_; }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "support/device.hpp"
+#include "support/paths.hpp"
 
 namespace semta::test {
 
@@ -34,7 +35,7 @@ inline std::string read_text(const std::filesystem::path& p) {
 inline CliResult run_cli(const std::string& args, const std::string& env = "") {
   const auto dir = fresh_temp_dir("cli");
   const auto out = dir / "out.txt", err = dir / "err.txt";
-  const std::string cmd = env + (env.empty() ? "" : " ") + std::string(SEMTA_BINARY) + " " + args + " >" +
+  const std::string cmd = env + (env.empty() ? "" : " ") + std::string(semta::test::kSemtaBinary) + " " + args + " >" +
                           out.string() + " 2>" + err.string();
   const int raw = std::system(cmd.c_str());
   CliResult r;

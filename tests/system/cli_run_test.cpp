@@ -92,7 +92,7 @@ TEST(SystemCliRun, InterruptionLeavesNoPartialFile) {
       (void)f;
       std::freopen("/dev/null", "w", stdout);
       const std::string o = out.string();
-      execl(SEMTA_BINARY, SEMTA_BINARY, "run", "--out", o.c_str(), "--set", "simulation.timestampfile=false",
+      execl(semta::test::kSemtaBinary, semta::test::kSemtaBinary, "run", "--out", o.c_str(), "--set", "simulation.timestampfile=false",
             "--set", "simulation.save_mat=true", static_cast<char*>(nullptr));
       _exit(127);
     }

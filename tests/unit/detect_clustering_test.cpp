@@ -10,12 +10,12 @@
 #include <vector>
 
 #include "core/errors.hpp"
-#include "detect/clustering.hpp"
+#include "measure/clustering.hpp"
 
 namespace {
 
-using semta::detect::Clusterer;
-using semta::detect::ClusterLabels;
+using semta::measure::Clusterer;
+using semta::measure::ClusterLabels;
 
 // Sorted list of cell indices of a Bernoulli(density) map, fixed seed.
 std::vector<std::uint32_t> random_map(std::size_t n_doppler, std::size_t n_range, double density, unsigned seed) {

@@ -10,21 +10,21 @@
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
-#include "detect/clustering.hpp"
-#include "detect/estimator.hpp"
+#include "measure/clustering.hpp"
+#include "measure/estimator.hpp"
 #include "scenario/scene.hpp"
 
 namespace {
 
 using semta::dsp::DetectedCell;
-using semta::detect::BeamState;
-using semta::detect::CentroidEstimator;
-using semta::detect::Clusterer;
-using semta::detect::ErrorCurves;
-using semta::detect::FrameStamp;
-using semta::detect::Measurement;
-using semta::detect::RangeOffsetCurve;
-using semta::detect::VarianceModel;
+using semta::measure::BeamState;
+using semta::measure::CentroidEstimator;
+using semta::measure::Clusterer;
+using semta::sim::ErrorCurves;
+using semta::measure::FrameStamp;
+using semta::measure::Measurement;
+using semta::sim::RangeOffsetCurve;
+using semta::sim::VarianceModel;
 
 semta::sim::RadarParameters default_radar() { return semta::sim::derive_radar(semta::scenario::Scene{}); }
 

@@ -9,11 +9,11 @@
 #include <unistd.h>
 
 #include "core/errors.hpp"
-#include "detect/range_offset_curve.hpp"
+#include "sim/range_offset_curve.hpp"
 
 namespace {
 
-using semta::detect::RangeOffsetCurve;
+using semta::sim::RangeOffsetCurve;
 
 const char* kCurve =
     "# synthetic curve for the test\n"

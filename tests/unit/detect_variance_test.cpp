@@ -8,9 +8,9 @@
 #include "core/constants.hpp"
 #include "core/embedded_files.hpp"
 #include "core/errors.hpp"
-#include "detect/csv_table.hpp"
-#include "detect/error_curves.hpp"
-#include "detect/variance_model.hpp"
+#include "core/numeric_csv.hpp"
+#include "sim/error_curves.hpp"
+#include "sim/variance_model.hpp"
 #include "scenario/scene.hpp"
 #include "sim/radar_parameters.hpp"
 
@@ -18,8 +18,8 @@ namespace {
 
 using semta::kPi;
 using semta::kSpeedOfLight;
-using semta::detect::ErrorCurves;
-using semta::detect::VarianceModel;
+using semta::sim::ErrorCurves;
+using semta::sim::VarianceModel;
 
 semta::sim::RadarParameters default_radar() { return semta::sim::derive_radar(semta::scenario::Scene{}); }
 
@@ -55,7 +55,7 @@ double crb_angle_var(const semta::sim::RadarParameters& r, double snr_db, double
 TEST(UnitDetectVariance, CurveFileIsEmbeddedAndParses) {
   const auto text = semta::embedded::find(ErrorCurves::kCrbName);
   ASSERT_TRUE(text.has_value());
-  const auto table = semta::detect::CsvTable::parse(*text, ErrorCurves::kCrbName);
+  const auto table = semta::NumericCsv::parse(*text, ErrorCurves::kCrbName);
   EXPECT_EQ(table.columns(), (std::vector<std::string>{"snr_db", "range_std_res", "doppler_std_res", "angle_std_res"}));
   EXPECT_GE(table.rows(), 50u);
   EXPECT_NO_THROW(ErrorCurves::crb());

@@ -20,7 +20,7 @@ TEST(UnitPlan, DefaultSceneRunsTheWholeChain) {
 
 TEST(UnitPlan, SingleUnitThresholdSceneLeavesOutWhatItDoesNotNeed) {
   const auto def = make_plan(semta::scenario::load_default_scene());
-  const auto small = make_plan(semta::scenario::load_scene_file(std::string(SEMTA_SOURCE_DIR) +
+  const auto small = make_plan(semta::scenario::load_scene_file(std::string(semta::test::kSourceDir) +
                                                                 "/scenarios/single_unit_threshold.toml"));
   EXPECT_FALSE(small.includes("rcs ensemble"));
   EXPECT_NE(small.stage("rcs ensemble")->reason.find("rcs_model = \"constant\""), std::string::npos);
@@ -70,7 +70,7 @@ TEST(UnitPlan, SaveMatAddsTheElementCubeUnlessReduced) {
 
 TEST(SystemCliPlan, PlansDifferBetweenScenes) {
   auto a = semta::test::run_cli("plan");
-  auto b = semta::test::run_cli(std::string("plan ") + SEMTA_SOURCE_DIR + "/scenarios/single_unit_threshold.toml");
+  auto b = semta::test::run_cli(std::string("plan ") + semta::test::kSourceDir + "/scenarios/single_unit_threshold.toml");
   EXPECT_EQ(a.status, 0) << a.err;
   EXPECT_EQ(b.status, 0) << b.err;
   EXPECT_NE(a.out, b.out);

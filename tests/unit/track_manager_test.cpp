@@ -15,7 +15,7 @@
 namespace {
 
 using namespace semta::track;
-using semta::detect::Measurement;
+using semta::measure::Measurement;
 
 constexpr double kAlt = 500;
 constexpr double kDt = 0.1;

@@ -75,7 +75,7 @@ TEST(UnitTrackConvertedMeasurement, InconsistentGeometryIsClamped) {
   EXPECT_NEAR(xy.x(), 10, 1e-9);
   EXPECT_NEAR(xy.y(), 20 + std::sqrt(750000.0), 1e-9);
   // The covariance stays finite and positive semi-definite there.
-  semta::detect::Measurement m;
+  semta::measure::Measurement m;
   m.range_m = 1000;
   m.angle_rad = semta::deg_to_rad(80);
   m.range_var_m2 = 4;
@@ -120,7 +120,7 @@ TEST(UnitTrackConvertedMeasurement, CovarianceMatchesMonteCarloOfTheNonlinearCon
                                 Eigen::Vector3d(0, 0, 500);
   const semta::sim::LineOfSight los = semta::sim::line_of_sight(unit, truth);
   const double sigma_r = 5, sigma_th = semta::deg_to_rad(1.0);
-  semta::detect::Measurement m = checks::exact_measurement(unit, truth, sigma_r * sigma_r, sigma_th * sigma_th, 0, 0);
+  semta::measure::Measurement m = checks::exact_measurement(unit, truth, sigma_r * sigma_r, sigma_th * sigma_th, 0, 0);
   const ConvertedMeasurement c = model.convert(m, 0);
 
   std::mt19937 rng(1993);
@@ -150,14 +150,14 @@ TEST(UnitTrackConvertedMeasurement, CovarianceMatchesMonteCarloOfTheNonlinearCon
 
 TEST(UnitTrackConvertedMeasurement, CorruptMeasurementsAreNumericalErrors) {
   const ConvertedMeasurementModel model(unit_at(0, 0, 0, 0), 500);
-  semta::detect::Measurement good;
+  semta::measure::Measurement good;
   good.range_m = 3000;
   good.angle_rad = 0.2;
   good.range_var_m2 = 4;
   good.angle_var_rad2 = 1e-4;
   EXPECT_NO_THROW(model.convert(good, 0));
   auto with = [&](auto change) {
-    semta::detect::Measurement m = good;
+    semta::measure::Measurement m = good;
     change(m);
     return m;
   };

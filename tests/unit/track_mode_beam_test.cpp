@@ -36,7 +36,7 @@ TrackerConfig config() {
   return c;
 }
 
-semta::detect::Measurement seen(int f) {
+semta::measure::Measurement seen(int f) {
   return checks::exact_measurement(unit_west(), {0, 30 * f * kDt, kAlt}, 4.0, 1e-6, f, f * kDt);
 }
 

@@ -173,7 +173,7 @@ TEST(StabilityTrackSmoother, CombinedVarianceNeverExceedsEitherPass) {
     for (int f = 0; f < frames; ++f) {
       const double t = f * dt;
       const Eigen::Vector2d xy = p0 + v * t;
-      std::vector<semta::detect::Measurement> ms;
+      std::vector<semta::measure::Measurement> ms;
       if (u01(rng) < pd)
         ms.push_back(checks::measure(unit, {xy.x(), xy.y(), c.target_altitude_m}, sigma_r, sigma_th, rng, f, t));
       tm.step(f, t, ms);

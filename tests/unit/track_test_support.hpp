@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "detect/measurement.hpp"
+#include "measure/measurement.hpp"
 #include "sim/geometry.hpp"
 
 namespace semta::track::checks {
@@ -52,11 +52,11 @@ double min_correlation_eigenvalue(const M& p) {
 // The measurement a unit makes of a point: the true range and cone angle
 // (sim::line_of_sight) plus Gaussian noise of the stated sigmas, with those
 // sigmas as the reported variances.
-inline detect::Measurement measure(const sim::RadarUnit& unit, const Eigen::Vector3d& point, double sigma_range_m,
+inline measure::Measurement measure(const sim::RadarUnit& unit, const Eigen::Vector3d& point, double sigma_range_m,
                                    double sigma_angle_rad, std::mt19937& rng, int frame, double time_s) {
   std::normal_distribution<double> n01;
   const sim::LineOfSight los = sim::line_of_sight(unit, point);
-  detect::Measurement m;
+  measure::Measurement m;
   m.unit = unit.index;
   m.frame = frame;
   m.time_s = time_s;
@@ -71,10 +71,10 @@ inline detect::Measurement measure(const sim::RadarUnit& unit, const Eigen::Vect
 }
 
 // A noise-free measurement with the given variances.
-inline detect::Measurement exact_measurement(const sim::RadarUnit& unit, const Eigen::Vector3d& point,
+inline measure::Measurement exact_measurement(const sim::RadarUnit& unit, const Eigen::Vector3d& point,
                                              double range_var_m2, double angle_var_rad2, int frame, double time_s) {
   const sim::LineOfSight los = sim::line_of_sight(unit, point);
-  detect::Measurement m;
+  measure::Measurement m;
   m.unit = unit.index;
   m.frame = frame;
   m.time_s = time_s;

@@ -4,7 +4,7 @@
 // run, i.e. the one met first in list order. Internal to host/detect.
 #include <cstdint>
 
-namespace semta::detect::union_find {
+namespace semta::measure::union_find {
 
 // Root of r, halving the path on the way (Tarjan & van Leeuwen, "Worst-case
 // analysis of set union algorithms", J. ACM 31, 1984). Halving keeps every
@@ -38,4 +38,4 @@ inline void unite(std::uint32_t* parent, std::uint32_t a, std::uint32_t b) {
     parent[a] = b;
 }
 
-}  // namespace semta::detect::union_find
+}  // namespace semta::measure::union_find

@@ -1,4 +1,4 @@
-#include "detect/piecewise_linear.hpp"
+#include "sim/piecewise_linear.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "core/errors.hpp"
 
-namespace semta::detect {
+namespace semta::sim {
 
 PiecewiseLinear::PiecewiseLinear(std::vector<double> x, std::vector<double> y, std::string_view what)
     : x_(std::move(x)), y_(std::move(y)) {
@@ -33,4 +33,4 @@ double PiecewiseLinear::operator()(double x) const {
   return y_[lower] + w * (y_[upper] - y_[lower]);
 }
 
-}  // namespace semta::detect
+}  // namespace semta::sim

@@ -12,9 +12,9 @@
 #include <optional>
 #include <string_view>
 
-#include "detect/piecewise_linear.hpp"
+#include "sim/piecewise_linear.hpp"
 
-namespace semta::detect {
+namespace semta::sim {
 
 class RangeOffsetCurve {
  public:
@@ -37,4 +37,4 @@ class RangeOffsetCurve {
   PiecewiseLinear offset_;
 };
 
-}  // namespace semta::detect
+}  // namespace semta::sim

@@ -1,11 +1,11 @@
-#include "detect/csv_table.hpp"
+#include "core/numeric_csv.hpp"
 
 #include <charconv>
 #include <cmath>
 
 #include "core/errors.hpp"
 
-namespace semta::detect {
+namespace semta {
 namespace {
 
 std::string_view trim(std::string_view s) {
@@ -31,8 +31,8 @@ std::vector<std::string_view> split_fields(std::string_view line) {
 
 }  // namespace
 
-CsvTable CsvTable::parse(std::string_view text, std::string_view source) {
-  CsvTable table;
+NumericCsv NumericCsv::parse(std::string_view text, std::string_view source) {
+  NumericCsv table;
   table.source_ = source;
   std::size_t line_number = 0;
   while (!text.empty()) {
@@ -71,7 +71,7 @@ CsvTable CsvTable::parse(std::string_view text, std::string_view source) {
   return table;
 }
 
-const std::vector<double>& CsvTable::column(std::string_view name) const {
+const std::vector<double>& NumericCsv::column(std::string_view name) const {
   for (std::size_t c = 0; c < columns_.size(); ++c)
     if (columns_[c] == name) return values_[c];
   std::string have;
@@ -79,4 +79,4 @@ const std::vector<double>& CsvTable::column(std::string_view name) const {
   throw InputError(source_ + ": expected a column '" + std::string(name) + "', the header has " + have);
 }
 
-}  // namespace semta::detect
+}  // namespace semta

@@ -29,14 +29,14 @@
 #include <span>
 #include <vector>
 
-#include "detect/clustering.hpp"
-#include "detect/measurement.hpp"
-#include "detect/range_offset_curve.hpp"
-#include "detect/variance_model.hpp"
+#include "measure/clustering.hpp"
+#include "measure/measurement.hpp"
+#include "sim/range_offset_curve.hpp"
+#include "sim/variance_model.hpp"
 #include "dsp/detected_cell.hpp"
 #include "sim/radar_parameters.hpp"
 
-namespace semta::detect {
+namespace semta::measure {
 
 // The beam of the frame the detections come from.
 struct BeamState {
@@ -55,8 +55,8 @@ class CentroidEstimator {
  public:
   // range_offset: the centroid correction of range_off; nullopt: none.
   // Throws semta::Error when the radar has no range or Doppler bins.
-  CentroidEstimator(const sim::RadarParameters& radar, VarianceModel variance,
-                    std::optional<RangeOffsetCurve> range_offset = std::nullopt);
+  CentroidEstimator(const sim::RadarParameters& radar, sim::VarianceModel variance,
+                    std::optional<sim::RangeOffsetCurve> range_offset = std::nullopt);
 
   // cells: the frame's detection list; clusters: its labelling by a
   // Clusterer on the same map (n_p x samples_per_pri). Throws semta::Error
@@ -84,9 +84,9 @@ class CentroidEstimator {
                       bool monopulse, const FrameStamp& stamp) const;
 
   sim::RadarParameters radar_;
-  VarianceModel variance_;
-  std::optional<RangeOffsetCurve> range_offset_;
+  sim::VarianceModel variance_;
+  std::optional<sim::RangeOffsetCurve> range_offset_;
   std::vector<ClusterSums> sums_;  // scratch, reused frame to frame
 };
 
-}  // namespace semta::detect
+}  // namespace semta::measure

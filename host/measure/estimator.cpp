@@ -1,4 +1,4 @@
-#include "detect/estimator.hpp"
+#include "measure/estimator.hpp"
 
 #include "core/constants.hpp"
 
@@ -8,9 +8,9 @@
 #include <string>
 
 #include "core/errors.hpp"
-#include "detect/monopulse.hpp"
+#include "measure/monopulse.hpp"
 
-namespace semta::detect {
+namespace semta::measure {
 namespace {
 
 constexpr double kSmallestNormal = std::numeric_limits<double>::min();
@@ -25,8 +25,8 @@ double finite_db(double power) {
 
 }  // namespace
 
-CentroidEstimator::CentroidEstimator(const sim::RadarParameters& radar, VarianceModel variance,
-                                     std::optional<RangeOffsetCurve> range_offset)
+CentroidEstimator::CentroidEstimator(const sim::RadarParameters& radar, sim::VarianceModel variance,
+                                     std::optional<sim::RangeOffsetCurve> range_offset)
     : radar_(radar), variance_(std::move(variance)), range_offset_(std::move(range_offset)) {
   if (radar_.n_p < 1 || radar_.samples_per_pri < 1)
     throw Error("CentroidEstimator: the radar needs n_p >= 1 Doppler and samples_per_pri >= 1 range bins");
@@ -149,4 +149,4 @@ Measurement CentroidEstimator::measure(const ClusterSums& s, std::span<const dsp
   return m;
 }
 
-}  // namespace semta::detect
+}  // namespace semta::measure

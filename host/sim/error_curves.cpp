@@ -1,16 +1,16 @@
-#include "detect/error_curves.hpp"
+#include "sim/error_curves.hpp"
 
 #include <cmath>
 #include <string>
 
 #include "core/embedded_files.hpp"
 #include "core/errors.hpp"
-#include "detect/csv_table.hpp"
+#include "core/numeric_csv.hpp"
 
-namespace semta::detect {
+namespace semta::sim {
 namespace {
 
-PiecewiseLinear log_curve(const CsvTable& table, std::string_view column) {
+PiecewiseLinear log_curve(const NumericCsv& table, std::string_view column) {
   std::vector<double> log_std;
   for (double s : table.column(column)) {
     if (!(s > 0))
@@ -27,7 +27,7 @@ ErrorCurves::ErrorCurves(PiecewiseLinear log_range, PiecewiseLinear log_doppler,
     : log_range_(std::move(log_range)), log_doppler_(std::move(log_doppler)), log_angle_(std::move(log_angle)) {}
 
 ErrorCurves ErrorCurves::parse(std::string_view csv_text, std::string_view source) {
-  const CsvTable table = CsvTable::parse(csv_text, source);
+  const NumericCsv table = NumericCsv::parse(csv_text, source);
   return ErrorCurves(log_curve(table, "range_std_res"), log_curve(table, "doppler_std_res"),
                      log_curve(table, "angle_std_res"));
 }
@@ -53,4 +53,4 @@ double ErrorCurves::range_std_res(double snr_db) const { return std::exp(log_ran
 double ErrorCurves::doppler_std_res(double snr_db) const { return std::exp(log_doppler_(snr_db)); }
 double ErrorCurves::angle_std_res(double snr_db) const { return std::exp(log_angle_(snr_db)); }
 
-}  // namespace semta::detect
+}  // namespace semta::sim

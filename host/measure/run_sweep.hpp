@@ -22,7 +22,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace semta::detect::run_sweep {
+namespace semta::measure::run_sweep {
 
 using RunEdge = std::uint64_t;  // run of row j | touching run of row j - 1 << 32
 
@@ -81,4 +81,4 @@ inline void run_four(RunBins runs, Sweep& s0, Sweep& s1, Sweep& s2, Sweep& s3, s
   s3.i = i3, s3.t = t3, s3.out = o3;
 }
 
-}  // namespace semta::detect::run_sweep
+}  // namespace semta::measure::run_sweep

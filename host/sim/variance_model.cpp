@@ -1,11 +1,11 @@
-#include "detect/variance_model.hpp"
+#include "sim/variance_model.hpp"
 
 #include <cmath>
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 
-namespace semta::detect {
+namespace semta::sim {
 namespace {
 
 // cos^2 of the steering is held above this so that the sine-to-angle mapping
@@ -59,4 +59,4 @@ double VarianceModel::angle_var(double snr_db, double steer_angle_rad) const {
 
 double VarianceModel::angle_var_without_monopulse() const { return beam_var_; }
 
-}  // namespace semta::detect
+}  // namespace semta::sim

@@ -19,9 +19,9 @@
 #include <optional>
 #include <string_view>
 
-#include "detect/piecewise_linear.hpp"
+#include "sim/piecewise_linear.hpp"
 
-namespace semta::detect {
+namespace semta::sim {
 
 class ErrorCurves {
  public:
@@ -49,4 +49,4 @@ class ErrorCurves {
   PiecewiseLinear log_angle_;
 };
 
-}  // namespace semta::detect
+}  // namespace semta::sim

@@ -1,4 +1,4 @@
-#include "detect/range_offset_curve.hpp"
+#include "sim/range_offset_curve.hpp"
 
 #include <fstream>
 #include <sstream>
@@ -6,16 +6,16 @@
 
 #include "core/embedded_files.hpp"
 #include "core/errors.hpp"
-#include "detect/csv_table.hpp"
+#include "core/numeric_csv.hpp"
 
-namespace semta::detect {
+namespace semta::sim {
 
 RangeOffsetCurve::RangeOffsetCurve(std::vector<double> range_m, std::vector<double> offset_m,
                                    std::string_view source)
     : offset_(std::move(range_m), std::move(offset_m), std::string(source) + ": range offset curve") {}
 
 RangeOffsetCurve RangeOffsetCurve::parse(std::string_view csv_text, std::string_view source) {
-  const CsvTable table = CsvTable::parse(csv_text, source);
+  const NumericCsv table = NumericCsv::parse(csv_text, source);
   return RangeOffsetCurve(table.column("range_m"), table.column("offset_m"), source);
 }
 
@@ -34,4 +34,4 @@ std::optional<RangeOffsetCurve> RangeOffsetCurve::embedded() {
   return parse(*text, kEmbeddedName);
 }
 
-}  // namespace semta::detect
+}  // namespace semta::sim

@@ -13,13 +13,17 @@
 // positions come from the tracker's converted-measurement model (known
 // altitude), so track and measurement positions compare like for like.
 #include <optional>
+#include <span>
 #include <vector>
 
-#include "engine/run_types.hpp"
+#include "measure/measurement.hpp"
 #include "scenario/scene.hpp"
+#include "sim/geometry.hpp"
 #include "sim/radar_parameters.hpp"
+#include "sim/truth.hpp"
+#include "track/track.hpp"
 
-namespace semta::multi {
+namespace semta::metrics {
 
 inline constexpr double kOnTargetDistanceM = 100.0;
 inline constexpr double kMeasurementRangeBins = 3.0;
@@ -49,7 +53,19 @@ struct UnitErrors {
   double false_per_100_frames = 0;
 };
 
-UnitErrors unit_errors(const engine::UnitResult& unit, const scenario::Scene& scene, const sim::RadarParameters& radar);
+// What one unit's errors are computed from: its truth, measurements and
+// track records, and per frame whether the signal level ran (false for the
+// frames fast_simulation skipped).
+struct UnitOutcome {
+  sim::RadarUnit unit;
+  std::span<const sim::TruthRow> truth;
+  std::span<const measure::Measurement> measurements;
+  std::span<const track::TrackRecord> tracks;
+  std::span<const track::TrackRecord> smoothed;
+  std::span<const char> frame_simulated;
+};
+
+UnitErrors unit_errors(const UnitOutcome& unit, const scenario::Scene& scene, const sim::RadarParameters& radar);
 
 // Accumulates squared errors into an ErrorSummary.
 class RmseAccumulator {
@@ -62,4 +78,4 @@ class RmseAccumulator {
   double r_ = 0, v_ = 0, a_ = 0, p_ = 0;
 };
 
-}  // namespace semta::multi
+}  // namespace semta::metrics

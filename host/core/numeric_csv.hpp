@@ -7,12 +7,12 @@
 #include <string_view>
 #include <vector>
 
-namespace semta::detect {
+namespace semta {
 
-class CsvTable {
+class NumericCsv {
  public:
   // Throws InputError naming `source`, the line and what was expected.
-  static CsvTable parse(std::string_view text, std::string_view source);
+  static NumericCsv parse(std::string_view text, std::string_view source);
 
   const std::vector<std::string>& columns() const { return columns_; }
   std::size_t rows() const { return rows_; }
@@ -28,4 +28,4 @@ class CsvTable {
   std::size_t rows_ = 0;
 };
 
-}  // namespace semta::detect
+}  // namespace semta

@@ -23,10 +23,10 @@
 // leaves the target anywhere in the beam, uniform over the beamwidth
 // (beamwidth^2 / 12); a single pulse leaves the velocity uniform over the
 // unambiguous interval ((lambda prf / 2)^2 / 12).
-#include "detect/error_curves.hpp"
+#include "sim/error_curves.hpp"
 #include "sim/radar_parameters.hpp"
 
-namespace semta::detect {
+namespace semta::sim {
 
 class VarianceModel {
  public:
@@ -54,4 +54,4 @@ class VarianceModel {
   double beam_var_ = 0;
 };
 
-}  // namespace semta::detect
+}  // namespace semta::sim

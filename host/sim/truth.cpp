@@ -1,14 +1,14 @@
-#include "engine/truth.hpp"
+#include "sim/truth.hpp"
 
 #include "core/constants.hpp"
 #include "sim/radar_equation.hpp"
 
-namespace semta::engine {
+namespace semta::sim {
 
-TruthRow truth_at(const sim::RadarUnit& unit, int frame, double t, const sim::Trajectory& trajectory,
-                  const sim::RadarParameters& radar, double ave_rcs_m2) {
+TruthRow truth_at(const RadarUnit& unit, int frame, double t, const Trajectory& trajectory,
+                  const RadarParameters& radar, double ave_rcs_m2) {
   const auto s = trajectory.at(t);
-  const auto los = sim::line_of_sight(unit, s.position, s.velocity);
+  const auto los = line_of_sight(unit, s.position, s.velocity);
   TruthRow row;
   row.unit = unit.index;
   row.frame = frame;
@@ -21,8 +21,8 @@ TruthRow truth_at(const sim::RadarUnit& unit, int frame, double t, const sim::Tr
   row.range_m = los.range_m;
   row.radial_velocity_mps = los.range_rate_mps;
   row.angle_rad = los.angle_rad;
-  row.snr_db = power_to_db(sim::radar_equation_snr(radar, ave_rcs_m2, los.range_m));
+  row.snr_db = power_to_db(radar_equation_snr(radar, ave_rcs_m2, los.range_m));
   return row;
 }
 
-}  // namespace semta::engine
+}  // namespace semta::sim

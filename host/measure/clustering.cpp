@@ -1,14 +1,14 @@
-#include "detect/clustering.hpp"
+#include "measure/clustering.hpp"
 
 #include <algorithm>
 #include <cstdint>
 #include <string>
 
 #include "core/errors.hpp"
-#include "detect/run_sweep.hpp"
-#include "detect/union_find.hpp"
+#include "measure/run_sweep.hpp"
+#include "measure/union_find.hpp"
 
-namespace semta::detect {
+namespace semta::measure {
 namespace {
 
 using run_sweep::RunEdge;
@@ -278,4 +278,4 @@ std::uint32_t Clusterer::flatten() {
   return clusters;
 }
 
-}  // namespace semta::detect
+}  // namespace semta::measure

@@ -1,7 +1,7 @@
 #pragma once
 // A measurement: one cluster of detected cells turned into coordinates, with
 // the error variances the tracker uses. The columns of detections.csv.
-namespace semta::detect {
+namespace semta::measure {
 
 struct Measurement {
   int unit = 0;
@@ -20,4 +20,4 @@ struct Measurement {
   double angle_var_rad2 = 0;
 };
 
-}  // namespace semta::detect
+}  // namespace semta::measure

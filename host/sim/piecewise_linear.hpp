@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-namespace semta::detect {
+namespace semta::sim {
 
 class PiecewiseLinear {
  public:
@@ -24,4 +24,4 @@ class PiecewiseLinear {
   std::vector<double> y_;
 };
 
-}  // namespace semta::detect
+}  // namespace semta::sim

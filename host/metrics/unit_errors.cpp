@@ -1,4 +1,4 @@
-#include "multi/error_estimation.hpp"
+#include "metrics/unit_errors.hpp"
 
 #include <cmath>
 #include <map>
@@ -8,7 +8,7 @@
 #include "track/measurement_model.hpp"
 #include "track/tracker_config.hpp"
 
-namespace semta::multi {
+namespace semta::metrics {
 namespace {
 
 struct TrackGeometry {
@@ -29,7 +29,7 @@ double velocity_difference(double a, double b, const sim::RadarParameters& radar
   return d;
 }
 
-void add_track_errors(const std::vector<track::TrackRecord>& records, const engine::UnitResult& unit, double alt,
+void add_track_errors(std::span<const track::TrackRecord> records, const UnitOutcome& unit, double alt,
                       RmseAccumulator& acc, std::vector<char>* on_target) {
   std::map<int, const track::TrackRecord*> best;  // frame -> nearest confirmed track
   std::map<int, double> best_d;
@@ -74,7 +74,7 @@ ErrorSummary RmseAccumulator::summary() const {
   return s;
 }
 
-UnitErrors unit_errors(const engine::UnitResult& unit, const scenario::Scene& scene, const sim::RadarParameters& radar) {
+UnitErrors unit_errors(const UnitOutcome& unit, const scenario::Scene& scene, const sim::RadarParameters& radar) {
   UnitErrors e;
   e.unit = unit.unit.index;
   e.frames = static_cast<int>(unit.truth.size());
@@ -102,7 +102,7 @@ UnitErrors unit_errors(const engine::UnitResult& unit, const scenario::Scene& sc
   }
   e.measurement = meas.summary();
   for (std::size_t f = 0; f < unit.truth.size(); ++f) {
-    const bool simulated = f < unit.frames.size() && unit.frames[f].integration != "skipped";
+    const bool simulated = f < unit.frame_simulated.size() && unit.frame_simulated[f] != 0;
     if (simulated && unit.truth[f].snr_db > kHighSnrDb) {
       ++e.frames_high_snr;
       e.frames_high_snr_detected += detected[f];
@@ -132,4 +132,4 @@ UnitErrors unit_errors(const engine::UnitResult& unit, const scenario::Scene& sc
   return e;
 }
 
-}  // namespace semta::multi
+}  // namespace semta::metrics

@@ -42,7 +42,7 @@
 
 #include "dsp/detected_cell.hpp"
 
-namespace semta::detect {
+namespace semta::measure {
 
 // Labels of one labelling, a view into the Clusterer's storage: valid until
 // the Clusterer labels the next list or is destroyed.
@@ -99,4 +99,4 @@ class Clusterer {
   std::uint32_t rows_ = 0;
 };
 
-}  // namespace semta::detect
+}  // namespace semta::measure

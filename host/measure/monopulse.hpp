@@ -15,7 +15,7 @@
 
 #include "dsp/detected_cell.hpp"
 
-namespace semta::detect {
+namespace semta::measure {
 
 // The monopulse value of a cell is defined only where the sum channel rises
 // above its local noise estimate: power > noise, power a normal fp32 number
@@ -36,4 +36,4 @@ inline double monopulse_angle(double steer_angle_rad, double mono_coeff, double 
   return std::asin(u < -1.0 ? -1.0 : (u > 1.0 ? 1.0 : u));
 }
 
-}  // namespace semta::detect
+}  // namespace semta::measure
