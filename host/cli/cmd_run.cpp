@@ -1,5 +1,6 @@
 // semta run: simulate and process a scene, write the run directory, print
 // a summary of accuracy against what it cost.
+#include "io/fixed_point_metrics.hpp"
 #include <unistd.h>
 
 #include <atomic>
@@ -113,7 +114,9 @@ int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::
                     " (the run's other files are complete; scripts/setup.sh installs numpy, h5py and matplotlib)");
     std::ostringstream summary;
     print_summary(report, dir, summary);
+    if (const auto line = io::fixed_point_summary(report.result)) summary << *line << "\n";
     std::cout << summary.str();
+    if (const auto warning = io::fixed_point_warning(report.result)) std::cerr << *warning << "\n";
     if (scene.simulation.send_alert)
       send_alert({scene.simulation.alert_address, "semta run finished: " + dir.path().filename().string(),
                   summary.str(), scene.simulation.attach_zip ? dir.path() : std::filesystem::path()},

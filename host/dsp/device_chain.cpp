@@ -39,8 +39,9 @@ DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c)
   using namespace buffer_names;
   const auto& r = c.radar;
   const std::size_t cells = r.cells(), rb = real_bytes(c.precision);
-  if (c.cfar) cfar_.emplace(ctx, cfar_config(c), c.precision);
-  else threshold_.emplace(ctx, ThresholdConfig{c.setup.thresh_db, r.samples_per_pri, r.n_p, r.range_gate_first,
+  if (c.fixed_point) fixed_ = std::make_unique<FixedPointProcessor>(ctx, *c.fixed_point, c.precision, c.cfar);
+  if (c.cfar && !c.fixed_point) cfar_.emplace(ctx, cfar_config(c), c.precision);
+  else if (!c.cfar) threshold_.emplace(ctx, ThresholdConfig{c.setup.thresh_db, r.samples_per_pri, r.n_p, r.range_gate_first,
                                                r.range_gate_last},
                           c.precision);
   channel_cube_ = cl::DeviceBuffer(
@@ -77,7 +78,8 @@ cl::DeviceBuffer* DeviceChain::cross_destination() {
   return integration_ == FrameIntegration::binary ? &cross_ : &inc_cross_;
 }
 
-void DeviceChain::detect(const cl::DeviceBuffer& power, int cpi, int cpis, bool integrated) {
+void DeviceChain::detect(cl::DeviceBuffer& power, int cpi, int cpis, bool integrated) {
+  if (fixed_) return fixed_point_detect(power, cpi, cpis, integrated);
   const auto mark = mark_params_for(config_.radar, cpi, cpis, config_.migration_compensation);
   if (cfar_) cfar_->detect(power, mask_, status_, mark, integrated, &timer_);
   else threshold_->detect(power, mask_, status_, mark, integrated ? config_.radar.cpi_per_frame : 1, &timer_);
@@ -103,6 +105,9 @@ void DeviceChain::process_cpi(const sim::CpiEcho& echo, const sim::EchoTable& ta
     }
     tap->rx_sum = crop_rows(read_complex(q, channel_cube_, config_.precision), n_p, row, 0,
                             static_cast<std::size_t>(r.samples_per_pri));
+  }
+  if (fixed_) return fixed_point_cpi(cpi, save ? tap : nullptr);
+  if (save) {
     range_doppler_.correlate_spectrum(channel_cube_, &timer_);
     tap->correlation = crop_rows(read_complex(q, channel_cube_, config_.precision), n_p, row, 0, n_fft);
     range_doppler_.inverse_range(channel_cube_);
@@ -124,6 +129,11 @@ std::vector<DetectedCell> DeviceChain::end_frame(FrameTap* tap) {
   const auto& r = config_.radar;
   const bool incoherent = integration_ == FrameIntegration::incoherent;
   if (incoherent) detect(inc_power_, 0, 1, cpis_done_ > 1);
+  if (fixed_) {  // the estimator reads float power and cross: dequantise the frame's integer cubes
+    fixed_->dequantise(incoherent ? inc_power_ : power_, cross_destination(), &timer_);
+    const auto s = fixed_->take_saturations();
+    for (int i = 0; i < kFxpStages; ++i) saturations_[i] += s[i];
+  }
   if (tap && tap->cpi_cubes) {
     tap->hit_mask = mask_.read_all<std::uint32_t>(ctx_.queue());
     if (incoherent) {
@@ -134,7 +144,8 @@ std::vector<DetectedCell> DeviceChain::end_frame(FrameTap* tap) {
   CompactionInput in;
   in.power = incoherent ? &inc_power_ : &power_;
   in.cross = r.channels > 1 ? (incoherent ? &inc_cross_ : &cross_) : nullptr;
-  if (cfar_) in.noise = &cfar_->noise_estimate();
+  if (fixed_ && config_.cfar) in.noise = &fixed_->noise_estimate();
+  else if (cfar_) in.noise = &cfar_->noise_estimate();
   else in.scalar_noise = &threshold_->histogram();
   in.min_hits = incoherent ? 1 : config_.setup.det_m;
   in.scale = incoherent ? 1.0 / std::max(cpis_done_, 1) : 1.0;

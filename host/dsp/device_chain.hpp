@@ -28,6 +28,7 @@
 #include "dsp/detected_cell.hpp"
 #include "dsp/detection_compactor.hpp"
 #include "dsp/echo_synthesizer.hpp"
+#include "dsp/fixed_point_processor.hpp"
 #include "dsp/precision.hpp"
 #include "dsp/range_doppler_processor.hpp"
 #include "dsp/threshold_detector.hpp"
@@ -52,6 +53,9 @@ struct ChainConfig {
   bool migration_compensation = true;
   Precision precision = Precision::single;
   cl::fft::FftBackend fft = cl::fft::FftBackend::vkfft;
+  // simulation.fixed_point: the integer ADC, range, Doppler, power and CFAR kernels replace
+  // the float range/Doppler processing, power/cross and CFAR (dsp/fixed_point_processor.hpp).
+  std::optional<FixedPointTables> fixed_point;
 };
 
 // What a saved frame keeps (run.h5): read back from the device only when asked.
@@ -79,11 +83,15 @@ class DeviceChain {
 
   cl::DeviceTimer& timer() { return timer_; }
   cl::fft::FftBackend fft_backend() const { return range_doppler_.backend(); }
+  // Overflows per fixed-point stage since construction (all zero on the float chain).
+  const SaturationCounts& saturations() const { return saturations_; }
 
  private:
   cl::DeviceBuffer& power_destination();
   cl::DeviceBuffer* cross_destination();
-  void detect(const cl::DeviceBuffer& power, int cpi, int cpis, bool integrated);
+  void detect(cl::DeviceBuffer& power, int cpi, int cpis, bool integrated);
+  void fixed_point_cpi(int cpi, FrameTap* tap);  // device_chain_fixed_point.cpp
+  void fixed_point_detect(cl::DeviceBuffer& power, int cpi, int cpis, bool integrated);
 
   cl::ClContext& ctx_;
   ChainConfig config_;
@@ -93,6 +101,8 @@ class DeviceChain {
   std::optional<CfarDetector> cfar_;
   std::optional<ThresholdDetector> threshold_;
   DetectionCompactor compactor_;
+  std::unique_ptr<FixedPointProcessor> fixed_;
+  SaturationCounts saturations_{};
   cl::DeviceBuffer channel_cube_, power_, cross_, inc_power_, inc_cross_, mask_, status_;
   FrameIntegration integration_ = FrameIntegration::binary;
   int cpis_done_ = 0;

@@ -1,4 +1,5 @@
 #include "engine/plan.hpp"
+#include "engine/plan_fixed_point.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -272,6 +273,7 @@ Plan make_plan(const scenario::Scene& scene) {
   const std::size_t groups = dsp::compaction_groups(cells);
   buf(kCompactionCounts, "detection", x({groups + 1}, "uint"), (groups + 1) * sizeof(std::uint32_t));
   buf(kDetectionList, "detection", x({cells}, "records"), cells * 4 * real_bytes);
+  add_fixed_point_stages(p, scene, radar);
   return p;
 }
 

@@ -35,6 +35,8 @@ dsp::ChainConfig chain_config(const RunSetup& s, cl::fft::FftBackend fft) {
   c.incoherent = s.plan.incoherent_integration;
   c.precision = s.plan.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single;
   c.fft = fft;
+  if (s.scene.simulation.fixed_point)
+    c.fixed_point = dsp::make_fixed_point_tables(dsp::fixed_point_config(s.scene.fixed_point), s.radar, s.scene.radar);
   return c;
 }
 
@@ -65,10 +67,12 @@ RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
   dsp::DeviceChain chain(ctx, chain_config(setup, backend));
   for (const auto& unit : setup.units) {
     const auto before = chain.timer().seconds();
+    const auto saturated_before = chain.saturations();
     UnitRunner runner(setup, chain, unit);
     const bool saved_unit = unit.index == scene.simulation.saved_unit && setup.plan.write_h5;
     auto u = runner.run(options, saved_unit ? &result.saved : nullptr);
     u.device_seconds = difference(chain.timer().seconds(), before);
+    for (int i = 0; i < dsp::kFxpStages; ++i) u.saturations[i] = chain.saturations()[i] - saturated_before[i];
     result.units.push_back(std::move(u));
   }
 

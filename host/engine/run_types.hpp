@@ -50,6 +50,7 @@ struct UnitResult {
   int cpis = 0;
   StageTimes host_seconds;
   std::map<std::string, double> device_seconds;
+  dsp::SaturationCounts saturations{};  // overflows per fixed-point stage (simulation.fixed_point)
   double wall_s = 0;
 };
 

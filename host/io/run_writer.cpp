@@ -1,4 +1,5 @@
 #include "io/run_writer.hpp"
+#include "io/fixed_point_metrics.hpp"
 
 #include "core/constants.hpp"
 #include "io/atomic_file.hpp"
@@ -125,6 +126,7 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
     stages["host"] = u.host_seconds.all();
     stages["device"] = u.device_seconds;
     ju["stages_s"] = stages;
+    if (r.scene.simulation.fixed_point) ju["fixed_point_overflows"] = fixed_point_overflows_json(u.saturations);
     units.push_back(ju);
   }
   j["frames_per_unit"] = r.units.empty() ? 0 : r.units.front().frames.size();
@@ -133,6 +135,12 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
   j["detections"] = {{"cells", cells}, {"measurements", measurements}};
   j["stages_s"] = {{"host", host}, {"device", device}};
   j["units"] = units;
+  if (r.scene.simulation.fixed_point) {
+    dsp::SaturationCounts total{};
+    for (const auto& u : r.units)
+      for (int i = 0; i < dsp::kFxpStages; ++i) total[i] += u.saturations[i];
+    j["fixed_point_overflows"] = fixed_point_overflows_json(total);
+  }
   j["multistatic"] = nullptr;  // multistatic fusion is not in this build (engine::Plan says so)
   return j;
 }

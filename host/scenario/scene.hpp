@@ -81,6 +81,7 @@ struct SimulationSetup {  // [simulation], SetupSimulation.m
   double frame_time = 0.0;  // 0: back-to-back frames
   int saved_frame = 10;
   int saved_unit = 0;
+  bool fixed_point = false;  // bit-true integer range/Doppler/power/CFAR kernels ([fixed_point])
 };
 
 struct RcsSetup {  // [target.rcs], SetupTarget.m (scenario.rcs)
@@ -116,12 +117,31 @@ struct MultiSetup {  // [multi], SetupMulti.m
   double timing_jitter = 1e-5;
 };
 
+struct FixedPointSetup {  // [fixed_point], the seed's SignalProcessing_FixedPoint / Detection_FixedPoint
+  int adc_bits = 12;
+  double adc_noise_dbfs = -30.0;  // receiver gain: noise rms of one I/Q component below ADC full scale
+  int range_filter_word = 16;
+  int range_filter_fraction = 15;
+  int fft_data_word = 16;
+  int fft_data_fraction = 11;
+  int fft_twiddle_word = 16;
+  int fft_twiddle_fraction = 15;
+  int power_word = 32;
+  int power_fraction = 16;
+  int cfar_sum_word = 32;
+  int cfar_sum_fraction = 8;
+  std::string rounding = "nearest";
+  std::string overflow = "saturate";
+  std::string fft_scaling = "block_floating_point";
+};
+
 struct Scene {
   RadarSetup radar;
   SimulationSetup simulation;
   RcsSetup rcs;
   TrajectorySetup trajectory;
   MultiSetup multi;
+  FixedPointSetup fixed_point;
   std::string source = "<built-in default>";  // file it came from, for messages
 };
 

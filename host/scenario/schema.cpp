@@ -13,7 +13,8 @@ Limits any() { return {}; }
 }  // namespace
 
 const std::vector<std::string>& section_names() {
-  static const std::vector<std::string> names = {"radar", "simulation", "target.rcs", "target.trajectory", "multi"};
+  static const std::vector<std::string> names = {"radar", "simulation", "target.rcs", "target.trajectory", "multi",
+                                                   "fixed_point"};
   return names;
 }
 
@@ -155,6 +156,10 @@ std::vector<KeySpec> bind_schema(Scene& s) {
   added("simulation", "saved_frame", "#", "frame whose receive signal and cubes go to run.h5", &m.saved_frame,
         non_negative());
   added("simulation", "saved_unit", "#", "unit whose frame goes to run.h5", &m.saved_unit, non_negative());
+  added("simulation", "fixed_point", "bool",
+        "bit-true integer ADC, range compression, Doppler FFT, power and CFAR kernels with the word lengths of "
+        "[fixed_point] (the seed's FullSystem_FixedPoint); n_p must be a power of two",
+        &m.fixed_point);
 
   // [target.rcs]: SetupTarget.m, scenario.rcs.
   add("target.rcs", "rcs_model", "-", "RCS: fluctuating scatterer ensemble (model) or constant", &c.rcs_model, any(),
@@ -197,6 +202,54 @@ std::vector<KeySpec> bind_schema(Scene& s) {
   add("multi", "simulation_time", "s", "simulated time", &u.simulation_time, positive());
   add("multi", "timing_jitter", "s", "maximum random deviation of a unit's frame time (uniform, per frame)",
       &u.timing_jitter, non_negative());
+
+  // [fixed_point]: word lengths of the integer chain (simulation.fixed_point = true). A format
+  // (word W, fraction F) holds signed integers of W bits worth int * 2^-F; data are in units of
+  // the ADC full scale. Every stage counts its saturations (metrics.json).
+  auto& f = s.fixed_point;
+  const Limits word = between(1, 32), fraction = between(0, 32);
+  added("fixed_point", "adc_bits", "#", "ADC resolution per I/Q component (the ADC clips at full scale)",
+        &f.adc_bits, word);
+  added("fixed_point", "adc_noise_dbfs", "dB",
+        "receiver gain: the thermal noise rms of one I/Q component of the sum channel sits this far below ADC "
+        "full scale (headroom for targets and clutter above the noise)",
+        &f.adc_noise_dbfs, between(-200, 0));
+  added("fixed_point", "range_filter_word", "#", "word length of the matched-filter spectrum coefficients",
+        &f.range_filter_word, word);
+  added("fixed_point", "range_filter_fraction", "#",
+        "fraction bits of the matched-filter spectrum (normalised to peak magnitude 1); <= range_filter_word",
+        &f.range_filter_fraction, fraction);
+  added("fixed_point", "fft_data_word", "#",
+        "word length of the data through range compression and the Doppler FFT (FFT inputs, butterflies, outputs)",
+        &f.fft_data_word, word);
+  added("fixed_point", "fft_data_fraction", "#",
+        "fraction bits of the FFT data in units of ADC full scale (word - 1 - fraction bits of headroom for the "
+        "compression gain); <= fft_data_word",
+        &f.fft_data_fraction, fraction);
+  added("fixed_point", "fft_twiddle_word", "#", "word length of the FFT twiddles and the Doppler window",
+        &f.fft_twiddle_word, word);
+  added("fixed_point", "fft_twiddle_fraction", "#", "fraction bits of the twiddles and window; <= fft_twiddle_word",
+        &f.fft_twiddle_fraction, fraction);
+  added("fixed_point", "power_word", "#",
+        "word length of the power cube |sum|^2 (unsigned), the monopulse cross term (signed) and their incoherent "
+        "sums",
+        &f.power_word, word);
+  added("fixed_point", "power_fraction", "#", "fraction bits of the power cube; <= power_word", &f.power_fraction,
+        fraction);
+  added("fixed_point", "cfar_sum_word", "#", "word length (unsigned) of the CFAR training-cell sums",
+        &f.cfar_sum_word, word);
+  added("fixed_point", "cfar_sum_fraction", "#", "fraction bits of the CFAR sums; <= cfar_sum_word",
+        &f.cfar_sum_fraction, fraction);
+  added("fixed_point", "rounding", "-",
+        "requantisation: round to nearest (half up) or truncate (toward minus infinity)", &f.rounding, any(),
+        {"nearest", "truncate"});
+  added("fixed_point", "overflow", "-",
+        "on overflow of a digital stage: saturate to the word or wrap (two's complement); both are counted",
+        &f.overflow, any(), {"saturate", "wrap"});
+  added("fixed_point", "fft_scaling", "-",
+        "FFT scaling schedule: per_stage (1/2 at every radix-2 stage) or block_floating_point (1/2 at a stage "
+        "only when the row's largest component reaches a quarter of full scale; the exponent travels with the row)",
+        &f.fft_scaling, any(), {"per_stage", "block_floating_point"});
   return k;
 }
 

@@ -5,6 +5,7 @@
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "scenario/validate_fixed_point.hpp"
 
 namespace semta::scenario {
 namespace {
@@ -126,6 +127,7 @@ void validate_scene(const Scene& s, const Locations& where) {
       ok = std::isdigit(static_cast<unsigned char>(m.server_IP[i])) != 0;
     c.require(ok, "simulation", "server_IP", "host:port", "\"" + m.server_IP + "\"");
   }
+  validate_fixed_point(s, where);
 }
 
 }  // namespace semta::scenario

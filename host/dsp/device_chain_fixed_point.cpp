@@ -1,0 +1,32 @@
+// DeviceChain's fixed-point path (simulation.fixed_point): after the float
+// beamformer, the integer ADC, range compression, Doppler FFT, power and
+// CFAR of FixedPointProcessor; the frame's hit mask and the dequantised
+// cubes then go through the same compaction, clustering and tracking.
+#include "dsp/device_chain.hpp"
+
+namespace semta::dsp {
+
+void DeviceChain::fixed_point_cpi(int cpi, FrameTap* tap) {
+  const auto& r = config_.radar;
+  const bool incoherent = integration_ == FrameIntegration::incoherent;
+  fixed_->quantise(channel_cube_, status_, &timer_);
+  fixed_->compress_range(&timer_);
+  fixed_->doppler(&timer_);
+  fixed_->power(incoherent && cpis_done_ > 0, &timer_);
+  if (tap) {
+    fixed_->dequantise(power_destination(), cross_destination(), &timer_);
+    tap->rd_power = read_reals(ctx_.queue(), power_destination(), config_.precision);
+  }
+  if (!incoherent) detect(power_, cpi, r.cpi_per_frame, false);
+  ++cpis_done_;
+}
+
+void DeviceChain::fixed_point_detect(cl::DeviceBuffer& power, int cpi, int cpis, bool integrated) {
+  const auto mark = mark_params_for(config_.radar, cpi, cpis, config_.migration_compensation);
+  if (config_.cfar) return fixed_->cfar(mask_, mark, integrated, &timer_);
+  // detect_type = "threshold": the float threshold detector on the dequantised integer power.
+  fixed_->dequantise(power, nullptr, &timer_);
+  threshold_->detect(power, mask_, status_, mark, integrated ? config_.radar.cpi_per_frame : 1, &timer_);
+}
+
+}  // namespace semta::dsp

@@ -1,0 +1,185 @@
+#include "dsp/fixed_point_processor.hpp"
+
+#include <cmath>
+
+namespace semta::dsp {
+namespace {
+
+std::string dims(std::initializer_list<std::size_t> d, const char* what) {
+  std::string s;
+  for (auto v : d) s += (s.empty() ? "" : " x ") + std::to_string(v);
+  return s + " " + what;
+}
+
+template <typename T>
+cl::DeviceBuffer upload(cl::ClContext& ctx, const std::vector<T>& v, const char* name) {
+  cl::DeviceBuffer b(ctx, v.size() * sizeof(T), name, CL_MEM_READ_ONLY);
+  b.write<T>(ctx.queue(), v);
+  return b;
+}
+
+}  // namespace
+
+std::vector<FixedPointBufferSpec> FixedPointProcessor::buffers(const FixedPointTables& t, Precision p, bool cfar) {
+  using namespace fixed_point_buffers;
+  const std::size_t n = static_cast<std::size_t>(t.n_range), n_p = static_cast<std::size_t>(t.n_p);
+  const std::size_t n_s = static_cast<std::size_t>(t.n_s), ch = static_cast<std::size_t>(t.channels);
+  const std::size_t rows = n_p * ch, cells = n_p * n_s, i32 = sizeof(std::int32_t);
+  std::vector<FixedPointBufferSpec> b = {
+      {kIntegerCube, "fixed-point range compression", dims({ch, n_p, n}, "int32 complex"), rows * n * 2 * i32},
+      {kRangeExponents, "fixed-point range compression", dims({rows}, "int32"), rows * i32},
+      {kDopplerCube, "fixed-point doppler fft", dims({ch, n_p, n_s}, "int32 complex"), rows * n_s * 2 * i32},
+      {kDopplerExponents, "fixed-point doppler fft", dims({ch, n_s}, "int32"), ch * n_s * i32},
+      {kTables, "fixed-point range compression", dims({n / 2 + n + n_p / 2}, "int32 complex + n_p int32"),
+       (n / 2 + n + n_p / 2) * 2 * i32 + n_p * i32},
+      {kPower, "fixed-point power", dims({n_p, n_s}, "uint32"), cells * i32},
+      {kCounters, "fixed-point power", dims({kFxpStages}, "uint32"), kFxpStages * i32},
+  };
+  if (ch > 1) b.push_back({kCross, "fixed-point power", dims({n_p, n_s}, "int32"), cells * i32});
+  if (cfar) {
+    b.push_back({kCfarPrefix, "fixed-point cfar", dims({n_p, n_s + 1}, "uint64"), n_p * (n_s + 1) * 8});
+    b.push_back({kTables, "fixed-point cfar", dims({3, n_s}, "scale / cells"), 3 * n_s * i32});
+    b.push_back({kCfarSums, "fixed-point cfar", dims({n_p, n_s}, "uint32"), cells * i32});
+    b.push_back({kNoise, "fixed-point cfar", dims({n_p, n_s}, "real"), cells * real_bytes(p)});
+  }
+  return b;
+}
+
+FixedPointProcessor::FixedPointProcessor(cl::ClContext& ctx, FixedPointTables tables, Precision precision, bool cfar)
+    : ctx_(ctx), t_(std::move(tables)), precision_(precision) {
+  using namespace fixed_point_buffers;
+  if (!ctx.device().fp64)
+    throw InputError("simulation.fixed_point needs 64-bit integers and fp64 (cl_khr_fp64) for dequantisation; "
+                     "device " + ctx.device().name + " has no fp64");
+  const std::size_t n = static_cast<std::size_t>(t_.n_range), n_p = static_cast<std::size_t>(t_.n_p);
+  const std::size_t n_s = static_cast<std::size_t>(t_.n_s), ch = static_cast<std::size_t>(t_.channels);
+  const std::size_t rows = n_p * ch, cells = n_p * n_s, i32 = sizeof(std::int32_t);
+  cube_ = cl::DeviceBuffer(ctx, rows * n * 2 * i32, kIntegerCube);
+  range_exp_ = cl::DeviceBuffer(ctx, rows * i32, kRangeExponents);
+  doppler_ = cl::DeviceBuffer(ctx, rows * n_s * 2 * i32, kDopplerCube);
+  doppler_exp_ = cl::DeviceBuffer(ctx, ch * n_s * i32, kDopplerExponents);
+  // The four constant tables are one plan entry; separate buffers keep the kernels' arguments plain.
+  range_tw_ = upload(ctx, t_.range_twiddle, kTables);
+  filter_ = upload(ctx, t_.filter, kTables);
+  doppler_tw_ = upload(ctx, t_.doppler_twiddle, kTables);
+  window_ = upload(ctx, t_.doppler_window, kTables);
+  power_ = cl::DeviceBuffer(ctx, cells * i32, kPower);
+  power_.fill_zero(ctx.queue());
+  counters_ = cl::DeviceBuffer(ctx, kFxpStages * i32, kCounters);
+  counters_.fill_zero(ctx.queue());
+  if (ch > 1) {
+    cross_ = cl::DeviceBuffer(ctx, cells * i32, kCross);
+    cross_.fill_zero(ctx.queue());
+  }
+  const std::string opt = precision_option(precision);
+  adc_ = ctx.create_kernel("fixed_point_adc.cl", "fxp_adc", opt);
+  dif_ = ctx.create_kernel("fixed_point_fft.cl", "fxp_fft_dif");
+  dit_ = ctx.create_kernel("fixed_point_fft.cl", "fxp_ifft_dit");
+  multiply_ = ctx.create_kernel("fixed_point_range.cl", "fxp_filter_multiply");
+  range_out_ = ctx.create_kernel("fixed_point_range.cl", "fxp_range_output");
+  power_k_ = ctx.create_kernel("fixed_point_power.cl", "fxp_power", opt);
+  dequant_ = ctx.create_kernel("fixed_point_power.cl", "fxp_dequantise", opt);
+  if (cfar) {
+    prefix_ = cl::DeviceBuffer(ctx, n_p * (n_s + 1) * 8, kCfarPrefix);
+    // scale_1, scale_k and cells: the plan's 3 x n_s entry.
+    scale_1_ = upload(ctx, t_.cfar_scale_1, kTables);
+    scale_k_ = upload(ctx, t_.cfar_scale_k, kTables);
+    cells_ = upload(ctx, t_.training_cells, kTables);
+    sums_ = cl::DeviceBuffer(ctx, cells * i32, kCfarSums);
+    noise_ = cl::DeviceBuffer(ctx, cells * real_bytes(precision), kNoise);
+    prefix_k_ = ctx.create_kernel("fixed_point_cfar.cl", "fxp_cfar_prefix", opt);
+    detect_ = ctx.create_kernel("fixed_point_cfar.cl", "fxp_cfar_detect", opt);
+  }
+}
+
+void FixedPointProcessor::quantise(const cl::DeviceBuffer& channel_cube, cl::DeviceBuffer& status,
+                                   cl::DeviceTimer* timer) {
+  const auto& c = t_.config;
+  const int rows = t_.n_p * t_.channels;
+  if (precision_ == Precision::fp64)
+    cl::set_args(adc_.get(), channel_cube, cube_, counters_, status, t_.source_row, t_.n_s, t_.n_range, rows,
+                 t_.adc_gain, c.adc_bits, c.data.word, c.data.fraction, c.mode_bits());
+  else
+    cl::set_args(adc_.get(), channel_cube, cube_, counters_, status, t_.source_row, t_.n_s, t_.n_range, rows,
+                 static_cast<float>(t_.adc_gain), c.adc_bits, c.data.word, c.data.fraction, c.mode_bits());
+  cl::launch(ctx_.queue(), adc_.get(), {static_cast<std::size_t>(t_.n_range), static_cast<std::size_t>(rows), 1}, 2,
+             nullptr, timer);
+}
+
+void FixedPointProcessor::fft(cl::KernelHandle& k, cl::DeviceBuffer& data, const cl::DeviceBuffer& twiddle,
+                              cl::DeviceBuffer& exponent, int rows, int log2n, int inner, long inner_stride,
+                              long outer_stride, long stride, bool accumulate, FxpStage stage,
+                              cl::DeviceTimer* timer) {
+  const auto& c = t_.config;
+  cl::set_args(k.get(), data, twiddle, exponent, counters_, rows, log2n, inner, inner_stride, outer_stride, stride,
+               c.data.word, c.twiddle.fraction, c.mode_bits(), c.scaling == FftScaling::block_floating_point ? 1 : 0,
+               accumulate ? 1 : 0, static_cast<int>(stage));
+  cl::launch_looping_1d(ctx_.queue(), k.get(), static_cast<std::size_t>(rows), ctx_.device().is_cpu(), timer);
+}
+
+void FixedPointProcessor::compress_range(cl::DeviceTimer* timer) {
+  const auto& c = t_.config;
+  const int rows = t_.n_p * t_.channels, n = t_.n_range;
+  const long nl = n;
+  fft(dif_, cube_, range_tw_, range_exp_, rows, t_.log2_range, rows, nl, 0, 1, false, FxpStage::range, timer);
+  cl::set_args(multiply_.get(), cube_, filter_, counters_, n, rows, c.data.word, c.filter.fraction, c.mode_bits());
+  cl::launch(ctx_.queue(), multiply_.get(), {static_cast<std::size_t>(n), static_cast<std::size_t>(rows), 1}, 2,
+             nullptr, timer);
+  fft(dit_, cube_, range_tw_, range_exp_, rows, t_.log2_range, rows, nl, 0, 1, true, FxpStage::range, timer);
+  cl::set_args(range_out_.get(), cube_, range_exp_, window_, doppler_, counters_, n, t_.log2_range, t_.n_s, rows,
+               t_.channels, c.data.word, c.twiddle.fraction, c.mode_bits());
+  cl::launch(ctx_.queue(), range_out_.get(), {static_cast<std::size_t>(t_.n_s), static_cast<std::size_t>(rows), 1},
+             2, nullptr, timer);
+}
+
+void FixedPointProcessor::doppler(cl::DeviceTimer* timer) {
+  const long n_s = t_.n_s;
+  fft(dif_, doppler_, doppler_tw_, doppler_exp_, t_.channels * t_.n_s, t_.log2_doppler, t_.n_s, 1, n_s,
+      t_.channels * n_s, false, FxpStage::doppler, timer);
+}
+
+void FixedPointProcessor::power(bool accumulate, cl::DeviceTimer* timer) {
+  const auto& c = t_.config;
+  const cl::DeviceBuffer& cross = t_.channels > 1 ? cross_ : power_;  // unused with one channel
+  cl::set_args(power_k_.get(), doppler_, doppler_exp_, power_, cross, counters_, t_.n_s, t_.n_p, t_.log2_doppler,
+               t_.channels, c.data.fraction, c.power.word, c.power.fraction, c.mode_bits(), accumulate ? 1 : 0);
+  cl::launch(ctx_.queue(), power_k_.get(), {static_cast<std::size_t>(t_.n_s), static_cast<std::size_t>(t_.n_p), 1},
+             2, nullptr, timer);
+}
+
+void FixedPointProcessor::cfar(cl::DeviceBuffer& mask, const MarkParams& mark, bool integrated,
+                               cl::DeviceTimer* timer) {
+  const auto& c = t_.config;
+  const auto& w = t_.window;
+  cl::set_args(prefix_k_.get(), power_, prefix_, t_.n_s, t_.n_p);
+  cl::launch_looping_1d(ctx_.queue(), prefix_k_.get(), static_cast<std::size_t>(t_.n_p), ctx_.device().is_cpu(),
+                        timer);
+  // S_q 2^-Fs in power values, times power_scale per 2^-Fp: the float chain's units.
+  const double noise_scale = std::ldexp(t_.power_scale, c.power.fraction - c.cfar_sum.fraction);
+  cl::set_args(detect_.get(), power_, prefix_, integrated ? scale_k_ : scale_1_, cells_, sums_, noise_, mask,
+               counters_, t_.n_s, t_.n_p, w.guard_range, w.train_range, w.guard_doppler, w.train_doppler,
+               t_.gate_first, t_.gate_last, c.power.fraction, c.cfar_sum.word, c.cfar_sum.fraction,
+               kCfarScaleFraction, c.mode_bits(), noise_scale, mark);
+  cl::launch(ctx_.queue(), detect_.get(), {static_cast<std::size_t>(t_.n_s), static_cast<std::size_t>(t_.n_p), 1}, 2,
+             nullptr, timer);
+}
+
+void FixedPointProcessor::dequantise(cl::DeviceBuffer& power_f, cl::DeviceBuffer* cross_f, cl::DeviceTimer* timer) {
+  const cl::DeviceBuffer& cross = t_.channels > 1 ? cross_ : power_;
+  cl::DeviceBuffer& cf = cross_f ? *cross_f : power_f;
+  cl::set_args(dequant_.get(), power_, cross, power_f, cf, t_.n_s, t_.n_p, cross_f ? t_.channels : 1,
+               t_.power_scale);
+  cl::launch(ctx_.queue(), dequant_.get(), {static_cast<std::size_t>(t_.n_s), static_cast<std::size_t>(t_.n_p), 1}, 2,
+             nullptr, timer);
+}
+
+SaturationCounts FixedPointProcessor::take_saturations() {
+  std::array<std::uint32_t, kFxpStages> raw{};
+  counters_.read_bytes(ctx_.queue(), raw.data(), sizeof raw, 0);
+  counters_.fill_zero(ctx_.queue());
+  SaturationCounts s{};
+  for (int i = 0; i < kFxpStages; ++i) s[i] = raw[i];
+  return s;
+}
+
+}  // namespace semta::dsp

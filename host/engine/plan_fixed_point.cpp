@@ -1,0 +1,63 @@
+#include "engine/plan_fixed_point.hpp"
+
+#include <algorithm>
+
+#include "dsp/buffer_names.hpp"
+#include "dsp/fixed_point_processor.hpp"
+
+namespace semta::engine {
+namespace {
+
+std::string format(const char* what, int word, int fraction) {
+  return std::string(what) + " " + std::to_string(word) + "." + std::to_string(fraction);
+}
+
+void replace(Plan& p, const std::string& float_stage, const std::string& by) {
+  for (auto& s : p.stages)
+    if (s.name == float_stage && s.included) {
+      s.included = false;
+      s.reason = "replaced by " + by + " (simulation.fixed_point = true); float: " + s.reason;
+    }
+}
+
+}  // namespace
+
+void add_fixed_point_stages(Plan& p, const scenario::Scene& scene, const sim::RadarParameters& radar) {
+  if (!scene.simulation.fixed_point) return;
+  const auto& f = scene.fixed_point;
+  const auto tables = dsp::make_fixed_point_tables(dsp::fixed_point_config(f), radar, scene.radar);
+  const std::string options = "rounding = \"" + f.rounding + "\", overflow = \"" + f.overflow + "\"";
+  std::vector<PlanStage> stages = {
+      {"fixed-point adc", true,
+       std::to_string(f.adc_bits) + " bits per I/Q, noise at " + std::to_string(static_cast<int>(f.adc_noise_dbfs)) +
+           " dBFS, into " + format("data", f.fft_data_word, f.fft_data_fraction)},
+      {"fixed-point range compression", true,
+       "radix-2 FFT " + std::to_string(tables.n_range) + ", " + format("filter", f.range_filter_word, f.range_filter_fraction) +
+           ", " + format("twiddles", f.fft_twiddle_word, f.fft_twiddle_fraction) + ", fft_scaling = \"" +
+           f.fft_scaling + "\", " + options},
+      {"fixed-point doppler fft", true, "radix-2 FFT " + std::to_string(radar.n_p) + ", d_win in the twiddle format"},
+      {"fixed-point power", true, format("power", f.power_word, f.power_fraction) + " (unsigned; cross term signed)"},
+  };
+  if (p.cfar)
+    stages.push_back({"fixed-point cfar", true,
+                      format("sums", f.cfar_sum_word, f.cfar_sum_fraction) + ", alpha/N to 2^-" +
+                          std::to_string(dsp::kCfarScaleFraction)});
+  else
+    stages.push_back({"fixed-point cfar", false, "detect_type = \"threshold\": the float threshold detector reads the dequantised power"});
+  replace(p, "range processing", "fixed-point range compression");
+  replace(p, "doppler processing", "fixed-point doppler fft and power");
+  replace(p, "cfar", "fixed-point cfar");
+  auto at = std::find_if(p.stages.begin(), p.stages.end(), [](const PlanStage& s) { return s.name == "monopulse"; });
+  p.stages.insert(at, stages.begin(), stages.end());
+
+  // The float CFAR is not built; FixedPointProcessor's buffers are.
+  using namespace dsp::buffer_names;
+  std::erase_if(p.buffers, [&](const PlanBuffer& b) {
+    return p.cfar && (b.name == kCfarRowSums || b.name == kCfarAlpha || b.name == kNoiseEstimate);
+  });
+  const auto precision = p.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single;
+  for (const auto& b : dsp::FixedPointProcessor::buffers(tables, precision, p.cfar))
+    p.buffers.push_back({b.name, b.stage, b.shape, b.bytes});
+}
+
+}  // namespace semta::engine

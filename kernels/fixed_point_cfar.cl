@@ -1,0 +1,69 @@
+/* fixed_point_cfar.cl: 2D cell-averaging CFAR on the integer power cube
+ * [doppler][range] (fftshifted rows), in integers throughout.
+ *
+ * The window is cfar.cl's: training cells are the (2 Wd + 1) x (2 Wr + 1)
+ * box minus the (2 Gd + 1) x (2 Gr + 1) guard box, Doppler circular, range
+ * clipped at the cube edges (N[r] cells). For the cell under test (d, r):
+ *   S   = sum of the training cells' P, exact (ulong: N 2^32 << 2^64)
+ *   S_q = rq_u(S, Fp - Fs, Ws)                     (CFAR sum format; overflows count to stage 4)
+ *   hit = P 2^(20 + Fs - Fp) > (alpha[r]/N[r])_q S_q   compared exactly in integers, where
+ *         (alpha/N)_q = round(alpha/N 2^20) (host/dsp/fixed_point_tables.hpp; alpha as cfar.cl's,
+ *         Richards eq. 6.111 and its Gamma(K) form for incoherent sums)
+ * The box sum comes from exact row prefix sums (fxp_cfar_prefix), so its
+ * value does not depend on the order of the additions: the model sums the
+ * box directly and agrees bit for bit. Only range bins in [gate_first,
+ * gate_last] are tested; detections go into the hit mask through
+ * detection_mark.h (range-migration extension as the float chain); the noise
+ * estimate S_q 2^-Fs / N[r] goes out dequantised (noise_scale = 2^Fp power_scale).
+ * Grids: prefix (n_p); detect (n_s, n_p).
+ */
+#include "precision.h"
+#include "detection_mark.h"
+#include "fixed_point.h"
+
+#pragma OPENCL EXTENSION cl_khr_fp64 : enable
+
+__kernel void fxp_cfar_prefix(__global const uint* power, __global ulong* prefix, int n_s, int n_p) {
+  const int d = (int)get_global_id(0);
+  if (d >= n_p) return;
+  __global const uint* row = power + (size_t)d * n_s;
+  __global ulong* out = prefix + (size_t)d * (n_s + 1);
+  ulong carry = 0;
+  out[0] = 0;
+  for (int r = 0; r < n_s; ++r) {
+    carry += row[r];
+    out[r + 1] = carry;
+  }
+}
+
+inline ulong box(__global const ulong* prefix, int d, int lo, int hi, int n_s) {
+  __global const ulong* row = prefix + (size_t)d * (n_s + 1);
+  return row[hi + 1] - row[lo];
+}
+
+__kernel void fxp_cfar_detect(__global const uint* power, __global const ulong* prefix, __global const uint* scale,
+                              __global const int* cells, __global uint* sums, __global real* noise,
+                              __global uint* mask, __global uint* counters, int n_s, int n_p, int guard_r,
+                              int train_r, int guard_d, int train_d, int gate_first, int gate_last,
+                              int power_fraction, int sum_word, int sum_fraction, int scale_fraction, int mode,
+                              double noise_scale, mark_params mp) {
+  const int r = (int)get_global_id(0), d = (int)get_global_id(1);
+  if (r >= n_s || d >= n_p || r < gate_first || r > gate_last) return;
+  const int wr = guard_r + train_r, wd = guard_d + train_d;
+  const int ro0 = max(0, r - wr), ro1 = min(n_s - 1, r + wr);
+  const int rg0 = max(0, r - guard_r), rg1 = min(n_s - 1, r + guard_r);
+  ulong outer = 0, inner = 0;
+  for (int j = -wd; j <= wd; ++j) outer += box(prefix, ((d + j) % n_p + n_p) % n_p, ro0, ro1, n_s);
+  for (int j = -guard_d; j <= guard_d; ++j) inner += box(prefix, ((d + j) % n_p + n_p) % n_p, rg0, rg1, n_s);
+  uint ovf = 0;
+  const ulong sq = fxp_requant_u(outer - inner, power_fraction - sum_fraction, sum_word, mode, &ovf);
+  const ulong threshold = sq * (ulong)scale[r];
+  const ulong p = power[(size_t)d * n_s + r];
+  const int k = scale_fraction + sum_fraction - power_fraction;
+  const bool hit = k >= 0 ? p > (threshold >> min(k, 63)) : (p > 0 && ((p - 1) >> min(-k, 63)) >= threshold);
+  const size_t cell = (size_t)d * n_s + r;
+  sums[cell] = (uint)sq;
+  noise[cell] = (real)((double)sq * noise_scale / (double)cells[r]);
+  if (hit) mark_detection(mask, d, r, n_p, n_s, mp);
+  fxp_count(counters, 4, ovf);
+}
