@@ -37,15 +37,15 @@ inline void row_set(fxp_row r, int i, long2 v) {
   p[1] = (int)v.y;
 }
 
-inline int stage_shift(fxp_row r, int n, int word, int block_fp) {
-  if (!block_fp) return 1;
+inline long abs_max(long2 v) { return max(v.x < 0 ? -v.x : v.x, v.y < 0 ? -v.y : v.y); }
+
+/* The row's largest |component| before the first stage; later stages take
+ * it from the previous stage's outputs as they are written (the same number
+ * the model's scan before each stage finds). */
+inline long row_max(fxp_row r, int n) {
   long m = 0;
-  for (int i = 0; i < n; ++i) {
-    const long2 v = row_get(r, i);
-    m = max(m, max(v.x < 0 ? -v.x : v.x, v.y < 0 ? -v.y : v.y));
-  }
-  const long quarter = word >= 3 ? (1L << (word - 3)) : 1L;
-  return m >= quarter ? 1 : 0;
+  for (int i = 0; i < n; ++i) m = max(m, abs_max(row_get(r, i)));
+  return m;
 }
 
 inline fxp_row make_row(__global int* data, int row, int inner, long inner_stride, long outer_stride, long stride) {
@@ -66,9 +66,12 @@ __kernel void fxp_fft_dif(__global int* data, __global const int* twiddle, __glo
   const int n = 1 << log2n;
   uint ovf = 0;
   int e = 0;
+  const long quarter = word >= 3 ? (1L << (word - 3)) : 1L;
+  long m = block_fp ? row_max(r, n) : 0;
   for (int st = 0; st < log2n; ++st) {
     const int span = n >> (st + 1), tstep = 1 << st;
-    const int s = stage_shift(r, n, word, block_fp);
+    const int s = block_fp ? (m >= quarter ? 1 : 0) : 1;
+    long next = 0;
     e += s;
     for (int g = 0; g < n; g += 2 * span)
       for (int j = 0; j < span; ++j) {
@@ -77,10 +80,13 @@ __kernel void fxp_fft_dif(__global int* data, __global const int* twiddle, __glo
         const long2 top = (long2)(fxp_requant(a.x + b.x, s, word, mode, &ovf), fxp_requant(a.y + b.y, s, word, mode, &ovf));
         const long2 d = (long2)(fxp_requant(a.x - b.x, s, word, mode, &ovf), fxp_requant(a.y - b.y, s, word, mode, &ovf));
         const long2 p = fxp_cmul(d, w);
+        const long2 bot = (long2)(fxp_requant(p.x, twiddle_fraction, word, mode, &ovf),
+                                  fxp_requant(p.y, twiddle_fraction, word, mode, &ovf));
         row_set(r, g + j, top);
-        row_set(r, g + j + span, (long2)(fxp_requant(p.x, twiddle_fraction, word, mode, &ovf),
-                                         fxp_requant(p.y, twiddle_fraction, word, mode, &ovf)));
+        row_set(r, g + j + span, bot);
+        next = max(next, max(abs_max(top), abs_max(bot)));
       }
+    m = next;
   }
   exponent[row] = accumulate ? exponent[row] + e : e;
   fxp_count(counters, stage, ovf);
@@ -96,9 +102,12 @@ __kernel void fxp_ifft_dit(__global int* data, __global const int* twiddle, __gl
   const int n = 1 << log2n;
   uint ovf = 0;
   int e = 0;
+  const long quarter = word >= 3 ? (1L << (word - 3)) : 1L;
+  long m = block_fp ? row_max(r, n) : 0;
   for (int st = 0; st < log2n; ++st) {
     const int span = 1 << st, tstep = n >> (st + 1);
-    const int s = stage_shift(r, n, word, block_fp);
+    const int s = block_fp ? (m >= quarter ? 1 : 0) : 1;
+    long next = 0;
     e += s;
     for (int g = 0; g < n; g += 2 * span)
       for (int j = 0; j < span; ++j) {
@@ -107,10 +116,13 @@ __kernel void fxp_ifft_dit(__global int* data, __global const int* twiddle, __gl
         const long2 p = fxp_cmul(b, w);
         const long2 u = (long2)(fxp_requant(p.x, twiddle_fraction, word, mode, &ovf),
                                 fxp_requant(p.y, twiddle_fraction, word, mode, &ovf));
-        row_set(r, g + j, (long2)(fxp_requant(a.x + u.x, s, word, mode, &ovf), fxp_requant(a.y + u.y, s, word, mode, &ovf)));
-        row_set(r, g + j + span,
-                (long2)(fxp_requant(a.x - u.x, s, word, mode, &ovf), fxp_requant(a.y - u.y, s, word, mode, &ovf)));
+        const long2 top = (long2)(fxp_requant(a.x + u.x, s, word, mode, &ovf), fxp_requant(a.y + u.y, s, word, mode, &ovf));
+        const long2 bot = (long2)(fxp_requant(a.x - u.x, s, word, mode, &ovf), fxp_requant(a.y - u.y, s, word, mode, &ovf));
+        row_set(r, g + j, top);
+        row_set(r, g + j + span, bot);
+        next = max(next, max(abs_max(top), abs_max(bot)));
       }
+    m = next;
   }
   exponent[row] = accumulate ? exponent[row] + e : e;
   fxp_count(counters, stage, ovf);

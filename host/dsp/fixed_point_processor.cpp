@@ -114,7 +114,10 @@ void FixedPointProcessor::fft(cl::KernelHandle& k, cl::DeviceBuffer& data, const
   cl::set_args(k.get(), data, twiddle, exponent, counters_, rows, log2n, inner, inner_stride, outer_stride, stride,
                c.data.word, c.twiddle.fraction, c.mode_bits(), c.scaling == FftScaling::block_floating_point ? 1 : 0,
                accumulate ? 1 : 0, static_cast<int>(stage));
-  cl::launch_looping_1d(ctx_.queue(), k.get(), static_cast<std::size_t>(rows), ctx_.device().is_cpu(), timer);
+  // Rows of one work-group run side by side: PoCL vectorises the work-item loop across rows (every
+  // row has the same control flow), where one row per group would run scalar.
+  const std::array<std::size_t, 3> local = {cl::vector_group_width(ctx_.device().is_cpu()) * 2, 1, 1};
+  cl::launch(ctx_.queue(), k.get(), {static_cast<std::size_t>(rows), 1, 1}, 1, &local, timer);
 }
 
 void FixedPointProcessor::compress_range(cl::DeviceTimer* timer) {

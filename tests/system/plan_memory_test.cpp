@@ -30,6 +30,8 @@ TEST(SystemPlanMemory, ChainAllocatesExactlyThePlannedBuffers) {
       {"simulation.save_mat=true"},
       {"radar.n_ant=1", "radar.beamwidth=60.0"},
       {"simulation.precision=double"},
+      {"simulation.fixed_point=true"},
+      {"simulation.fixed_point=true", "radar.detect_type=threshold", "radar.n_ant=1", "radar.beamwidth=60.0"},
   };
   for (const auto& overrides : scenes) {
     const engine::RunSetup setup(scenario::load_default_scene(overrides));
