@@ -11,6 +11,9 @@ void DeviceChain::fixed_point_cpi(int cpi, FrameTap* tap) {
   const bool incoherent = integration_ == FrameIntegration::incoherent;
   fixed_->quantise(channel_cube_, status_, &timer_);
   fixed_->compress_range(&timer_);
+  // run.h5: the range cube from the integer chain; the correlation spectrum (bit-reversed inside
+  // the integer FFT) is not kept.
+  if (tap) tap->range_cube = fixed_->read_range_output();
   fixed_->doppler(&timer_);
   fixed_->power(incoherent && cpis_done_ > 0, &timer_);
   if (tap) {

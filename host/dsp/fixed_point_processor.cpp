@@ -176,6 +176,20 @@ void FixedPointProcessor::dequantise(cl::DeviceBuffer& power_f, cl::DeviceBuffer
              nullptr, timer);
 }
 
+std::vector<std::complex<double>> FixedPointProcessor::read_range_output() {
+  const auto raw = doppler_.read_all<std::int32_t>(ctx_.queue());
+  // d 2^-Fd in full-scale units; times sqrt(power_scale 2^Fp) = 2^(B-1) max|H| max(w_d) / g: float units.
+  const double scale = std::ldexp(std::sqrt(std::ldexp(t_.power_scale, t_.config.power.fraction)), -t_.config.data.fraction);
+  const std::size_t n_s = static_cast<std::size_t>(t_.n_s), ch = static_cast<std::size_t>(t_.channels);
+  std::vector<std::complex<double>> out(static_cast<std::size_t>(t_.n_p) * n_s);
+  for (std::size_t p = 0; p < static_cast<std::size_t>(t_.n_p); ++p)
+    for (std::size_t m = 0; m < n_s; ++m) {
+      const std::size_t at = 2 * (p * ch * n_s + m);
+      out[p * n_s + m] = std::complex<double>(raw[at], raw[at + 1]) * scale;
+    }
+  return out;
+}
+
 SaturationCounts FixedPointProcessor::take_saturations() {
   std::array<std::uint32_t, kFxpStages> raw{};
   counters_.read_bytes(ctx_.queue(), raw.data(), sizeof raw, 0);

@@ -14,6 +14,7 @@
 //   cfar            integer CA-CFAR into the hit mask; noise estimate dequantised
 //   dequantise      power / cross into float buffers for compaction and estimation
 // One class for the five files: they share the integer buffers and the counters.
+#include <complex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,6 +60,10 @@ class FixedPointProcessor {
   void power(bool accumulate, cl::DeviceTimer* timer = nullptr);
   void cfar(cl::DeviceBuffer& mask, const MarkParams& mark, bool integrated, cl::DeviceTimer* timer = nullptr);
   void dequantise(cl::DeviceBuffer& power_f, cl::DeviceBuffer* cross_f, cl::DeviceTimer* timer = nullptr);
+
+  // The sum channel after range compression and the Doppler window, [pulse][n_s], dequantised to the
+  // float chain's units (run.h5's range_cube); call between compress_range and doppler.
+  std::vector<std::complex<double>> read_range_output();
 
   // Overflow counts since the last call (read from the device, then zeroed).
   SaturationCounts take_saturations();
