@@ -10,6 +10,16 @@ void DeviceChain::fixed_point_cpi(int cpi, FrameTap* tap) {
   const auto& r = config_.radar;
   const bool incoherent = integration_ == FrameIntegration::incoherent;
   fixed_->quantise(channel_cube_, status_, &timer_);
+  if (tap) {
+    // run.h5's correlation spectrum: the float chain's, of the same receive cube (the integer chain's
+    // spectrum is 4096 points in bit-reversed order); the ADC has read the cube, so it is free.
+    range_doppler_.correlate_spectrum(channel_cube_, &timer_);
+    const auto all = read_complex(ctx_.queue(), channel_cube_, config_.precision);
+    const std::size_t n_fft = static_cast<std::size_t>(r.n_fft), row = static_cast<std::size_t>(r.channels) * n_fft;
+    tap->correlation.resize(static_cast<std::size_t>(r.n_p) * n_fft);
+    for (std::size_t p = 0; p < static_cast<std::size_t>(r.n_p); ++p)
+      for (std::size_t i = 0; i < n_fft; ++i) tap->correlation[p * n_fft + i] = all[p * row + i];
+  }
   fixed_->compress_range(&timer_);
   // run.h5: the range cube from the integer chain; the correlation spectrum (bit-reversed inside
   // the integer FFT) is not kept.
