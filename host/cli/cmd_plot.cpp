@@ -16,7 +16,7 @@ int run_plot(const std::string& run_dir, const std::vector<std::string>& only, c
   if (!std::filesystem::exists(dir / "scenario.toml"))
     throw InputError(run_dir + ": no scenario.toml (expected a run directory written by `semta run`)");
   const auto scene = scenario::load_scene_file(dir / "scenario.toml");
-  const int status = make_figures(dir, only, formats.empty() ? scene.simulation.save_format : formats, std::cerr);
+  const int status = make_figures(dir, only, formats.empty() ? format_words(scene.simulation.save_format) : formats, std::cerr);
   if (status == 0 || status == 2) return status;  // plot.py said what was wrong in one line
   throw IoError("semta plot: scripts/plot.py failed (exit " + std::to_string(status) +
                 "); scripts/setup.sh installs numpy, h5py and matplotlib");

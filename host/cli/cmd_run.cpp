@@ -108,7 +108,7 @@ int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::
     progress.finish();
     if (g_interrupted.load()) throw Interrupted("interrupted");
     io::write_run(dir, report);
-    if (report.result.plan.figures && make_figures(dir.path(), {}, scene.simulation.save_format, std::cerr) != 0)
+    if (report.result.plan.figures && make_figures(dir.path(), {}, format_words(scene.simulation.save_format), std::cerr) != 0)
       throw IoError("save_figs: scripts/plot.py failed for " + dir.path().string() +
                     " (the run's other files are complete; scripts/setup.sh installs numpy, h5py and matplotlib)");
     std::ostringstream summary;

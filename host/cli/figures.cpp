@@ -45,4 +45,10 @@ int make_figures(const std::filesystem::path& run_dir, const std::vector<std::st
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128;
 }
 
+std::vector<std::string> format_words(const std::vector<scenario::FigureFormat>& formats) {
+  std::vector<std::string> words;
+  for (auto f : formats) words.emplace_back(scenario::to_string(f));
+  return words;
+}
+
 }  // namespace semta::cli

@@ -7,11 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "scenario/choices.hpp"
+
 namespace semta::cli {
 
 // plot.py's exit status: 0 done, 2 bad input (it printed the one line), 1
 // a figure failed; 127 and above: python3 could not run it.
 int make_figures(const std::filesystem::path& run_dir, const std::vector<std::string>& only,
                   const std::vector<std::string>& formats, std::ostream& log);
+
+// The words of the scene's save_format, as plot.py --format takes them.
+std::vector<std::string> format_words(const std::vector<scenario::FigureFormat>& formats);
 
 }  // namespace semta::cli

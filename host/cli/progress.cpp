@@ -10,7 +10,8 @@ namespace semta::cli {
 void ProgressPrinter::frame_done(const engine::FrameProgress& p) {
   if (readout_ && p.record && p.truth) {
     std::printf("unit %d frame %4d t %7.3f s %-6s %-10s steer %6.2f deg  truth R %8.1f m v %6.2f m/s az %6.2f deg snr %5.1f dB",
-                p.unit, p.frame, p.sim_time_s, p.record->mode.c_str(), p.record->integration.c_str(),
+                p.unit, p.frame, p.sim_time_s, std::string(track::to_string(p.record->mode)).c_str(),
+                std::string(engine::to_string(p.record->integration)).c_str(),
                 rad_to_deg(p.record->steer_angle_rad), p.truth->range_m, p.truth->radial_velocity_mps,
                 rad_to_deg(p.truth->angle_rad), p.truth->snr_db);
     if (p.best_measurement)

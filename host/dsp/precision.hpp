@@ -10,10 +10,12 @@
 #include "cl/buffer.hpp"
 #include "cl/device.hpp"
 #include "core/errors.hpp"
+#include "scenario/choices.hpp"
 
 namespace semta::dsp {
 
-enum class Precision { single, fp64 };
+// The scene's [simulation] precision (scenario/choices.hpp).
+using Precision = scenario::Precision;
 
 inline std::size_t real_bytes(Precision p) { return p == Precision::fp64 ? 8 : 4; }
 inline std::size_t complex_bytes(Precision p) { return 2 * real_bytes(p); }

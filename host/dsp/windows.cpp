@@ -5,8 +5,8 @@
 #include <complex>
 #include <numbers>
 #include <numeric>
-#include <stdexcept>
 
+#include "core/errors.hpp"
 #include "dsp/reference/fft_reference.hpp"
 
 namespace semta::dsp {
@@ -97,29 +97,24 @@ std::vector<double> chebyshev(std::size_t n, double sll_db) {
 
 }  // namespace
 
-const std::vector<std::string>& window_names() {
-  static const std::vector<std::string> names = {"none", "hamming", "hann", "blackman", "taylor", "chebyshev"};
-  return names;
-}
-
-std::vector<double> make_window(const std::string& name, std::size_t n, double sidelobe_db, int taylor_nbar) {
+std::vector<double> make_window(Window window, std::size_t n, double sidelobe_db, int taylor_nbar) {
   const double sll = std::abs(sidelobe_db);
-  if (name == "none") return std::vector<double>(n, 1.0);
-  if (name == "hamming") return cosine_sum(n, {0.54, 0.46});
-  if (name == "hann") return cosine_sum(n, {0.5, 0.5});
-  if (name == "blackman") return cosine_sum(n, {0.42, 0.5, 0.08});
-  if (name == "taylor" || name == "chebyshev") {
-    if (!(sll > 0.0) || !std::isfinite(sll))
-      throw std::invalid_argument("window " + name + ": sidelobe level must be a finite non-zero dB value, got " +
-                                  std::to_string(sidelobe_db));
-    if (n == 0) return {};
-    if (name == "chebyshev") return chebyshev(n, sll);
-    if (taylor_nbar < 1)
-      throw std::invalid_argument("window taylor: nbar must be at least 1, got " + std::to_string(taylor_nbar));
-    return taylor(n, sll, taylor_nbar);
+  switch (window) {
+    case Window::none: return std::vector<double>(n, 1.0);
+    case Window::hamming: return cosine_sum(n, {0.54, 0.46});
+    case Window::hann: return cosine_sum(n, {0.5, 0.5});
+    case Window::blackman: return cosine_sum(n, {0.42, 0.5, 0.08});
+    case Window::taylor:
+    case Window::chebyshev: break;
   }
-  throw std::invalid_argument("unknown window '" + name +
-                              "' (expected none, hamming, hann, blackman, taylor or chebyshev)");
+  if (!(sll > 0.0) || !std::isfinite(sll))
+    throw ConfigError("window " + std::string(scenario::to_string(window)) +
+                      ": sidelobe level must be a finite non-zero dB value, got " + std::to_string(sidelobe_db));
+  if (n == 0) return {};
+  if (window == Window::chebyshev) return chebyshev(n, sll);
+  if (taylor_nbar < 1)
+    throw ConfigError("window taylor: nbar must be at least 1, got " + std::to_string(taylor_nbar));
+  return taylor(n, sll, taylor_nbar);
 }
 
 WindowGains window_gains(const std::vector<double>& w) {
@@ -128,7 +123,7 @@ WindowGains window_gains(const std::vector<double>& w) {
   const double n = static_cast<double>(w.size());
   const double s1 = std::accumulate(w.begin(), w.end(), 0.0);
   const double s2 = std::inner_product(w.begin(), w.end(), w.begin(), 0.0);
-  if (s1 == 0.0 || s2 == 0.0) throw std::invalid_argument("window_gains: the window sums to zero");
+  if (s1 == 0.0 || s2 == 0.0) throw NumericalError("window_gains: the window sums to zero");
   g.coherent_gain = s1 / n;
   g.enbw_bins = n * s2 / (s1 * s1);
   g.snr_gain = 1.0 / g.enbw_bins;

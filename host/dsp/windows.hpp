@@ -38,15 +38,16 @@
 #include <string_view>
 #include <vector>
 
+#include "scenario/choices.hpp"
+
 namespace semta::dsp {
 
-// The names make_window accepts, in the order of the scene schema.
-const std::vector<std::string>& window_names();
+using scenario::Window;
 
-// Throws std::invalid_argument naming the window for an unknown name, a
-// taylor_nbar < 1, or a taylor/chebyshev sidelobe level of zero.
-std::vector<double> make_window(const std::string& name, std::size_t n, double sidelobe_db = 30.0,
-                                int taylor_nbar = 4);
+// Throws ConfigError naming the window for a taylor_nbar < 1 or a
+// taylor/chebyshev sidelobe level of zero (the scene schema's limits keep
+// both out of a loaded scene).
+std::vector<double> make_window(Window window, std::size_t n, double sidelobe_db = 30.0, int taylor_nbar = 4);
 
 // Gains of a window for SNR accounting (Harris 1978, sec. IV: coherent gain,
 // equivalent noise bandwidth, processing gain):

@@ -22,7 +22,11 @@ std::string fmt(double v, int precision = 3) {
   return os.str();
 }
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+std::string quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
+template <scenario::SceneChoice E>
+std::string quoted(E e) {
+  return quoted(scenario::to_string(e));
+}
 
 // Phase error across the array of the factorised path: the outermost
 // scatterer, (dim/2)/R off the target centre, seen by the outermost element,
@@ -89,7 +93,7 @@ Plan make_plan(const scenario::Scene& scene) {
             fmt(radar.frame_s * 1e3) + " ms per unit");
 
   // Target reflectivity.
-  p.rcs_ensemble = rcs.rcs_model == "model";
+  p.rcs_ensemble = rcs.rcs_model == scenario::RcsModelType::model;
   p.specular = p.rcs_ensemble && rcs.specular_on;
   if (p.rcs_ensemble)
     stage("rcs ensemble", true, "rcs_model = \"model\": " + std::to_string(rcs.n_sc) + " point scatterers over dim = " +
@@ -138,7 +142,7 @@ Plan make_plan(const scenario::Scene& scene) {
                     : "n_ant = 1: no difference channel; angle = beam angle");
 
   // Detection.
-  p.cfar = r.detect_type == "CFAR";
+  p.cfar = r.detect_type == scenario::Detector::cfar;
   stage("cfar", p.cfar,
         p.cfar ? "detect_type = \"CFAR\", Pfa = " + fmt(r.Pfa) + ", guard [" + std::to_string(r.num_guard[0]) + ", " +
                      std::to_string(r.num_guard[1]) + "], train [" + std::to_string(r.num_train[0]) + ", " +
@@ -150,14 +154,15 @@ Plan make_plan(const scenario::Scene& scene) {
 
   // Integration: search frames are binary, track frames incoherent; which
   // frames exist depends on int_type and the beam control.
-  const bool tracker_steers = sim_setup.steering == "tracker";
-  if (r.int_type == "binary") {
-    p.binary_integration = true;
-  } else if (r.int_type == "incoherent") {
-    p.incoherent_integration = true;
-  } else {  // auto: the tracker's mode picks per frame; without tracker steering the mode still follows the tracker
-    p.binary_integration = true;
-    p.incoherent_integration = true;
+  const bool tracker_steers = sim_setup.steering == scenario::Steering::tracker;
+  switch (r.int_type) {
+    case scenario::IntegrationType::binary: p.binary_integration = true; break;
+    case scenario::IntegrationType::incoherent: p.incoherent_integration = true; break;
+    case scenario::IntegrationType::automatic:
+      // The tracker's mode picks per frame; without tracker steering the mode still follows the tracker.
+      p.binary_integration = true;
+      p.incoherent_integration = true;
+      break;
   }
   stage("binary m-of-n integration", p.binary_integration,
         p.binary_integration ? "int_type = " + quoted(r.int_type) + ": " + std::to_string(r.det_m) + " of " +
@@ -175,7 +180,7 @@ Plan make_plan(const scenario::Scene& scene) {
   p.steering_feedback = tracker_steers;
   stage("beam steering feedback", tracker_steers,
         "steering = " + quoted(sim_setup.steering) +
-            (sim_setup.steering == "fixed" ? " at " + fmt(sim_setup.steer_angle_deg) + " deg" : std::string()));
+            (sim_setup.steering == scenario::Steering::fixed ? " at " + fmt(sim_setup.steer_angle_deg) + " deg" : std::string()));
   p.bidirectional_single = r.bi_single;
   stage("bidirectional pass", r.bi_single, "bi_single = " + std::string(r.bi_single ? "true" : "false"));
   stage("multistatic fusion", false,
@@ -213,8 +218,8 @@ Plan make_plan(const scenario::Scene& scene) {
             std::string(sim_setup.save_track ? "true" : "false") + ")");
 
   // Device buffers of the stages that run (dsp/buffer_names.hpp names them).
-  p.sample_is_double = sim_setup.precision == "double";
-  const std::size_t real_bytes = p.sample_is_double ? 8 : 4;
+  p.precision = sim_setup.precision;
+  const std::size_t real_bytes = dsp::real_bytes(p.precision);
   const std::size_t complex_bytes = 2 * real_bytes;
   const std::size_t n_p = static_cast<std::size_t>(radar.n_p);
   const std::size_t n_s = static_cast<std::size_t>(radar.samples_per_pri);
@@ -234,7 +239,7 @@ Plan make_plan(const scenario::Scene& scene) {
   buf(kScattererTable, "echo synthesis",
       x({2, tables, n_p, static_cast<std::size_t>(p.scatterers)}, "entries (two upload slots)"),
       2 * dsp::EchoSynthesizer::table_bytes(static_cast<int>(tables), radar.n_p, p.scatterers,
-                                            p.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single));
+                                            p.precision));
   const std::size_t n_s_pad = static_cast<std::size_t>(radar.samples_padded);
   buf(kChirpTable, "echo synthesis", x({n_s_pad}, "complex"), n_s_pad * complex_bytes);
   buf(kSignal, "echo synthesis", x({tables, n_p, n_s_pad}, "complex"), tables * n_p * n_s_pad * complex_bytes);
@@ -285,7 +290,7 @@ std::string describe_plan(const Plan& p, const scenario::Scene& scene) {
     os << "  " << s.name << std::string(width + 2 - s.name.size(), ' ') << (s.included ? "run       " : "left out  ")
        << s.reason << "\n";
   }
-  os << "\ndevice buffers (" << (p.sample_is_double ? "double" : "single") << " precision)\n";
+  os << "\ndevice buffers (" << scenario::to_string(p.precision) << " precision)\n";
   std::size_t bw = 0, sw = 0;
   for (const auto& b : p.buffers) {
     bw = std::max(bw, b.name.size());

@@ -48,7 +48,7 @@ struct Plan {
   bool element_cube = false;           // materialise the per-element receive cube (run.h5 only)
   bool figures = false;                // save_figs
   bool tracks_csv = false;             // save_track_single
-  bool sample_is_double = false;       // precision = double
+  scenario::Precision precision = scenario::Precision::single;  // [simulation] precision of the kernels
 
   std::vector<PlanStage> stages;
   std::vector<PlanBuffer> buffers;

@@ -33,7 +33,7 @@ dsp::ChainConfig chain_config(const RunSetup& s, cl::fft::FftBackend fft) {
   c.cfar = s.plan.cfar;
   c.binary = s.plan.binary_integration;
   c.incoherent = s.plan.incoherent_integration;
-  c.precision = s.plan.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single;
+  c.precision = s.plan.precision;
   c.fft = fft;
   return c;
 }
@@ -49,7 +49,7 @@ RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
 
   cl::ClContext ctx(cl::select_device(options.device));
   result.device = ctx.device().name + " (" + ctx.device().platform_name + ")";
-  const auto precision = setup.plan.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single;
+  const auto precision = setup.plan.precision;
   dsp::require_precision(precision, ctx.device());
   cl::fft::FftBackend backend;
   if (options.fft) {
@@ -84,7 +84,7 @@ RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
   }
   for (const auto& u : result.units) {
     std::vector<char> simulated;
-    for (const auto& f : u.frames) simulated.push_back(f.integration != "skipped");
+    for (const auto& f : u.frames) simulated.push_back(f.integration != FrameIntegration::skipped);
     report.errors.push_back(metrics::unit_errors({u.unit, u.truth, u.measurements, u.tracks, u.smoothed, simulated},
                                                  scene, setup.radar));
   }

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/timing.hpp"
@@ -17,15 +18,33 @@
 #include "sim/radar_parameters.hpp"
 #include "sim/rcs_model.hpp"
 #include "sim/truth.hpp"
+#include "track/mode_control.hpp"
 #include "track/track.hpp"
 
 namespace semta::engine {
 
+// How a frame was integrated, or that fast_simulation skipped its signal
+// level (run.h5 /frames/integration writes these words).
+enum class FrameIntegration { binary, incoherent, skipped };
+
+inline std::string_view to_string(FrameIntegration i) {
+  switch (i) {
+    case FrameIntegration::binary: return "binary";
+    case FrameIntegration::incoherent: return "incoherent";
+    case FrameIntegration::skipped: return "skipped";
+  }
+  return "?";
+}
+
+inline FrameIntegration recorded(dsp::FrameIntegration i) {
+  return i == dsp::FrameIntegration::incoherent ? FrameIntegration::incoherent : FrameIntegration::binary;
+}
+
 struct FrameRecord {
   int frame = 0;
   double time_s = 0;
-  std::string mode;         // "search" or "track"
-  std::string integration;  // "binary", "incoherent", or "skipped" (fast_simulation)
+  track::RadarMode mode = track::RadarMode::search;
+  FrameIntegration integration = FrameIntegration::binary;
   double steer_angle_rad = 0;
   int detected_cells = 0;
   int measurements = 0;
@@ -35,7 +54,7 @@ struct FrameRecord {
 struct SavedFrame {
   int unit = 0, frame = 0;
   double steer_angle_rad = 0;
-  std::string integration;
+  dsp::FrameIntegration integration = dsp::FrameIntegration::binary;
   dsp::FrameTap tap;
 };
 

@@ -50,9 +50,11 @@ UnitRunner::UnitRunner(const RunSetup& setup, dsp::DeviceChain& chain, const sim
                  range_offset_curve(setup.scene)) {}
 
 dsp::FrameIntegration UnitRunner::integration_for(bool track_mode) const {
-  const auto& type = setup_.scene.radar.int_type;
-  if (type == "binary") return dsp::FrameIntegration::binary;
-  if (type == "incoherent") return dsp::FrameIntegration::incoherent;
+  switch (setup_.scene.radar.int_type) {
+    case scenario::IntegrationType::binary: return dsp::FrameIntegration::binary;
+    case scenario::IntegrationType::incoherent: return dsp::FrameIntegration::incoherent;
+    case scenario::IntegrationType::automatic: break;
+  }
   return track_mode ? dsp::FrameIntegration::incoherent : dsp::FrameIntegration::binary;
 }
 
@@ -64,7 +66,7 @@ UnitResult UnitRunner::run(const RunOptions& options, std::optional<SavedFrame>*
   const int frames = setup_.clock.frames();
   const int n_cpi = radar.cpi_per_frame;
   const double ave_rcs = db_to_power(scene.rcs.ave_rcs_dbsm);
-  const auto& steering = scene.simulation.steering;
+  const auto steering = scene.simulation.steering;
 
   UnitResult result;
   result.unit = unit_;
@@ -84,21 +86,21 @@ UnitResult UnitRunner::run(const RunOptions& options, std::optional<SavedFrame>*
     result.truth.push_back(truth);
 
     double steer = command.steer_angle_rad;
-    if (steering == "truth") steer = truth.angle_rad;
-    else if (steering == "fixed") steer = deg_to_rad(scene.simulation.steer_angle_deg);
+    if (steering == scenario::Steering::truth) steer = truth.angle_rad;
+    else if (steering == scenario::Steering::fixed) steer = deg_to_rad(scene.simulation.steer_angle_deg);
 
     FrameRecord rec;
     rec.frame = f;
     rec.time_s = t_meas;
-    rec.mode = std::string(track::to_string(command.mode));
+    rec.mode = command.mode;
     rec.steer_angle_rad = steer;
     const std::size_t first_measurement = result.measurements.size();
     const bool skip = plan.fast_simulation && truth.snr_db < scene.radar.min_SNR_db;
     if (skip) {
-      rec.integration = "skipped";
+      rec.integration = FrameIntegration::skipped;
       ++result.frames_skipped;
     } else {
-      rec.integration = incoherent ? "incoherent" : "binary";
+      rec.integration = recorded(integration);
       const bool save_here = saved && f == scene.simulation.saved_frame && plan.write_h5;
       std::optional<SavedFrame> frame_save;
       if (save_here) {
@@ -106,7 +108,7 @@ UnitResult UnitRunner::run(const RunOptions& options, std::optional<SavedFrame>*
         frame_save->unit = unit_.index;
         frame_save->frame = f;
         frame_save->steer_angle_rad = steer;
-        frame_save->integration = rec.integration;
+        frame_save->integration = integration;
         frame_save->tap.cpi_cubes = plan.h5_cubes;
       }
       dsp::FrameTap* tap = frame_save ? &frame_save->tap : nullptr;

@@ -93,8 +93,8 @@ void write_frames(H5Writer& h5, const engine::RunResult& r) {
       steer.push_back(rad_to_deg(f.steer_angle_rad));
       cells.push_back(f.detected_cells);
       measurements.push_back(f.measurements);
-      mode.push_back(f.mode);
-      integration.push_back(f.integration);
+      mode.emplace_back(track::to_string(f.mode));
+      integration.emplace_back(engine::to_string(f.integration));
     }
   h5.group("/frames");
   h5.doubles("/frames/unit", unit);
@@ -138,7 +138,7 @@ void write_frame(H5Writer& h5, const engine::RunResult& r) {
   h5.attribute("/frame", "unit", static_cast<std::int64_t>(s.unit));
   h5.attribute("/frame", "frame", static_cast<std::int64_t>(s.frame));
   h5.attribute("/frame", "steer_angle_deg", rad_to_deg(s.steer_angle_rad));
-  h5.attribute("/frame", "integration", s.integration);
+  h5.attribute("/frame", "integration", std::string(engine::to_string(engine::recorded(s.integration))));
   h5.attribute("/frame", "cpi", static_cast<std::int64_t>(0));
   const auto& t = s.tap;
   if (!t.cpi_cubes) return;
@@ -153,7 +153,7 @@ void write_frame(H5Writer& h5, const engine::RunResult& r) {
   h5.doubles("/frame/rd_power", t.rd_power, {n_p, n_s});
   if (!t.incoherent_power.empty()) h5.doubles("/frame/incoherent_power", t.incoherent_power, {n_p, n_s});
   h5.uints("/frame/hit_mask", t.hit_mask, {n_p, n_s});
-  const int m = s.integration == "incoherent" ? 1 : r.scene.radar.det_m;
+  const int m = s.integration == dsp::FrameIntegration::incoherent ? 1 : r.scene.radar.det_m;
   std::vector<std::uint32_t> declared(t.hit_mask.size());
   for (std::size_t i = 0; i < declared.size(); ++i) {
     const int r_bin = static_cast<int>(i % n_s);

@@ -77,7 +77,7 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
   j["device"] = r.device;
   j["fft_backend"] = r.fft_backend;
   j["fft_backend_measured_this_run"] = r.fft_measured;
-  j["precision"] = r.scene.simulation.precision;
+  j["precision"] = std::string(scenario::to_string(r.scene.simulation.precision));
   j["seed"] = r.scene.simulation.seed;
   j["wall_s"] = r.wall_s;
   j["simulation_time_s"] = r.scene.multi.simulation_time;

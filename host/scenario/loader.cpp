@@ -17,11 +17,6 @@
 namespace semta::scenario {
 namespace {
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
-
 std::string format_number(double v) {
   std::ostringstream os;
   os.precision(12);
@@ -71,7 +66,12 @@ class Assigner {
     if (!b) fail("true or false", describe_node(node_));
     *f = b->get();
   }
-  void operator()(std::string* f) { *f = choice(node_); }
+  void operator()(std::string* f) {
+    auto s = node_.as_string();
+    if (!s) fail("a string", describe_node(node_));
+    *f = s->get();
+  }
+  void operator()(const ChoiceRef& f) { f.set(choice(node_)); }
   void operator()(std::span<double> f) {
     const auto& a = array(f.size(), "numbers");
     for (std::size_t i = 0; i < f.size(); ++i) f[i] = number(*a.get(i), "an array of " + std::to_string(f.size()) + " numbers");
@@ -81,11 +81,12 @@ class Assigner {
     for (std::size_t i = 0; i < f.size(); ++i)
       f[i] = static_cast<int>(integer(*a.get(i), "an array of " + std::to_string(f.size()) + " integers"));
   }
-  void operator()(std::vector<std::string>* f) {
+  void operator()(const ChoiceListRef& f) {
     auto a = node_.as_array();
     if (!a) fail("an array of strings", describe_node(node_));
-    f->clear();
-    for (const auto& e : *a) f->push_back(choice(e));
+    std::vector<std::size_t> picked;
+    for (const auto& e : *a) picked.push_back(choice(e));
+    f.set(picked);
   }
 
  private:
@@ -123,12 +124,12 @@ class Assigner {
     return *a;
   }
 
-  std::string choice(const toml::node& n) const {
+  // The index of the word among the key's choices (case-insensitive).
+  std::size_t choice(const toml::node& n) const {
     auto s = n.as_string();
-    if (!s) fail(spec_.choices.empty() ? "a string" : "one of " + join_choices(), describe_node(n));
-    if (spec_.choices.empty()) return s->get();
-    for (const auto& c : spec_.choices)
-      if (lower(c) == lower(s->get())) return c;
+    if (!s) fail("one of " + join_choices(), describe_node(n));
+    std::vector<std::string_view> names(spec_.choices.begin(), spec_.choices.end());
+    if (auto i = choice_index(names, s->get())) return *i;
     fail("one of " + join_choices(), describe_node(n));
   }
 

@@ -6,11 +6,14 @@
 //
 // Values are held in the units of the scene file, named with a unit suffix
 // where it is not SI (_db, _dbsm, _deg); host/sim converts them to SI.
-// Documentation of each key (meaning, unit, limits) lives in schema.cpp.
+// Documentation of each key (meaning, unit, limits) lives in schema.cpp;
+// keys with a fixed set of words are enums (scenario/choices.hpp).
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "scenario/choices.hpp"
 
 namespace semta::scenario {
 
@@ -31,12 +34,12 @@ struct RadarSetup {  // [radar], SetupRadarScenario.m
   double beamwidth_deg = 12.8;
   double mono_coeff = 0.159;
   int phase_bits = 6;
-  std::string r_win = "hamming";
-  std::string d_win = "hamming";
+  Window r_win = Window::hamming;
+  Window d_win = Window::hamming;
   double r_win_sll_db = 35.0;
   double d_win_sll_db = 35.0;
   int taylor_nbar = 4;
-  std::string detect_type = "CFAR";
+  Detector detect_type = Detector::cfar;
   double thresh_db = 15.0;
   double Pfa = 1e-8;  // 115k tested cells per frame: < 1 false alarm per 100 incoherent frames needs Pfa < 9e-8
   std::array<int, 2> num_guard = {2, 2};  // [range, Doppler]
@@ -44,7 +47,7 @@ struct RadarSetup {  // [radar], SetupRadarScenario.m
   std::array<double, 2> rng_limits = {500.0, 14000.0};
   int det_m = 3;
   int cpi_per_frame = 4;
-  std::string int_type = "auto";
+  IntegrationType int_type = IntegrationType::automatic;
   double min_SNR_db = 5.0;
   double max_vel = 100.0;
   double max_acc = 10.0;
@@ -66,17 +69,17 @@ struct SimulationSetup {  // [simulation], SetupSimulation.m
   bool fast_simulation = false;
   std::string filename = "semta";
   bool timestampfile = true;
-  std::vector<std::string> save_format = {"png"};
+  std::vector<FigureFormat> save_format = {FigureFormat::png};
   bool save_figs = false;
   bool save_mat = false;
   bool reduce_mat = false;
   bool save_track = true;
   bool save_track_single = true;
   std::string server_IP;
-  std::string mode = "full";
+  SystemMode mode = SystemMode::full;
   std::int64_t seed = 1;
-  std::string precision = "single";
-  std::string steering = "tracker";
+  Precision precision = Precision::single;
+  Steering steering = Steering::tracker;
   double steer_angle_deg = 0.0;
   double frame_time = 0.0;  // 0: back-to-back frames
   int saved_frame = 10;
@@ -84,7 +87,7 @@ struct SimulationSetup {  // [simulation], SetupSimulation.m
 };
 
 struct RcsSetup {  // [target.rcs], SetupTarget.m (scenario.rcs)
-  std::string rcs_model = "model";
+  RcsModelType rcs_model = RcsModelType::model;
   double ave_rcs_dbsm = 10.0;
   double dim = 10.0;
   int n_sc = 32;
@@ -98,7 +101,7 @@ struct RcsSetup {  // [target.rcs], SetupTarget.m (scenario.rcs)
 };
 
 struct TrajectorySetup {  // [target.trajectory], SetupTarget.m (scenario.traj)
-  std::string model = "model";
+  TrajectoryModel model = TrajectoryModel::model;
   double alt = 500.0;
   double yvel = 30.0;
   double exc = 300.0;

@@ -29,16 +29,21 @@ std::vector<KeySpec> bind_schema(Scene& s) {
   auto& c = s.rcs;
   auto& t = s.trajectory;
   auto& u = s.multi;
-  const std::vector<std::string> windows = {"none", "hamming", "hann", "blackman", "taylor", "chebyshev"};
   std::vector<KeySpec> k;
+  // A choice field lists the words of its enum (scenario/choices.hpp).
   auto add = [&](std::string section, std::string name, std::string unit, std::string doc, FieldRef field,
-                 Limits limits = any(), std::vector<std::string> choices = {}, bool added = false) {
-    k.push_back({std::move(section), std::move(name), std::move(unit), std::move(doc), field, limits,
+                 Limits limits = any(), bool added = false) {
+    std::vector<std::string> choices;
+    if (auto* c = std::get_if<ChoiceRef>(&field))
+      for (auto n : c->names) choices.emplace_back(n);
+    if (auto* c = std::get_if<ChoiceListRef>(&field))
+      for (auto n : c->names) choices.emplace_back(n);
+    k.push_back({std::move(section), std::move(name), std::move(unit), std::move(doc), std::move(field), limits,
                  std::move(choices), added});
   };
   auto added = [&](std::string section, std::string name, std::string unit, std::string doc, FieldRef field,
-                   Limits limits = any(), std::vector<std::string> choices = {}) {
-    add(std::move(section), std::move(name), std::move(unit), std::move(doc), field, limits, std::move(choices), true);
+                   Limits limits = any()) {
+    add(std::move(section), std::move(name), std::move(unit), std::move(doc), std::move(field), limits, true);
   };
 
   // [radar]: SetupRadarScenario.m, waveform, antennas, processing, detection, tracking.
@@ -67,8 +72,8 @@ std::vector<KeySpec> bind_schema(Scene& s) {
       &r.mono_coeff, positive());
   add("radar", "phase_bits", "#", "phase-shifter resolution; 0 means ideal (unquantised) steering phases",
       &r.phase_bits, between(0, 24));
-  add("radar", "r_win", "-", "window of the range (matched) filter", &r.r_win, any(), windows);
-  add("radar", "d_win", "-", "window of the Doppler FFT", &r.d_win, any(), windows);
+  add("radar", "r_win", "-", "window of the range (matched) filter", choice_field(&r.r_win));
+  add("radar", "d_win", "-", "window of the Doppler FFT", choice_field(&r.d_win));
   added("radar", "r_win_sll_db", "dB", "sidelobe level of a taylor or chebyshev range window", &r.r_win_sll_db,
         between(13, 200));
   added("radar", "d_win_sll_db", "dB", "sidelobe level of a taylor or chebyshev Doppler window", &r.d_win_sll_db,
@@ -76,7 +81,7 @@ std::vector<KeySpec> bind_schema(Scene& s) {
   added("radar", "taylor_nbar", "#", "number of nearly constant sidelobes of a taylor window", &r.taylor_nbar,
         between(1, 64));
   add("radar", "detect_type", "-", "detector on the range-Doppler power cube: 2D CA-CFAR or a fixed threshold",
-      &r.detect_type, any(), {"CFAR", "threshold"});
+      choice_field(&r.detect_type));
   add("radar", "thresh", "dB", "threshold over the estimated noise floor when detect_type = \"threshold\"",
       &r.thresh_db, between(-20, 200));
   add("radar", "Pfa", "-",
@@ -95,7 +100,7 @@ std::vector<KeySpec> bind_schema(Scene& s) {
         &r.cpi_per_frame, between(1, 32));
   added("radar", "int_type", "-",
         "frame integration: auto (binary in search mode, incoherent in track mode), binary or incoherent",
-        &r.int_type, any(), {"auto", "binary", "incoherent"});
+        choice_field(&r.int_type));
   add("radar", "min_SNR", "dB", "radar-equation SNR below which fast_simulation skips a frame's signal level",
       &r.min_SNR_db, between(-100, 200));
   add("radar", "max_vel", "m/s", "maximum target speed: coarse gate and initial velocity variance", &r.max_vel,
@@ -132,7 +137,7 @@ std::vector<KeySpec> bind_schema(Scene& s) {
   add("simulation", "filename", "-", "prefix of the run directory name", &m.filename);
   add("simulation", "timestampfile", "bool", "append a timestamp to the run directory name", &m.timestampfile);
   add("simulation", "save_format", "-", "figure formats written when save_figs, any of png, svg, pdf",
-      &m.save_format, any(), {"png", "svg", "pdf"});
+      choice_list_field(&m.save_format));
   add("simulation", "save_figs", "bool", "write the figures (scripts/plot.py) into figures/ (run.h5 is written for them)",
       &m.save_figs);
   add("simulation", "save_mat", "bool", "write run.h5 with cubes and intermediate data", &m.save_mat);
@@ -141,13 +146,13 @@ std::vector<KeySpec> bind_schema(Scene& s) {
   add("simulation", "save_track_single", "bool", "write tracks.csv (single-unit tracking results)",
       &m.save_track_single);
   add("simulation", "server_IP", "-", "host:port of the post-processing server (same as --post)", &m.server_IP);
-  added("simulation", "mode", "-", "system variant (the seed's FullSystem scripts)", &m.mode, any(), {"full"});
+  added("simulation", "mode", "-", "system variant (the seed's FullSystem scripts)", choice_field(&m.mode));
   added("simulation", "seed", "#", "seed of every random number (Philox key)", &m.seed, between(0, 4294967295.0));
   added("simulation", "precision", "-", "floating point of the kernels: single, or double where the device has it",
-        &m.precision, any(), {"single", "double"});
+        choice_field(&m.precision));
   added("simulation", "steering", "-",
         "beam control: tracker (the seed's feedback loop), truth (beam on the true target) or fixed",
-        &m.steering, any(), {"tracker", "truth", "fixed"});
+        choice_field(&m.steering));
   added("simulation", "steer_angle", "deg", "beam angle from boresight when steering = \"fixed\"",
         &m.steer_angle_deg, open_between(-90, 90));
   added("simulation", "frame_time", "s", "time between frame starts; 0 means back-to-back frames", &m.frame_time,
@@ -157,8 +162,7 @@ std::vector<KeySpec> bind_schema(Scene& s) {
   added("simulation", "saved_unit", "#", "unit whose frame goes to run.h5", &m.saved_unit, non_negative());
 
   // [target.rcs]: SetupTarget.m, scenario.rcs.
-  add("target.rcs", "rcs_model", "-", "RCS: fluctuating scatterer ensemble (model) or constant", &c.rcs_model, any(),
-      {"model", "constant"});
+  add("target.rcs", "rcs_model", "-", "RCS: fluctuating scatterer ensemble (model) or constant", choice_field(&c.rcs_model));
   add("target.rcs", "ave_rcs", "dBsm", "average RCS of the target", &c.ave_rcs_dbsm, between(-100, 100));
   add("target.rcs", "dim", "m", "size of the target: the ensemble scatterers lie uniformly in a dim x dim horizontal square about its centre", &c.dim,
       positive());
@@ -177,7 +181,7 @@ std::vector<KeySpec> bind_schema(Scene& s) {
   // [target.trajectory]: SetupTarget.m, scenario.traj.
   add("target.trajectory", "model", "-",
       "static (pos_st), linear (pos_st + vel_st t) or model (along-track yvel, sinusoidal cross-track excursion)",
-      &t.model, any(), {"static", "linear", "model"});
+      choice_field(&t.model));
   add("target.trajectory", "alt", "m", "altitude of the model trajectory", &t.alt, any());
   add("target.trajectory", "yvel", "m/s", "along-track velocity of the model trajectory", &t.yvel, any());
   add("target.trajectory", "exc", "m", "amplitude of the cross-track excursion of the model trajectory", &t.exc,

@@ -3,9 +3,11 @@
 // limits and the Scene field it fills. Loading, validation, the documented
 // default scene and the resolved dump all read this one table.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -20,8 +22,44 @@ struct Limits {
   bool max_exclusive = false;
 };
 
+// A field holding one scene choice (an enum of scenario/choices.hpp), seen
+// through its index into the choice's names so that loading and writing need
+// no code per enum.
+struct ChoiceRef {
+  std::span<const std::string_view> names;
+  std::function<std::size_t()> get;
+  std::function<void(std::size_t)> set;
+};
+
+// A field holding a list of one scene choice.
+struct ChoiceListRef {
+  std::span<const std::string_view> names;
+  std::function<std::vector<std::size_t>()> get;
+  std::function<void(const std::vector<std::size_t>&)> set;
+};
+
+template <SceneChoice E>
+ChoiceRef choice_field(E* e) {
+  return {choice_names<E>(), [e] { return static_cast<std::size_t>(*e); },
+          [e](std::size_t i) { *e = static_cast<E>(i); }};
+}
+
+template <SceneChoice E>
+ChoiceListRef choice_list_field(std::vector<E>* v) {
+  return {choice_names<E>(),
+          [v] {
+            std::vector<std::size_t> out;
+            for (E e : *v) out.push_back(static_cast<std::size_t>(e));
+            return out;
+          },
+          [v](const std::vector<std::size_t>& in) {
+            v->clear();
+            for (std::size_t i : in) v->push_back(static_cast<E>(i));
+          }};
+}
+
 using FieldRef = std::variant<double*, int*, std::int64_t*, bool*, std::string*, std::span<double>, std::span<int>,
-                              std::vector<std::string>*>;
+                              ChoiceRef, ChoiceListRef>;
 
 struct KeySpec {
   std::string section;  // "radar", "simulation", "target.rcs", "target.trajectory", "multi"
@@ -30,7 +68,7 @@ struct KeySpec {
   std::string doc;      // one line: meaning, and what the value changes
   FieldRef field;
   Limits limits;                     // numbers, and each element of numeric arrays
-  std::vector<std::string> choices;  // allowed strings (matched case-insensitively)
+  std::vector<std::string> choices;  // allowed words of a ChoiceRef/ChoiceListRef field (matched case-insensitively)
   bool added = false;                // not in the seed: needed by the chain, documented as such
 
   std::string qualified() const { return "[" + section + "] " + name; }

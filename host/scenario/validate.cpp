@@ -77,7 +77,7 @@ void validate_scene(const Scene& s, const Locations& where) {
             num(r.rng_limits[1]));
   const int window_range = 2 * (r.num_guard[0] + r.num_train[0]) + 1;
   const int window_doppler = 2 * (r.num_guard[1] + r.num_train[1]) + 1;
-  if (r.detect_type == "CFAR") {
+  if (r.detect_type == Detector::cfar) {
     c.require(window_doppler <= r.n_p, "radar", "num_train",
               "a CFAR window of at most n_p = " + std::to_string(r.n_p) + " Doppler cells (2 (guard + train) + 1)",
               std::to_string(window_doppler) + " Doppler cells");
@@ -92,7 +92,7 @@ void validate_scene(const Scene& s, const Locations& where) {
             "[" + num(r.search_sector_deg[0]) + ", " + num(r.search_sector_deg[1]) + "]");
 
   // Target.
-  if (rcs.rcs_model == "model" && rcs.specular_on) {
+  if (rcs.rcs_model == RcsModelType::model && rcs.specular_on) {
     c.require(rcs.theta_ave_deg < rcs.theta_zero_deg, "target.rcs", "theta_ave",
               "< theta_zero = " + num(rcs.theta_zero_deg) + " deg (the specular lobe falls away from broadside)",
               num(rcs.theta_ave_deg));

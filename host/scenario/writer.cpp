@@ -41,9 +41,11 @@ struct ValueText {
     for (std::size_t i = 0; i < f.size(); ++i) s += (i ? ", " : "") + std::to_string(f[i]);
     return s + "]";
   }
-  std::string operator()(std::vector<std::string>* f) const {
+  std::string operator()(const ChoiceRef& f) const { return quoted(std::string(f.names[f.get()])); }
+  std::string operator()(const ChoiceListRef& f) const {
+    const auto picked = f.get();
     std::string s = "[";
-    for (std::size_t i = 0; i < f->size(); ++i) s += (i ? ", " : "") + quoted((*f)[i]);
+    for (std::size_t i = 0; i < picked.size(); ++i) s += (i ? ", " : "") + quoted(std::string(f.names[picked[i]]));
     return s + "]";
   }
 };

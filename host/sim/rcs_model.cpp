@@ -8,7 +8,7 @@
 namespace semta::sim {
 
 TargetRcsModel::TargetRcsModel(const scenario::RcsSetup& s, PhiloxKey key) : average_(db_to_power(s.ave_rcs_dbsm)) {
-  if (s.rcs_model == "constant") {
+  if (s.rcs_model == scenario::RcsModelType::constant) {
     scatterers_.push_back({Eigen::Vector3d::Zero(), std::sqrt(average_)});
     return;
   }

@@ -10,9 +10,9 @@ Trajectory::Trajectory(const scenario::TrajectorySetup& setup) : setup_(setup) {
 
 KinematicState Trajectory::at(double t) const {
   KinematicState s;
-  if (setup_.model == "static") {
+  if (setup_.model == scenario::TrajectoryModel::fixed_position) {
     s.position = {setup_.pos_st[0], setup_.pos_st[1], setup_.pos_st[2]};
-  } else if (setup_.model == "linear") {
+  } else if (setup_.model == scenario::TrajectoryModel::linear) {
     const Eigen::Vector3d p0(setup_.pos_st[0], setup_.pos_st[1], setup_.pos_st[2]);
     s.velocity = {setup_.vel_st[0], setup_.vel_st[1], setup_.vel_st[2]};
     s.position = p0 + s.velocity * t;

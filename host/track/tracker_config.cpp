@@ -13,7 +13,7 @@ TrackerConfig tracker_config(const scenario::Scene& scene) {
   // The altitude the trajectory flies at: alt for the model trajectory, the
   // start height for static and linear ones (a climbing linear target breaks
   // the known-altitude assumption by vel_st[2] t).
-  c.target_altitude_m = scene.trajectory.model == "model" ? scene.trajectory.alt : scene.trajectory.pos_st[2];
+  c.target_altitude_m = scene.trajectory.model == scenario::TrajectoryModel::model ? scene.trajectory.alt : scene.trajectory.pos_st[2];
   c.sigma_v = scene.radar.sigma_v;
   c.max_vel_mps = scene.radar.max_vel;
   c.dist_thresh = scene.radar.dist_thresh;

@@ -133,7 +133,7 @@ TEST(KernelRangeDoppler, DopplerSidelobesMatchTheWindowDesign) {
                                                 std::tuple{"chebyshev", -35.0, 3}}) {
     Pipeline pl({"radar.r_win=none", std::string("radar.d_win=") + name, "radar.d_win_sll_db=35.0"});
     const auto& r = pl.radar;
-    const auto w = dsp::make_window(name, static_cast<std::size_t>(r.n_p), 35.0, 4);
+    const auto w = dsp::make_window(*scenario::parse_choice<scenario::Window>(name), static_cast<std::size_t>(r.n_p), 35.0, 4);
     double sum_w = 0;
     for (double v : w) sum_w += v;
     const std::size_t n_s = static_cast<std::size_t>(r.samples_per_pri);
@@ -165,7 +165,7 @@ TEST(KernelRangeDoppler, RangeSidelobesMatchTheWindowDesign) {
     Pipeline pl({std::string("radar.r_win=") + name, "radar.r_win_sll_db=35.0", "radar.d_win=none",
                  "radar.t_p=50e-6"});
     const auto& r = pl.radar;
-    const auto w = dsp::make_window(name, static_cast<std::size_t>(r.pulse_samples), 35.0, 4);
+    const auto w = dsp::make_window(*scenario::parse_choice<scenario::Window>(name), static_cast<std::size_t>(r.pulse_samples), 35.0, 4);
     double sum_w = 0;
     for (double v : w) sum_w += v;
     const std::size_t n_s = static_cast<std::size_t>(r.samples_per_pri);

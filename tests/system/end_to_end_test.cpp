@@ -63,7 +63,7 @@ TEST(SystemEndToEnd, FastSimulationSkipsTheFramesThePlanCounts) {
   EXPECT_EQ(skipped, report.result.plan.skipped_frames);
   for (const auto& u : report.result.units)
     for (const auto& f : u.frames)
-      if (f.integration == "skipped") EXPECT_EQ(f.measurements, 0);
+      if (f.integration == engine::FrameIntegration::skipped) EXPECT_EQ(f.measurements, 0);
 }
 
 }  // namespace

@@ -42,7 +42,7 @@ TEST(UnitScene, ResolvedSceneRoundTrips) {
   const Scene b = parse_scene(text, "resolved.toml");
   EXPECT_EQ(write_scene_toml(b, ""), write_scene_toml(a, ""));
   EXPECT_DOUBLE_EQ(b.radar.prf, 8000.0);
-  EXPECT_EQ(b.rcs.rcs_model, "constant");
+  EXPECT_EQ(b.rcs.rcs_model, RcsModelType::constant);
   EXPECT_EQ(b.simulation.seed, 99);
 }
 
@@ -54,12 +54,18 @@ TEST(UnitScene, PartialFileTakesDefaults) {
 
 TEST(UnitScene, BareWordOverrideIsAString) {
   const Scene s = load_default_scene({"radar.r_win=taylor", "radar.detect_type=threshold"});
-  EXPECT_EQ(s.radar.r_win, "taylor");
-  EXPECT_EQ(s.radar.detect_type, "threshold");
+  EXPECT_EQ(s.radar.r_win, Window::taylor);
+  EXPECT_EQ(s.radar.detect_type, Detector::threshold);
 }
 
 TEST(UnitScene, ChoicesAreCaseInsensitiveAndCanonical) {
-  EXPECT_EQ(parse_scene("[radar]\ndetect_type = \"cfar\"\n", "x.toml").radar.detect_type, "CFAR");
+  const Scene s = parse_scene("[radar]\ndetect_type = \"cfar\"\n[simulation]\nsave_format = [\"SVG\", \"png\"]\n", "x.toml");
+  EXPECT_EQ(s.radar.detect_type, Detector::cfar);
+  EXPECT_EQ(s.simulation.save_format, (std::vector{FigureFormat::svg, FigureFormat::png}));
+  // The resolved dump writes the canonical word.
+  const std::string text = write_scene_toml(s, "");
+  EXPECT_NE(text.find("detect_type = \"CFAR\""), std::string::npos) << text;
+  EXPECT_NE(text.find("save_format = [\"svg\", \"png\"]"), std::string::npos) << text;
 }
 
 TEST(UnitScene, OverrideIsValidatedAndNamed) {

@@ -7,14 +7,22 @@
 #include <complex>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dsp/reference/fft_reference.hpp"
+#include "core/errors.hpp"
 #include "dsp/windows.hpp"
 
 namespace {
 
-using semta::dsp::make_window;
+// Windows by their scene-file word (the loader's parse), so the cases read
+// as the scene does.
+std::vector<double> make_window(std::string_view name, std::size_t n, double sidelobe_db, int taylor_nbar) {
+  const auto window = semta::scenario::parse_choice<semta::scenario::Window>(name);
+  if (!window) throw std::logic_error("test: no window " + std::string(name));
+  return semta::dsp::make_window(*window, n, sidelobe_db, taylor_nbar);
+}
 
 // |W(f)|^2 in dB relative to its peak, sampled 64x finer than the DFT grid,
 // over [0, 1/2) cycles per sample (the windows are real and even).
@@ -92,7 +100,7 @@ TEST(UnitWindowChebyshev, SidelobesAreEquiripple) {
 }
 
 TEST(UnitWindowShape, SymmetricForEvenAndOddLengths) {
-  for (const auto& name : semta::dsp::window_names()) {
+  for (const auto name : semta::scenario::choice_names<semta::scenario::Window>()) {
     for (std::size_t n : {1u, 2u, 7u, 64u, 65u, 2205u}) {
       const auto w = make_window(name, n, 35.0, 4);
       ASSERT_EQ(w.size(), n) << name;
@@ -121,15 +129,17 @@ TEST(UnitWindowShape, NoneIsAllOnesAndCosineWindowsHaveTheirEndpoints) {
   for (double v : make_window("taylor", 16, 30, 1)) EXPECT_EQ(v, 1.0);
 }
 
+// An unknown window name cannot reach make_window (the scene loader rejects
+// it: UnitSceneCatalogue unknown_window); bad parameters are ConfigErrors
+// that name the window.
 TEST(UnitWindowShape, BadArgumentsNameTheWindow) {
   try {
-    make_window("kaiser", 16, 30, 4);
+    make_window("chebyshev", 16, 0, 4);
     FAIL() << "expected an error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("kaiser"), std::string::npos);
+  } catch (const semta::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("chebyshev"), std::string::npos);
   }
-  EXPECT_THROW(make_window("taylor", 16, 30, 0), std::invalid_argument);
-  EXPECT_THROW(make_window("chebyshev", 16, 0, 4), std::invalid_argument);
+  EXPECT_THROW(make_window("taylor", 16, 30, 0), semta::ConfigError);
 }
 
 // Harris 1978 Table I: coherent gain and equivalent noise bandwidth (bins).

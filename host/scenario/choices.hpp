@@ -1,0 +1,114 @@
+#pragma once
+// Every scene key that takes one of a fixed set of words, as an enum class.
+// The words live here once: the schema lists them as the key's choices, the
+// loader parses them (case-insensitively, to the spelling below), and the
+// resolved dump and the outputs print them with to_string. Below the loader
+// nothing compares a scene choice as a string.
+//
+// Enumerators are in the order of the words; each Choices<E>::names[i] is the
+// spelling of the enumerator with value i.
+#include <array>
+#include <cctype>
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string_view>
+
+namespace semta::scenario {
+
+// [radar] r_win, d_win.
+enum class Window { none, hamming, hann, blackman, taylor, chebyshev };
+// [radar] detect_type.
+enum class Detector { cfar, threshold };
+// [radar] int_type: per frame, automatic follows the tracker's mode
+// (binary in search, incoherent in track).
+enum class IntegrationType { automatic, binary, incoherent };
+// [simulation] mode: the seed's FullSystem variant.
+enum class SystemMode { full };
+// [simulation] precision of the kernels.
+enum class Precision { single, fp64 };
+// [simulation] steering: who points the beam.
+enum class Steering { tracker, truth, fixed };
+// [simulation] save_format: figure files.
+enum class FigureFormat { png, svg, pdf };
+// [target.rcs] rcs_model.
+enum class RcsModelType { model, constant };
+// [target.trajectory] model.
+enum class TrajectoryModel { fixed_position, linear, model };
+
+template <class E>
+struct Choices;
+
+template <>
+struct Choices<Window> {
+  static constexpr std::array<std::string_view, 6> names = {"none", "hamming", "hann", "blackman", "taylor",
+                                                            "chebyshev"};
+};
+template <>
+struct Choices<Detector> {
+  static constexpr std::array<std::string_view, 2> names = {"CFAR", "threshold"};
+};
+template <>
+struct Choices<IntegrationType> {
+  static constexpr std::array<std::string_view, 3> names = {"auto", "binary", "incoherent"};
+};
+template <>
+struct Choices<SystemMode> {
+  static constexpr std::array<std::string_view, 1> names = {"full"};
+};
+template <>
+struct Choices<Precision> {
+  static constexpr std::array<std::string_view, 2> names = {"single", "double"};
+};
+template <>
+struct Choices<Steering> {
+  static constexpr std::array<std::string_view, 3> names = {"tracker", "truth", "fixed"};
+};
+template <>
+struct Choices<FigureFormat> {
+  static constexpr std::array<std::string_view, 3> names = {"png", "svg", "pdf"};
+};
+template <>
+struct Choices<RcsModelType> {
+  static constexpr std::array<std::string_view, 2> names = {"model", "constant"};
+};
+template <>
+struct Choices<TrajectoryModel> {
+  static constexpr std::array<std::string_view, 3> names = {"static", "linear", "model"};
+};
+
+template <class E>
+concept SceneChoice = requires { Choices<E>::names; };
+
+template <SceneChoice E>
+constexpr std::span<const std::string_view> choice_names() {
+  return Choices<E>::names;
+}
+
+// The word of a choice, as the scene file and the outputs write it.
+template <SceneChoice E>
+constexpr std::string_view to_string(E e) {
+  return Choices<E>::names[static_cast<std::size_t>(e)];
+}
+
+// Case-insensitive match of a word against names; its index, or nothing.
+inline std::optional<std::size_t> choice_index(std::span<const std::string_view> names, std::string_view word) {
+  auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const auto n = names[i];
+    bool eq = n.size() == word.size();
+    for (std::size_t k = 0; eq && k < n.size(); ++k) eq = lower(n[k]) == lower(word[k]);
+    if (eq) return i;
+  }
+  return std::nullopt;
+}
+
+// The choice a word names (case-insensitive), or nothing.
+template <SceneChoice E>
+std::optional<E> parse_choice(std::string_view word) {
+  const auto i = choice_index(Choices<E>::names, word);
+  if (!i) return std::nullopt;
+  return static_cast<E>(*i);
+}
+
+}  // namespace semta::scenario
