@@ -10,7 +10,9 @@
  * numbers) of beamformed element noise without drawing n_ant numbers per
  * sample. g for sample (p, n) comes from one Philox4x32-10 draw at counter
  * {p * n_s + n, epoch, unit, RECEIVER_NOISE}, key {seed, trial}: (v0, v1)
- * -> g_0, (v2, v3) -> g_1 by Box-Muller.
+ * -> g_0, (v2, v3) -> g_1 by Box-Muller (noise.h, the one copy; the scalar
+ * element_cube uses the same 16-lane conversion, so its g_0, g_1 are the
+ * beams' numbers bit for bit).
  *
  * Variants:
  *   beamform_factorised: x_e = a_e(p) s[p][n] (one synthesis times the
@@ -28,17 +30,6 @@
 #include "fastmath.h"
 #include "noise.h"
 #include "philox_v16.h"
-
-inline realv u01_v(uint16 x) { return (convert_realv(x >> 8) + (real)0.5) * (real)(1.0 / 16777216.0); }
-
-/* Box-Muller on 16 lanes: (r cos 2 pi u_b, r sin 2 pi u_b), r = sqrt(-2 ln u_a). */
-inline void normal_pair_v(uint16 a, uint16 b, realv* x, realv* y) {
-  const realv r = sqrt((real)(-2.0) * log_v(u01_v(a)));
-  realv c, s;
-  cis_cycles_v(u01_v(b), &c, &s);
-  *x = r * c;
-  *y = r * s;
-}
 
 /* Work-items past the last sample write the FFT's zero padding of every
  * channel; returns whether this one did. */
@@ -65,14 +56,14 @@ __kernel void beamform_factorised(__global const real* signal, __global const re
   const philox4x32_v16 r = semta_philox_v16(index, (uint16)(epoch), (uint16)(unit),
                                             (uint16)(SEMTA_STREAM_RECEIVER_NOISE), seed, trial);
   realv gx, gy;
-  normal_pair_v(r.v0, r.v1, &gx, &gy);
+  semta_normal_pair_v(r.v0, r.v1, &gx, &gy);
   const real2 g0 = gains[p * channels];
   const real a0 = sum_norm * noise_scale;
   realv yr = g0.x * sr - g0.y * si + a0 * gx;
   realv yi = g0.x * si + g0.y * sr + a0 * gy;
   store_complex16(cube + 2 * (row + n0), select(zero, yr, MASK_OF(valid)), select(zero, yi, MASK_OF(valid)));
   if (channels > 1) {
-    normal_pair_v(r.v2, r.v3, &gx, &gy);
+    semta_normal_pair_v(r.v2, r.v3, &gx, &gy);
     const real2 g1 = gains[p * channels + 1];
     const real a1 = diff_norm * noise_scale;
     yr = g1.x * sr - g1.y * si + a1 * gx;
@@ -109,12 +100,12 @@ __kernel void beamform_elements(__global const real* signal, __global const real
   const philox4x32_v16 r = semta_philox_v16(index, (uint16)(epoch), (uint16)(unit),
                                             (uint16)(SEMTA_STREAM_RECEIVER_NOISE), seed, trial);
   realv gx, gy;
-  normal_pair_v(r.v0, r.v1, &gx, &gy);
+  semta_normal_pair_v(r.v0, r.v1, &gx, &gy);
   const real a0 = sum_norm * noise_scale;
   store_complex16(cube + 2 * (row + n0), select(zero, y0r + a0 * gx, MASK_OF(valid)),
                   select(zero, y0i + a0 * gy, MASK_OF(valid)));
   if (channels > 1) {
-    normal_pair_v(r.v2, r.v3, &gx, &gy);
+    semta_normal_pair_v(r.v2, r.v3, &gx, &gy);
     const real a1 = diff_norm * noise_scale;
     store_complex16(cube + 2 * (row + n_fft + n0), select(zero, y1r + a1 * gx, MASK_OF(valid)),
                     select(zero, y1i + a1 * gy, MASK_OF(valid)));
@@ -133,8 +124,8 @@ __kernel void element_cube(__global const real2* signal, __global const real2* e
   if (n >= n_s) return;
   const uint index = (uint)(p * n_s + n);
   const philox4x32_ctr_t r = semta_philox(index, epoch, unit, SEMTA_STREAM_RECEIVER_NOISE, seed, trial);
-  const real2 g0 = semta_normal_pair_real(r.v[0], r.v[1]);
-  const real2 g1 = semta_normal_pair_real(r.v[2], r.v[3]);
+  const real4 g = semta_normal_quad((uint4)(r.v[0], r.v[1], r.v[2], r.v[3]));
+  const real2 g0 = g.xy, g1 = g.zw;
   const int extra_draws = (n_ant - 1) / 2; /* g_2 .. g_{n_ant-1}, two per draw */
   for (int e = 0; e < n_ant; ++e) {
     real2 x;
@@ -146,8 +137,9 @@ __kernel void element_cube(__global const real2* signal, __global const real2* e
       const philox4x32_ctr_t q =
           semta_philox(index, epoch, unit, SEMTA_STREAM_ELEMENT_NOISE_BASIS | ((uint)j << 8), seed, trial);
       const int k = 2 + 2 * j;
-      if (k < n_ant) noise += cmul(basis[k * n_ant + e], semta_normal_pair_real(q.v[0], q.v[1]));
-      if (k + 1 < n_ant) noise += cmul(basis[(k + 1) * n_ant + e], semta_normal_pair_real(q.v[2], q.v[3]));
+      const real4 h = semta_normal_quad((uint4)(q.v[0], q.v[1], q.v[2], q.v[3]));
+      if (k < n_ant) noise += cmul(basis[k * n_ant + e], h.xy);
+      if (k + 1 < n_ant) noise += cmul(basis[(k + 1) * n_ant + e], h.zw);
     }
     cube[((size_t)e * n_p + p) * n_s + n] = x + noise_scale * noise;
   }

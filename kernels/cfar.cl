@@ -23,19 +23,20 @@
  * Only range bins in [gate_first, gate_last] (rng_limits) are tested; every
  * tested cell's mu goes to noise[d][r]; detections are marked in the hit
  * mask (detection_mark.h); a non-finite power (hence a non-finite row sum)
- * sets status bit 1.
+ * sets SEMTA_STATUS_NONFINITE_NOISE (chain_abi.h).
  * Grids: cfar_row_prefix (n_p); cfar_detect (n_s / 16 rounded up): 16 range
  * columns per work-item as double16 lanes when their windows are unclipped,
  * one column at a time near the edges.
  */
 #include "precision.h"
+#include "chain_abi.h"
 #include "detection_mark.h"
 
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
 
 /* Row prefix sums, 16 columns at a time: an in-register inclusive scan
  * (log-step shifts, Hillis & Steele 1986) plus the running carry. A row
- * holding NaN or inf ends with a non-finite total: status bit 1. */
+ * holding NaN or inf ends with a non-finite total: SEMTA_STATUS_NONFINITE_NOISE. */
 #if defined(SEMTA_DOUBLE) && SEMTA_DOUBLE
 #define LOAD_ROW16(ptr) vload16(0, ptr)
 #else
@@ -75,7 +76,7 @@ __kernel void cfar_row_prefix(__global const real* power, __global double* prefi
     carry += (double)row[r];
     out[r + 1] = carry;
   }
-  if (!isfinite(carry)) atomic_or(status, 2u);
+  if (!isfinite(carry)) atomic_or(status, SEMTA_STATUS_NONFINITE_NOISE);
 }
 
 inline double window_sum(__global const double* prefix, int d, int lo, int hi, int n_s) {

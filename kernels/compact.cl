@@ -12,11 +12,10 @@
  * (counts[groups]), emit_hits writes each chunk's records at its offset and
  * clears the mask for the next frame.
  */
+#include "chain_abi.h"
 #include "precision.h"
 
-#ifndef CHUNK
-#define CHUNK 4096
-#endif
+#define CHUNK SEMTA_COMPACTION_CHUNK /* chain_abi.h, shared with the host */
 
 inline int declared(uint bits, int m, int r, int gate_first, int gate_last) {
   return popcount(bits) >= (uint)m && r >= gate_first && r <= gate_last;

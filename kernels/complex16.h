@@ -1,6 +1,7 @@
 /* complex16.h: 16 complex samples between interleaved (re, im) memory and a
  * pair of 16-lane vectors, and the lane mask conversion that select() needs
- * in fp64 builds (long lanes). Shared by echo synthesis and beamforming.
+ * in fp64 builds (long lanes). Shared by echo synthesis, beamforming and
+ * the range processing spectrum multiply.
  */
 #ifndef SEMTA_COMPLEX16_H
 #define SEMTA_COMPLEX16_H

@@ -13,13 +13,7 @@
 #ifndef SEMTA_DETECTION_MARK_H
 #define SEMTA_DETECTION_MARK_H
 
-typedef struct {
-  int cpi;                /* c, 0-based within the frame */
-  int cpis;               /* N */
-  int compensate;         /* 0: mark the cell only */
-  float bins_per_mps_cpi; /* T_cpi / dr: range bins moved per (m/s) per CPI */
-  float velocity_bin;     /* dv, m/s per Doppler row */
-} mark_params;
+#include "chain_abi.h" /* mark_params, shared with the host */
 
 inline void mark_detection(__global uint* mask, int d, int r, int n_p, int n_s, mark_params mp) {
   const uint bit = 1u << mp.cpi;

@@ -15,10 +15,11 @@
  *   power[dd][r] = |sum|^2,  cross[dd][r] = Re(delta conj(sum))   (monopulse ratio = cross / power).
  * accumulate != 0 adds into the arrays instead (incoherent integration over
  * the frame's CPIs); the first CPI of a frame writes. A non-finite power
- * sets status bit 0 (the host raises an error naming the CPI).
+ * sets SEMTA_STATUS_NONFINITE_POWER (chain_abi.h; the host raises an error).
  * Grids: spectrum_multiply (n_fft / 16, n_p * channels); power_cross (n_s, n_p).
  */
-#include "fastmath.h"
+#include "chain_abi.h"
+#include "complex16.h"
 
 __kernel void spectrum_multiply(__global real* cube, __global const real* filter, __global const real* doppler_window,
                                 int n_fft, int channels) {
@@ -27,20 +28,12 @@ __kernel void spectrum_multiply(__global real* cube, __global const real* filter
   if (f0 >= n_fft) return;
   const real w = doppler_window[row / channels];
   __global real* x = cube + 2 * ((size_t)row * n_fft + f0);
-  const realv xa = VLOAD(0, x), xb = VLOAD(0, x + LANES);
-  const realv ha = VLOAD(0, filter + 2 * f0), hb = VLOAD(0, filter + 2 * f0 + LANES);
-  const realv xr = (realv)(xa.even, xb.even), xi = (realv)(xa.odd, xb.odd);
-  const realv hr = (realv)(ha.even, hb.even) * w, hi = (realv)(ha.odd, hb.odd) * w;
-  const realv yr = xr * hr - xi * hi, yi = xr * hi + xi * hr;
-#if defined(SEMTA_DOUBLE) && SEMTA_DOUBLE
-  const ulong16 a = (ulong16)(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
-  const ulong16 b = (ulong16)(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31);
-#else
-  const uint16 a = (uint16)(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
-  const uint16 b = (uint16)(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31);
-#endif
-  VSTORE(shuffle2(yr, yi, a), 0, x);
-  VSTORE(shuffle2(yr, yi, b), 0, x + LANES);
+  realv xr, xi, hr, hi;
+  load_complex16(x, &xr, &xi);
+  load_complex16(filter + 2 * f0, &hr, &hi);
+  hr *= w;
+  hi *= w;
+  store_complex16(x, xr * hr - xi * hi, xr * hi + xi * hr);
 }
 
 __kernel void power_cross(__global const real2* cube, __global real* power, __global real* cross,
@@ -53,7 +46,7 @@ __kernel void power_cross(__global const real2* cube, __global real* power, __gl
   const real2 s = cube[base];
   const real pw = s.x * s.x + s.y * s.y;
   const size_t out = (size_t)dd * (size_t)n_s + (size_t)r;
-  if (!isfinite(pw)) atomic_or(status, 1u);
+  if (!isfinite(pw)) atomic_or(status, SEMTA_STATUS_NONFINITE_POWER);
   if (accumulate) power[out] += pw;
   else power[out] = pw;
   if (channels > 1) {

@@ -13,12 +13,13 @@
  * noise_floor      one work-item: writes the floor (as real bits) to hist[4096]
  *                  and zeroes the bins for the next use.
  * threshold_detect grid (n_s, n_p): marks detections (detection_mark.h).
- * A non-finite power sets status bit 1.
+ * A non-finite power sets SEMTA_STATUS_NONFINITE_NOISE (chain_abi.h).
  */
 #include "precision.h"
+#include "chain_abi.h"
 #include "detection_mark.h"
 
-#define HIST_BINS 4096
+#define HIST_BINS SEMTA_HIST_BINS /* chain_abi.h, shared with the host */
 
 inline uint power_bin(real p) {
   const float f = (float)p;
@@ -33,7 +34,7 @@ __kernel void noise_histogram(__global const real* power, __global uint* hist, _
   if (r >= n_s || d >= n_p || r < gate_first || r > gate_last) return;
   const real p = power[(size_t)d * n_s + r];
   if (!isfinite(p)) {
-    atomic_or(status, 2u);
+    atomic_or(status, SEMTA_STATUS_NONFINITE_NOISE);
     return;
   }
   atomic_inc(hist + power_bin(p > 0 ? p : 0));

@@ -52,6 +52,7 @@ cl_program ProgramCache::get(std::string_view file, const std::string& options) 
   if (program) {
     ++stats_.disk_hits;
   } else {
+    if (notice_) notice_(file);
     program = build_from_source(source, options, file);
     ++stats_.builds;
     if (!path.empty()) store_binary(program.get(), path, key);

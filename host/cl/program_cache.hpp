@@ -3,6 +3,7 @@
 // (source hash, device, driver version, build options) so that a second run
 // does not recompile. Owned by a ClContext, never global.
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <string_view>
@@ -28,6 +29,11 @@ class ProgramCache {
   cl_program get(std::string_view file, const std::string& options);
 
   const Stats& stats() const { return stats_; }
+
+  // Called with the kernel file just before a program is compiled from
+  // source (not when it comes from memory or disk), so a front end can say
+  // what the wait is for.
+  void set_build_notice(std::function<void(std::string_view file)> notice) { notice_ = std::move(notice); }
   const std::filesystem::path& dir() const { return dir_; }
 
   // $SEMTA_CACHE_DIR, else $XDG_CACHE_HOME/semta, else ~/.cache/semta.
@@ -43,6 +49,7 @@ class ProgramCache {
   std::filesystem::path dir_;
   std::map<std::string, ProgramHandle> programs_;
   Stats stats_;
+  std::function<void(std::string_view)> notice_;
 };
 
 }  // namespace semta::cl

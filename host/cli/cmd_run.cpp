@@ -90,7 +90,7 @@ int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::
 
   // Bad flags fail before anything is written.
   (void)cl::select_device(device);
-  if (!fft.empty()) (void)cl::fft::parse_backend(fft);
+  if (!fft.empty() && fft != "auto") (void)cl::fft::parse_backend(fft);
 
   SignalGuard signals;
   g_interrupted.store(false);

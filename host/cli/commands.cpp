@@ -26,12 +26,20 @@ void Commands::register_all(CLI::App& app) {
   run->add_option("--out", out_dir_, "parent directory of the run directory (default: results)");
   run->add_option("--seed", seed_, "seed of every random number (overrides simulation.seed)");
   run->add_option("--device", device_, "OpenCL device: an index from `semta devices`, cpu or gpu");
-  run->add_option("--fft", fft_, "FFT backend: vkfft, clfft or fftw (default: the fastest measured)")
-      ->check(CLI::IsMember({"vkfft", "clfft", "fftw"}));
+  run->add_option("--fft", fft_,
+                  "FFT backend: vkfft, clfft, fftw, or auto (measure once per device and FFT shape, cached). "
+                  "Default: a cached measurement (semta tune), else FFTW on a CPU device and the measured one on others")
+      ->check(CLI::IsMember({"vkfft", "clfft", "fftw", "auto"}));
   run->add_option("--post", post_url_, "URL of a running post-processing server");
   run->callback([this] {
     selected_ = [this] { return run_run(scene_, out_dir_, device_, fft_, post_url_, seed_); };
   });
+
+  auto* tune = app.add_subcommand(
+      "tune", "measure the FFT backends for a scene's FFT shapes on a device and cache the fastest for later runs");
+  add_scene_options(tune, scene_);
+  tune->add_option("--device", device_, "OpenCL device: an index from `semta devices`, cpu or gpu");
+  tune->callback([this] { selected_ = [this] { return run_tune(scene_, device_); }; });
 
   auto* plot = app.add_subcommand("plot", "make the figures of a run directory (scripts/plot.py)");
   plot->add_option("run_dir", plot_run_dir_, "run directory")->required();

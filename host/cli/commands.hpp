@@ -38,6 +38,7 @@ int run_plan(const SceneOptions& opts);
 int run_scene(const SceneOptions& opts, bool schema_defaults);
 int run_run(const SceneOptions& opts, const std::string& out_dir, const std::string& device, const std::string& fft,
             const std::string& post_url, std::int64_t seed);
+int run_tune(const SceneOptions& opts, const std::string& device);
 int run_plot(const std::string& run_dir, const std::vector<std::string>& only, const std::vector<std::string>& formats);
 
 }  // namespace semta::cli

@@ -37,6 +37,13 @@ void ProgressPrinter::frame_done(const engine::FrameProgress& p) {
   drawn_ = true;
 }
 
+void ProgressPrinter::setup_step(const std::string& what) {
+  if (!terminal_ || what == last_step_) return;
+  last_step_ = what;
+  std::fprintf(stderr, "semta: %s ...\n", what.c_str());
+  std::fflush(stderr);
+}
+
 void ProgressPrinter::finish() {
   if (drawn_) {
     std::fprintf(stderr, "\n");

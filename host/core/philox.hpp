@@ -12,17 +12,20 @@
 // shard split or device.
 #include <Random123/philox.h>
 
+#include "rng_streams.h"  // kernels/: the stream ids the kernels use too
+
 #include <array>
 #include <cmath>
 #include <cstdint>
 
 namespace semta {
 
+// kernels/rng_streams.h says what each stream is for.
 enum class RngStream : std::uint32_t {
-  kReceiverNoise = 1,      // complex Gaussian receiver noise, in-kernel
-  kTimingJitter = 2,       // per-unit, per-frame timing offsets
-  kScattererLayout = 3,    // positions of the RCS ensemble scatterers
-  kElementNoiseBasis = 4,  // noise components orthogonal to the sum/difference beams
+  kReceiverNoise = SEMTA_STREAM_RECEIVER_NOISE,
+  kTimingJitter = SEMTA_STREAM_TIMING_JITTER,
+  kScattererLayout = SEMTA_STREAM_SCATTERER_LAYOUT,
+  kElementNoiseBasis = SEMTA_STREAM_ELEMENT_NOISE_BASIS,
 };
 
 using PhiloxBlock = std::array<std::uint32_t, 4>;
@@ -46,11 +49,12 @@ inline PhiloxBlock philox_draw(PhiloxKey key, std::uint32_t index, std::uint32_t
 }
 
 // Uniform in (0, 1), never 0 or 1 (safe for log): the top 24 bits plus half
-// an ulp. Same formula as semta_u01() in kernels/rng.h.
+// an ulp. Same formula as semta_u01_v() in kernels/noise.h.
 inline double uniform_open01(std::uint32_t x) { return (static_cast<double>(x >> 8) + 0.5) * (1.0 / 16777216.0); }
 
 // Box-Muller: two independent N(0,1) from two uniforms. Same formula as
-// semta_normal_pair() in kernels/rng.h, evaluated in double.
+// semta_normal_pair_v() in kernels/noise.h, evaluated in double: the
+// reference that tests/kernels/philox_test.cpp checks the kernels' copy against.
 inline std::array<double, 2> normal_pair(std::uint32_t a, std::uint32_t b) {
   const double r = std::sqrt(-2.0 * std::log(uniform_open01(a)));
   const double t = 6.283185307179586 * uniform_open01(b);

@@ -4,6 +4,8 @@
 // memory test matches the two.
 #include <cstddef>
 
+#include "chain_abi.h"
+
 namespace semta::dsp {
 
 namespace buffer_names {
@@ -30,15 +32,14 @@ inline constexpr const char* kCompactionCounts = "compaction counts";
 inline constexpr const char* kDetectionList = "detection list";
 }  // namespace buffer_names
 
-// Cells per work-item of the ordered detection compaction (CHUNK in
-// kernels/compact.cl).
-inline constexpr std::size_t kCompactionCellsPerGroup = 4096;
+// Cells per work-item of the ordered detection compaction (kernels/compact.cl).
+inline constexpr std::size_t kCompactionCellsPerGroup = SEMTA_COMPACTION_CHUNK;
 inline constexpr std::size_t compaction_groups(std::size_t cells) {
   return (cells + kCompactionCellsPerGroup - 1) / kCompactionCellsPerGroup;
 }
 
 // Bins of the log-power histogram that estimates the noise floor for the
 // fixed-threshold detector (kernels/threshold.cl).
-inline constexpr std::size_t kNoiseHistogramBins = 4096;
+inline constexpr std::size_t kNoiseHistogramBins = SEMTA_HIST_BINS;
 
 }  // namespace semta::dsp

@@ -15,7 +15,7 @@ DetectionCompactor::DetectionCompactor(cl::ClContext& ctx, int n_s, int n_p, int
   counts_ = cl::DeviceBuffer(ctx, (static_cast<std::size_t>(groups_) + 1) * sizeof(std::uint32_t), kCompactionCounts);
   // Worst case every cell is declared: the list can never overflow.
   records_ = cl::DeviceBuffer(ctx, static_cast<std::size_t>(cells_) * 4 * real_bytes(precision), kDetectionList);
-  const std::string opt = precision_option(precision) + " -DCHUNK=" + std::to_string(kCompactionCellsPerGroup);
+  const std::string opt = precision_option(precision);
   count_ = ctx.create_kernel("compact.cl", "count_hits", opt);
   scan_ = ctx.create_kernel("compact.cl", "scan_counts", opt);
   emit_ = ctx.create_kernel("compact.cl", "emit_hits", opt);

@@ -1,5 +1,6 @@
 #include "dsp/device_chain.hpp"
 
+#include "chain_abi.h"
 #include "core/errors.hpp"
 #include "dsp/buffer_names.hpp"
 
@@ -144,7 +145,7 @@ std::vector<DetectedCell> DeviceChain::end_frame(FrameTap* tap) {
   if (status != 0) {
     status_.fill_zero(ctx_.queue());
     throw NumericalError(std::string("non-finite value (NaN or inf) in the ") +
-                         ((status & 1u) ? "range-Doppler power cube" : "detector's noise estimate") +
+                         ((status & SEMTA_STATUS_NONFINITE_POWER) ? "range-Doppler power cube" : "detector's noise estimate") +
                          " of this frame: the cube is corrupt");
   }
   timer_.resolve();

@@ -1,20 +1,13 @@
 #pragma once
-// Host mirror of `mark_params` in kernels/detection_mark.h: how a detection
-// of CPI `cpi` of an N-CPI frame is written into the hit mask.
-#include <CL/cl.h>
-
+// How a detection of CPI `cpi` of an N-CPI frame is written into the hit
+// mask: `mark_params` of kernels/chain_abi.h, the one struct the host fills
+// and the kernels read (kernels/detection_mark.h).
+#include "chain_abi.h"
 #include "sim/radar_parameters.hpp"
 
 namespace semta::dsp {
 
-struct MarkParams {
-  cl_int cpi = 0;
-  cl_int cpis = 1;
-  cl_int compensate = 1;
-  cl_float bins_per_mps_cpi = 0;  // T_cpi / range bin
-  cl_float velocity_bin = 0;      // m/s per Doppler row
-};
-static_assert(sizeof(MarkParams) == 20, "must match mark_params in kernels/detection_mark.h");
+using MarkParams = mark_params;
 
 inline MarkParams mark_params_for(const sim::RadarParameters& r, int cpi, int cpis, bool compensate) {
   MarkParams m;

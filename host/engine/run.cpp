@@ -1,7 +1,7 @@
 #include "engine/run.hpp"
 
 #include "cl/context.hpp"
-#include "cl/fft/fastest_backend.hpp"
+#include "cl/fft/backend_choice.hpp"
 #include "core/constants.hpp"
 #include "dsp/range_doppler_processor.hpp"
 #include "engine/run_setup.hpp"
@@ -51,18 +51,27 @@ RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
   result.device = ctx.device().name + " (" + ctx.device().platform_name + ")";
   const auto precision = setup.plan.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single;
   dsp::require_precision(precision, ctx.device());
-  cl::fft::FftBackend backend;
-  if (options.fft) {
-    backend = cl::fft::parse_backend(*options.fft);
-  } else {
-    const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(setup.radar, precision);
-    const auto choice = cl::fft::select_fastest_backend(ctx, layouts);
-    backend = choice.backend;
-    result.fft_measured = choice.measured;
-  }
+  if (options.progress)
+    ctx.programs().set_build_notice(
+        [&](std::string_view) { options.progress->setup_step("compiling kernels for this device, once"); });
+  Stopwatch fft_watch;
+  cl::fft::BackendSelectionOptions fft_options;
+  if (options.progress)
+    fft_options.before_measuring = [&] {
+      options.progress->setup_step("measuring the FFT backends for this FFT shape, once (--fft fftw skips it)");
+    };
+  const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(setup.radar, precision);
+  const auto choice = cl::fft::choose_backend(ctx, layouts, options.fft.value_or(""), fft_options);
+  const auto backend = choice.backend;
+  result.fft_measured = choice.reason == cl::fft::BackendChoiceReason::measured;
+  result.fft_choice = std::string(cl::fft::describe(choice.reason));
   result.fft_backend = std::string(cl::fft::backend_name(backend));
+  result.setup_fft_choice_s = fft_watch.seconds();
 
   dsp::DeviceChain chain(ctx, chain_config(setup, backend));
+  result.setup_s = wall.seconds();
+  result.programs_built = ctx.programs().stats().builds;
+  result.programs_from_disk = ctx.programs().stats().disk_hits;
   for (const auto& unit : setup.units) {
     const auto before = chain.timer().seconds();
     UnitRunner runner(setup, chain, unit);

@@ -65,7 +65,13 @@ struct RunResult {
   std::string device;
   std::string fft_backend;
   bool fft_measured = false;  // the backend choice was measured this run (not read from the cache)
+  std::string fft_choice;     // how it was chosen (cl/fft/backend_choice.hpp: describe)
   double wall_s = 0;
+  // Before the first frame: device context, program builds or cache loads,
+  // the FFT backend choice (any measurement) and FFT plans, buffers.
+  double setup_s = 0;
+  double setup_fft_choice_s = 0;  // of which the backend choice
+  int programs_built = 0, programs_from_disk = 0;
 };
 
 // Per frame, for readout lines and the progress bar.
@@ -82,11 +88,14 @@ class ProgressSink {
  public:
   virtual ~ProgressSink() = default;
   virtual void frame_done(const FrameProgress& progress) = 0;
+  // What the run is doing before its first frame (compiling kernels,
+  // measuring FFT backends), said once per kind of wait.
+  virtual void setup_step(const std::string& /*what*/) {}
 };
 
 struct RunOptions {
   std::string device;                 // --device
-  std::optional<std::string> fft;     // --fft
+  std::optional<std::string> fft;     // --fft: a backend name or "auto" (cl/fft/backend_choice.hpp)
   const std::atomic<bool>* interrupted = nullptr;  // set by SIGINT/SIGTERM
   ProgressSink* progress = nullptr;
 };

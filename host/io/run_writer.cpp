@@ -77,6 +77,12 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
   j["device"] = r.device;
   j["fft_backend"] = r.fft_backend;
   j["fft_backend_measured_this_run"] = r.fft_measured;
+  j["fft_backend_choice"] = r.fft_choice;
+  // Before the first frame, apart from the run's stages (stages_s).
+  j["setup_s"] = r.setup_s;
+  j["setup"] = {{"fft_choice_s", r.setup_fft_choice_s},
+                {"programs_built", r.programs_built},
+                {"programs_from_disk_cache", r.programs_from_disk}};
   j["precision"] = r.scene.simulation.precision;
   j["seed"] = r.scene.simulation.seed;
   j["wall_s"] = r.wall_s;

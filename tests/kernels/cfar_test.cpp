@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "chain_abi.h"
 #include "dsp/buffer_names.hpp"
 #include "dsp/cfar_detector.hpp"
 #include "dsp/detection_compactor.hpp"
@@ -55,17 +56,47 @@ TEST(UnitCfarThreshold, AlphaMatchesTheClosedForm) {
       const double naive = n * (std::pow(pfa, -1.0 / n) - 1);
       if (std::isfinite(naive)) EXPECT_NEAR(dsp::cfar_alpha(n, pfa), naive, 1e-12 * naive) << n << " " << pfa;
       EXPECT_NEAR(dsp::cfar_pfa(n, dsp::cfar_alpha(n, pfa)) / pfa, 1.0, 1e-12) << n << " " << pfa;
-      EXPECT_NEAR(dsp::cfar_alpha_integrated(n, 1, pfa), dsp::cfar_alpha(n, pfa), 1e-12 * dsp::cfar_alpha(n, pfa));
+      // The Gamma(K) sum (lgamma terms) at K = 1 against the one-CPI closed
+      // form (log1p): two code paths for the same probability.
+      const double a = dsp::cfar_alpha(n, pfa);
+      if (std::isfinite(a))
+        EXPECT_NEAR(dsp::cfar_pfa_integrated(n, 1, a) / dsp::cfar_pfa(n, a), 1.0, 1e-10) << n << " " << pfa;
     }
 }
 
-TEST(UnitCfarThreshold, IntegratedAlphaSolvesTheGammaForm) {
-  for (int k : {2, 4, 8})
-    for (double pfa : {1e-3, 1e-6}) {
-      const double a = dsp::cfar_alpha_integrated(248, k, pfa);
-      EXPECT_NEAR(dsp::cfar_pfa_integrated(248, k, a) / pfa, 1.0, 1e-10);
-      EXPECT_LT(a, dsp::cfar_alpha(248, pfa) * k);  // integration lowers the threshold per CPI
+// The incoherent CFAR's false-alarm probability by a different method than
+// cfar_pfa_integrated's binomial sum: conditioning on the training sum
+// S ~ Gamma(N K, 1) instead, Pfa = E_S[Q(K, b S)], b = alpha / N, with
+// Q(K, x) = exp(-x) sum_{i<K} x^i / i! the Gamma(K) tail, integrated over
+// S's density by composite Simpson over NK +- 40 sqrt(NK) (the density
+// beyond is below exp(-700)) with 20000 panels; the integrand is smooth on
+// the scale sqrt(NK), so the quadrature error is far below 1e-10 relative.
+double pfa_by_quadrature(int n, int k, double alpha) {
+  const double nk = static_cast<double>(n) * k, b = alpha / n, half = 40 * std::sqrt(nk);
+  const double lo = std::max(1e-300, nk - half), hi = nk + half;
+  const int panels = 20000;
+  const double h = (hi - lo) / panels;
+  auto f = [&](double s) {
+    double term = 1, tail = 1;
+    for (int i = 1; i < k; ++i) {
+      term *= b * s / i;
+      tail += term;
     }
+    return std::exp((nk - 1) * std::log(s) - s - std::lgamma(nk) - b * s) * tail;
+  };
+  double sum = f(lo) + f(hi);
+  for (int i = 1; i < panels; ++i) sum += (i % 2 ? 4 : 2) * f(lo + i * h);
+  return sum * h / 3;
+}
+
+TEST(UnitCfarThreshold, IntegratedPfaMatchesAnIndependentQuadrature) {
+  for (int n : {16, 56, 248})
+    for (int k : {1, 2, 4, 8})
+      for (double pfa : {1e-3, 1e-6}) {
+        const double a = dsp::cfar_alpha_integrated(n, k, pfa);
+        EXPECT_NEAR(pfa_by_quadrature(n, k, a) / pfa, 1.0, 1e-8) << "N " << n << " K " << k << " Pfa " << pfa;
+        if (k > 1) EXPECT_LT(a, dsp::cfar_alpha(n, pfa) * k);  // integration lowers the threshold per CPI
+      }
   EXPECT_NEAR(dsp::gamma_median_over_mean(1), std::log(2.0), 1e-12);
 }
 
@@ -104,6 +135,40 @@ TEST(KernelCfar, FalseAlarmRateWithinFourSigmaInteriorAndEdge) {
   }
 }
 
+// The incoherent CFAR on the sum of K noise-only CPIs, cells Gamma(K, 1),
+// with the alpha table of the Gamma formula (K = 2 and 4): 400 cubes of
+// 64 x 128 per K (3.3e6 cells, 0.5e6 within 10 range bins of an edge, where
+// the window and N are clipped), Pfa = 1e-3. The false-alarm count is
+// binomial, so it must lie within 4 sigma = 4 sqrt(n Pfa (1 - Pfa)) of
+// n Pfa (about +-7 % interior, +-18 % edge; a false failure has probability
+// 6e-5, and the seeds are fixed). A threshold from the one-CPI formula, or
+// a Gamma sum with a term missing, misses by far more.
+TEST(KernelCfar, IncoherentFalseAlarmRateMatchesTheGammaFormula) {
+  const int n_p = 64, n_s = 128, cubes = 400, wr = 10;
+  const double pfa = 1e-3;
+  for (int k : {2, 4}) {
+    CfarBench bench(n_p, n_s, kDefaultWindow, pfa, 0, n_s - 1, k);
+    std::mt19937_64 rng(100 + k);
+    std::gamma_distribution<double> noise(k, 1.0);
+    std::vector<float> cube(static_cast<std::size_t>(n_p) * n_s);
+    double interior_cells = 0, edge_cells = 0, interior_hits = 0, edge_hits = 0;
+    for (int c = 0; c < cubes; ++c) {
+      for (auto& v : cube) v = static_cast<float>(noise(rng));
+      for (const auto& hit : bench.run(cube, true)) {
+        const int r = static_cast<int>(hit.cell % n_s);
+        (r < wr || r >= n_s - wr ? edge_hits : interior_hits) += 1;
+      }
+      edge_cells += 2.0 * wr * n_p;
+      interior_cells += (n_s - 2.0 * wr) * n_p;
+    }
+    for (auto [hits, cells, name] : {std::tuple{interior_hits, interior_cells, "interior"},
+                                     std::tuple{edge_hits, edge_cells, "edge"}}) {
+      const double expected = cells * pfa, sigma = std::sqrt(cells * pfa * (1 - pfa));
+      EXPECT_NEAR(hits, expected, 4 * sigma) << name << " cells, K = " << k << ": " << hits << " of " << cells;
+    }
+  }
+}
+
 TEST(KernelCfar, ZeroAndConstantCubesGiveNoDetections) {
   CfarBench bench(64, 256, kDefaultWindow, 1e-6, 0, 255);
   EXPECT_TRUE(bench.run(std::vector<float>(64 * 256, 0.0f)).empty());
@@ -118,7 +183,7 @@ TEST(KernelCfar, NaNInTheCubeIsFlagged) {
   std::vector<float> cube(64 * 256, 1.0f);
   cube[5 * 256 + 100] = std::nanf("");
   bench.run(cube);
-  EXPECT_NE(bench.status() & 2u, 0u);
+  EXPECT_NE(bench.status() & SEMTA_STATUS_NONFINITE_NOISE, 0u);
 }
 
 // Scaling by 2^40 scales every double sum exactly: the same cells, noise x 2^40.

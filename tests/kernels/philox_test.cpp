@@ -8,6 +8,7 @@
 #include "cl/buffer.hpp"
 #include "cl/kernel.hpp"
 #include "core/philox.hpp"
+#include "dsp/precision.hpp"
 #include "support/device.hpp"
 
 namespace {
@@ -52,23 +53,39 @@ TEST(KernelPhilox, KnownAnswersOnDevice) {
     for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(out[4 * i + j], kKat[i].expected[j]) << "vector " << i << " word " << j;
 }
 
-// The Gaussian conversion used for receiver noise: device (fp32) against the
-// host (fp64) from the same Philox draws. Box-Muller in fp32 is accurate to a
-// few ulp of its inputs; 2e-5 absolute covers |x| <= 6 with sqrt/log error.
-TEST(KernelPhilox, NormalPairsMatchHost) {
+// The Gaussian conversion of kernels/noise.h, the copy the beamforming
+// kernels call, in each precision, against the host's fp64 Box-Muller from
+// the same Philox draws, all four numbers of each draw. fp32: fastmath.h's
+// log is good to ~1e-7 relative and its sin/cos to 2.5e-8 absolute, so the
+// N(0,1) values (|x| <= 5.8 for 24-bit uniforms) are within a few ulp:
+// 2e-5 absolute. fp64: the OpenCL built-ins, 1e-12. The scalar path
+// (semta_normal_quad, the element cube's) must give the same bits.
+void check_normal_pairs(semta::dsp::Precision precision, double tolerance) {
   auto& ctx = semta::test::device_context();
   const cl_uint n = 4096, epoch = 7, unit = 2, stream = 1, seed = 12345, trial = 3;
-  semta::cl::DeviceBuffer out(ctx, n * 2 * sizeof(float), "normal pairs");
-  auto kernel = ctx.create_kernel("rng_test.cl", "normal_pairs");
-  semta::cl::set_args(kernel.get(), out, n, epoch, unit, stream, seed, trial);
-  semta::cl::launch_1d(ctx.queue(), kernel.get(), n);
-  auto got = out.read_all<float>(ctx.queue());
+  const std::size_t rb = semta::dsp::real_bytes(precision);
+  semta::cl::DeviceBuffer out(ctx, n * 4 * rb, "normal pairs"), quad(ctx, n * 4 * rb, "normal quads");
+  auto kernel = ctx.create_kernel("rng_test.cl", "normal_pairs", semta::dsp::precision_option(precision));
+  semta::cl::set_args(kernel.get(), out, quad, epoch, unit, stream, seed, trial);
+  semta::cl::launch_1d(ctx.queue(), kernel.get(), n / 16);
+  const auto got = semta::dsp::read_reals(ctx.queue(), out, precision);
+  const auto got_quad = semta::dsp::read_reals(ctx.queue(), quad, precision);
   for (cl_uint i = 0; i < n; ++i) {
     auto r = semta::philox_draw({seed, trial}, i, epoch, unit, semta::RngStream::kReceiverNoise);
-    auto g = semta::normal_pair(r[0], r[1]);
-    ASSERT_NEAR(got[2 * i], g[0], 2e-5) << i;
-    ASSERT_NEAR(got[2 * i + 1], g[1], 2e-5) << i;
+    const auto g0 = semta::normal_pair(r[0], r[1]), g1 = semta::normal_pair(r[2], r[3]);
+    const double want[4] = {g0[0], g0[1], g1[0], g1[1]};
+    for (int k = 0; k < 4; ++k) {
+      ASSERT_NEAR(got[4 * i + k], want[k], tolerance) << "sample " << i << " number " << k;
+      ASSERT_EQ(got_quad[4 * i + k], got[4 * i + k]) << "sample " << i << " number " << k;
+    }
   }
+}
+
+TEST(KernelPhilox, NormalPairsMatchHostSingle) { check_normal_pairs(semta::dsp::Precision::single, 2e-5); }
+
+TEST(KernelPhilox, NormalPairsMatchHostDouble) {
+  if (!semta::test::device_context().device().fp64) GTEST_SKIP() << "device has no fp64";
+  check_normal_pairs(semta::dsp::Precision::fp64, 1e-12);
 }
 
 }  // namespace

@@ -159,7 +159,28 @@ bool decode(const std::string& payload, BackendSelection& s) {
   return have_choice;
 }
 
+std::filesystem::path cache_dir(ClContext& ctx, const BackendSelectionOptions& options) {
+  if (!options.cache_dir.empty()) return options.cache_dir;
+  return ctx.programs().dir().empty() ? std::filesystem::path() : ctx.programs().dir() / "fft";
+}
+
+std::optional<BackendSelection> read_selection(const std::filesystem::path& file, const std::string& key) {
+  auto payload = read_cache_file(file, key);
+  if (!payload) return std::nullopt;
+  BackendSelection cached;
+  cached.cache_file = file;
+  if (!decode(*payload, cached)) return std::nullopt;
+  return cached;
+}
+
 }  // namespace
+
+std::optional<BackendSelection> cached_backend_selection(ClContext& ctx, std::span<const FftLayout> layouts,
+                                                         const BackendSelectionOptions& options) {
+  if (layouts.empty() || options.candidates.empty()) return std::nullopt;
+  const std::string key = selection_key(ctx, layouts, options.candidates);
+  return read_selection(cache_path(cache_dir(ctx, options), "backend", key, ".txt"), key);
+}
 
 std::vector<FftBackend> default_candidates() {
   if (clfft_usable_under_sanitizer()) return {FftBackend::vkfft, FftBackend::clfft, FftBackend::fftw};
@@ -172,19 +193,14 @@ BackendSelection select_fastest_backend(ClContext& ctx, std::span<const FftLayou
   if (options.candidates.empty()) throw InputError("select_fastest_backend: no candidate backends given");
   if (options.repeats < 1 || options.warmup < 0)
     throw InputError("select_fastest_backend: repeats must be >= 1 and warmup >= 0");
-  const std::filesystem::path dir = !options.cache_dir.empty() ? options.cache_dir
-                                    : ctx.programs().dir().empty() ? std::filesystem::path()
-                                                                   : ctx.programs().dir() / "fft";
   const std::string key = selection_key(ctx, layouts, options.candidates);
   BackendSelection sel;
-  sel.cache_file = cache_path(dir, "backend", key, ".txt");
-  if (auto payload = read_cache_file(sel.cache_file, key)) {
-    BackendSelection cached;
-    cached.cache_file = sel.cache_file;
-    if (decode(*payload, cached)) return cached;  // measured = false
-  }
+  sel.cache_file = cache_path(cache_dir(ctx, options), "backend", key, ".txt");
+  if (!options.remeasure)
+    if (auto cached = read_selection(sel.cache_file, key)) return *cached;  // measured = false
 
   sel.measured = true;
+  if (options.before_measuring) options.before_measuring();
   const BackendTiming* best = nullptr;
   sel.timings = measure(ctx, layouts, options);
   for (const auto& t : sel.timings)

@@ -8,9 +8,11 @@
 // that load from other processes falls on all of them alike. The decision and the timings are cached on disk
 // keyed by (platform, device, driver version, layouts with their precision,
 // candidates, library versions), so every later run with the same key makes
-// the same choice without measuring. An explicit --fft override is the
-// caller's business: it simply does not call this.
+// the same choice without measuring. Whether to measure at all is
+// backend_choice.hpp's business.
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -42,12 +44,19 @@ struct BackendSelectionOptions {
   int repeats = 5;
   std::filesystem::path cache_dir;  // empty: <ctx.programs().dir()>/fft
   std::vector<FftBackend> candidates = default_candidates();
+  bool remeasure = false;  // ignore a cached decision, measure and cache anew (`semta tune`)
+  std::function<void()> before_measuring;  // called when a measurement is about to start
 };
 
 // Throws FftError when no candidate can do every layout (the message lists
 // each backend's reason) and InputError for an empty layout list.
 BackendSelection select_fastest_backend(ClContext& ctx, std::span<const FftLayout> layouts,
                                         const BackendSelectionOptions& options = {});
+
+// The cached decision for these layouts and candidates, if one was made;
+// never measures.
+std::optional<BackendSelection> cached_backend_selection(ClContext& ctx, std::span<const FftLayout> layouts,
+                                                         const BackendSelectionOptions& options = {});
 
 inline FftBackend fastest_backend(ClContext& ctx, std::span<const FftLayout> layouts) {
   return select_fastest_backend(ctx, layouts).backend;

@@ -1,0 +1,46 @@
+/* chain_abi.h: the constants and structs that the chain's kernels and their
+ * host side both use, in one header compiled by both (the pattern of
+ * ArrayFire's src/backend/opencl/kernel/KParam.hpp): the host includes it
+ * from C++ (kernels/ is on the library's include path), the kernels get it
+ * through the embedded sources. On the host the fields are cl_* types,
+ * which have the OpenCL C sizes by definition, so the two layouts are the
+ * same struct and no size assert has to keep them equal.
+ */
+#ifndef SEMTA_CHAIN_ABI_H
+#define SEMTA_CHAIN_ABI_H
+
+#ifdef __OPENCL_VERSION__
+#define SEMTA_ABI_INT int
+#define SEMTA_ABI_FLOAT float
+#define SEMTA_ABI_DEFAULT(v)
+#else
+#include <CL/cl.h>
+#define SEMTA_ABI_INT cl_int
+#define SEMTA_ABI_FLOAT cl_float
+#define SEMTA_ABI_DEFAULT(v) = v
+#endif
+
+/* Bits of the chain's status word (one uint per chain, OR-ed by the kernels
+ * with atomic_or, read and cleared by the host once per frame). */
+#define SEMTA_STATUS_NONFINITE_POWER 1u /* range_doppler.cl power_cross: |sum|^2 not finite */
+#define SEMTA_STATUS_NONFINITE_NOISE 2u /* cfar.cl row sums, threshold.cl histogram input */
+
+/* Bins of the threshold detector's log-power histogram (threshold.cl); the
+ * buffer holds them plus the floor written after them. */
+#define SEMTA_HIST_BINS 4096
+
+/* Cells per work-item of the ordered detection compaction (compact.cl). */
+#define SEMTA_COMPACTION_CHUNK 4096
+
+/* How a detection of CPI `cpi` of an N-CPI frame is written into the hit
+ * mask (detection_mark.h has the equations). Passed by value as a kernel
+ * argument. */
+typedef struct mark_params {
+  SEMTA_ABI_INT cpi SEMTA_ABI_DEFAULT(0);                /* c, 0-based within the frame */
+  SEMTA_ABI_INT cpis SEMTA_ABI_DEFAULT(1);               /* N */
+  SEMTA_ABI_INT compensate SEMTA_ABI_DEFAULT(1);         /* 0: mark the cell only */
+  SEMTA_ABI_FLOAT bins_per_mps_cpi SEMTA_ABI_DEFAULT(0); /* T_cpi / dr: range bins moved per (m/s) per CPI */
+  SEMTA_ABI_FLOAT velocity_bin SEMTA_ABI_DEFAULT(0);     /* dv, m/s per Doppler row */
+} mark_params;
+
+#endif
