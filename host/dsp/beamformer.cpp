@@ -6,26 +6,48 @@
 
 namespace semta::dsp {
 
+BufferList Beamformer::buffers(const sim::RadarParameters& radar, bool per_element, bool element_cube,
+                               Precision precision) {
+  using namespace buffer_names;
+  const auto n_p = static_cast<std::size_t>(radar.n_p), n_s = static_cast<std::size_t>(radar.samples_per_pri),
+             n_ant = static_cast<std::size_t>(radar.n_ant), channels = static_cast<std::size_t>(radar.channels);
+  const std::size_t cb = complex_bytes(precision);
+  BufferList b;
+  if (per_element)
+    b.push_back({kBeamWeights, "beamforming", shape_of({channels, n_ant}, "complex"), channels * n_ant * cb,
+                 CL_MEM_READ_ONLY});
+  else
+    b.push_back({kBeamWeights, "beamforming", shape_of({n_p, channels}, "complex gains"), n_p * channels * cb,
+                 CL_MEM_READ_ONLY});
+  if (element_cube) {
+    b.push_back({kElementCube, "run.h5 cubes", shape_of({n_ant, n_p, n_s}, "complex"), n_ant * n_p * n_s * cb});
+    b.push_back({kNoiseBasis, "run.h5 cubes", shape_of({n_ant, n_ant}, "complex"), n_ant * n_ant * cb,
+                 CL_MEM_READ_ONLY});
+    if (!per_element)
+      b.push_back({kNoiseBasis, "run.h5 cubes", shape_of({n_p, n_ant}, "complex element gains"), n_p * n_ant * cb,
+                   CL_MEM_READ_ONLY});
+  }
+  return b;
+}
+
 Beamformer::Beamformer(cl::ClContext& ctx, const sim::RadarParameters& radar, bool per_element, bool element_cube,
                        Precision precision)
     : ctx_(ctx), n_s_(radar.samples_per_pri), n_s_pad_(radar.samples_padded), n_p_(radar.n_p), n_fft_(radar.n_fft), n_ant_(radar.n_ant),
       channels_(radar.channels), precision_(precision), noise_scale_(std::sqrt(radar.noise_power_w / 2)) {
   using namespace buffer_names;
-  const std::size_t cb = complex_bytes(precision);
+  const auto specs = buffers(radar, per_element, element_cube, precision);
   const std::string opt = precision_option(precision);
   if (per_element) {
-    weights_ = cl::DeviceBuffer(ctx, static_cast<std::size_t>(channels_) * n_ant_ * cb, kBeamWeights, CL_MEM_READ_ONLY);
+    weights_ = allocate(ctx, specs, kBeamWeights);
     elements_ = ctx.create_kernel("beamform.cl", "beamform_elements", opt);
   } else {
-    gains_ = cl::DeviceBuffer(ctx, static_cast<std::size_t>(n_p_) * channels_ * cb, kBeamWeights, CL_MEM_READ_ONLY);
+    gains_ = allocate(ctx, specs, kBeamWeights);
     factorised_ = ctx.create_kernel("beamform.cl", "beamform_factorised", opt);
   }
   if (element_cube) {
-    element_cube_ =
-        cl::DeviceBuffer(ctx, static_cast<std::size_t>(n_ant_) * n_p_ * n_s_ * cb, kElementCube);
-    basis_ = cl::DeviceBuffer(ctx, static_cast<std::size_t>(n_ant_) * n_ant_ * cb, kNoiseBasis, CL_MEM_READ_ONLY);
-    if (!per_element)
-      element_gains_ = cl::DeviceBuffer(ctx, static_cast<std::size_t>(n_p_) * n_ant_ * cb, kNoiseBasis, CL_MEM_READ_ONLY);
+    element_cube_ = allocate(ctx, specs, kElementCube);
+    basis_ = allocate(ctx, specs, kNoiseBasis, 0);
+    if (!per_element) element_gains_ = allocate(ctx, specs, kNoiseBasis, 1);
     materialise_ = ctx.create_kernel("beamform.cl", "element_cube", opt);
   }
 }

@@ -9,6 +9,7 @@
 #include "cl/context.hpp"
 #include "cl/kernel.hpp"
 #include "core/philox.hpp"
+#include "dsp/buffer_spec.hpp"
 #include "dsp/precision.hpp"
 #include "sim/radar_parameters.hpp"
 
@@ -43,6 +44,9 @@ class Beamformer {
   void materialise_elements(const cl::DeviceBuffer& signal, std::span<const std::complex<double>> element_gains,
                             const BeamSet& beams, const std::vector<std::complex<double>>& noise_basis,
                             const NoiseCounter& noise, cl::DeviceTimer* timer = nullptr);
+
+  // The device buffers the constructor allocates (engine::Plan lists them).
+  static BufferList buffers(const sim::RadarParameters& radar, bool per_element, bool element_cube, Precision precision);
 
   const cl::DeviceBuffer& element_cube() const { return element_cube_; }
   double noise_scale() const { return noise_scale_; }  // sigma / sqrt(2)

@@ -4,18 +4,30 @@
 
 namespace semta::dsp {
 
+BufferList CfarDetector::buffers(const CfarConfig& c, Precision precision) {
+  using namespace buffer_names;
+  const auto n_p = static_cast<std::size_t>(c.n_p), n_s = static_cast<std::size_t>(c.n_s);
+  BufferList b;
+  b.push_back({kCfarRowSums, "cfar", shape_of({n_p, n_s + 1}, "double"), n_p * (n_s + 1) * sizeof(double)});
+  b.push_back({kNoiseEstimate, "cfar", shape_of({n_p, n_s}, "real"), n_p * n_s * real_bytes(precision)});
+  for (const char* which : {"(one CPI)", "(incoherent sum)"})
+    b.push_back({kCfarAlpha, "cfar", shape_of({n_s}, std::string("double ") + which), n_s * sizeof(double),
+                 CL_MEM_READ_ONLY});
+  return b;
+}
+
 CfarDetector::CfarDetector(cl::ClContext& ctx, const CfarConfig& c, Precision precision) : ctx_(ctx), config_(c) {
   if (!ctx.device().fp64)
     throw InputError("detect_type = \"CFAR\" needs fp64 (cl_khr_fp64) for its running sums; device " +
                      ctx.device().name + " has none (use detect_type = \"threshold\")");
   using namespace buffer_names;
-  const std::size_t cells = static_cast<std::size_t>(c.n_p) * c.n_s;
-  prefix_ = cl::DeviceBuffer(ctx, static_cast<std::size_t>(c.n_p) * (c.n_s + 1) * sizeof(double), kCfarRowSums);
-  noise_ = cl::DeviceBuffer(ctx, cells * real_bytes(precision), kNoiseEstimate);
+  const auto specs = buffers(c, precision);
+  prefix_ = allocate(ctx, specs, kCfarRowSums);
+  noise_ = allocate(ctx, specs, kNoiseEstimate);
   alpha_1_ = cfar_alpha_table(c.window, c.n_s, c.pfa, 1);
   alpha_k_ = cfar_alpha_table(c.window, c.n_s, c.pfa, c.integrated_cpis);
-  alpha_1_buf_ = cl::DeviceBuffer(ctx, alpha_1_.size() * sizeof(double), kCfarAlpha, CL_MEM_READ_ONLY);
-  alpha_k_buf_ = cl::DeviceBuffer(ctx, alpha_k_.size() * sizeof(double), kCfarAlpha, CL_MEM_READ_ONLY);
+  alpha_1_buf_ = allocate(ctx, specs, kCfarAlpha, 0);
+  alpha_k_buf_ = allocate(ctx, specs, kCfarAlpha, 1);
   alpha_1_buf_.write<double>(ctx.queue(), alpha_1_);
   alpha_k_buf_.write<double>(ctx.queue(), alpha_k_);
   const std::string opt = precision_option(precision);

@@ -7,6 +7,7 @@
 #include "cl/kernel.hpp"
 #include "dsp/cfar_threshold.hpp"
 #include "dsp/mark_params.hpp"
+#include "dsp/buffer_spec.hpp"
 #include "dsp/precision.hpp"
 
 namespace semta::dsp {
@@ -26,6 +27,9 @@ class CfarDetector {
   // `integrated` selects the alpha table of an incoherent sum of K CPIs.
   void detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& mask, cl::DeviceBuffer& status, const MarkParams& mark,
               bool integrated, cl::DeviceTimer* timer = nullptr);
+
+  // The device buffers the constructor allocates (engine::Plan lists them).
+  static BufferList buffers(const CfarConfig& config, Precision precision);
 
   const cl::DeviceBuffer& noise_estimate() const { return noise_; }
   const std::vector<double>& alpha(bool integrated) const { return integrated ? alpha_k_ : alpha_1_; }

@@ -6,15 +6,24 @@
 
 namespace semta::dsp {
 
+BufferList DetectionCompactor::buffers(int n_s, int n_p, Precision precision) {
+  using namespace buffer_names;
+  const std::size_t cells = static_cast<std::size_t>(n_s) * static_cast<std::size_t>(n_p);
+  const std::size_t groups = compaction_groups(cells);
+  // Worst case every cell is declared: the list can never overflow.
+  return {{kCompactionCounts, "detection", shape_of({groups + 1}, "uint"), (groups + 1) * sizeof(std::uint32_t)},
+          {kDetectionList, "detection", shape_of({cells}, "records"), cells * 4 * real_bytes(precision)}};
+}
+
 DetectionCompactor::DetectionCompactor(cl::ClContext& ctx, int n_s, int n_p, int gate_first, int gate_last,
                                        Precision precision)
     : ctx_(ctx), n_s_(n_s), n_p_(n_p), cells_(n_s * n_p),
       groups_(static_cast<int>(compaction_groups(static_cast<std::size_t>(n_s) * n_p))), gate_first_(gate_first),
       gate_last_(gate_last), precision_(precision) {
   using namespace buffer_names;
-  counts_ = cl::DeviceBuffer(ctx, (static_cast<std::size_t>(groups_) + 1) * sizeof(std::uint32_t), kCompactionCounts);
-  // Worst case every cell is declared: the list can never overflow.
-  records_ = cl::DeviceBuffer(ctx, static_cast<std::size_t>(cells_) * 4 * real_bytes(precision), kDetectionList);
+  const auto specs = buffers(n_s, n_p, precision);
+  counts_ = allocate(ctx, specs, kCompactionCounts);
+  records_ = allocate(ctx, specs, kDetectionList);
   const std::string opt = precision_option(precision);
   count_ = ctx.create_kernel("compact.cl", "count_hits", opt);
   scan_ = ctx.create_kernel("compact.cl", "scan_counts", opt);

@@ -8,6 +8,7 @@
 #include "cl/context.hpp"
 #include "cl/kernel.hpp"
 #include "dsp/detected_cell.hpp"
+#include "dsp/buffer_spec.hpp"
 #include "dsp/precision.hpp"
 
 namespace semta::dsp {
@@ -24,6 +25,9 @@ struct CompactionInput {
 class DetectionCompactor {
  public:
   DetectionCompactor(cl::ClContext& ctx, int n_s, int n_p, int gate_first, int gate_last, Precision precision);
+
+  // The device buffers the constructor allocates (engine::Plan lists them).
+  static BufferList buffers(int n_s, int n_p, Precision precision);
 
   std::vector<DetectedCell> compact(cl::DeviceBuffer& mask, const CompactionInput& in, cl::DeviceTimer* timer = nullptr);
 

@@ -27,7 +27,48 @@ std::vector<std::complex<double>> crop_rows(const std::vector<std::complex<doubl
   return out;
 }
 
+ThresholdConfig threshold_config(const ChainConfig& c) {
+  const auto& r = c.radar;
+  return {c.setup.thresh_db, r.samples_per_pri, r.n_p, r.range_gate_first, r.range_gate_last};
+}
+
+// The chain's own buffers: the channel cube between the stages, the power
+// and cross cubes of the integrations the plan asked for, hit mask, status.
+BufferList own_buffers(const ChainConfig& c) {
+  using namespace buffer_names;
+  const auto& r = c.radar;
+  const auto n_p = static_cast<std::size_t>(r.n_p), n_s = static_cast<std::size_t>(r.samples_per_pri),
+             channels = static_cast<std::size_t>(r.channels), n_fft = static_cast<std::size_t>(r.n_fft);
+  const std::size_t cells = r.cells(), rb = real_bytes(c.precision);
+  BufferList b;
+  b.push_back({kChannelCube, "range processing", shape_of({channels, n_p, n_fft}, "complex"),
+               n_p * channels * n_fft * complex_bytes(c.precision)});
+  if (c.binary) {  // incoherent frames write straight into the incoherent sums
+    b.push_back({kPowerCube, "doppler processing", shape_of({n_p, n_s}, "real"), cells * rb});
+    if (r.channels > 1) b.push_back({kCrossCube, "monopulse", shape_of({n_p, n_s}, "real"), cells * rb});
+  }
+  if (c.incoherent) {
+    b.push_back({kIncoherentPower, "incoherent integration", shape_of({n_p, n_s}, "real"), cells * rb});
+    if (r.channels > 1)
+      b.push_back({kIncoherentCross, "incoherent integration", shape_of({n_p, n_s}, "real"), cells * rb});
+  }
+  b.push_back({kHitMask, "detection", shape_of({n_p, n_s}, "uint"), cells * sizeof(std::uint32_t)});
+  b.push_back({kChainStatus, "detection", "1 uint", sizeof(std::uint32_t)});
+  return b;
+}
+
 }  // namespace
+
+BufferList DeviceChain::buffers(const ChainConfig& c) {
+  const auto& r = c.radar;
+  BufferList b = EchoSynthesizer::buffers(r, c.tables, c.scatterers, c.precision);
+  append(b, Beamformer::buffers(r, c.per_element, c.element_cube, c.precision));
+  append(b, RangeDopplerProcessor::buffers(r, c.precision));
+  append(b, c.cfar ? CfarDetector::buffers(cfar_config(c), c.precision) : ThresholdDetector::buffers());
+  append(b, DetectionCompactor::buffers(r.samples_per_pri, r.n_p, c.precision));
+  append(b, own_buffers(c));
+  return b;
+}
 
 DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c)
     : ctx_(ctx),
@@ -39,24 +80,21 @@ DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c)
                  c.precision) {
   using namespace buffer_names;
   const auto& r = c.radar;
-  const std::size_t cells = r.cells(), rb = real_bytes(c.precision);
   if (c.cfar) cfar_.emplace(ctx, cfar_config(c), c.precision);
-  else threshold_.emplace(ctx, ThresholdConfig{c.setup.thresh_db, r.samples_per_pri, r.n_p, r.range_gate_first,
-                                               r.range_gate_last},
-                          c.precision);
-  channel_cube_ = cl::DeviceBuffer(
-      ctx, static_cast<std::size_t>(r.n_p) * r.channels * r.n_fft * complex_bytes(c.precision), kChannelCube);
+  else threshold_.emplace(ctx, threshold_config(c), c.precision);
+  const auto specs = own_buffers(c);
+  channel_cube_ = allocate(ctx, specs, kChannelCube);
   if (c.binary) {
-    power_ = cl::DeviceBuffer(ctx, cells * rb, kPowerCube);
-    if (r.channels > 1) cross_ = cl::DeviceBuffer(ctx, cells * rb, kCrossCube);
+    power_ = allocate(ctx, specs, kPowerCube);
+    if (r.channels > 1) cross_ = allocate(ctx, specs, kCrossCube);
   }
   if (c.incoherent) {
-    inc_power_ = cl::DeviceBuffer(ctx, cells * rb, kIncoherentPower);
-    if (r.channels > 1) inc_cross_ = cl::DeviceBuffer(ctx, cells * rb, kIncoherentCross);
+    inc_power_ = allocate(ctx, specs, kIncoherentPower);
+    if (r.channels > 1) inc_cross_ = allocate(ctx, specs, kIncoherentCross);
   }
-  mask_ = cl::DeviceBuffer(ctx, cells * sizeof(std::uint32_t), kHitMask);
+  mask_ = allocate(ctx, specs, kHitMask);
   mask_.fill_zero(ctx.queue());
-  status_ = cl::DeviceBuffer(ctx, sizeof(std::uint32_t), kChainStatus);
+  status_ = allocate(ctx, specs, kChainStatus);
   status_.fill_zero(ctx.queue());
 }
 

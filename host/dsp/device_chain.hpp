@@ -13,7 +13,8 @@
 //   per frame:
 //     incoherent frames: CFAR/threshold once on the sum of the frame's power cubes
 //     compact         cells with >= M hits (M = det_m, or 1 incoherent) -> sorted list   compact.cl
-// Buffers are exactly those engine::Plan lists for the stages that run.
+// Buffers: each stage's class reports what it allocates (buffers()), the
+// chain adds its own, and engine::Plan lists that same list.
 #include <complex>
 #include <memory>
 #include <optional>
@@ -69,6 +70,10 @@ struct FrameTap {
 class DeviceChain {
  public:
   DeviceChain(cl::ClContext& ctx, const ChainConfig& config);
+
+  // Every device buffer the chain allocates, its stages' and its own:
+  // engine::Plan lists exactly these.
+  static BufferList buffers(const ChainConfig& config);
 
   void begin_frame(FrameIntegration integration);
   void process_cpi(const sim::CpiEcho& echo, const sim::EchoTable& table, const BeamSet& beams,

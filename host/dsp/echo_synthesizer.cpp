@@ -46,20 +46,34 @@ std::size_t EchoSynthesizer::table_bytes(int tables, int n_p, int scatterers, Pr
   return layout(tables, n_p, scatterers, precision).total;
 }
 
+BufferList EchoSynthesizer::buffers(const sim::RadarParameters& radar, int tables, int scatterers, Precision precision) {
+  using namespace buffer_names;
+  const auto t = static_cast<std::size_t>(tables), n_p = static_cast<std::size_t>(radar.n_p),
+             pad = static_cast<std::size_t>(radar.samples_padded), k = static_cast<std::size_t>(scatterers);
+  const std::size_t table = table_bytes(tables, radar.n_p, scatterers, precision), cb = complex_bytes(precision);
+  BufferList b;
+  for (int slot = 0; slot < 2; ++slot)
+    b.push_back({kScattererTable, "echo synthesis",
+                 shape_of({t, n_p, k}, "entries (upload slot " + std::to_string(slot + 1) + " of 2)"), table,
+                 CL_MEM_READ_ONLY});
+  b.push_back({kChirpTable, "echo synthesis", shape_of({pad}, "complex"), pad * cb, CL_MEM_READ_ONLY});
+  b.push_back({kSignal, "echo synthesis", shape_of({t, n_p, pad}, "complex"), t * n_p * pad * cb});
+  return b;
+}
+
 EchoSynthesizer::EchoSynthesizer(cl::ClContext& ctx, const sim::RadarParameters& radar, int tables, int scatterers,
                                  Precision precision)
     : ctx_(ctx), n_s_(radar.samples_per_pri), n_s_pad_(radar.samples_padded), n_p_(radar.n_p), tables_(tables),
       scatterers_(scatterers), precision_(precision), layout_(layout(tables, radar.n_p, scatterers, precision)) {
   require_precision(precision, ctx.device());
   using namespace buffer_names;
-  for (auto& slot : slots_) {
-    slot.buffer = cl::DeviceBuffer(ctx, layout_.total, kScattererTable, CL_MEM_READ_ONLY);
-    slot.staging.assign(layout_.total, 0);
+  const auto specs = buffers(radar, tables, scatterers, precision);
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    slots_[i].buffer = allocate(ctx, specs, kScattererTable, static_cast<int>(i));
+    slots_[i].staging.assign(layout_.total, 0);
   }
-  chirp_ = cl::DeviceBuffer(ctx, static_cast<std::size_t>(n_s_pad_) * complex_bytes(precision), kChirpTable,
-                            CL_MEM_READ_ONLY);
-  signal_ =
-      cl::DeviceBuffer(ctx, static_cast<std::size_t>(tables) * n_p_ * n_s_pad_ * complex_bytes(precision), kSignal);
+  chirp_ = allocate(ctx, specs, kChirpTable);
+  signal_ = allocate(ctx, specs, kSignal);
   auto chirp_values = sim::chirp_table(radar);
   chirp_values.resize(static_cast<std::size_t>(n_s_pad_), 0.0);  // the padding samples are never in a window
   const auto chirp = to_device_complex(chirp_values, precision);

@@ -9,6 +9,7 @@
 #include "cl/buffer.hpp"
 #include "cl/context.hpp"
 #include "cl/kernel.hpp"
+#include "dsp/buffer_spec.hpp"
 #include "dsp/precision.hpp"
 #include "sim/echo_table.hpp"
 #include "sim/radar_parameters.hpp"
@@ -28,8 +29,10 @@ class EchoSynthesizer {
   const cl::DeviceBuffer& signal() const { return signal_; }
   int tables() const { return tables_; }
 
-  // Bytes of one packed table (the plan counts two slots).
+  // Bytes of one packed table.
   static std::size_t table_bytes(int tables, int n_p, int scatterers, Precision precision);
+  // The device buffers the constructor allocates (engine::Plan lists them).
+  static BufferList buffers(const sim::RadarParameters& radar, int tables, int scatterers, Precision precision);
 
  private:
   struct Layout {

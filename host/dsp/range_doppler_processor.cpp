@@ -13,6 +13,15 @@ std::vector<cl::fft::FftLayout> RangeDopplerProcessor::fft_layouts(const sim::Ra
            dp}};
 }
 
+BufferList RangeDopplerProcessor::buffers(const sim::RadarParameters& radar, Precision precision) {
+  using namespace buffer_names;
+  const auto n_fft = static_cast<std::size_t>(radar.n_fft), n_p = static_cast<std::size_t>(radar.n_p);
+  return {{kReferenceSpectrum, "range processing", shape_of({n_fft}, "complex"), n_fft * complex_bytes(precision),
+           CL_MEM_READ_ONLY},
+          {kDopplerWindow, "doppler processing", shape_of({n_p}, "real"), n_p * real_bytes(precision),
+           CL_MEM_READ_ONLY}};
+}
+
 RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::RadarParameters& radar,
                                              const scenario::RadarSetup& setup, cl::fft::FftBackend backend,
                                              Precision precision)
@@ -22,10 +31,13 @@ RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::Rada
   doppler_fft_ = cl::fft::make_fft_plan(ctx, backend, layouts[1]);
   using namespace buffer_names;
   const auto filter = to_device_complex(range_filter_spectrum(radar, setup), precision);
-  filter_ = cl::DeviceBuffer(ctx, filter.size(), kReferenceSpectrum, CL_MEM_READ_ONLY);
+  const auto specs = buffers(radar, precision);
+  filter_ = allocate(ctx, specs, kReferenceSpectrum);
   filter_.write_bytes(ctx.queue(), filter.data(), filter.size(), 0, true);
   const auto window = to_device_reals(doppler_window(radar, setup), precision);
-  window_ = cl::DeviceBuffer(ctx, window.size(), kDopplerWindow, CL_MEM_READ_ONLY);
+  window_ = allocate(ctx, specs, kDopplerWindow);
+  if (filter.size() != filter_.bytes() || window.size() != window_.bytes())
+    throw Error("range/Doppler processor: filter or window size differs from its buffer list");
   window_.write_bytes(ctx.queue(), window.data(), window.size(), 0, true);
   const std::string opt = precision_option(precision);
   multiply_ = ctx.create_kernel("range_doppler.cl", "spectrum_multiply", opt);

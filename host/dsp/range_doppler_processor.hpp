@@ -11,6 +11,7 @@
 #include "cl/context.hpp"
 #include "cl/fft/fft_plan.hpp"
 #include "cl/kernel.hpp"
+#include "dsp/buffer_spec.hpp"
 #include "dsp/precision.hpp"
 #include "scenario/scene.hpp"
 #include "sim/radar_parameters.hpp"
@@ -24,6 +25,10 @@ class RangeDopplerProcessor {
 
   // The two FFT layouts (range, Doppler) of a radar, for backend selection.
   static std::vector<cl::fft::FftLayout> fft_layouts(const sim::RadarParameters& radar, Precision precision);
+
+  // The device buffers the constructor allocates (engine::Plan lists them;
+  // the FFT libraries' plans and workspace are not counted).
+  static BufferList buffers(const sim::RadarParameters& radar, Precision precision);
 
   void compress_range(cl::DeviceBuffer& cube, cl::DeviceTimer* timer = nullptr);
   // Forward range FFT and spectrum multiply only (the correlation spectrum

@@ -8,9 +8,15 @@
 
 namespace semta::dsp {
 
+BufferList ThresholdDetector::buffers() {
+  // The bins, then the floor as a real (fp64: two uints) written after them.
+  return {{buffer_names::kNoiseHistogram, "threshold detector", shape_of({kNoiseHistogramBins + 2}, "uint"),
+           (kNoiseHistogramBins + 2) * sizeof(std::uint32_t)}};
+}
+
 ThresholdDetector::ThresholdDetector(cl::ClContext& ctx, const ThresholdConfig& c, Precision precision)
     : ctx_(ctx), config_(c), precision_(precision) {
-  hist_ = cl::DeviceBuffer(ctx, (kNoiseHistogramBins + 2) * sizeof(std::uint32_t), buffer_names::kNoiseHistogram);
+  hist_ = allocate(ctx, buffers(), buffer_names::kNoiseHistogram);
   hist_.fill_zero(ctx.queue());
   const std::string opt = precision_option(precision);
   hist_kernel_ = ctx.create_kernel("threshold.cl", "noise_histogram", opt);

@@ -6,6 +6,7 @@
 #include "cl/context.hpp"
 #include "cl/kernel.hpp"
 #include "dsp/mark_params.hpp"
+#include "dsp/buffer_spec.hpp"
 #include "dsp/precision.hpp"
 
 namespace semta::dsp {
@@ -19,6 +20,9 @@ struct ThresholdConfig {
 class ThresholdDetector {
  public:
   ThresholdDetector(cl::ClContext& ctx, const ThresholdConfig& config, Precision precision);
+
+  // The device buffers the constructor allocates (engine::Plan lists them).
+  static BufferList buffers();
 
   // `integrated_cpis` K: the cube is an incoherent sum of K CPIs (1: one CPI).
   void detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& mask, cl::DeviceBuffer& status, const MarkParams& mark,

@@ -5,8 +5,7 @@
 #include <sstream>
 
 #include "core/constants.hpp"
-#include "dsp/buffer_names.hpp"
-#include "dsp/echo_synthesizer.hpp"
+#include "dsp/device_chain.hpp"
 #include "sim/frame_clock.hpp"
 #include "sim/geometry.hpp"
 #include "sim/radar_equation.hpp"
@@ -54,6 +53,21 @@ const PlanStage* Plan::stage(const std::string& name) const {
 bool Plan::includes(const std::string& name) const {
   const auto* s = stage(name);
   return s && s->included;
+}
+
+dsp::ChainConfig chain_config(const Plan& p, const sim::RadarParameters& radar, const scenario::Scene& scene) {
+  dsp::ChainConfig c;
+  c.radar = radar;
+  c.setup = scene.radar;
+  c.tables = p.per_element_synthesis ? radar.n_ant : 1;
+  c.scatterers = p.scatterers;
+  c.per_element = p.per_element_synthesis;
+  c.element_cube = p.element_cube;
+  c.cfar = p.cfar;
+  c.binary = p.binary_integration;
+  c.incoherent = p.incoherent_integration;
+  c.precision = p.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single;
+  return c;
 }
 
 Plan make_plan(const scenario::Scene& scene) {
@@ -212,66 +226,11 @@ Plan make_plan(const scenario::Scene& scene) {
         "needs multistatic fusion, not in this build (save_track = " +
             std::string(sim_setup.save_track ? "true" : "false") + ")");
 
-  // Device buffers of the stages that run (dsp/buffer_names.hpp names them).
+  // Device buffers of the stages that run: the chain's classes report what
+  // they will allocate for this configuration, and allocate exactly that.
   p.sample_is_double = sim_setup.precision == "double";
-  const std::size_t real_bytes = p.sample_is_double ? 8 : 4;
-  const std::size_t complex_bytes = 2 * real_bytes;
-  const std::size_t n_p = static_cast<std::size_t>(radar.n_p);
-  const std::size_t n_s = static_cast<std::size_t>(radar.samples_per_pri);
-  const std::size_t n_ant = static_cast<std::size_t>(radar.n_ant);
-  const std::size_t channels = static_cast<std::size_t>(radar.channels);
-  const std::size_t cells = n_p * n_s;
-  const std::size_t tables = p.per_element_synthesis ? n_ant : 1;
-  auto buf = [&](const char* name, const char* stage_name, std::string shape, std::size_t bytes) {
-    p.buffers.push_back({name, stage_name, std::move(shape), bytes});
-  };
-  auto x = [](std::initializer_list<std::size_t> dims, const char* what) {
-    std::string s;
-    for (auto d : dims) s += (s.empty() ? "" : " x ") + std::to_string(d);
-    return s + " " + what;
-  };
-  using namespace dsp::buffer_names;
-  buf(kScattererTable, "echo synthesis",
-      x({2, tables, n_p, static_cast<std::size_t>(p.scatterers)}, "entries (two upload slots)"),
-      2 * dsp::EchoSynthesizer::table_bytes(static_cast<int>(tables), radar.n_p, p.scatterers,
-                                            p.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single));
-  const std::size_t n_s_pad = static_cast<std::size_t>(radar.samples_padded);
-  buf(kChirpTable, "echo synthesis", x({n_s_pad}, "complex"), n_s_pad * complex_bytes);
-  buf(kSignal, "echo synthesis", x({tables, n_p, n_s_pad}, "complex"), tables * n_p * n_s_pad * complex_bytes);
-  if (p.per_element_synthesis)
-    buf(kBeamWeights, "beamforming", x({channels, n_ant}, "complex"), channels * n_ant * complex_bytes);
-  else
-    buf(kBeamWeights, "beamforming", x({n_p, channels}, "complex gains"), n_p * channels * complex_bytes);
-  if (p.element_cube) {
-    buf(kElementCube, "run.h5 cubes", x({n_ant, n_p, n_s}, "complex"), n_ant * n_p * n_s * complex_bytes);
-    const std::size_t gains = p.per_element_synthesis ? 0 : n_p * n_ant;
-    buf(kNoiseBasis, "run.h5 cubes", x({n_ant * n_ant + gains}, "complex"), (n_ant * n_ant + gains) * complex_bytes);
-  }
-  const std::size_t n_fft = static_cast<std::size_t>(radar.n_fft);
-  buf(kChannelCube, "range processing", x({channels, n_p, n_fft}, "complex"), channels * n_p * n_fft * complex_bytes);
-  buf(kReferenceSpectrum, "range processing", x({n_fft}, "complex"), n_fft * complex_bytes);
-  buf(kDopplerWindow, "doppler processing", x({n_p}, "real"), n_p * real_bytes);
-  if (p.binary_integration) {  // incoherent frames write straight into the incoherent sums
-    buf(kPowerCube, "doppler processing", x({n_p, n_s}, "real"), cells * real_bytes);
-    if (p.monopulse) buf(kCrossCube, "monopulse", x({n_p, n_s}, "real"), cells * real_bytes);
-  }
-  if (p.cfar) {
-    buf(kCfarRowSums, "cfar", x({n_p, n_s + 1}, "double"), n_p * (n_s + 1) * sizeof(double));
-    buf(kCfarAlpha, "cfar", x({2, n_s}, "double"), 2 * n_s * sizeof(double));
-    buf(kNoiseEstimate, "cfar", x({n_p, n_s}, "real"), cells * real_bytes);
-  } else {
-    buf(kNoiseHistogram, "threshold detector", x({dsp::kNoiseHistogramBins + 2}, "uint"),
-        (dsp::kNoiseHistogramBins + 2) * sizeof(std::uint32_t));
-  }
-  buf(kHitMask, "detection", x({n_p, n_s}, "uint"), cells * sizeof(std::uint32_t));
-  buf(kChainStatus, "detection", "1 uint", sizeof(std::uint32_t));
-  if (p.incoherent_integration) {
-    buf(kIncoherentPower, "incoherent integration", x({n_p, n_s}, "real"), cells * real_bytes);
-    if (p.monopulse) buf(kIncoherentCross, "incoherent integration", x({n_p, n_s}, "real"), cells * real_bytes);
-  }
-  const std::size_t groups = dsp::compaction_groups(cells);
-  buf(kCompactionCounts, "detection", x({groups + 1}, "uint"), (groups + 1) * sizeof(std::uint32_t));
-  buf(kDetectionList, "detection", x({cells}, "records"), cells * 4 * real_bytes);
+  for (auto& b : dsp::DeviceChain::buffers(chain_config(p, radar, scene)))
+    p.buffers.push_back({std::move(b.name), std::move(b.stage), std::move(b.shape), b.bytes});
   return p;
 }
 

@@ -11,6 +11,10 @@
 #include "scenario/scene.hpp"
 #include "sim/radar_parameters.hpp"
 
+namespace semta::dsp {
+struct ChainConfig;
+}
+
 namespace semta::engine {
 
 struct PlanStage {
@@ -60,6 +64,11 @@ struct Plan {
 };
 
 Plan make_plan(const scenario::Scene& scene);
+
+// The device chain's configuration for the plan's decisions (the FFT
+// backend left at its default; the run sets it). make_plan lists the
+// buffers of this configuration, the run builds its chain from it.
+dsp::ChainConfig chain_config(const Plan& plan, const sim::RadarParameters& radar, const scenario::Scene& scene);
 
 // The text `semta plan` prints.
 std::string describe_plan(const Plan& plan, const scenario::Scene& scene);

@@ -23,17 +23,7 @@ std::map<std::string, double> difference(const std::map<std::string, double>& af
 }  // namespace
 
 dsp::ChainConfig chain_config(const RunSetup& s, cl::fft::FftBackend fft) {
-  dsp::ChainConfig c;
-  c.radar = s.radar;
-  c.setup = s.scene.radar;
-  c.tables = s.plan.per_element_synthesis ? s.radar.n_ant : 1;
-  c.scatterers = s.plan.scatterers;
-  c.per_element = s.plan.per_element_synthesis;
-  c.element_cube = s.plan.element_cube;
-  c.cfar = s.plan.cfar;
-  c.binary = s.plan.binary_integration;
-  c.incoherent = s.plan.incoherent_integration;
-  c.precision = s.plan.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single;
+  auto c = chain_config(s.plan, s.radar, s.scene);
   c.fft = fft;
   return c;
 }
