@@ -8,7 +8,9 @@ format (default: the scene's [simulation] save_format). A figure the run
 cannot have (no run.h5, no cubes, a binary frame, no tracks.csv, ...) is left
 out with one line on stdout saying why. Exit 0 when everything that could be
 drawn was written, 1 when drawing a figure failed, 2 when RUN_DIR is not a run
-directory or an argument is unknown.
+directory, one of its files is truncated or corrupt (named in one line), or an
+argument is unknown, 3 when numpy, h5py or matplotlib is missing, 130 on
+SIGINT/SIGTERM (the figure being written is removed, no traceback).
 
 The run directory is the one host/io/run_writer.cpp and host/io/run_h5.cpp
 write (the design's "Run directory" contract); docs/figures.md describes each
@@ -16,25 +18,45 @@ figure and the reason lines. The binary embeds this file (`semta plot`,
 `semta run` with save_figs), so it uses only numpy, h5py, matplotlib and the
 standard library.
 """
-import argparse
-import csv
-import json
-import math
-import os
+import signal
 import sys
-import tempfile
-import tomllib
-from pathlib import Path
 
-import numpy as np
 
-import matplotlib
+def _interrupted(signum, frame):
+    raise KeyboardInterrupt
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.lines import Line2D  # noqa: E402
-from matplotlib.patches import Rectangle  # noqa: E402
-from matplotlib.transforms import Bbox  # noqa: E402
+
+# SIGTERM (semta forwards it) unwinds like Ctrl-C: save_atomic removes the
+# half-written figure and the script exits 130 without a traceback.
+signal.signal(signal.SIGTERM, _interrupted)
+
+MISSING_MODULES = 3  # exit status: numpy, h5py or matplotlib not installed
+
+try:
+    import argparse
+    import csv
+    import json
+    import math
+    import os
+    import tempfile
+    import tomllib
+    from pathlib import Path
+
+    import numpy as np
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # noqa: E402
+    from matplotlib.lines import Line2D  # noqa: E402
+    from matplotlib.patches import Rectangle  # noqa: E402
+    from matplotlib.transforms import Bbox  # noqa: E402
+except ImportError as e:
+    print(f"plot.py: Python module {e.name or e} is not installed (scripts/setup.sh installs numpy, h5py and "
+          "matplotlib)", file=sys.stderr)
+    sys.exit(MISSING_MODULES)
+except KeyboardInterrupt:
+    sys.exit(130)
 
 SPEED_OF_LIGHT = 299792458.0
 BOLTZMANN = 1.380649e-23
@@ -63,6 +85,11 @@ class LeftOut(Exception):
 
 class UsageError(Exception):
     """Bad command line or not a run directory: exit 2 with one line."""
+
+
+class CorruptFile(Exception):
+    """A file of the run directory that semta cannot have written (truncated,
+    not parseable): exit 2 naming it, and draw nothing more."""
 
 
 def style():
@@ -114,21 +141,30 @@ class Table:
 
 
 def read_csv(path, text_cols=()):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if not rows:
-        raise LeftOut(f"{path.name} is empty (no header)")
+    # semta writes a header, rows of the header's width, and a final newline:
+    # anything else is a truncated or damaged file, never an empty result.
+    try:
+        with open(path, newline="") as f:
+            text = f.read()
+    except UnicodeDecodeError:
+        raise CorruptFile(f"{path}: not a text CSV file (corrupt)") from None
+    if not text.endswith("\n"):
+        raise CorruptFile(f"{path}: truncated (no final newline)" if text else f"{path}: empty (no header)")
+    rows = list(csv.reader(text.splitlines()))
     header, body = rows[0], rows[1:]
+    for i, r in enumerate(body):
+        if len(r) != len(header):
+            raise CorruptFile(f"{path}: line {i + 2} has {len(r)} fields, the header {len(header)} (truncated or corrupt)")
     cols = {}
     for j, name in enumerate(header):
-        values = [r[j] if j < len(r) else "nan" for r in body]
+        values = [r[j] for r in body]
         if name in text_cols:
             cols[name] = np.array(values, dtype=object)
         else:
             try:
                 cols[name] = np.array([float(v) for v in values], dtype=float)
             except ValueError as e:
-                raise LeftOut(f"{path.name}: column {name}: {e}") from None
+                raise CorruptFile(f"{path}: column {name}: {e} (corrupt)") from None
     return Table(cols, len(body))
 
 
@@ -215,8 +251,12 @@ class Run:
 
     def metrics(self):
         if self._metrics is None and self.has("metrics.json"):
-            with open(self.dir / "metrics.json") as f:
-                self._metrics = json.load(f)
+            path = self.dir / "metrics.json"
+            try:
+                with open(path) as f:
+                    self._metrics = json.load(f)
+            except (json.JSONDecodeError, UnicodeDecodeError) as e:
+                raise CorruptFile(f"{path}: not valid JSON ({e}; truncated or corrupt)") from None
         return self._metrics
 
     def unit_errors(self, unit):
@@ -234,10 +274,25 @@ class Run:
             path = self.dir / "run.h5"
             if path.is_file():
                 import h5py
-                self._h5 = h5py.File(path, "r")
+                try:
+                    self._h5 = h5py.File(path, "r")
+                except OSError as e:
+                    raise CorruptFile(f"{path}: not a readable HDF5 file ({e}; truncated or corrupt)") from None
         if self._h5 is None:
             raise LeftOut("no run.h5 (save_mat = false)")
         return self._h5
+
+    def check_files(self):
+        """Reads every CSV, metrics.json and the run.h5 header that the run has; raises CorruptFile."""
+        for name in ("units.csv", "truth.csv", "detections.csv", "tracks.csv", "tracks_smoothed.csv"):
+            if self.has(name):
+                self.csv(name, "", text_cols=("status",) if name.startswith("tracks") else ())
+        self.metrics()
+        if self.has("run.h5"):
+            try:
+                self.h5()
+            except LeftOut:
+                pass
 
     def close(self):
         if self._h5 is not None:
@@ -1371,6 +1426,18 @@ def main(argv):
         return 2
     formats = list(dict.fromkeys(formats))
     names = list(dict.fromkeys(args.only)) if args.only else DEFAULT_VIEWS
+    # Every file is checked before the first figure, so a truncated one stops
+    # the script naming it, instead of some figures claiming it is absent.
+    try:
+        run.check_files()
+    except CorruptFile as e:
+        print(f"plot.py: {e}", file=sys.stderr)
+        run.close()
+        return 2
+    except ImportError as e:
+        print(f"plot.py: Python module {e.name or e} is not installed (scripts/setup.sh installs numpy, h5py and "
+              "matplotlib)", file=sys.stderr)
+        return MISSING_MODULES
     style()
     figdir = run_dir / "figures"
     status = 0
@@ -1382,6 +1449,13 @@ def main(argv):
                 print(f"{name}: left out: {e}", flush=True)
                 plt.close("all")
                 continue
+            except CorruptFile as e:
+                print(f"plot.py: {e}", file=sys.stderr, flush=True)
+                return 2
+            except ImportError as e:
+                print(f"plot.py: Python module {e.name or e} is not installed (scripts/setup.sh installs numpy, h5py "
+                      "and matplotlib)", file=sys.stderr, flush=True)
+                return MISSING_MODULES
             except Exception as e:  # a bug in a figure: report it, draw the others, exit 1
                 print(f"{name}: failed: {type(e).__name__}: {e}", file=sys.stderr, flush=True)
                 plt.close("all")
@@ -1403,4 +1477,8 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    try:
+        status = main(sys.argv[1:])
+    except KeyboardInterrupt:  # SIGINT or SIGTERM: the figure being written was removed; semta says what was kept
+        status = 130
+    sys.exit(status)

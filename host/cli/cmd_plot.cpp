@@ -5,21 +5,31 @@
 
 #include "cli/commands.hpp"
 #include "cli/figures.hpp"
+#include "cli/signals.hpp"
 #include "core/errors.hpp"
+#include "io/run_directory.hpp"
 #include "scenario/loader.hpp"
 
 namespace semta::cli {
 
 int run_plot(const std::string& run_dir, const std::vector<std::string>& only, const std::vector<std::string>& formats) {
+  SignalGuard signals;  // SIGINT/SIGTERM: plot.py removes its half-written figure, we exit 130
   const std::filesystem::path dir(run_dir);
   if (!std::filesystem::is_directory(dir)) throw InputError(run_dir + ": not a directory (expected a run directory)");
   if (!std::filesystem::exists(dir / "scenario.toml"))
     throw InputError(run_dir + ": no scenario.toml (expected a run directory written by `semta run`)");
   const auto scene = scenario::load_scene_file(dir / "scenario.toml");
-  const int status = make_figures(dir, only, formats.empty() ? scene.simulation.save_format : formats, std::cerr);
+  int status = 0;
+  try {
+    status = make_figures(dir, only, formats.empty() ? scene.simulation.save_format : formats, std::cerr);
+  } catch (const Interrupted& e) {
+    io::RunDirectory::existing(dir).remove_temporaries();
+    std::cerr << "semta: " << e.what() << "; the figures written before it are complete, no half-written one is left\n";
+    return 130;
+  }
   if (status == 0 || status == 2) return status;  // plot.py said what was wrong in one line
-  throw IoError("semta plot: scripts/plot.py failed (exit " + std::to_string(status) +
-                "); scripts/setup.sh installs numpy, h5py and matplotlib");
+  if (status == 3) return 1;                      // plot.py named the missing module in one line
+  throw IoError("semta plot: scripts/plot.py failed (exit " + std::to_string(status) + ")");
 }
 
 }  // namespace semta::cli

@@ -2,11 +2,12 @@
 // a summary of accuracy against what it cost.
 #include <unistd.h>
 
-#include <atomic>
-#include <csignal>
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "cl/device.hpp"
@@ -16,38 +17,19 @@
 #include "cli/figures.hpp"
 #include "cli/progress.hpp"
 #include "cli/scene_input.hpp"
+#include "cli/signals.hpp"
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "engine/plan.hpp"
 #include "engine/run.hpp"
 #include "io/run_directory.hpp"
+#include "io/atomic_file.hpp"
 #include "io/run_writer.hpp"
+#include "scenario/limits_text.hpp"
+#include "scenario/schema.hpp"
 
 namespace semta::cli {
 namespace {
-
-// The one piece of process-wide mutable state: a signal handler can only
-// reach a global, and it only ever sets this flag, which the frame loop polls.
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void on_signal(int) { g_interrupted.store(true); }
-
-class SignalGuard {
- public:
-  SignalGuard() {
-    struct sigaction sa {};
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~SignalGuard() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-
- private:
-  struct sigaction old_int_ {}, old_term_ {};
-};
 
 std::string fixed(double v, int digits) {
   std::ostringstream os;
@@ -66,10 +48,13 @@ void print_summary(const engine::RunReport& report, const io::RunDirectory& dir,
   for (std::size_t i = 0; i < r.units.size(); ++i) {
     const auto& u = r.units[i];
     const auto& e = report.errors[i];
-    out << std::setw(4) << u.unit.index << "  " << std::setw(19) << fixed(e.track.rmse_position_m, 2) << " m"
-              << std::setw(6) << fixed(e.track.rmse_range_m, 2) << " m" << std::setw(7)
-              << fixed(e.track.rmse_radial_velocity_mps, 2) << " m/s" << std::setw(6)
-              << fixed(e.track.rmse_angle_deg, 3) << " deg" << std::setw(9) << fixed(100 * e.continuity, 1) << " %"
+    // No sample (no track on target): "n/a", never an RMSE of 0.
+    const bool any = e.track.samples > 0;
+    auto rmse = [any](double v, int digits, const char* unit) { return any ? fixed(v, digits) + unit : std::string("n/a"); };
+    out << std::setw(4) << u.unit.index << "  " << std::setw(21) << rmse(e.track.rmse_position_m, 2, " m")
+              << std::setw(8) << rmse(e.track.rmse_range_m, 2, " m") << std::setw(11)
+              << rmse(e.track.rmse_radial_velocity_mps, 2, " m/s") << std::setw(10)
+              << rmse(e.track.rmse_angle_deg, 3, " deg") << std::setw(9) << fixed(100 * e.continuity, 1) << " %"
               << std::setw(10)
               << (e.first_track_on_target_s ? fixed(*e.first_track_on_target_s, 2) + " s" : std::string("none"))
               << std::setw(14) << u.measurements.size() << std::setw(13) << fixed(e.false_per_100_frames, 2)
@@ -77,57 +62,97 @@ void print_summary(const engine::RunReport& report, const io::RunDirectory& dir,
   }
 }
 
+
+// --seed as typed: an integer in the range of [simulation] seed, digits
+// only ("-5", "", "0x10", "1e3" are refused, never ignored or converted).
+std::string checked_seed(const std::string& text) {
+  scenario::Scene probe;
+  const auto schema = scenario::bind_schema(probe);
+  const auto spec = std::find_if(schema.begin(), schema.end(),
+                                 [](const scenario::KeySpec& k) { return k.section == "simulation" && k.name == "seed"; });
+  const auto& limits = spec->limits;
+  const std::string expected = "expected an integer" + scenario::limits_text(limits) + " (overrides [simulation] seed)";
+  const std::string shown = text.empty() ? std::string("nothing") : "\"" + text.substr(0, 40) + "\"";
+  const bool digits = !text.empty() && text.size() <= 20 &&
+                      std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+  if (!digits) throw InputError("--seed " + (text.empty() ? std::string("''") : text.substr(0, 40)) + ": " + expected + ", got " + shown);
+  const long double v = std::stold(text);
+  if ((limits.min && v < *limits.min) || (limits.max && v > *limits.max))
+    throw InputError("--seed " + text + ": " + expected + ", got " + text);
+  return text;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& f : names) s += (s.empty() ? "" : ", ") + f;
+  return s.empty() ? "nothing" : s;
+}
+
 }  // namespace
 
 int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::string& device, const std::string& fft,
-            const std::string& post_url, std::int64_t seed) {
-  SceneOptions opts = opts_in;
-  if (seed >= 0) opts.overrides.push_back("simulation.seed=" + std::to_string(seed));
-  const auto scene = load_scene(opts);
-  if (!post_url.empty() || !scene.simulation.server_IP.empty())
-    throw InputError("--post / simulation.server_IP: the post-processing server is not in this build "
-                     "(run without it; results are in the run directory)");
-
-  // Bad flags fail before anything is written.
-  (void)cl::select_device(device);
-  if (!fft.empty()) (void)cl::fft::parse_backend(fft);
-
+            const std::string& post_url, const std::optional<std::string>& seed) {
+  // From the first moment on, SIGINT/SIGTERM only set a flag that every
+  // phase polls: loading, device and kernel setup, the frame loop, each file
+  // commit and the figures. Each ends in exit 130 and one line.
   SignalGuard signals;
-  g_interrupted.store(false);
-  const std::string stamp = scene.simulation.timestampfile ? io::utc_timestamp() : std::string();
-  const io::RunDirectory dir(out_dir.empty() ? "results" : out_dir, scene.simulation.filename, stamp);
+  std::optional<io::RunDirectory> dir;
   try {
-    io::write_scenario(dir, scene);
+    SceneOptions opts = opts_in;
+    if (seed) opts.overrides.push_back("simulation.seed=" + checked_seed(*seed));
+    const auto scene = load_scene(opts);
+    if (!post_url.empty() || !scene.simulation.server_IP.empty())
+      throw InputError("--post / simulation.server_IP: the post-processing server is not in this build "
+                       "(run without it; results are in the run directory)");
+
+    // Bad flags, and anything the scene makes impossible (the plan's
+    // closest approach), fail before anything is written.
+    (void)cl::select_device(device);
+    if (!fft.empty()) (void)cl::fft::parse_backend(fft);
+    (void)engine::make_plan(scene);
+    io::throw_if_interrupted("before the run started");
+
+    const std::string stamp = scene.simulation.timestampfile ? io::utc_timestamp() : std::string();
+    dir.emplace(out_dir.empty() ? "results" : out_dir, scene.simulation.filename, stamp);
+    io::write_scenario(*dir, scene);
     ProgressPrinter progress(scene.simulation.readout, ::isatty(STDERR_FILENO) != 0);
     engine::RunOptions options;
     options.device = device;
     if (!fft.empty()) options.fft = fft;
-    options.interrupted = &g_interrupted;
+    options.interrupted = &signals.flag();
     options.progress = &progress;
     const auto report = engine::run_scene(scene, options);
     progress.finish();
-    if (g_interrupted.load()) throw Interrupted("interrupted");
-    io::write_run(dir, report);
-    if (report.result.plan.figures && make_figures(dir.path(), {}, scene.simulation.save_format, std::cerr) != 0)
-      throw IoError("save_figs: scripts/plot.py failed for " + dir.path().string() +
-                    " (the run's other files are complete; scripts/setup.sh installs numpy, h5py and matplotlib)");
+    io::throw_if_interrupted("after the last frame");
+    io::write_run(*dir, report);
+    if (report.result.plan.figures && make_figures(dir->path(), {}, scene.simulation.save_format, std::cerr) != 0)
+      throw IoError("save_figs: scripts/plot.py failed for " + dir->path().string() +
+                    " (the run's other files are complete; it said why above)");
     std::ostringstream summary;
-    print_summary(report, dir, summary);
-    std::cout << summary.str();
-    if (scene.simulation.send_alert)
-      send_alert({scene.simulation.alert_address, "semta run finished: " + dir.path().filename().string(),
-                  summary.str(), scene.simulation.attach_zip ? dir.path() : std::filesystem::path()},
+    print_summary(report, *dir, summary);
+    std::cout << summary.str() << std::flush;
+    if (scene.simulation.send_alert) {
+      io::throw_if_interrupted("before sending the alert");
+      send_alert({scene.simulation.alert_address, "semta run finished: " + dir->path().filename().string(),
+                  summary.str(), scene.simulation.attach_zip ? dir->path() : std::filesystem::path()},
                  std::cerr);
+    }
+    if (signals.interrupted()) {
+      std::cerr << "semta: interrupted after the run was complete; kept everything in " << dir->path().string() << "\n";
+      return 130;
+    }
     return 0;
-  } catch (const Interrupted&) {
-    dir.remove_temporaries();
-    std::string kept;
-    for (const auto& f : dir.kept_files()) kept += (kept.empty() ? "" : ", ") + f;
-    std::cerr << "semta: interrupted; nothing half-written is left. Kept in " << dir.path().string() << ": "
-              << (kept.empty() ? "nothing" : kept) << "\n";
+  } catch (const Interrupted& e) {
+    if (!dir) {
+      std::cerr << "semta: " << e.what() << "; nothing was written\n";
+      return 130;
+    }
+    dir->remove_temporaries();
+    std::cerr << "semta: " << e.what() << "; nothing half-written is left. Kept in " << dir->path().string() << ": "
+              << joined(dir->kept_files()) << "\n";
     return 130;
   } catch (...) {
-    dir.remove_temporaries();
+    if (dir) dir->remove_temporaries();
     throw;
   }
 }

@@ -24,13 +24,17 @@ void Commands::register_all(CLI::App& app) {
   auto* run = app.add_subcommand("run", "simulate and process a scene; writes a run directory");
   add_scene_options(run, scene_);
   run->add_option("--out", out_dir_, "parent directory of the run directory (default: results)");
-  run->add_option("--seed", seed_, "seed of every random number (overrides simulation.seed)");
+  // As text: the range check and the message are ours (cmd_run.cpp), on what was typed.
+  seed_option_ = run->add_option("--seed", seed_, "seed of every random number (overrides simulation.seed)");
   run->add_option("--device", device_, "OpenCL device: an index from `semta devices`, cpu or gpu");
   run->add_option("--fft", fft_, "FFT backend: vkfft, clfft or fftw (default: the fastest measured)")
       ->check(CLI::IsMember({"vkfft", "clfft", "fftw"}));
   run->add_option("--post", post_url_, "URL of a running post-processing server");
   run->callback([this] {
-    selected_ = [this] { return run_run(scene_, out_dir_, device_, fft_, post_url_, seed_); };
+    selected_ = [this] {
+      const auto seed = seed_option_->count() ? std::optional<std::string>(seed_) : std::nullopt;
+      return run_run(scene_, out_dir_, device_, fft_, post_url_, seed);
+    };
   });
 
   auto* plot = app.add_subcommand("plot", "make the figures of a run directory (scripts/plot.py)");

@@ -2,6 +2,7 @@
 // The subcommands of `semta` and their options.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,8 @@ class Commands {
   std::string device_;
   std::string fft_;
   std::string post_url_;
-  std::int64_t seed_ = -1;
+  std::string seed_;
+  CLI::Option* seed_option_ = nullptr;
   bool schema_defaults_ = false;
   std::string plot_run_dir_;
   std::vector<std::string> plot_only_;
@@ -37,7 +39,7 @@ int run_devices();
 int run_plan(const SceneOptions& opts);
 int run_scene(const SceneOptions& opts, bool schema_defaults);
 int run_run(const SceneOptions& opts, const std::string& out_dir, const std::string& device, const std::string& fft,
-            const std::string& post_url, std::int64_t seed);
+            const std::string& post_url, const std::optional<std::string>& seed);
 int run_plot(const std::string& run_dir, const std::vector<std::string>& only, const std::vector<std::string>& formats);
 
 }  // namespace semta::cli

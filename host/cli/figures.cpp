@@ -1,7 +1,12 @@
 #include "cli/figures.hpp"
 
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <time.h>
 
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 
 #include "cl/program_cache.hpp"
@@ -10,14 +15,10 @@
 #include "core/hash.hpp"
 #include "io/atomic_file.hpp"
 
+extern char** environ;
+
 namespace semta::cli {
 namespace {
-
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 // plot.py as a file: the source tree's copy for development, else the
 // embedded one written once into the cache directory.
@@ -37,11 +38,39 @@ std::filesystem::path plot_script() {
 
 int make_figures(const std::filesystem::path& run_dir, const std::vector<std::string>& only,
                  const std::vector<std::string>& formats, std::ostream& log) {
-  std::string cmd = "python3 " + quoted(plot_script().string()) + " " + quoted(run_dir.string());
-  for (const auto& o : only) cmd += " --only " + quoted(o);
-  for (const auto& f : formats) cmd += " --format " + quoted(f);
+  // python3 as a child of ours, not through std::system: system() ignores
+  // SIGINT in the caller while the child runs, so a Ctrl-C during plotting
+  // was never seen by semta. Here the child inherits stdout/stderr, keeps
+  // the default signal dispositions (exec resets caught ones), and the wait
+  // polls the interruption flag: on SIGINT/SIGTERM to semta alone the child
+  // gets SIGTERM (plot.py removes its half-written figure and exits 130).
+  std::vector<std::string> args = {"python3", plot_script().string(), run_dir.string()};
+  for (const auto& o : only) args.insert(args.end(), {"--only", o});
+  for (const auto& f : formats) args.insert(args.end(), {"--format", f});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
   log.flush();
-  const int raw = std::system(cmd.c_str());
+  std::fflush(nullptr);
+  io::throw_if_interrupted("before drawing the figures");
+  pid_t child = 0;
+  if (const int e = ::posix_spawnp(&child, "python3", nullptr, nullptr, argv.data(), environ); e != 0) return 127;
+  int raw = 0;
+  bool forwarded = false;
+  for (;;) {
+    const pid_t done = ::waitpid(child, &raw, WNOHANG);
+    if (done == child) break;
+    if (done < 0 && errno != EINTR) return 128;
+    if (io::interruption_requested() && !forwarded) {
+      ::kill(child, SIGTERM);
+      forwarded = true;
+    }
+    const timespec poll{0, 20'000'000};
+    ::nanosleep(&poll, nullptr);  // a signal cuts it short
+  }
+  const bool child_interrupted = (WIFEXITED(raw) && WEXITSTATUS(raw) == 130) ||
+                                 (WIFSIGNALED(raw) && (WTERMSIG(raw) == SIGINT || WTERMSIG(raw) == SIGTERM));
+  if (io::interruption_requested() || child_interrupted) throw Interrupted("interrupted while drawing the figures");
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128;
 }
 

@@ -9,8 +9,10 @@
 
 namespace semta::cli {
 
-// plot.py's exit status: 0 done, 2 bad input (it printed the one line), 1
-// a figure failed; 127 and above: python3 could not run it.
+// plot.py's exit status: 0 done, 2 bad input or a corrupt file (it printed
+// the one line), 1 a figure failed, 3 numpy/h5py/matplotlib missing; 127 and
+// above: python3 could not run it. Throws Interrupted when the user
+// interrupted semta or plot.py (SIGINT/SIGTERM, to semta or its group).
 int make_figures(const std::filesystem::path& run_dir, const std::vector<std::string>& only,
                   const std::vector<std::string>& formats, std::ostream& log);
 

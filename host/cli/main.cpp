@@ -3,6 +3,7 @@
 // device), 1 for internal failures.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
 
 #include "cli/commands.hpp"
 #include "core/errors.hpp"
@@ -13,6 +14,20 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "semta 0.1.0");
   semta::cli::Commands commands;
   commands.register_all(app);
+  // `semta frob`: CLI11 would answer "A subcommand is required"; name it.
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string first = argv[1];
+    std::string valid;
+    bool known = false;
+    for (const auto* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+      known = known || sub->get_name() == first;
+      valid += (valid.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "semta: unknown command '" << first.substr(0, 60) << "' (valid: " << valid << "; see semta --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
     return commands.run();

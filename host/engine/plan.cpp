@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/constants.hpp"
+#include "core/errors.hpp"
 #include "dsp/buffer_names.hpp"
 #include "dsp/echo_synthesizer.hpp"
 #include "sim/frame_clock.hpp"
@@ -73,16 +74,29 @@ Plan make_plan(const scenario::Scene& scene) {
   p.frames = clock.frames();
 
   // Closest approach over every unit and frame, and the frames below min_SNR.
-  double min_range = std::numeric_limits<double>::infinity();
+  double min_range = std::numeric_limits<double>::infinity(), closest_time_s = 0;
+  int closest_unit = 0;
   const double ave_rcs = db_to_power(rcs.ave_rcs_dbsm);
   int below_min_snr = 0;
   for (const auto& u : units)
     for (int f = 0; f < p.frames; ++f) {
       const double t = clock.measurement_time(u.index, f, false);
       const auto los = sim::line_of_sight(u, trajectory.at(t).position);
-      min_range = std::min(min_range, los.range_m);
+      if (los.range_m < min_range) min_range = los.range_m, closest_unit = u.index, closest_time_s = t;
       if (power_to_db(sim::radar_equation_snr(radar, ave_rcs, los.range_m)) < r.min_SNR_db) ++below_min_snr;
     }
+  // The point-target radar equation (1/R^4) and the scatterer geometry mean
+  // nothing closer than one range bin or inside the target itself; at R = 0
+  // the echo is NaN. Found here, before the first frame.
+  {
+    const double closest_allowed_m =
+        std::max(kSpeedOfLight / (2 * r.f_s), rcs.rcs_model == "model" ? 0.5 * rcs.dim : 0.0);
+    if (!(min_range >= closest_allowed_m))
+      throw ConfigError("[target.trajectory] / [multi]: the target comes within " + fmt(min_range) + " m of unit " +
+                        std::to_string(closest_unit) + " at t = " + fmt(closest_time_s) +
+                        " s; expected a closest approach of at least " + fmt(closest_allowed_m) +
+                        " m (one range bin c/(2 f_s), and dim/2 of the scatterer ensemble)");
+  }
 
   stage("trajectory", true,
         "model = " + quoted(scene.trajectory.model) + ", " + std::to_string(p.frames) + " frames of " +
@@ -135,7 +149,8 @@ Plan make_plan(const scenario::Scene& scene) {
   p.monopulse = radar.n_ant >= 2;
   stage("monopulse", p.monopulse,
         p.monopulse ? "n_ant = " + std::to_string(radar.n_ant) + ": difference channel, mono_coeff = " + fmt(r.mono_coeff)
-                    : "n_ant = 1: no difference channel; angle = beam angle");
+                    : "n_ant = 1: no difference channel, so no measured angle (detections.csv angle_deg = nan; the "
+                      "tracker takes the beam angle with a beamwidth-wide variance)");
 
   // Detection.
   p.cfar = r.detect_type == "CFAR";

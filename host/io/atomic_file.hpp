@@ -2,6 +2,7 @@
 // Files appear under their final name only when complete: written to
 // "<name>.tmp-<pid>" in the same directory, flushed, then renamed (rename(2)
 // is atomic within a file system). A failure removes the temporary file.
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <ostream>
@@ -18,5 +19,25 @@ void write_file_atomic(const std::filesystem::path& path, const std::function<vo
 // create this name themselves and call commit_atomic().
 std::filesystem::path temporary_name(const std::filesystem::path& path);
 void commit_atomic(const std::filesystem::path& temporary, const std::filesystem::path& path);
+
+// Interruption as every writer sees it. While a scope is alive (the CLI
+// opens one with the flag its SIGINT/SIGTERM handler sets), a file whose
+// writer finishes after the flag is set is not moved into place: the
+// temporary is removed and Interrupted is thrown, so nothing appears under a
+// final name once the user has asked to stop, however deep the writer is.
+class InterruptionScope {
+ public:
+  explicit InterruptionScope(const std::atomic<bool>& flag);
+  ~InterruptionScope();
+  InterruptionScope(const InterruptionScope&) = delete;
+  InterruptionScope& operator=(const InterruptionScope&) = delete;
+
+ private:
+  const std::atomic<bool>* previous_;
+};
+
+bool interruption_requested();
+// Throws Interrupted naming what was going on.
+void throw_if_interrupted(const std::string& during);
 
 }  // namespace semta::io

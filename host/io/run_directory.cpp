@@ -7,6 +7,16 @@
 #include "core/errors.hpp"
 
 namespace semta::io {
+namespace {
+
+// The temporaries of io/atomic_file ("<name>.tmp-<pid>") and of plot.py's
+// save_atomic (".<name>.<random>.<fmt>.tmp").
+bool is_temporary(const std::filesystem::path& p) {
+  const auto name = p.filename().string();
+  return name.find(".tmp-") != std::string::npos || (name.starts_with(".") && name.ends_with(".tmp"));
+}
+
+}  // namespace
 
 std::string utc_timestamp() {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -33,13 +43,19 @@ RunDirectory::RunDirectory(const std::filesystem::path& parent, const std::strin
   throw IoError(parent.string() + ": no free run directory name for " + base);
 }
 
+RunDirectory RunDirectory::existing(const std::filesystem::path& path) {
+  RunDirectory d;
+  d.path_ = path;
+  return d;
+}
+
 std::vector<std::string> RunDirectory::kept_files() const {
   std::vector<std::string> names;
   std::error_code ec;
   for (const auto& e : std::filesystem::recursive_directory_iterator(path_, ec)) {
     if (!e.is_regular_file()) continue;
     const auto name = std::filesystem::relative(e.path(), path_).string();
-    if (name.find(".tmp-") == std::string::npos) names.push_back(name);
+    if (!is_temporary(e.path())) names.push_back(name);
   }
   std::sort(names.begin(), names.end());
   return names;
@@ -49,7 +65,7 @@ void RunDirectory::remove_temporaries() const {
   std::error_code ec;
   std::vector<std::filesystem::path> doomed;
   for (const auto& e : std::filesystem::recursive_directory_iterator(path_, ec))
-    if (e.path().filename().string().find(".tmp-") != std::string::npos) doomed.push_back(e.path());
+    if (is_temporary(e.path())) doomed.push_back(e.path());
   for (const auto& p : doomed) std::filesystem::remove(p, ec);
 }
 

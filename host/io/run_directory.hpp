@@ -13,15 +13,19 @@ class RunDirectory {
   // Creates the directory. timestamp: e.g. "20261214T021500Z" or empty.
   RunDirectory(const std::filesystem::path& parent, const std::string& prefix, const std::string& timestamp);
 
+  // A run directory that exists already (semta plot): nothing is created.
+  static RunDirectory existing(const std::filesystem::path& path);
+
   const std::filesystem::path& path() const { return path_; }
   std::filesystem::path file(const std::string& name) const { return path_ / name; }
 
   // Files present under final names (for the interruption message).
   std::vector<std::string> kept_files() const;
-  // Removes temporary files left by an interrupted writer.
+  // Removes temporary files left by an interrupted writer (semta's or plot.py's).
   void remove_temporaries() const;
 
  private:
+  RunDirectory() = default;
   std::filesystem::path path_;
 };
 

@@ -1,6 +1,7 @@
 #include "io/run_h5.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "core/constants.hpp"
 #include "io/atomic_file.hpp"
@@ -170,10 +171,12 @@ void write_errors(H5Writer& h5, const RunReport& report) {
     h5.group(g);
     auto put = [&](const std::string& prefix, const metrics::ErrorSummary& s) {
       h5.attribute(g, prefix + "_samples", static_cast<std::int64_t>(s.samples));
-      h5.attribute(g, prefix + "_rmse_range_m", s.rmse_range_m);
-      h5.attribute(g, prefix + "_rmse_radial_velocity_mps", s.rmse_radial_velocity_mps);
-      h5.attribute(g, prefix + "_rmse_angle_deg", s.rmse_angle_deg);
-      h5.attribute(g, prefix + "_rmse_position_m", s.rmse_position_m);
+      // No sample: NaN (HDF5 has no null), not an RMSE of 0.
+      const auto rmse = [&](double v) { return s.samples > 0 ? v : std::numeric_limits<double>::quiet_NaN(); };
+      h5.attribute(g, prefix + "_rmse_range_m", rmse(s.rmse_range_m));
+      h5.attribute(g, prefix + "_rmse_radial_velocity_mps", rmse(s.rmse_radial_velocity_mps));
+      h5.attribute(g, prefix + "_rmse_angle_deg", rmse(s.rmse_angle_deg));
+      h5.attribute(g, prefix + "_rmse_position_m", rmse(s.rmse_position_m));
     };
     put("track", e.track);
     put("track_smoothed", e.track_smoothed);

@@ -9,12 +9,14 @@
 namespace semta::io {
 namespace {
 
+// No sample: null, not an RMSE of 0.
 nlohmann::json summary_json(const metrics::ErrorSummary& s) {
+  auto rmse = [&](double v) { return s.samples > 0 ? nlohmann::json(v) : nlohmann::json(nullptr); };
   return {{"samples", s.samples},
-          {"rmse_range_m", s.rmse_range_m},
-          {"rmse_radial_velocity_mps", s.rmse_radial_velocity_mps},
-          {"rmse_angle_deg", s.rmse_angle_deg},
-          {"rmse_position_m", s.rmse_position_m}};
+          {"rmse_range_m", rmse(s.rmse_range_m)},
+          {"rmse_radial_velocity_mps", rmse(s.rmse_radial_velocity_mps)},
+          {"rmse_angle_deg", rmse(s.rmse_angle_deg)},
+          {"rmse_position_m", rmse(s.rmse_position_m)}};
 }
 
 }  // namespace

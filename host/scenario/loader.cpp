@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <climits>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -9,6 +10,7 @@
 
 #include "core/embedded_files.hpp"
 #include "core/errors.hpp"
+#include "scenario/limits_text.hpp"
 #include "scenario/locations.hpp"
 #include "scenario/schema.hpp"
 #include "scenario/text_match.hpp"
@@ -30,29 +32,40 @@ std::string format_number(double v) {
 }
 
 // "a number > 0 (Hz)" and the like, for messages.
-std::string expectation(const KeySpec& spec, const std::string& what) {
-  std::string s = what;
-  const auto& l = spec.limits;
-  if (l.min && l.max)
-    s += " in " + std::string(l.min_exclusive ? "(" : "[") + format_number(*l.min) + ", " + format_number(*l.max) +
-         (l.max_exclusive ? ")" : "]");
-  else if (l.min)
-    s += std::string(l.min_exclusive ? " > " : " >= ") + format_number(*l.min);
-  else if (l.max)
-    s += std::string(l.max_exclusive ? " < " : " <= ") + format_number(*l.max);
+std::string expectation(const KeySpec& spec, const Limits& l, const std::string& what) {
+  std::string s = what + limits_text(l);
   if (spec.unit != "-" && spec.unit != "#" && spec.unit != "bool") s += " (" + spec.unit + ")";
   return s;
 }
 
+std::string expectation(const KeySpec& spec, const std::string& what) { return expectation(spec, spec.limits, what); }
+
+// Messages are one line: control characters are escaped and long strings
+// and arrays are cut, saying how long they were.
+std::string one_line(const std::string& text, std::size_t max_chars = 60) {
+  std::string s;
+  for (unsigned char c : text.substr(0, max_chars)) {
+    if (c == '\n') s += "\\n";
+    else if (c == '\r') s += "\\r";
+    else if (c == '\t') s += "\\t";
+    else if (c < 0x20 || c == 0x7f) s += "\\x" + std::string(1, "0123456789abcdef"[c >> 4]) + "0123456789abcdef"[c & 15];
+    else s += static_cast<char>(c);
+  }
+  if (text.size() > max_chars) s += "... (" + std::to_string(text.size()) + " characters)";
+  return s;
+}
+
 std::string describe_node(const toml::node& n) {
-  if (auto v = n.as_string()) return "\"" + v->get() + "\"";
+  if (auto v = n.as_string()) return "\"" + one_line(v->get()) + "\"";
   if (auto v = n.as_integer()) return std::to_string(v->get());
   if (auto v = n.as_floating_point()) return format_number(v->get());
   if (auto v = n.as_boolean()) return v->get() ? "true" : "false";
-  if (n.is_array()) {
-    std::ostringstream os;
-    os << *n.as_array();
-    return os.str();
+  if (auto a = n.as_array()) {
+    constexpr std::size_t kShown = 4;
+    std::string s = "[";
+    for (std::size_t i = 0; i < a->size() && i < kShown; ++i) s += (i ? ", " : "") + describe_node(*a->get(i));
+    if (a->size() > kShown) s += ", ... (" + std::to_string(a->size()) + " elements)";
+    return s + "]";
   }
   if (n.is_table()) return "a table";
   return "a date/time";
@@ -64,7 +77,7 @@ class Assigner {
       : spec_(spec), node_(node), where_(std::move(where)) {}
 
   void operator()(double* f) { *f = number(node_, "a number"); }
-  void operator()(int* f) { *f = static_cast<int>(integer(node_, "an integer")); }
+  void operator()(int* f) { *f = static_cast<int>(integer(node_, "an integer", INT_MAX)); }
   void operator()(std::int64_t* f) { *f = integer(node_, "an integer"); }
   void operator()(bool* f) {
     auto b = node_.as_boolean();
@@ -79,7 +92,7 @@ class Assigner {
   void operator()(std::span<int> f) {
     const auto& a = array(f.size(), "integers");
     for (std::size_t i = 0; i < f.size(); ++i)
-      f[i] = static_cast<int>(integer(*a.get(i), "an array of " + std::to_string(f.size()) + " integers"));
+      f[i] = static_cast<int>(integer(*a.get(i), "an array of " + std::to_string(f.size()) + " integers", INT_MAX));
   }
   void operator()(std::vector<std::string>* f) {
     auto a = node_.as_array();
@@ -110,10 +123,21 @@ class Assigner {
     return v;
   }
 
-  std::int64_t integer(const toml::node& n, const std::string& what) const {
+  // Checked in 64 bits against the key's limits and, for a field narrower
+  // than 64 bits, against what it can hold (`field_max`): 4294967360 is
+  // refused, never wrapped to 64. long double holds every int64 exactly on
+  // x86-64 and aarch64, so the comparison is exact.
+  std::int64_t integer(const toml::node& n, const std::string& what,
+                       std::int64_t field_max = std::numeric_limits<std::int64_t>::max()) const {
     auto i = n.as_integer();
-    if (!i) fail(expectation(spec_, what), describe_node(n));
-    check_limits(static_cast<double>(i->get()), what);
+    Limits l = spec_.limits;
+    if (!l.max || *l.max > static_cast<double>(field_max)) l = {l.min, static_cast<double>(field_max), l.min_exclusive, false};
+    if (!i) fail(expectation(spec_, l, what), describe_node(n));
+    const auto v = static_cast<long double>(i->get());
+    bool ok = true;
+    if (l.min) ok = ok && (l.min_exclusive ? v > *l.min : v >= *l.min);
+    if (l.max) ok = ok && (l.max_exclusive ? v < *l.max : v <= *l.max);
+    if (!ok) fail(expectation(spec_, l, what), std::to_string(i->get()));
     return i->get();
   }
 
@@ -142,6 +166,15 @@ class Assigner {
   const toml::node& node_;
   std::string where_;
 };
+
+bool is_obsolete(const std::string& section, const std::string& key) {
+  return std::any_of(obsolete_keys().begin(), obsolete_keys().end(),
+                     [&](const ObsoleteKey& o) { return o.section == section && o.name == key; });
+}
+
+std::string obsolete_message(const std::string& section, const std::string& key) {
+  return "[" + section + "] " + key + " was marked OBSOLETE in the original SEMTA and is not supported; remove it";
+}
 
 std::string where_of(const toml::node& node, const std::string& file, const std::map<const toml::node*, std::string>& overridden) {
   if (auto it = overridden.find(&node); it != overridden.end()) return it->second;
@@ -174,7 +207,12 @@ toml::table* section_table(toml::table& root, const std::string& section, bool c
 void apply_overrides(toml::table& root, const std::vector<std::string>& overrides, const std::vector<KeySpec>& schema,
                      std::map<const toml::node*, std::string>& overridden) {
   for (const auto& text : overrides) {
-    const std::string where = "--set " + text;
+    const std::string where = "--set " + one_line(text, 120);
+    // A value is one TOML value on one line: "5000\nprf = 1" would otherwise
+    // set a second key (or nothing) without a word.
+    if (std::any_of(text.begin(), text.end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; }))
+      throw ConfigError(where + ": expected section.key=value on one line (the value holds a newline or another "
+                                "control character)");
     auto eq = text.find('=');
     if (eq == std::string::npos || eq == 0)
       throw ConfigError(where + ": expected section.key=value, e.g. --set radar.prf=5000");
@@ -187,6 +225,7 @@ void apply_overrides(toml::table& root, const std::vector<std::string>& override
     const std::string key = path.substr(dot + 1);
     bool known = std::any_of(schema.begin(), schema.end(),
                              [&](const KeySpec& s) { return s.section == section && s.name == key; });
+    if (is_obsolete(section, key)) throw ConfigError(where + ": " + obsolete_message(section, key));
     if (!known) throw ConfigError(where + ": " + unknown_key_message(section, key, schema));
     toml::table parsed;
     try {
@@ -194,6 +233,8 @@ void apply_overrides(toml::table& root, const std::vector<std::string>& override
     } catch (const toml::parse_error&) {
       parsed = toml::table{{"v", value}};  // a bare word: a string
     }
+    if (parsed.size() != 1 || !parsed.get("v"))  // "1 # c" is one value; anything else is not
+      throw ConfigError(where + ": expected one TOML value after '='");
     toml::table* t = section_table(root, section, true);
     if (!t) throw ConfigError(where + ": [" + section + "] is not a table in the scene file");
     t->insert_or_assign(key, *parsed.get("v"));
@@ -211,10 +252,7 @@ void check_structure(const toml::table& root, const std::string& file, const std
       const std::string key(k.str());
       const std::string where =
           file + (k.source().begin.line > 0 ? ":" + std::to_string(k.source().begin.line) : std::string());
-      for (const auto& o : obsolete_keys())
-        if (o.section == section && o.name == key)
-          throw ConfigError(where + ": [" + section + "] " + key +
-                            " was marked OBSOLETE in the original SEMTA and is not supported; remove it");
+      if (is_obsolete(section, key)) throw ConfigError(where + ": " + obsolete_message(section, key));
       bool known = std::any_of(schema.begin(), schema.end(),
                                [&](const KeySpec& s) { return s.section == section && s.name == key; });
       if (!known) throw ConfigError(where + ": " + unknown_key_message(section, key, schema));
@@ -281,11 +319,24 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
 }
 
 Scene load_scene_file(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  // Only a regular file (symlinks followed): a directory would read as an
+  // empty scene (the defaults), /dev/zero never ends and a FIFO blocks.
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (ec || !std::filesystem::exists(status)) throw ConfigError(file.string() + ": cannot open the scene file (no such file)");
+  if (!std::filesystem::is_regular_file(status))
+    throw ConfigError(file.string() + ": not a regular file (expected a scene file, TOML)");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ConfigError(file.string() + ": cannot open the scene file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_scene(ss.str(), file.string(), overrides);
+  // Read at most one byte past the cap, so a file that grows while read is caught too.
+  std::string text(kMaxSceneFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw ConfigError(file.string() + ": cannot read the scene file");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxSceneFileBytes)
+    throw ConfigError(file.string() + ": larger than " + std::to_string(kMaxSceneFileBytes / 1024) +
+                      " KiB (a scene file is a few KiB of TOML)");
+  return parse_scene(text, file.string(), overrides);
 }
 
 Scene load_default_scene(const std::vector<std::string>& overrides) {

@@ -12,6 +12,9 @@
 
 namespace semta::scenario {
 
+// Scene files larger than this are refused (the default is ~8 KiB).
+inline constexpr std::size_t kMaxSceneFileBytes = 1 << 20;
+
 // `overrides` are "section.key=value" strings, e.g. "radar.prf=5000" or
 // "target.rcs.rcs_model=constant"; the value is a TOML value, and a bare word
 // is taken as a string.

@@ -9,6 +9,10 @@ Limits at_least(double v) { return {v, std::nullopt, false, false}; }
 Limits between(double lo, double hi) { return {lo, hi, false, false}; }
 Limits open_between(double lo, double hi) { return {lo, hi, true, true}; }
 Limits any() { return {}; }
+// The geometry is flat-earth: within 10,000 km. Speeds stay << c for the
+// first-order Doppler model (1e5 m/s: v/c < 3.4e-4).
+Limits distance() { return between(-kMaxDistance, kMaxDistance); }
+Limits speed() { return between(-kMaxSpeed, kMaxSpeed); }
 
 }  // namespace
 
@@ -42,8 +46,9 @@ std::vector<KeySpec> bind_schema(Scene& s) {
   };
 
   // [radar]: SetupRadarScenario.m, waveform, antennas, processing, detection, tracking.
-  add("radar", "f_c", "Hz", "centre (carrier) frequency", &r.f_c, positive());
-  add("radar", "f_s", "Hz", "ADC sampling frequency of the complex baseband; must be >= bw", &r.f_s, positive());
+  add("radar", "f_c", "Hz", "centre (carrier) frequency; HF to millimetre waves, the bands the echo and RCS models are written for",
+      &r.f_c, between(kMinCarrierHz, kMaxCarrierHz));
+  add("radar", "f_s", "Hz", "ADC sampling frequency of the complex baseband; must be >= bw", &r.f_s, between(1e3, 1e11));
   add("radar", "t_p", "s", "duration of the LFM pulse; must be shorter than 1/prf", &r.t_p, positive());
   add("radar", "bw", "Hz", "bandwidth of the LFM pulse (up-chirp from -bw/2 to +bw/2)", &r.bw, positive());
   add("radar", "prf", "Hz", "pulse repetition frequency; unambiguous range c/(2 prf)", &r.prf, positive());
@@ -52,7 +57,7 @@ std::vector<KeySpec> bind_schema(Scene& s) {
   added("radar", "element_spacing", "m", "element spacing of the array; 0 means half a wavelength at f_c",
         &r.element_spacing, non_negative());
   add("radar", "tx_pow", "W", "peak transmit power of a single channel; the array has n_ant channels", &r.tx_pow,
-      positive());
+      {0.0, 1e9, true, false});
   add("radar", "rx_ant_gain", "dB", "gain of the receive array at beam peak (after beamforming)", &r.rx_ant_gain_db,
       between(-50, 80));
   add("radar", "tx_ant_gain", "dB", "gain of the transmit array at beam peak", &r.tx_ant_gain_db, between(-50, 80));
@@ -64,7 +69,7 @@ std::vector<KeySpec> bind_schema(Scene& s) {
       &r.beamwidth_deg, open_between(0, 180));
   add("radar", "mono_coeff", "-",
       "monopulse coefficient: sine-space angle offset from the beam per unit of the ratio Re(delta/sum)",
-      &r.mono_coeff, positive());
+      &r.mono_coeff, {0.0, 100.0, true, false});
   add("radar", "phase_bits", "#", "phase-shifter resolution; 0 means ideal (unquantised) steering phases",
       &r.phase_bits, between(0, 24));
   add("radar", "r_win", "-", "window of the range (matched) filter", &r.r_win, any(), windows);
@@ -77,13 +82,16 @@ std::vector<KeySpec> bind_schema(Scene& s) {
         between(1, 64));
   add("radar", "detect_type", "-", "detector on the range-Doppler power cube: 2D CA-CFAR or a fixed threshold",
       &r.detect_type, any(), {"CFAR", "threshold"});
-  add("radar", "thresh", "dB", "threshold over the estimated noise floor when detect_type = \"threshold\"",
-      &r.thresh_db, between(-20, 200));
+  add("radar", "thresh", "dB",
+      "threshold over the estimated noise floor when detect_type = \"threshold\"; >= 0 dB, so every detected cell "
+      "rises above the floor and has a monopulse angle",
+      &r.thresh_db, between(0, 200));
   add("radar", "Pfa", "-",
       "design probability of false alarm per cell of the CFAR detector (default 1e-8: a frame tests ~1.2e5 cells, so "
-      "< 1 false alarm per 100 frames needs Pfa < 9e-8)",
+      "< 1 false alarm per 100 frames needs Pfa < 9e-8); below 1/e, so the threshold lies above the noise estimate "
+      "and every detected cell has a monopulse angle",
       &r.Pfa,
-      open_between(0, 1));
+      open_between(0, kMaxPfa));
   add("radar", "num_guard", "#", "CFAR guard cells on each side of the cell under test, [range, Doppler]",
       std::span<int>(r.num_guard), non_negative());
   add("radar", "num_train", "#", "CFAR training cells on each side beyond the guard cells, [range, Doppler]",
@@ -99,16 +107,16 @@ std::vector<KeySpec> bind_schema(Scene& s) {
   add("radar", "min_SNR", "dB", "radar-equation SNR below which fast_simulation skips a frame's signal level",
       &r.min_SNR_db, between(-100, 200));
   add("radar", "max_vel", "m/s", "maximum target speed: coarse gate and initial velocity variance", &r.max_vel,
-      positive());
+      {0.0, kMaxSpeed, true, false});
   add("radar", "max_acc", "m/s^2", "maximum target acceleration: bounds the velocity variance of a new track",
-      &r.max_acc, non_negative());
+      &r.max_acc, between(0, 1e4));
   add("radar", "dist_thresh", "-", "Mahalanobis distance gate of the fine gate (distance, not squared)",
-      &r.dist_thresh, positive());
+      &r.dist_thresh, {0.0, 1e3, true, false});
   add("radar", "miss_max", "#", "consecutive misses after which a track is deactivated", &r.miss_max, at_least(1));
   add("radar", "sigma_v", "m/s^1.5",
       "process noise: spectral density sqrt of the white acceleration in x and y (continuous white-noise "
       "acceleration model)",
-      &r.sigma_v, non_negative());
+      &r.sigma_v, between(0, 1e4));
   add("radar", "bi_multi", "bool", "bidirectional (forward + backward) tracking for multistatic fusion",
       &r.bi_multi);
   add("radar", "bi_single", "bool", "bidirectional (forward + backward) tracking in single-unit post-processing",
@@ -161,11 +169,11 @@ std::vector<KeySpec> bind_schema(Scene& s) {
       {"model", "constant"});
   add("target.rcs", "ave_rcs", "dBsm", "average RCS of the target", &c.ave_rcs_dbsm, between(-100, 100));
   add("target.rcs", "dim", "m", "size of the target: the ensemble scatterers lie uniformly in a dim x dim horizontal square about its centre", &c.dim,
-      positive());
+      {0.0, 1e4, true, false});
   add("target.rcs", "n_sc", "#", "point scatterers of the RCS ensemble", &c.n_sc, between(0, 100000));
   add("target.rcs", "res_a", "deg", "aspect resolution of the RCS tables", &c.res_a_deg, open_between(0, 90));
   add("target.rcs", "freq", "Hz", "frequency span of the RCS tables, [min, max]", std::span<double>(c.freq),
-      positive());
+      between(kMinCarrierHz, kMaxCarrierHz));
   added("target.rcs", "n_freq", "#", "frequency points of the RCS tables", &c.n_freq, between(2, 100000));
   add("target.rcs", "specular_on", "bool", "add the specular peak of a semi-cylindrical body", &c.specular_on);
   add("target.rcs", "theta_zero", "deg", "aspect from broadside at which the specular term is 0 dBsm",
@@ -178,22 +186,22 @@ std::vector<KeySpec> bind_schema(Scene& s) {
   add("target.trajectory", "model", "-",
       "static (pos_st), linear (pos_st + vel_st t) or model (along-track yvel, sinusoidal cross-track excursion)",
       &t.model, any(), {"static", "linear", "model"});
-  add("target.trajectory", "alt", "m", "altitude of the model trajectory", &t.alt, any());
-  add("target.trajectory", "yvel", "m/s", "along-track velocity of the model trajectory", &t.yvel, any());
+  add("target.trajectory", "alt", "m", "altitude of the model trajectory", &t.alt, distance());
+  add("target.trajectory", "yvel", "m/s", "along-track velocity of the model trajectory", &t.yvel, speed());
   add("target.trajectory", "exc", "m", "amplitude of the cross-track excursion of the model trajectory", &t.exc,
-      any());
-  add("target.trajectory", "per", "s", "period of the cross-track excursion", &t.per, positive());
+      distance());
+  add("target.trajectory", "per", "s", "period of the cross-track excursion", &t.per, {0.0, 1e9, true, false});
   add("target.trajectory", "pos_st", "m", "position [x, y, z] of the static and linear trajectories",
-      std::span<double>(t.pos_st), any());
+      std::span<double>(t.pos_st), distance());
   add("target.trajectory", "vel_st", "m/s", "velocity [vx, vy, vz] of the linear trajectory",
-      std::span<double>(t.vel_st), any());
+      std::span<double>(t.vel_st), speed());
 
   // [multi]: SetupMulti.m.
   add("multi", "num_receivers", "#", "radar units", &u.num_receivers, between(1, 64));
   add("multi", "dist_from_center", "m", "cross-track distance from the trajectory centre to the line of units",
-      &u.dist_from_center, any());
-  add("multi", "unit_spacing", "m", "along-track distance between units", &u.unit_spacing, non_negative());
-  add("multi", "spacing_offset", "m", "along-track offset of the line of units", &u.spacing_offset, any());
+      &u.dist_from_center, distance());
+  add("multi", "unit_spacing", "m", "along-track distance between units", &u.unit_spacing, between(0, kMaxDistance));
+  add("multi", "spacing_offset", "m", "along-track offset of the line of units", &u.spacing_offset, distance());
   add("multi", "simulation_time", "s", "simulated time", &u.simulation_time, positive());
   add("multi", "timing_jitter", "s", "maximum random deviation of a unit's frame time (uniform, per frame)",
       &u.timing_jitter, non_negative());

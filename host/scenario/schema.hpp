@@ -13,6 +13,17 @@
 
 namespace semta::scenario {
 
+// Bounds of the models, shared by the schema and the cross-key checks.
+inline constexpr double kMinCarrierHz = 3e6;    // HF
+inline constexpr double kMaxCarrierHz = 3e11;   // top of the millimetre-wave band
+inline constexpr double kMaxDistance = 1e7;     // m: flat-earth geometry
+inline constexpr double kMaxSpeed = 1e5;        // m/s: first-order Doppler, v << c
+// Above 1/e the CA-CFAR factor alpha falls below 1 for some window (Pfa at
+// alpha = 1 is (1 + 1/N)^-N > 1/e for every N, and larger for K > 1 CPIs):
+// cells under their own noise estimate would be declared, and those have no
+// monopulse angle (measure/monopulse.hpp).
+inline constexpr double kMaxPfa = 0.36787944117144233;
+
 struct Limits {
   std::optional<double> min;
   std::optional<double> max;

@@ -1,10 +1,14 @@
 #include "scenario/validate.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "scenario/schema.hpp"
 
 namespace semta::scenario {
 namespace {
@@ -16,6 +20,11 @@ std::string num(double v) {
   return os.str();
 }
 
+// One side of a cross-key check: the message it gets when it is the key to blame.
+struct Side {
+  std::string section, key, expected, got;
+};
+
 class Checker {
  public:
   explicit Checker(const Locations& w) : w_(w) {}
@@ -25,9 +34,37 @@ class Checker {
     if (!ok) throw ConfigError(w_.of(section, key) + ": [" + section + "] " + key + ": expected " + expected + ", got " + got);
   }
 
+  // A check between keys names the key the user gave: a --set flag before a
+  // line of the scene file before a default (ties: the first side). So
+  // `--set radar.num_guard=[2, 200]` is reported as num_guard at the flag,
+  // not as num_train at a line of the built-in default.
+  void require(bool ok, const std::vector<Side>& sides) const {
+    if (ok) return;
+    const Side* blamed = &sides.front();
+    int best = -1;
+    for (const auto& side : sides) {
+      const int g = given(side.section, side.key);
+      if (g > best) best = g, blamed = &side;
+    }
+    require(false, blamed->section, blamed->key, blamed->expected, blamed->got);
+  }
+
  private:
+  // 2: a --set flag (or --seed), 1: a line of a scene file the user gave, 0: a default.
+  int given(const std::string& section, const std::string& key) const {
+    const std::string where = w_.of(section, key);
+    if (where.rfind("--", 0) == 0) return 2;
+    if (where.rfind("<built-in default>", 0) == 0 || where.ends_with(" (default)")) return 0;
+    return 1;
+  }
+
   const Locations& w_;
 };
+
+// More frames than this is a scene typed wrong (1e6 frames is hours of a real
+// radar and days of simulation), and the per-frame tables would not fit.
+constexpr double kMaxFrames = 1e6;
+constexpr std::size_t kMaxFilenameChars = 200;
 
 }  // namespace
 
@@ -39,32 +76,55 @@ void validate_scene(const Scene& s, const Locations& where) {
   const auto& u = s.multi;
 
   // Waveform and sampling.
-  c.require(r.f_s >= r.bw, "radar", "f_s", ">= bw = " + num(r.bw) + " Hz so the chirp is sampled without aliasing",
-            num(r.f_s));
-  c.require(r.t_p < 1.0 / r.prf, "radar", "t_p",
-            "< 1/prf = " + num(1.0 / r.prf) + " s (the pulse must end before the next one)", num(r.t_p));
+  c.require(r.f_s >= r.bw, {{"radar", "f_s", ">= bw = " + num(r.bw) + " Hz so the chirp is sampled without aliasing", num(r.f_s)},
+                            {"radar", "bw", "<= f_s = " + num(r.f_s) + " Hz so the chirp is sampled without aliasing", num(r.bw)}});
+  c.require(r.t_p < 1.0 / r.prf,
+            {{"radar", "t_p", "< 1/prf = " + num(1.0 / r.prf) + " s (the pulse must end before the next one)", num(r.t_p)},
+             {"radar", "prf", "< 1/t_p = " + num(1.0 / r.t_p) + " Hz (the pulse must end before the next one)", num(r.prf)}});
   const double pulse_samples = r.t_p * r.f_s;
-  c.require(pulse_samples >= 2.0, "radar", "t_p", ">= 2 samples at f_s (t_p * f_s >= 2)", num(r.t_p));
-  c.require(r.f_s / r.prf >= 4.0, "radar", "prf", "<= f_s / 4 so a PRI holds at least 4 samples", num(r.prf));
+  c.require(pulse_samples >= 2.0, {{"radar", "t_p", ">= 2 samples at f_s (t_p * f_s >= 2)", num(r.t_p)},
+                                   {"radar", "f_s", ">= 2/t_p = " + num(2.0 / r.t_p) + " Hz (2 samples per pulse)", num(r.f_s)}});
+  c.require(r.f_s / r.prf >= 4.0, {{"radar", "prf", "<= f_s / 4 so a PRI holds at least 4 samples", num(r.prf)},
+                                   {"radar", "f_s", ">= 4 prf = " + num(4 * r.prf) + " Hz so a PRI holds at least 4 samples", num(r.f_s)}});
   const int samples_per_pri = static_cast<int>(std::floor(r.f_s / r.prf + 1e-9));
   const double max_cube = static_cast<double>(samples_per_pri) * r.n_p * std::max(r.n_ant, 2);
-  c.require(max_cube <= 268435456.0, "radar", "n_p",
-            "a CPI of at most 2^28 complex samples (n_ant * n_p * f_s/prf)", num(r.n_p));
-  c.require(r.bw * r.t_p >= 1.0, "radar", "bw", ">= 1/t_p (time-bandwidth product >= 1)", num(r.bw));
+  {
+    const std::string expected = "a CPI of at most 2^28 complex samples (n_ant * n_p * f_s/prf)";
+    const std::string got = num(max_cube) + " samples";
+    c.require(max_cube <= 268435456.0, {{"radar", "n_p", expected, got}, {"radar", "n_ant", expected, got},
+                                        {"radar", "f_s", expected, got}, {"radar", "prf", expected, got}});
+  }
+  c.require(r.bw * r.t_p >= 1.0, {{"radar", "bw", ">= 1/t_p (time-bandwidth product >= 1)", num(r.bw)},
+                                  {"radar", "t_p", ">= 1/bw (time-bandwidth product >= 1)", num(r.t_p)}});
+  // The echo model is narrowband: one carrier phase per element and one
+  // Doppler shift for the whole chirp, both at f_c.
+  c.require(r.bw <= 0.5 * r.f_c,
+            {{"radar", "bw", "<= f_c / 2 = " + num(0.5 * r.f_c) + " Hz (the narrowband echo model: fractional bandwidth <= 50%)", num(r.bw)},
+             {"radar", "f_c", ">= 2 bw = " + num(2 * r.bw) + " Hz (the narrowband echo model: fractional bandwidth <= 50%)", num(r.f_c)}});
 
   // Array.
   const double lambda = kSpeedOfLight / r.f_c;
   const double d = r.element_spacing > 0 ? r.element_spacing : lambda / 2;
-  c.require(d <= lambda, "radar", "element_spacing",
-            "<= one wavelength (" + num(lambda) + " m) to keep grating lobes out of visible space", num(d));
-  if (r.n_ant >= 2) {
+  c.require(d <= lambda, {{"radar", "element_spacing",
+                           "<= one wavelength (" + num(lambda) + " m) to keep grating lobes out of visible space", num(d)},
+                          {"radar", "f_c", "<= c / element_spacing = " + num(kSpeedOfLight / d) +
+                                               " Hz to keep grating lobes out of visible space", num(r.f_c)}});
+  {
     // Uniform ULA, 3-dB beamwidth at broadside: 2 asin(0.4429 lambda / (N d)).
+    // A single element too: the beamwidth drives the search steps and the
+    // angle variance without monopulse, so it must describe the antenna.
     const double arg = 0.4429 * lambda / (r.n_ant * d);
     const double array_bw_deg = arg < 1 ? rad_to_deg(2 * std::asin(arg)) : 180.0;
-    c.require(std::abs(r.beamwidth_deg - array_bw_deg) <= 0.25 * array_bw_deg, "radar", "beamwidth",
-              "within 25% of the " + num(array_bw_deg) + " deg that n_ant = " + std::to_string(r.n_ant) +
-                  " elements at " + num(d) + " m give",
-              num(r.beamwidth_deg));
+    const std::string expected = "beamwidth = " + num(r.beamwidth_deg) + " deg within 25% of the " + num(array_bw_deg) +
+                                 " deg that n_ant = " + std::to_string(r.n_ant) + " elements at " + num(d) + " m give";
+    const bool ok = std::abs(r.beamwidth_deg - array_bw_deg) <= 0.25 * array_bw_deg;
+    c.require(ok, {{"radar", "beamwidth",
+                    "within 25% of the " + num(array_bw_deg) + " deg that n_ant = " + std::to_string(r.n_ant) +
+                        " elements at " + num(d) + " m give",
+                    num(r.beamwidth_deg)},
+                   {"radar", "n_ant", expected, std::to_string(r.n_ant)},
+                   {"radar", "element_spacing", expected, num(d)},
+                   {"radar", "f_c", expected, num(r.f_c)}});
   }
 
   // Detection.
@@ -72,53 +132,110 @@ void validate_scene(const Scene& s, const Locations& where) {
   const double window_end_m = (samples_per_pri - 1) * kSpeedOfLight / (2 * r.f_s);
   c.require(r.rng_limits[0] < r.rng_limits[1], "radar", "rng_limits", "[min, max] with min < max",
             "[" + num(r.rng_limits[0]) + ", " + num(r.rng_limits[1]) + "]");
-  c.require(r.rng_limits[1] <= std::min(unambiguous_m, window_end_m), "radar", "rng_limits",
-            "max <= the unambiguous range c/(2 prf) = " + num(std::min(unambiguous_m, window_end_m)) + " m",
-            num(r.rng_limits[1]));
+  {
+    // The last sample of a PRI lies one range bin short of c/(2 prf): say which bound applies.
+    const std::string bound =
+        window_end_m < unambiguous_m
+            ? "the last range bin of a PRI, (floor(f_s/prf) - 1) c/(2 f_s) = " + num(window_end_m) +
+                  " m (the unambiguous range c/(2 prf) = " + num(unambiguous_m) + " m less one bin)"
+            : "the unambiguous range c/(2 prf) = " + num(unambiguous_m) + " m";
+    const double bound_m = std::min(unambiguous_m, window_end_m);
+    c.require(r.rng_limits[1] <= bound_m, {{"radar", "rng_limits", "max <= " + bound, num(r.rng_limits[1])},
+                                          {"radar", "prf", "rng_limits max = " + num(r.rng_limits[1]) + " m <= " + bound, num(r.prf)},
+                                          {"radar", "f_s", "rng_limits max = " + num(r.rng_limits[1]) + " m <= " + bound, num(r.f_s)}});
+  }
   const int window_range = 2 * (r.num_guard[0] + r.num_train[0]) + 1;
   const int window_doppler = 2 * (r.num_guard[1] + r.num_train[1]) + 1;
   if (r.detect_type == "CFAR") {
-    c.require(window_doppler <= r.n_p, "radar", "num_train",
-              "a CFAR window of at most n_p = " + std::to_string(r.n_p) + " Doppler cells (2 (guard + train) + 1)",
-              std::to_string(window_doppler) + " Doppler cells");
-    c.require(window_range <= samples_per_pri, "radar", "num_train",
-              "a CFAR window of at most " + std::to_string(samples_per_pri) + " range cells",
-              std::to_string(window_range) + " range cells");
-    c.require(r.num_train[0] + r.num_train[1] > 0, "radar", "num_train", "at least one training cell", "[0, 0]");
+    const auto pair = [](const std::array<int, 2>& a) { return "[" + std::to_string(a[0]) + ", " + std::to_string(a[1]) + "]"; };
+    const std::string doppler = "a CFAR window of at most n_p = " + std::to_string(r.n_p) + " Doppler cells (2 (guard + train) + 1)";
+    const std::string doppler_got = std::to_string(window_doppler) + " Doppler cells";
+    c.require(window_doppler <= r.n_p, {{"radar", "num_train", doppler, doppler_got},
+                                        {"radar", "num_guard", doppler, doppler_got},
+                                        {"radar", "n_p", ">= the CFAR window of " + doppler_got + " (2 (guard + train) + 1)", std::to_string(r.n_p)}});
+    const std::string range = "a CFAR window of at most " + std::to_string(samples_per_pri) + " range cells";
+    const std::string range_got = std::to_string(window_range) + " range cells";
+    c.require(window_range <= samples_per_pri, {{"radar", "num_train", range, range_got},
+                                                {"radar", "num_guard", range, range_got},
+                                                {"radar", "f_s", range + " (f_s/prf)", range_got},
+                                                {"radar", "prf", range + " (f_s/prf)", range_got}});
+    c.require(r.num_train[0] + r.num_train[1] > 0, "radar", "num_train", "at least one training cell", pair(r.num_train));
   }
-  c.require(r.det_m <= r.cpi_per_frame, "radar", "det_m",
-            "<= cpi_per_frame = " + std::to_string(r.cpi_per_frame) + " (M of N)", std::to_string(r.det_m));
+  c.require(r.det_m <= r.cpi_per_frame,
+            {{"radar", "det_m", "<= cpi_per_frame = " + std::to_string(r.cpi_per_frame) + " (M of N)", std::to_string(r.det_m)},
+             {"radar", "cpi_per_frame", ">= det_m = " + std::to_string(r.det_m) + " (M of N)", std::to_string(r.cpi_per_frame)}});
   c.require(r.search_sector_deg[0] < r.search_sector_deg[1], "radar", "search_sector", "[min, max] with min < max",
             "[" + num(r.search_sector_deg[0]) + ", " + num(r.search_sector_deg[1]) + "]");
 
   // Target.
   if (rcs.rcs_model == "model" && rcs.specular_on) {
-    c.require(rcs.theta_ave_deg < rcs.theta_zero_deg, "target.rcs", "theta_ave",
-              "< theta_zero = " + num(rcs.theta_zero_deg) + " deg (the specular lobe falls away from broadside)",
-              num(rcs.theta_ave_deg));
-    c.require(rcs.peak_rcs_dbsm > rcs.ave_rcs_dbsm, "target.rcs", "peak_rcs",
-              "> ave_rcs = " + num(rcs.ave_rcs_dbsm) + " dBsm", num(rcs.peak_rcs_dbsm));
-    c.require(rcs.ave_rcs_dbsm > 0, "target.rcs", "ave_rcs",
-              "> 0 dBsm with specular_on (the specular lobe passes ave_rcs at theta_ave and 0 dBsm at theta_zero)",
-              num(rcs.ave_rcs_dbsm));
+    c.require(rcs.theta_ave_deg < rcs.theta_zero_deg,
+              {{"target.rcs", "theta_ave", "< theta_zero = " + num(rcs.theta_zero_deg) + " deg (the specular lobe falls away from broadside)", num(rcs.theta_ave_deg)},
+               {"target.rcs", "theta_zero", "> theta_ave = " + num(rcs.theta_ave_deg) + " deg (the specular lobe falls away from broadside)", num(rcs.theta_zero_deg)}});
+    c.require(rcs.peak_rcs_dbsm > rcs.ave_rcs_dbsm,
+              {{"target.rcs", "peak_rcs", "> ave_rcs = " + num(rcs.ave_rcs_dbsm) + " dBsm", num(rcs.peak_rcs_dbsm)},
+               {"target.rcs", "ave_rcs", "< peak_rcs = " + num(rcs.peak_rcs_dbsm) + " dBsm", num(rcs.ave_rcs_dbsm)}});
+    c.require(rcs.ave_rcs_dbsm > 0,
+              {{"target.rcs", "ave_rcs",
+                "> 0 dBsm with specular_on (the specular lobe passes ave_rcs at theta_ave and 0 dBsm at theta_zero)",
+                num(rcs.ave_rcs_dbsm)},
+               {"target.rcs", "specular_on", "false with ave_rcs = " + num(rcs.ave_rcs_dbsm) + " dBsm <= 0 (the specular lobe passes ave_rcs at theta_ave and 0 dBsm at theta_zero)", "true"}});
   }
   c.require(rcs.freq[0] < rcs.freq[1], "target.rcs", "freq", "[min, max] with min < max",
             "[" + num(rcs.freq[0]) + ", " + num(rcs.freq[1]) + "]");
+  if (s.trajectory.model == "model") {
+    // Peak speed of the model trajectory: along-track yvel plus the sinusoid's 2 pi exc / per.
+    const double peak_speed = std::hypot(s.trajectory.yvel, kTwoPi * s.trajectory.exc / s.trajectory.per);
+    const std::string expected = "a peak speed sqrt(yvel^2 + (2 pi exc / per)^2) <= " + num(kMaxSpeed) + " m/s";
+    const std::string got = num(peak_speed) + " m/s";
+    c.require(peak_speed <= kMaxSpeed, {{"target.trajectory", "per", expected, got}, {"target.trajectory", "exc", expected, got},
+                                        {"target.trajectory", "yvel", expected, got}});
+  }
 
   // Simulation options.
   const double cpi_s = r.n_p / r.prf;
-  c.require(m.frame_time == 0 || m.frame_time >= r.cpi_per_frame * cpi_s * (1 - 1e-12), "simulation", "frame_time",
-            "0 or >= cpi_per_frame * n_p / prf = " + num(r.cpi_per_frame * cpi_s) + " s", num(m.frame_time));
-  c.require(!m.save_figs || !m.save_format.empty(), "simulation", "save_format", "at least one format with save_figs",
-            "[]");
-  c.require(!m.send_alert || !m.alert_address.empty(), "simulation", "alert_address",
-            "an e-mail address with send_alert", "\"\"");
-  c.require(m.saved_unit < u.num_receivers, "simulation", "saved_unit",
-            "< num_receivers = " + std::to_string(u.num_receivers), std::to_string(m.saved_unit));
+  {
+    const std::string expected = "0 or >= cpi_per_frame * n_p / prf = " + num(r.cpi_per_frame * cpi_s) + " s";
+    const std::string got = "frame_time = " + num(m.frame_time) + " s";
+    c.require(m.frame_time == 0 || m.frame_time >= r.cpi_per_frame * cpi_s * (1 - 1e-12),
+              {{"simulation", "frame_time", expected, num(m.frame_time)}, {"radar", "cpi_per_frame", expected, got},
+               {"radar", "n_p", expected, got}, {"radar", "prf", expected, got}});
+  }
+  // The frame period and count as sim/frame_clock.cpp derives them.
+  const double frame_s = m.frame_time > 0 ? m.frame_time : r.cpi_per_frame * cpi_s;
+  const double frames = std::max(1.0, std::floor(u.simulation_time / frame_s + 1e-9));
+  c.require(frames <= kMaxFrames,
+            {{"multi", "simulation_time", "at most " + num(kMaxFrames) + " frames of " + num(frame_s) + " s (" +
+                                              num(kMaxFrames * frame_s) + " s)", num(u.simulation_time)},
+             {"simulation", "frame_time", "at most " + num(kMaxFrames) + " frames in simulation_time = " + num(u.simulation_time) + " s", num(m.frame_time)}});
+  // Jitter in (-J, J) keeps a unit's frames in time order only if 2 J < the
+  // frame period (the tracker refuses a frame earlier than the one before).
+  c.require(2 * u.timing_jitter < frame_s,
+            {{"multi", "timing_jitter", "< half the frame period, " + num(0.5 * frame_s) + " s, so a unit's frames stay in time order", num(u.timing_jitter)},
+             {"simulation", "frame_time", "> 2 timing_jitter = " + num(2 * u.timing_jitter) + " s so a unit's frames stay in time order", num(m.frame_time)}});
+  if (m.save_mat || m.save_figs)
+    c.require(m.saved_frame < frames,
+              {{"simulation", "saved_frame", "< the " + num(frames) + " frames of the run (run.h5 holds this frame's cubes)", std::to_string(m.saved_frame)},
+               {"multi", "simulation_time", "long enough for saved_frame = " + std::to_string(m.saved_frame) + " (" + num(frames) + " frames)", num(u.simulation_time)}});
+  c.require(!m.save_figs || !m.save_format.empty(),
+            {{"simulation", "save_format", "at least one format with save_figs", "[]"},
+             {"simulation", "save_figs", "false with save_format = []", "true"}});
+  c.require(!m.send_alert || !m.alert_address.empty(),
+            {{"simulation", "alert_address", "an e-mail address with send_alert", "\"\""},
+             {"simulation", "send_alert", "false without alert_address", "true"}});
+  c.require(m.saved_unit < u.num_receivers,
+            {{"simulation", "saved_unit", "< num_receivers = " + std::to_string(u.num_receivers), std::to_string(m.saved_unit)},
+             {"multi", "num_receivers", "> saved_unit = " + std::to_string(m.saved_unit), std::to_string(u.num_receivers)}});
   bool name_ok = !m.filename.empty();
   for (char ch : m.filename)
     name_ok = name_ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.');
-  c.require(name_ok, "simulation", "filename", "a name of letters, digits, '_', '-' or '.'", "\"" + m.filename + "\"");
+  const std::string shown = m.filename.size() > 40 ? m.filename.substr(0, 40) + "..." : m.filename;
+  c.require(name_ok, "simulation", "filename", "a name of letters, digits, '_', '-' or '.'", "\"" + shown + "\"");
+  // The directory name gets "_<timestamp>_<n>" (23 characters at most) and
+  // must fit NAME_MAX = 255 bytes.
+  c.require(m.filename.size() <= kMaxFilenameChars, "simulation", "filename",
+            "at most " + std::to_string(kMaxFilenameChars) + " characters (the run directory name must fit 255)",
+            std::to_string(m.filename.size()) + " characters");
   if (!m.server_IP.empty()) {
     auto colon = m.server_IP.rfind(':');
     bool ok = colon != std::string::npos && colon > 0 && colon + 1 < m.server_IP.size();

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <sstream>
 
+#include "scenario/limits_text.hpp"
 #include "scenario/schema.hpp"
 
 namespace semta::scenario {
@@ -62,6 +63,7 @@ std::string write_scene_toml(const Scene& scene_in, const std::string& header_co
       if (k.section != section) continue;
       os << "# " << k.doc;
       if (k.unit != "-") os << " [" << k.unit << "]";
+      if (const auto bounds = limits_text(k.limits); !bounds.empty()) os << ", valid:" << bounds;
       if (!k.choices.empty()) {
         os << " {";
         for (std::size_t i = 0; i < k.choices.size(); ++i) os << (i ? ", " : "") << k.choices[i];

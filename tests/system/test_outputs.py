@@ -117,7 +117,12 @@ def text_attr(v):
 
 
 def close(a, b, rel=1e-9, abs_=0.0):
-    return math.isclose(float(a), float(b), rel_tol=rel, abs_tol=abs_)
+    # No sample: metrics.json says null and run.h5 NaN; those agree.
+    a = math.nan if a is None else float(a)
+    b = math.nan if b is None else float(b)
+    if math.isnan(a) or math.isnan(b):
+        return math.isnan(a) and math.isnan(b)
+    return math.isclose(a, b, rel_tol=rel, abs_tol=abs_)
 
 
 def uniform_step(x, name):
