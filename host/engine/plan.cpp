@@ -68,7 +68,7 @@ Plan make_plan(const scenario::Scene& scene) {
 
   const sim::Trajectory trajectory(scene.trajectory);
   const auto units = sim::make_units(scene.multi);
-  const PhiloxKey key{static_cast<std::uint32_t>(sim_setup.seed), 0};
+  const PhiloxKey key = philox_key(sim_setup);
   const sim::FrameClock clock(radar, scene.multi.simulation_time, scene.multi.timing_jitter, key);
   p.frames = clock.frames();
 
@@ -107,16 +107,19 @@ Plan make_plan(const scenario::Scene& scene) {
                                      ? 0.5 * rcs.dim / min_range
                                      : 0.0;
   const double phase_error = kTwoPi * 0.5 * (radar.n_ant - 1) * radar.element_spacing * half_extent_rad / radar.lambda;
-  p.per_element_synthesis = radar.n_ant > 1 && phase_error > kFactorisedPhaseErrorLimitRad;
+  const bool forced_per_element = sim_setup.synthesis == "per_element";
+  p.per_element_synthesis = radar.n_ant > 1 && (forced_per_element || phase_error > kFactorisedPhaseErrorLimitRad);
   {
     std::string why = "target half-extent " + fmt(rad_to_deg(half_extent_rad)) + " deg at the closest range " +
                       fmt(min_range / 1e3) + " km gives " + fmt(phase_error) + " rad phase error across n_ant = " +
                       std::to_string(radar.n_ant) + " elements";
     if (radar.n_ant == 1) why = "n_ant = 1: a single element";
+    else if (forced_per_element) why = "synthesis = \"per_element\" (" + why + ")";
     if (p.per_element_synthesis)
       stage("echo synthesis", true,
-            "per element: " + why + " (> " + fmt(kFactorisedPhaseErrorLimitRad) + " rad), beamwidth " +
-                fmt(r.beamwidth_deg) + " deg");
+            "per element: " + why +
+                (forced_per_element ? std::string() : " (> " + fmt(kFactorisedPhaseErrorLimitRad) + " rad)") +
+                ", beamwidth " + fmt(r.beamwidth_deg) + " deg");
     else
       stage("echo synthesis", true,
             "factorised (one synthesis per pulse x steering vector): " + why + " (<= " +

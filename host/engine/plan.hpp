@@ -4,6 +4,7 @@
 // that run need. It is the single place that decides what runs and what is
 // allocated: the device chain allocates exactly plan.buffers, and stages the
 // plan leaves out are never called.
+#include "core/philox.hpp"
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -60,6 +61,13 @@ struct Plan {
 };
 
 Plan make_plan(const scenario::Scene& scene);
+
+// The Philox key of a run: (seed, trial). Trial t of a campaign draws the same
+// target and noise at every point (common random numbers), and trial 0 is a
+// plain run.
+inline PhiloxKey philox_key(const scenario::SimulationSetup& s) {
+  return {static_cast<std::uint32_t>(s.seed), static_cast<std::uint32_t>(s.trial)};
+}
 
 // The text `semta plan` prints.
 std::string describe_plan(const Plan& plan, const scenario::Scene& scene);

@@ -1,10 +1,10 @@
 #include "engine/run.hpp"
 
-#include "cl/context.hpp"
-#include "cl/fft/fastest_backend.hpp"
+#include <utility>
+
 #include "core/constants.hpp"
-#include "dsp/range_doppler_processor.hpp"
 #include "engine/run_setup.hpp"
+#include "engine/session.hpp"
 #include "engine/unit_runner.hpp"
 
 namespace semta::engine {
@@ -39,6 +39,11 @@ dsp::ChainConfig chain_config(const RunSetup& s, cl::fft::FftBackend fft) {
 }
 
 RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
+  Session session(options.device, options.fft);
+  return session.run(scene, options);
+}
+
+RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) {
   Stopwatch wall;
   const RunSetup setup(scene);
   RunReport report;
@@ -46,23 +51,15 @@ RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
   result.scene = scene;
   result.plan = setup.plan;
   result.radar = setup.radar;
+  result.device = ctx_.device().name + " (" + ctx_.device().platform_name + ")";
 
-  cl::ClContext ctx(cl::select_device(options.device));
-  result.device = ctx.device().name + " (" + ctx.device().platform_name + ")";
-  const auto precision = setup.plan.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single;
-  dsp::require_precision(precision, ctx.device());
-  cl::fft::FftBackend backend;
-  if (options.fft) {
-    backend = cl::fft::parse_backend(*options.fft);
-  } else {
-    const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(setup.radar, precision);
-    const auto choice = cl::fft::select_fastest_backend(ctx, layouts);
-    backend = choice.backend;
-    result.fft_measured = choice.measured;
-  }
-  result.fft_backend = std::string(cl::fft::backend_name(backend));
-
-  dsp::DeviceChain chain(ctx, chain_config(setup, backend));
+  Stopwatch setup_watch;
+  auto& shape = chain_for(setup);
+  const double context_s = std::exchange(pending_setup_s_, 0.0);  // the session's own start, charged once
+  result.setup_s = setup_watch.seconds() + context_s;
+  result.fft_backend = std::string(cl::fft::backend_name(shape.backend));
+  result.fft_measured = std::exchange(shape.fft_measured, false);
+  dsp::DeviceChain& chain = *shape.chain;
   for (const auto& unit : setup.units) {
     const auto before = chain.timer().seconds();
     UnitRunner runner(setup, chain, unit);
@@ -88,7 +85,7 @@ RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
     report.errors.push_back(metrics::unit_errors({u.unit, u.truth, u.measurements, u.tracks, u.smoothed, simulated},
                                                  scene, setup.radar));
   }
-  result.wall_s = wall.seconds();
+  result.wall_s = wall.seconds() + context_s;
   return report;
 }
 

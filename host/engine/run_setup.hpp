@@ -17,7 +17,7 @@ struct RunSetup {
       : scene(s),
         radar(sim::derive_radar(s)),
         plan(make_plan(s)),
-        key{static_cast<std::uint32_t>(s.simulation.seed), 0},
+        key(philox_key(s.simulation)),
         trajectory(s.trajectory),
         rcs(s.rcs, key),
         units(sim::make_units(s.multi)),

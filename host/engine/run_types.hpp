@@ -66,6 +66,7 @@ struct RunResult {
   std::string fft_backend;
   bool fft_measured = false;  // the backend choice was measured this run (not read from the cache)
   double wall_s = 0;
+  double setup_s = 0;  // of wall_s: device, programs, FFT choice and plans, buffers (0 when a session reused them)
 };
 
 // Per frame, for readout lines and the progress bar.

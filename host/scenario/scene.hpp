@@ -81,6 +81,8 @@ struct SimulationSetup {  // [simulation], SetupSimulation.m
   double frame_time = 0.0;  // 0: back-to-back frames
   int saved_frame = 10;
   int saved_unit = 0;
+  std::int64_t trial = 0;          // Monte Carlo trial: the second word of the Philox key
+  std::string synthesis = "auto";  // echo synthesis path: auto (the plan decides) or per_element
 };
 
 struct RcsSetup {  // [target.rcs], SetupTarget.m (scenario.rcs)

@@ -155,6 +155,12 @@ std::vector<KeySpec> bind_schema(Scene& s) {
   added("simulation", "saved_frame", "#", "frame whose receive signal and cubes go to run.h5", &m.saved_frame,
         non_negative());
   added("simulation", "saved_unit", "#", "unit whose frame goes to run.h5", &m.saved_unit, non_negative());
+  added("simulation", "trial", "#",
+        "Monte Carlo trial: the Philox key is (seed, trial), so trial t of a campaign replays alone", &m.trial,
+        between(0, 4294967295.0));
+  added("simulation", "synthesis", "-",
+        "echo synthesis: auto (factorised when the target is narrow against the array) or per_element (always)",
+        &m.synthesis, any(), {"auto", "per_element"});
 
   // [target.rcs]: SetupTarget.m, scenario.rcs.
   add("target.rcs", "rcs_model", "-", "RCS: fluctuating scatterer ensemble (model) or constant", &c.rcs_model, any(),

@@ -1,0 +1,67 @@
+#include "engine/session.hpp"
+
+#include <algorithm>
+
+#include "cl/device.hpp"
+#include "cl/fft/fastest_backend.hpp"
+#include "dsp/range_doppler_processor.hpp"
+#include "engine/run_setup.hpp"
+#include "scenario/writer.hpp"
+
+namespace semta::engine {
+namespace {
+
+// Chains kept per session: a campaign has a handful of shapes (its fidelity
+// points); past this the least recently used one is released.
+constexpr std::size_t kMaxChains = 8;
+
+// Everything DeviceChain's constructor reads: the [radar] section (all the
+// derived radar parameters come from it alone) and the plan's stage flags.
+std::string shape_key(const RunSetup& setup) {
+  scenario::Scene radar_only;
+  radar_only.radar = setup.scene.radar;
+  const auto c = chain_config(setup, cl::fft::FftBackend::vkfft);
+  return scenario::write_scene_toml(radar_only, "") + "tables=" + std::to_string(c.tables) +
+         " scatterers=" + std::to_string(c.scatterers) + " per_element=" + std::to_string(c.per_element) +
+         " element_cube=" + std::to_string(c.element_cube) + " cfar=" + std::to_string(c.cfar) +
+         " binary=" + std::to_string(c.binary) + " incoherent=" + std::to_string(c.incoherent) +
+         " fp64=" + std::to_string(c.precision == dsp::Precision::fp64);
+}
+
+}  // namespace
+
+Session::Session(const std::string& device, const std::optional<std::string>& fft)
+    : ctx_(cl::select_device(device)) {
+  if (fft) forced_fft_ = cl::fft::parse_backend(*fft);
+  pending_setup_s_ = started_.seconds();  // programs are compiled in chain_for, per shape
+}
+
+Session::~Session() = default;
+
+Session::ShapeChain& Session::chain_for(const RunSetup& setup) {
+  const auto precision = setup.plan.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single;
+  dsp::require_precision(precision, ctx_.device());
+  const std::string key = shape_key(setup);
+  auto it = std::find_if(chains_.begin(), chains_.end(), [&](const ShapeChain& c) { return c.shape == key; });
+  if (it != chains_.end()) {
+    std::rotate(it, it + 1, chains_.end());
+    return chains_.back();
+  }
+  if (chains_.size() >= kMaxChains) chains_.erase(chains_.begin());
+  ShapeChain made;
+  made.shape = key;
+  if (forced_fft_) {
+    made.backend = *forced_fft_;
+  } else {
+    const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(setup.radar, precision);
+    const auto choice = cl::fft::select_fastest_backend(ctx_, layouts);
+    made.backend = choice.backend;
+    made.fft_measured = choice.measured;
+  }
+  made.chain = std::make_unique<dsp::DeviceChain>(ctx_, chain_config(setup, made.backend));
+  ++chains_built_;
+  chains_.push_back(std::move(made));
+  return chains_.back();
+}
+
+}  // namespace semta::engine

@@ -1,0 +1,50 @@
+#pragma once
+// A device session: what a run builds before its first frame (the OpenCL
+// context, compiled programs, the FFT backend choice and plans, the device
+// chain's buffers), kept so that the next run of a scene of the same shape
+// (a campaign trial) starts at once. `run_scene` is one run on a fresh session.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cl/context.hpp"
+#include "cl/fft/fft_plan.hpp"
+#include "core/timing.hpp"
+#include "dsp/device_chain.hpp"
+#include "engine/run.hpp"
+
+namespace semta::engine {
+
+class Session {
+ public:
+  // Selects the device (InputError when unusable) and parses --fft.
+  Session(const std::string& device, const std::optional<std::string>& fft);
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+  ~Session();
+
+  // One run; result.setup_s says what this run spent building (0 when
+  // everything came from an earlier run of the same shape).
+  RunReport run(const scenario::Scene& scene, const RunOptions& options);
+
+  std::size_t chains_built() const { return chains_built_; }
+
+ private:
+  struct ShapeChain {
+    std::string shape;  // the key: radar section, stage flags, precision
+    cl::fft::FftBackend backend;
+    bool fft_measured = false;
+    std::unique_ptr<dsp::DeviceChain> chain;
+  };
+  ShapeChain& chain_for(const RunSetup& setup);
+
+  Stopwatch started_;  // before ctx_: times the context's creation
+  cl::ClContext ctx_;
+  std::optional<cl::fft::FftBackend> forced_fft_;
+  std::vector<ShapeChain> chains_;  // most recently used last
+  std::size_t chains_built_ = 0;
+  double pending_setup_s_ = 0;  // context creation, charged to the first run
+};
+
+}  // namespace semta::engine
