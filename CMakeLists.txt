@@ -79,6 +79,13 @@ target_link_libraries(semta PUBLIC OpenCL::OpenCL Eigen3::Eigen tomlplusplus::to
   nlohmann_json::nlohmann_json clFFT ${HDF5_C_LIBRARIES} PkgConfig::FFTW3
   ${FFTW3F_THREADS_LIB} ${FFTW3_THREADS_LIB} Threads::Threads)
 
+# MPI campaigns (mpirun -n P semta campaign ...) when OpenMPI is installed; optional.
+find_package(MPI COMPONENTS C QUIET)
+if(MPI_C_FOUND)
+  target_link_libraries(semta PUBLIC MPI::MPI_C)
+  target_compile_definitions(semta PRIVATE SEMTA_HAVE_MPI=1)
+endif()
+
 file(GLOB SEMTA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/cli/*.cpp)
 add_executable(semta_cli ${SEMTA_CLI_SOURCES})
 set_target_properties(semta_cli PROPERTIES OUTPUT_NAME semta)

@@ -38,6 +38,24 @@ void Commands::register_all(CLI::App& app) {
   plot->add_option("--only", plot_only_, "figure names (viewRDCube, viewTrackingSingle, ...)");
   plot->add_option("--format", plot_formats_, "png, svg or pdf (default: the run's save_format)");
   plot->callback([this] { selected_ = [this] { return run_plot(plot_run_dir_, plot_only_, plot_formats_); }; });
+
+  auto* campaign = app.add_subcommand("campaign", "Monte Carlo trials over sweep x fidelity points (campaign directory)");
+  campaign->add_option("campaign", campaign_.campaign_file, "campaign file (TOML; scenarios/campaigns/README.md)");
+  campaign->add_option("--out", campaign_.out, "campaign directory (default: results/<campaign name>)");
+  campaign->add_option("--jobs", campaign_.jobs, "trials at once, each worker its own device session")
+      ->capture_default_str();
+  campaign->add_option("--pocl-threads", campaign_.pocl_threads,
+                       "POCL_MAX_PTHREAD_COUNT of each worker (0: PoCL's own choice)");
+  campaign->add_option("--shard", campaign_.shard, "run the K-th of N deterministic slices: K/N");
+  campaign->add_option("--resume", campaign_.resume, "continue the campaign in DIR: run only the missing trials");
+  campaign->callback([this, campaign] {
+    if (campaign->got_subcommand("merge")) return;
+    selected_ = [this] { return run_campaign(campaign_); };
+  });
+  auto* merge = campaign->add_subcommand("merge", "join shard directories into one campaign directory");
+  merge->add_option("out", merge_out_, "the merged campaign directory (new)")->required();
+  merge->add_option("dirs", merge_dirs_, "shard directories")->required();
+  merge->callback([this] { selected_ = [this] { return run_campaign_merge(merge_out_, merge_dirs_); }; });
 }
 
 }  // namespace semta::cli

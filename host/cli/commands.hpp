@@ -12,6 +12,15 @@ struct SceneOptions {
   std::vector<std::string> overrides;
 };
 
+struct CampaignCliOptions {
+  std::string campaign_file;
+  std::string out;
+  int jobs = 1;
+  int pocl_threads = 0;
+  std::string shard;
+  std::string resume;
+};
+
 class Commands {
  public:
   void register_all(CLI::App& app);
@@ -31,6 +40,9 @@ class Commands {
   std::string plot_run_dir_;
   std::vector<std::string> plot_only_;
   std::vector<std::string> plot_formats_;
+  CampaignCliOptions campaign_;
+  std::string merge_out_;
+  std::vector<std::string> merge_dirs_;
 };
 
 int run_devices();
@@ -38,6 +50,8 @@ int run_plan(const SceneOptions& opts);
 int run_scene(const SceneOptions& opts, bool schema_defaults);
 int run_run(const SceneOptions& opts, const std::string& out_dir, const std::string& device, const std::string& fft,
             const std::string& post_url, std::int64_t seed);
+int run_campaign(const CampaignCliOptions& options);
+int run_campaign_merge(const std::string& out, const std::vector<std::string>& dirs);
 int run_plot(const std::string& run_dir, const std::vector<std::string>& only, const std::vector<std::string>& formats);
 
 }  // namespace semta::cli

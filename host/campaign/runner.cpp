@@ -1,0 +1,221 @@
+#include "campaign/runner.hpp"
+
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+
+#include "campaign/trial_fields.hpp"
+#include "cl/context.hpp"
+#include "cl/device.hpp"
+#include "cl/fft/fastest_backend.hpp"
+#include "core/errors.hpp"
+#include "core/timing.hpp"
+#include "dsp/range_doppler_processor.hpp"
+#include "engine/plan.hpp"
+#include "engine/session.hpp"
+#include "sim/radar_parameters.hpp"
+
+namespace semta::campaign {
+namespace {
+
+std::string measure_fft(const Campaign& c, const scenario::Scene& scene) {
+  cl::ClContext ctx(cl::select_device(c.device));
+  const auto plan = engine::make_plan(scene);
+  const auto precision = plan.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single;
+  const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(sim::derive_radar(scene), precision);
+  return std::string(cl::fft::backend_name(cl::fft::select_fastest_backend(ctx, layouts).backend));
+}
+
+// The trials of `tasks` in order, on one session; `notify` after each record.
+long long run_serial(const Campaign& c, const std::vector<Point>& points, const TrialStore& store,
+                     const std::vector<long long>& tasks, const std::atomic<bool>* interrupted,
+                     const std::function<void(long long)>& notify) {
+  engine::Session session(c.device, c.fft == "auto" ? std::nullopt : std::optional<std::string>(c.fft));
+  engine::RunOptions run_options;
+  run_options.device = c.device;
+  run_options.interrupted = interrupted;
+  long long left = static_cast<long long>(tasks.size());
+  for (const long long task : tasks) {
+    if (interrupted && interrupted->load()) break;
+    const auto& point = points[static_cast<std::size_t>(task / c.trials)];
+    const int trial = static_cast<int>(task % c.trials);
+    const auto report = session.run(trial_scene(c, point, trial), run_options);
+    if (interrupted && interrupted->load()) break;  // the trial stopped early: not a result
+    store.write(task, trial_fields(c, point, trial, report));
+    --left;
+    notify(task);
+  }
+  return left;
+}
+
+// One finished task on the progress pipe (8 bytes: below PIPE_BUF, so workers' writes never interleave).
+void write_task(int fd, long long task) {
+  while (::write(fd, &task, sizeof task) < 0 && errno == EINTR) {
+  }
+}
+
+}  // namespace
+
+Shard parse_shard(const std::string& text) {
+  Shard s;
+  const auto slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t a = 0, b = 0;
+    s.index = std::stoi(text.substr(0, slash), &a);
+    s.count = std::stoi(text.substr(slash + 1), &b);
+    if (a != slash || b != text.size() - slash - 1) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw InputError("--shard " + text + ": expected K/N with 1 <= K <= N, e.g. 2/4");
+  }
+  if (s.count < 1 || s.index < 1 || s.index > s.count)
+    throw InputError("--shard " + text + ": expected K/N with 1 <= K <= N, e.g. 2/4");
+  return s;
+}
+
+std::vector<long long> shard_tasks(long long tasks, const Shard& shard) {
+  std::vector<long long> out;
+  for (long long t = shard.index - 1; t < tasks; t += shard.count) out.push_back(t);
+  return out;
+}
+
+std::string resolve_fft(const Campaign& c, const scenario::Scene& point0, bool in_process) {
+  if (c.fft != "auto") return c.fft;
+  if (in_process) return measure_fft(c, point0);
+  int fds[2];
+  if (::pipe(fds) != 0) throw IoError(std::string("pipe: ") + std::strerror(errno));
+  const pid_t pid = ::fork();
+  if (pid < 0) throw IoError(std::string("fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    ::close(fds[0]);
+    int rc = 1;
+    try {
+      const auto name = measure_fft(c, point0);
+      rc = ::write(fds[1], name.data(), name.size()) == static_cast<ssize_t>(name.size()) ? 0 : 1;
+    } catch (const std::exception& e) {
+      std::cerr << "semta: " << e.what() << "\n";
+    }
+    ::_exit(rc);
+  }
+  ::close(fds[1]);
+  std::string name;
+  char buf[64];
+  ssize_t n;
+  while ((n = ::read(fds[0], buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR))
+    if (n > 0) name.append(buf, static_cast<std::size_t>(n));
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || name.empty())
+    throw DeviceUnavailable("campaign " + c.name + ": choosing the FFT backend failed (set campaign.fft)");
+  return name;
+}
+
+long long run_campaign_tasks(const Campaign& c, const std::vector<Point>& points, const TrialStore& store,
+                             const RunnerOptions& options) {
+  const auto owned = shard_tasks(task_count(c, points.size()), options.shard);
+  const auto done = store.done();
+  std::vector<long long> todo;
+  for (const long long t : owned)
+    if (!done.count(t)) todo.push_back(t);
+  RunProgress progress;
+  progress.total = static_cast<long long>(owned.size());
+  progress.done = progress.total - static_cast<long long>(todo.size());
+  Stopwatch watch;
+  auto tick = [&](long long task) {
+    progress.task = task;
+    ++progress.done;
+    ++progress.ran;
+    progress.elapsed_s = watch.seconds();
+    if (options.progress) options.progress(progress);
+  };
+  if (todo.empty()) return 0;
+
+  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(todo.size())));
+  if (jobs == 1) {
+    if (options.pocl_threads > 0) ::setenv("POCL_MAX_PTHREAD_COUNT", std::to_string(options.pocl_threads).c_str(), 1);
+    return run_serial(c, points, store, todo, options.interrupted, tick);
+  }
+
+  // J workers, each its own process and device session; each finished trial
+  // is one byte on the pipe, for the progress line.
+  int fds[2];
+  if (::pipe(fds) != 0) throw IoError(std::string("pipe: ") + std::strerror(errno));
+  const pid_t parent = ::getpid();
+  std::vector<pid_t> workers;
+  for (int j = 0; j < jobs; ++j) {
+    std::vector<long long> mine;
+    for (std::size_t k = static_cast<std::size_t>(j); k < todo.size(); k += static_cast<std::size_t>(jobs))
+      mine.push_back(todo[k]);
+    std::cout.flush();
+    std::cerr.flush();
+    const pid_t pid = ::fork();
+    if (pid < 0) throw IoError(std::string("fork: ") + std::strerror(errno));
+    if (pid == 0) {
+      ::close(fds[0]);
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // a killed campaign takes its workers with it
+      if (::getppid() != parent) ::_exit(1);
+      if (options.pocl_threads > 0)
+        ::setenv("POCL_MAX_PTHREAD_COUNT", std::to_string(options.pocl_threads).c_str(), 1);
+      int rc = 0;
+      try {
+        const auto left = run_serial(c, points, store, mine, options.interrupted, [&](long long t) { write_task(fds[1], t); });
+        rc = left == 0 ? 0 : 130;
+      } catch (const Error& e) {
+        std::cerr << "semta: " << e.what() << "\n";
+        rc = e.exit_code();
+      } catch (const std::exception& e) {
+        std::cerr << "semta: internal error: " << e.what() << "\n";
+        rc = 1;
+      }
+      std::cout.flush();
+      std::cerr.flush();
+      ::_exit(rc);
+    }
+    workers.push_back(pid);
+  }
+  ::close(fds[1]);
+  long long task = 0;
+  std::size_t got = 0;
+  bool forwarded = false;
+  while (true) {
+    const auto n = ::read(fds[0], reinterpret_cast<char*>(&task) + got, sizeof task - got);
+    if (n < 0 && errno == EINTR) {
+      if (options.interrupted && options.interrupted->load() && !forwarded) {
+        for (const pid_t pid : workers) ::kill(pid, SIGTERM);  // each stops after its current frame
+        forwarded = true;
+      }
+      continue;
+    }
+    if (n <= 0) break;  // every worker has closed its end
+    got += static_cast<std::size_t>(n);
+    if (got == sizeof task) {
+      tick(task);
+      got = 0;
+    }
+  }
+  ::close(fds[0]);
+  int worst = 0;
+  for (const pid_t pid : workers) {
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+    if (rc != 0 && rc != 130) worst = std::max(worst, rc);
+  }
+  const auto recorded = store.done();
+  long long left = 0;
+  for (const long long t : owned) left += recorded.count(t) ? 0 : 1;
+  if (worst == 2) throw InputError("campaign " + c.name + ": a worker stopped on bad input (see above)");
+  if (worst != 0) throw Error("campaign " + c.name + ": a worker failed (see above); --resume runs what is missing");
+  return left;
+}
+
+}  // namespace semta::campaign

@@ -1,0 +1,149 @@
+#include "campaign/trial_fields.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <map>
+
+namespace semta::campaign {
+namespace {
+
+std::string column_word(std::string s) {
+  if (const auto cut = s.find(" (host)"); cut != std::string::npos) s.erase(cut);
+  for (auto& ch : s)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return s;
+}
+
+class Row {
+ public:
+  explicit Row(Fields& f) : f_(f) {}
+  void num(const std::string& name, double v) { f_.push_back({name, std::isfinite(v) ? format_number(v) : ""}); }
+  void count(const std::string& name, long long v) { f_.push_back({name, std::to_string(v)}); }
+  void text(const std::string& name, const std::string& v) { f_.push_back({name, v}); }
+  void none(const std::string& name) { f_.push_back({name, ""}); }
+
+  void errors(const std::string& prefix, const metrics::ErrorSummary& e) {
+    count(prefix + "_samples", e.samples);
+    if (e.samples == 0) {
+      for (const char* q : {"_rmse_position_m", "_rmse_range_m", "_rmse_velocity_mps", "_rmse_angle_deg"})
+        none(prefix + q);
+      return;
+    }
+    num(prefix + "_rmse_position_m", e.rmse_position_m);
+    num(prefix + "_rmse_range_m", e.rmse_range_m);
+    num(prefix + "_rmse_velocity_mps", e.rmse_radial_velocity_mps);
+    num(prefix + "_rmse_angle_deg", e.rmse_angle_deg);
+  }
+
+ private:
+  Fields& f_;
+};
+
+// RMSEs pooled over units: sqrt(sum n_u rmse_u^2 / sum n_u), the RMSE of all samples together.
+metrics::ErrorSummary pooled(const std::vector<metrics::UnitErrors>& errors,
+                             metrics::ErrorSummary metrics::UnitErrors::*member) {
+  metrics::ErrorSummary out;
+  double r = 0, v = 0, a = 0, p = 0;
+  for (const auto& u : errors) {
+    const auto& e = u.*member;
+    out.samples += e.samples;
+    r += e.samples * e.rmse_range_m * e.rmse_range_m;
+    v += e.samples * e.rmse_radial_velocity_mps * e.rmse_radial_velocity_mps;
+    a += e.samples * e.rmse_angle_deg * e.rmse_angle_deg;
+    p += e.samples * e.rmse_position_m * e.rmse_position_m;
+  }
+  if (out.samples > 0) {
+    out.rmse_range_m = std::sqrt(r / out.samples);
+    out.rmse_radial_velocity_mps = std::sqrt(v / out.samples);
+    out.rmse_angle_deg = std::sqrt(a / out.samples);
+    out.rmse_position_m = std::sqrt(p / out.samples);
+  }
+  return out;
+}
+
+void detection_figures(Row& row, const std::string& prefix, int frames, int with_track, int high_snr,
+                       int high_snr_detected, int false_meas, double first_track_s, bool has_first) {
+  row.num(prefix + "continuity", frames > 0 ? static_cast<double>(with_track) / frames : NAN);
+  row.num(prefix + "detection_rate_high_snr", high_snr > 0 ? static_cast<double>(high_snr_detected) / high_snr : NAN);
+  row.num(prefix + "false_per_100_frames", frames > 0 ? 100.0 * false_meas / frames : NAN);
+  if (has_first) row.num(prefix + "first_track_sim_s", first_track_s);
+  else row.none(prefix + "first_track_sim_s");
+}
+
+}  // namespace
+
+std::string format_number(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::vector<std::string> id_columns(const Campaign& c) {
+  std::vector<std::string> cols = {"point", "fidelity"};
+  for (const auto& a : c.sweep) cols.push_back(a.key);
+  cols.push_back("trial");
+  cols.push_back("seed");
+  return cols;
+}
+
+Fields trial_fields(const Campaign& c, const Point& p, int trial, const engine::RunReport& report) {
+  Fields f;
+  Row row(f);
+  const auto& res = report.result;
+  row.count("point", p.index);
+  row.text("fidelity", p.fidelity);
+  for (std::size_t a = 0; a < c.sweep.size(); ++a) {
+    auto v = p.sweep_values[a];
+    if (v.size() >= 2 && v.front() == '"') v = v.substr(1, v.size() - 2);  // CSV carries the bare string
+    row.text(c.sweep[a].key, v);
+  }
+  row.count("trial", trial);
+  row.count("seed", c.seed);
+
+  // Measured times.
+  row.num("wall_s", res.wall_s);
+  row.num("time_setup_s", res.setup_s);
+  std::map<std::string, double> stages;
+  for (const auto& u : res.units) {
+    for (const auto& [k, v] : u.host_seconds.all()) stages["time_host_" + column_word(k) + "_s"] += v;
+    for (const auto& [k, v] : u.device_seconds) stages["time_device_" + column_word(k) + "_s"] += v;
+  }
+  for (const auto& [k, v] : stages) row.num(k, v);
+
+  // Pooled over units.
+  row.count("units", static_cast<long long>(res.units.size()));
+  row.errors("track", pooled(report.errors, &metrics::UnitErrors::track));
+  row.errors("track_smoothed", pooled(report.errors, &metrics::UnitErrors::track_smoothed));
+  row.errors("meas", pooled(report.errors, &metrics::UnitErrors::measurement));
+  int frames = 0, with_track = 0, high = 0, high_det = 0, false_meas = 0;
+  bool has_first = false;
+  double first = 0;
+  for (const auto& e : report.errors) {
+    frames += e.frames;
+    with_track += e.frames_with_track_on_target;
+    high += e.frames_high_snr;
+    high_det += e.frames_high_snr_detected;
+    false_meas += e.false_measurements;
+    if (e.first_track_on_target_s && (!has_first || *e.first_track_on_target_s < first)) {
+      first = *e.first_track_on_target_s;
+      has_first = true;
+    }
+  }
+  detection_figures(row, "", frames, with_track, high, high_det, false_meas, first, has_first);
+
+  // Per unit.
+  for (std::size_t i = 0; i < report.errors.size(); ++i) {
+    const auto& e = report.errors[i];
+    const std::string u = "u" + std::to_string(e.unit) + "_";
+    row.errors(u + "track", e.track);
+    row.errors(u + "track_smoothed", e.track_smoothed);
+    row.errors(u + "meas", e.measurement);
+    detection_figures(row, u, e.frames, e.frames_with_track_on_target, e.frames_high_snr, e.frames_high_snr_detected,
+                      e.false_measurements, e.first_track_on_target_s.value_or(0), e.first_track_on_target_s.has_value());
+    row.count(u + "measurements", static_cast<long long>(res.units[i].measurements.size()));
+    row.count(u + "frames_skipped", res.units[i].frames_skipped);
+  }
+  return f;
+}
+
+}  // namespace semta::campaign

@@ -1,0 +1,43 @@
+#pragma once
+// One row of trials.csv: the fields of a finished trial, by column name.
+//
+// Column families (the names are the contract; scripts/plot.py reads them):
+//   point, fidelity, <sweep key>..., trial, seed     which trial
+//   wall_s, time_setup_s, time_<stage>_s              measured times: only these names start with
+//                                                     wall_ or time_, and only these differ between
+//                                                     two runs of the same campaign
+//   track_*, meas_*, continuity, ...                  pooled over the units
+//   u<N>_track_*, u<N>_meas_*, u<N>_continuity, ...   per unit N
+//   multi_*                                           the multistatic result, when RunReport carries it
+// An empty field is a quantity that does not exist for the trial (an RMSE
+// with no samples, no first track). New quantities are new names: the
+// runner and the merge take the union of the names they find, so adding a
+// family here changes nothing else.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "campaign/campaign_file.hpp"
+#include "engine/run.hpp"
+
+namespace semta::campaign {
+
+struct Field {
+  std::string name;
+  std::string value;  // CSV text; empty: not defined for this trial
+};
+using Fields = std::vector<Field>;
+
+Fields trial_fields(const Campaign& c, const Point& p, int trial, const engine::RunReport& report);
+
+// The identifying columns, in order (point, fidelity, sweep keys, trial, seed).
+std::vector<std::string> id_columns(const Campaign& c);
+
+// Measured-time columns (wall_*, time_*): the only ones that vary between runs.
+inline bool is_measured_time(const std::string& column) {
+  return column.rfind("wall_", 0) == 0 || column.rfind("time_", 0) == 0;
+}
+
+std::string format_number(double v);
+
+}  // namespace semta::campaign

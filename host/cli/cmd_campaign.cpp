@@ -1,0 +1,259 @@
+// semta campaign CAMPAIGN.toml: Monte Carlo trials over sweep x fidelity
+// points into a campaign directory (DESIGN.md), resumable, sliced by --shard
+// or MPI ranks; semta campaign merge OUT DIR...: shard outputs -> one campaign.
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "campaign/campaign_file.hpp"
+#include "campaign/mpi_ranks.hpp"
+#include "campaign/runner.hpp"
+#include "campaign/summary.hpp"
+#include "campaign/trial_store.hpp"
+#include "cli/alert.hpp"
+#include "cli/commands.hpp"
+#include "core/errors.hpp"
+#include "scenario/loader.hpp"
+
+namespace semta::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace semta::campaign;
+
+// Set by SIGINT/SIGTERM (a handler can only reach a global); the trial loop polls it.
+std::atomic<bool> g_campaign_interrupted{false};
+extern "C" void on_campaign_signal(int) { g_campaign_interrupted.store(true); }
+
+class CampaignSignals {
+ public:
+  CampaignSignals() {
+    struct sigaction sa {};
+    sa.sa_handler = on_campaign_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~CampaignSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw InputError(p.string() + ": cannot read");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Points and trials done, trials per second and ETA, redrawn in place on a terminal.
+class CampaignProgress {
+ public:
+  CampaignProgress(const Campaign& c, std::size_t points, const TrialStore& store, bool terminal)
+      : trials_(c.trials), remaining_(points, c.trials), terminal_(terminal) {
+    for (const long long t : store.done())
+      if (static_cast<std::size_t>(t / c.trials) < points) --remaining_[static_cast<std::size_t>(t / c.trials)];
+  }
+  void update(const RunProgress& p) {
+    if (p.task >= 0) --remaining_[static_cast<std::size_t>(p.task / trials_)];
+    if (!terminal_) return;
+    std::size_t points_done = 0;
+    for (const int r : remaining_) points_done += r <= 0;
+    const double rate = p.elapsed_s > 0 ? p.ran / p.elapsed_s : 0;
+    const double eta = rate > 0 ? (p.total - p.done) / rate : 0;
+    std::fprintf(stderr, "\rcampaign: points %zu/%zu  trials %lld/%lld  %.2f trials/s  ETA %.0f s   ", points_done,
+                 remaining_.size(), p.done, p.total, rate, eta);
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+  void finish() {
+    if (drawn_) std::fprintf(stderr, "\n");
+    drawn_ = false;
+  }
+
+ private:
+  int trials_;
+  std::vector<int> remaining_;
+  bool terminal_, drawn_ = false;
+};
+
+std::string fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "-";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << v;
+  return os.str();
+}
+
+// Per point: run time per trial and the pooled track RMSE with its CI, from summary.json.
+std::string summary_text(const fs::path& dir) {
+  const auto j = nlohmann::json::parse(read_text(dir / "summary.json"));
+  std::ostringstream os;
+  os << "point  fidelity          sweep                      trials  wall/trial (median)  track RMSE position (95% CI)\n";
+  for (const auto& p : j["points"]) {
+    std::string sweep;
+    for (const auto& [k, v] : p["sweep"].items()) sweep += (sweep.empty() ? "" : " ") + k + "=" + v.dump();
+    const auto& m = p["metrics"];
+    std::string rmse = "-";
+    if (m.contains("track_rmse_position_m")) {
+      const auto& r = m["track_rmse_position_m"];
+      rmse = fixed(r["mean"].get<double>(), 2) + " +- " +
+             (r["ci95"].is_null() ? std::string("-") : fixed(r["ci95"].get<double>(), 2)) + " m";
+    }
+    const auto& w = p["run_time"]["wall_s"]["median"];
+    os << std::setw(5) << p["point"].get<int>() << "  " << std::left << std::setw(16)
+       << p["fidelity"].get<std::string>() << "  " << std::setw(25) << (sweep.empty() ? "-" : sweep) << std::right
+       << std::setw(8) << p["trials"].get<long long>() << std::setw(19)
+       << (w.is_null() ? std::string("-") : fixed(w.get<double>(), 3) + " s") << "  " << rmse << "\n";
+  }
+  return os.str();
+}
+
+void alert_once(const Campaign& c, const fs::path& dir, const std::string& summary) {
+  const auto base = c.scene == "default" ? scenario::load_default_scene(c.overrides)
+                                         : scenario::load_scene_file(c.scene, c.overrides);
+  if (!base.simulation.send_alert) return;
+  send_alert({base.simulation.alert_address, "semta campaign finished: " + c.name + " -> " + dir.string(), summary,
+              base.simulation.attach_zip ? dir : fs::path()},
+             std::cerr);
+}
+
+}  // namespace
+
+int run_campaign(const CampaignCliOptions& o) {
+  const MpiRanks& mpi = MpiRanks::instance();
+  fs::path file = o.campaign_file;
+  if (file.empty() && o.resume.empty()) throw InputError("semta campaign: expected CAMPAIGN.toml (or --resume DIR)");
+  if (file.empty()) file = fs::path(o.resume) / "campaign.toml";
+  if (!o.resume.empty() && !o.out.empty() && fs::path(o.out) != fs::path(o.resume))
+    throw InputError("--out and --resume name different folders (--resume DIR continues DIR)");
+  if (o.jobs < 1) throw InputError("--jobs " + std::to_string(o.jobs) + ": expected 1 or more");
+  Shard shard = o.shard.empty() ? Shard{} : parse_shard(o.shard);
+  int jobs = o.jobs;
+  if (mpi.size() > 1) {
+    if (!o.shard.empty()) throw InputError("--shard and mpirun both slice the campaign: use one of them");
+    shard = Shard{mpi.rank() + 1, mpi.size()};
+    jobs = 1;  // ranks are the parallelism; OpenMPI does not survive fork
+  }
+
+  Campaign c = load_campaign_file(file);
+  const auto points = campaign_points(c);
+  const auto scenes = validate_points(c, points);  // a bad point fails here, before any trial
+  const fs::path dir = !o.resume.empty() ? fs::path(o.resume) : !o.out.empty() ? fs::path(o.out) : fs::path("results") / c.name;
+  const TrialStore store(dir);
+
+  if (!o.resume.empty()) {
+    if (!fs::exists(dir / "campaign.toml"))
+      throw InputError(dir.string() + ": no campaign.toml (expected a campaign directory to resume)");
+    const auto stored_text = read_text(dir / "campaign.toml");
+    const auto stored = parse_campaign(stored_text, (dir / "campaign.toml").string(), dir);
+    if (c.fft == "auto") c.fft = stored.fft;  // the backend chosen when the campaign started
+    if (write_campaign_toml(c) != stored_text)
+      throw InputError(file.string() + ": not the campaign in " + (dir / "campaign.toml").string() +
+                       " (resume with the same campaign file, or without one)");
+    if (mpi.rank() == 0) {
+      store.create();
+      store.remove_temporaries();
+    }
+  } else if (mpi.rank() == 0) {
+    if (fs::exists(dir / "campaign.toml"))
+      throw InputError(dir.string() + ": already holds a campaign (--resume " + dir.string() +
+                       " continues it; or choose another --out)");
+    c.fft = resolve_fft(c, scenes.front(), mpi.size() > 1);
+    store.create();
+    write_file_durable(dir / "campaign.toml", write_campaign_toml(c));
+  }
+  c.fft = mpi.broadcast(c.fft);
+  mpi.barrier();
+
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  if (mpi.rank() == 0)
+    std::cerr << "semta campaign: " << c.name << ": " << points.size() << " point(s) x " << c.trials
+              << " trial(s) -> " << dir.string() << "\n  replay one trial: " << replay_command(c, points.front(), 0)
+              << "\n";
+  CampaignSignals signals;
+  g_campaign_interrupted.store(false);
+  CampaignProgress progress(c, points.size(), store, terminal && mpi.rank() == 0);
+  RunnerOptions ro;
+  ro.jobs = jobs;
+  ro.pocl_threads = o.pocl_threads;
+  ro.shard = shard;
+  ro.interrupted = &g_campaign_interrupted;
+  ro.progress = [&](const RunProgress& p) { progress.update(p); };
+  const long long missing = run_campaign_tasks(c, points, store, ro);
+  progress.finish();
+  if (missing > 0 || g_campaign_interrupted.load()) {
+    std::cerr << "semta: interrupted; every finished trial is recorded in " << store.dir().string()
+              << ". Continue with: semta campaign --resume " << dir.string() << "\n";
+    return 130;
+  }
+  mpi.barrier();
+  if (mpi.rank() != 0) return 0;
+
+  // A shard's tables hold its own tasks; an unsharded run (or rank 0 of an MPI run) all of them.
+  const auto tasks = shard_tasks(task_count(c, points.size()), mpi.size() > 1 ? Shard{} : shard);
+  for (const long long t : tasks)
+    if (!fs::exists(store.path(t))) throw IoError(store.path(t).string() + ": missing after the run (rerun with --resume)");
+  write_tables(dir, c, points, store, tasks);
+  const auto summary = summary_text(dir);
+  std::cout << "semta campaign: " << c.name << " -> " << dir.string()
+            << (shard.count > 1 && mpi.size() == 1 ? " (shard " + o.shard + "; semta campaign merge joins the shards)" : "")
+            << "\n"
+            << summary;
+  alert_once(c, dir, summary);
+  return 0;
+}
+
+int run_campaign_merge(const std::string& out, const std::vector<std::string>& dirs) {
+  if (dirs.empty()) throw InputError("semta campaign merge: expected OUT and at least one shard directory");
+  const fs::path out_dir(out);
+  if (fs::exists(out_dir / "campaign.toml")) throw InputError(out + ": already holds a campaign (choose a new OUT)");
+  std::string text;
+  for (const auto& d : dirs) {
+    const fs::path p = fs::path(d) / "campaign.toml";
+    if (!fs::exists(p)) throw InputError(d + ": no campaign.toml (expected a campaign or shard directory)");
+    const auto t = read_text(p);
+    if (text.empty()) text = t;
+    else if (t != text) throw InputError(d + ": a different campaign from " + dirs.front() + " (campaign.toml differs)");
+  }
+  const Campaign c = parse_campaign(text, (fs::path(dirs.front()) / "campaign.toml").string(), dirs.front());
+  const auto points = campaign_points(c);
+  const long long total = task_count(c, points.size());
+  const TrialStore merged(out_dir);
+  merged.create();
+  std::vector<std::string> from(static_cast<std::size_t>(total));
+  for (const auto& d : dirs) {
+    const TrialStore shard(d);
+    for (const long long t : shard.done()) {
+      if (t >= total) throw InputError(shard.path(t).string() + ": task outside the campaign");
+      auto& owner = from[static_cast<std::size_t>(t)];
+      if (!owner.empty()) throw InputError("task " + std::to_string(t) + " is in both " + owner + " and " + d);
+      owner = d;
+      write_file_durable(merged.path(t), read_text(shard.path(t)));
+    }
+  }
+  long long missing = 0;
+  for (const auto& f : from) missing += f.empty();
+  if (missing > 0)
+    throw InputError("semta campaign merge: " + std::to_string(missing) + " of " + std::to_string(total) +
+                     " trials are in none of the directories (a shard is missing or unfinished: --resume it)");
+  write_file_durable(out_dir / "campaign.toml", text);
+  write_tables(out_dir, c, points, merged, shard_tasks(total, Shard{}));
+  std::cout << "semta campaign merge: " << dirs.size() << " directories -> " << out << "\n" << summary_text(out_dir);
+  return 0;
+}
+
+}  // namespace semta::cli
