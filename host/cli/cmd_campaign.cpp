@@ -155,7 +155,9 @@ int run_campaign(const CampaignCliOptions& o) {
   const fs::path dir = !o.resume.empty() ? fs::path(o.resume) : !o.out.empty() ? fs::path(o.out) : fs::path("results") / c.name;
   const TrialStore store(dir);
 
-  if (!o.resume.empty()) {
+  // A campaign killed before it wrote campaign.toml has nothing to resume: with the file given, it starts anew.
+  const bool resuming = !o.resume.empty() && (fs::exists(dir / "campaign.toml") || o.campaign_file.empty());
+  if (resuming) {
     if (!fs::exists(dir / "campaign.toml"))
       throw InputError(dir.string() + ": no campaign.toml (expected a campaign directory to resume)");
     const auto stored_text = read_text(dir / "campaign.toml");
