@@ -1350,6 +1350,9 @@ def parse_args(argv):
 
 
 def main(argv):
+    if argv and not argv[0].startswith("-") and (Path(argv[0]) / "summary.json").is_file() \
+            and not (Path(argv[0]) / "scenario.toml").is_file():
+        return campaign_main(argv)  # a campaign directory (semta campaign)
     try:
         args = parse_args(argv)
         run_dir = Path(args.run_dir)
@@ -1399,6 +1402,152 @@ def main(argv):
             print(f"{name}: wrote " + ", ".join(str(p.relative_to(run_dir)) for p in written), flush=True)
     finally:
         run.close()
+    return status
+
+
+# ---------------------------------------------------------------- campaigns
+# The figures of a campaign directory (host/campaign/summary.hpp writes
+# summary.json): error against run time per point (log time, CI bars, the
+# Pareto front marked) and every error against every sweep axis.
+
+CAMPAIGN_ERRORS = [
+    ("track_rmse_position_m", "track RMSE, position [m]"),
+    ("track_rmse_range_m", "track RMSE, range [m]"),
+    ("meas_rmse_range_m", "measurement RMSE, range [m]"),
+    ("meas_rmse_angle_deg", "measurement RMSE, angle [deg]"),
+    ("detection_rate_high_snr", "detection rate, truth SNR > 15 dB"),
+    ("continuity", "track continuity"),
+    ("multi_track_rmse_position_m", "multistatic track RMSE, position [m]"),
+]
+
+
+def campaign_points(summary):
+    return [p for p in summary["points"] if p.get("run_time", {}).get("wall_s", {}).get("median") is not None]
+
+
+def point_label(p):
+    sweep = ", ".join(f"{k.split('.')[-1]}={v}" for k, v in p["sweep"].items())
+    return p["fidelity"] + (f" ({sweep})" if sweep else "")
+
+
+def metric(p, name):
+    m = p["metrics"].get(name)
+    if not m or m.get("mean") is None:
+        return None, None
+    return m["mean"], m.get("ci95") or 0.0
+
+
+def pareto(points):
+    """Indices of the points no other point beats in both run time and error (lower is better)."""
+    order = sorted(range(len(points)), key=lambda i: (points[i][0], points[i][1]))
+    front, best = [], math.inf
+    for i in order:
+        if points[i][1] < best:
+            front.append(i)
+            best = points[i][1]
+    return front
+
+
+def campaign_error_vs_runtime(summary):
+    pts = campaign_points(summary)
+    errors = [(n, l) for n, l in CAMPAIGN_ERRORS[:4] + CAMPAIGN_ERRORS[6:] if any(metric(p, n)[0] is not None for p in pts)]
+    if not pts or not errors:
+        raise LeftOut("no point has a run time and an error")
+    fig, axes = plt.subplots(1, len(errors), figsize=(4.6 * len(errors), 4.2), squeeze=False)
+    for ax, (name, label) in zip(axes[0], errors):
+        xy = []
+        for k, p in enumerate(pts):
+            mean, ci = metric(p, name)
+            if mean is None:
+                continue
+            rt = p["run_time"]["wall_s"]
+            x, lo, hi = rt["median"], rt["q25"], rt["q75"]
+            ax.errorbar([x], [mean], yerr=[[ci], [ci]], xerr=[[max(x - lo, 0)], [max(hi - x, 0)]], fmt="o",
+                        capsize=3, color=f"C{k % 10}", label=point_label(p))
+            xy.append((x, mean))
+        front = pareto(xy)
+        if len(front) > 1:
+            fx, fy = zip(*sorted(xy[i] for i in front))
+            ax.plot(fx, fy, "--", color="0.4", lw=1, zorder=0, label="Pareto front")
+        for i in front:
+            ax.plot([xy[i][0]], [xy[i][1]], "s", mfc="none", mec="black", ms=11, zorder=0)
+        ax.set_xscale("log")
+        ax.set_xlabel("run time per trial [s] (median, quartiles)")
+        ax.set_ylabel(label + " (mean, 95% CI)")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0][0].legend(fontsize=7, loc="best")
+    fig.suptitle(f"campaign {summary['campaign']}: error against run time, {summary['trials_per_point']} trials per point")
+    fig.tight_layout()
+    return fig
+
+
+def campaign_errors_vs_axis(summary, key):
+    pts = campaign_points(summary)
+    errors = [(n, l) for n, l in CAMPAIGN_ERRORS if any(metric(p, n)[0] is not None for p in pts)]
+    if not errors:
+        raise LeftOut("no point has an error")
+    fig, axes = plt.subplots(1, len(errors), figsize=(4.2 * len(errors), 4.0), squeeze=False)
+    groups = {}
+    for p in pts:
+        rest = tuple((k, v) for k, v in p["sweep"].items() if k != key)
+        groups.setdefault((p["fidelity"], rest), []).append(p)
+    for ax, (name, label) in zip(axes[0], errors):
+        for g, (gk, members) in enumerate(groups.items()):
+            rows = [(m["sweep"][key], *metric(m, name)) for m in members if metric(m, name)[0] is not None]
+            if not rows or not all(isinstance(r[0], (int, float)) for r in rows):
+                continue
+            rows.sort()
+            xs, ys, cs = zip(*rows)
+            text = gk[0] + "".join(f", {k.split('.')[-1]}={v}" for k, v in gk[1])
+            ax.errorbar(xs, ys, yerr=cs, marker="o", capsize=3, color=f"C{g % 10}", label=text)
+        ax.set_xlabel(key)
+        ax.set_ylabel(label + " (mean, 95% CI)")
+        ax.grid(True, alpha=0.3)
+    axes[0][0].legend(fontsize=7, loc="best")
+    fig.suptitle(f"campaign {summary['campaign']}: errors against {key}")
+    fig.tight_layout()
+    return fig
+
+
+def campaign_main(argv):
+    p = OneLineParser(prog="plot.py", description="Figures of a semta campaign directory.")
+    p.add_argument("campaign_dir")
+    p.add_argument("--only", action="append", default=[])
+    p.add_argument("--format", action="append", default=[], dest="formats")
+    try:
+        a = p.parse_args(argv)
+        for fmt in a.formats:
+            if fmt not in FORMATS:
+                raise UsageError(f"unknown format '{fmt}' for --format (valid: {', '.join(FORMATS)})")
+        cdir = Path(a.campaign_dir)
+        with open(cdir / "summary.json") as f:
+            summary = json.load(f)
+    except (UsageError, OSError, json.JSONDecodeError) as e:
+        print(f"plot.py: {e}", file=sys.stderr)
+        return 2
+    style()
+    keys = sorted({k for pt in summary["points"] for k in pt["sweep"]})
+    views = {"campaignErrorVsRunTime": lambda: campaign_error_vs_runtime(summary)}
+    for k in keys:
+        views["campaignErrorsVs_" + k.replace(".", "_")] = (lambda k=k: campaign_errors_vs_axis(summary, k))
+    figdir = cdir / "figures"
+    figdir.mkdir(exist_ok=True)
+    status = 0
+    for name, make in views.items():
+        if a.only and name not in a.only:
+            continue
+        try:
+            fig = make()
+        except LeftOut as e:
+            print(f"{name}: left out: {e}", flush=True)
+            continue
+        except Exception as e:
+            print(f"{name}: failed: {type(e).__name__}: {e}", file=sys.stderr, flush=True)
+            status = 1
+            continue
+        written = [save_atomic(fig, figdir, name, fmt) for fmt in (a.formats or ["png"])]
+        plt.close(fig)
+        print(f"{name}: wrote " + ", ".join(str(w.relative_to(cdir)) for w in written), flush=True)
     return status
 
 

@@ -76,7 +76,10 @@ class Reader {
 };
 
 // A TOML value as --set text: strings quoted, numbers and booleans as TOML writes them.
+std::string quote(const std::string& s);
+
 std::string value_text(const toml::node& n) {
+  if (n.is_string()) return quote(std::string(**n.as_string()));
   std::ostringstream os;
   n.visit([&](const auto& v) { os << v; });
   return os.str();

@@ -13,6 +13,12 @@ namespace semta::cli {
 int run_plot(const std::string& run_dir, const std::vector<std::string>& only, const std::vector<std::string>& formats) {
   const std::filesystem::path dir(run_dir);
   if (!std::filesystem::is_directory(dir)) throw InputError(run_dir + ": not a directory (expected a run directory)");
+  if (!std::filesystem::exists(dir / "scenario.toml") && std::filesystem::exists(dir / "summary.json")) {
+    // A campaign directory: error against run time and against each sweep axis.
+    const int status = make_figures(dir, only, formats.empty() ? std::vector<std::string>{"png"} : formats, std::cerr);
+    if (status == 0 || status == 2) return status;
+    throw IoError("semta plot: scripts/plot.py failed for the campaign " + run_dir + " (exit " + std::to_string(status) + ")");
+  }
   if (!std::filesystem::exists(dir / "scenario.toml"))
     throw InputError(run_dir + ": no scenario.toml (expected a run directory written by `semta run`)");
   const auto scene = scenario::load_scene_file(dir / "scenario.toml");
