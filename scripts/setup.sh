@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev librandom123-dev libtomlplusplus-dev libcli11-dev
   libhdf5-dev nlohmann-json3-dev libcpp-httplib-dev libsqlite3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin
   python3 python3-pip
 )
 
