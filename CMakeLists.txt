@@ -80,10 +80,12 @@ target_link_libraries(semta PUBLIC OpenCL::OpenCL Eigen3::Eigen tomlplusplus::to
   ${FFTW3F_THREADS_LIB} ${FFTW3_THREADS_LIB} Threads::Threads)
 
 # MPI campaigns (mpirun -n P semta campaign ...) when OpenMPI is installed; optional.
+# Only host/campaign/mpi_ranks.cpp sees MPI's headers and the define.
 find_package(MPI COMPONENTS C QUIET)
 if(MPI_C_FOUND)
-  target_link_libraries(semta PUBLIC MPI::MPI_C)
-  target_compile_definitions(semta PRIVATE SEMTA_HAVE_MPI=1)
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/host/campaign/mpi_ranks.cpp PROPERTIES
+    COMPILE_DEFINITIONS "SEMTA_HAVE_MPI=1;OMPI_SKIP_MPICXX=1;MPICH_SKIP_MPICXX=1" INCLUDE_DIRECTORIES "${MPI_C_INCLUDE_DIRS}")
+  target_link_libraries(semta PUBLIC ${MPI_C_LIBRARIES})
 endif()
 
 file(GLOB SEMTA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/cli/*.cpp)

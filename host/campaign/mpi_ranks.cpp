@@ -28,6 +28,14 @@ void finalize_mpi() {
 
 }  // namespace
 
+bool mpi_built() {
+#ifdef SEMTA_HAVE_MPI
+  return true;
+#else
+  return false;
+#endif
+}
+
 MpiRanks::MpiRanks() {
   const int launched = launcher_world_size();
 #ifdef SEMTA_HAVE_MPI

@@ -10,6 +10,9 @@
 
 namespace semta::campaign {
 
+// Whether this build has MPI.
+bool mpi_built();
+
 class MpiRanks {
  public:
   static const MpiRanks& instance();

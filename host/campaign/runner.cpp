@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
@@ -125,6 +126,14 @@ long long run_campaign_tasks(const Campaign& c, const std::vector<Point>& points
   std::vector<long long> todo;
   for (const long long t : owned)
     if (!done.count(t)) todo.push_back(t);
+  // Run trial-major (trial 0 of every point, then trial 1, ...) so that load
+  // from other processes falls on every point alike and a stopped campaign
+  // has every point's first trials; point-major when there are more points
+  // than a session keeps chains, so that each shape is built once.
+  if (points.size() <= engine::Session::kMaxChains)
+    std::stable_sort(todo.begin(), todo.end(), [&](long long a, long long b) {
+      return std::pair(a % c.trials, a / c.trials) < std::pair(b % c.trials, b / c.trials);
+    });
   RunProgress progress;
   progress.total = static_cast<long long>(owned.size());
   progress.done = progress.total - static_cast<long long>(todo.size());

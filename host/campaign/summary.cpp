@@ -51,7 +51,22 @@ struct PointStats {
   long long trials = 0;
   std::map<std::string, Moments> moments;
   std::map<std::string, std::vector<double>> spread;  // wall_s, time_setup_s
+  std::map<std::string, Moments> paired;              // this point minus its reference, trial by trial
+  std::map<std::string, std::vector<double>> by_trial;  // reference points only: value per trial (NaN: none)
 };
+
+// The quantities compared trial by trial against the reference point (the
+// first fidelity at the same sweep values): with common random numbers the
+// paired difference has far less spread than either point.
+const char* const kPaired[] = {"track_rmse_position_m", "track_rmse_range_m", "meas_rmse_range_m",
+                               "meas_rmse_angle_deg",   "continuity",         "detection_rate_high_snr",
+                               "multi_track_rmse_position_m"};
+
+bool is_paired(const std::string& c) {
+  for (const char* p : kPaired)
+    if (c == p) return true;
+  return false;
+}
 
 std::string num(double v) { return std::isfinite(v) ? format_number(v) : std::string(); }
 
@@ -108,6 +123,17 @@ void write_tables(const std::filesystem::path& dir, const Campaign& c, const std
       if (!v) continue;
       st.moments[f.name].add(*v);
       if (is_spread_column(f.name)) st.spread[f.name].push_back(*v);
+      if (!is_paired(f.name)) continue;
+      const std::size_t ref = point - point % c.fidelity.size();
+      const auto trial = static_cast<std::size_t>(task % c.trials);
+      if (ref == point) {
+        auto& v_ref = st.by_trial[f.name];
+        if (v_ref.size() <= trial) v_ref.resize(trial + 1, NAN);
+        v_ref[trial] = *v;
+      } else {
+        const auto& v_ref = stats[ref].by_trial[f.name];  // tasks ascend: the reference's trials came first
+        if (trial < v_ref.size() && std::isfinite(v_ref[trial])) st.paired[f.name].add(*v - v_ref[trial]);
+      }
     }
   }
 
@@ -141,6 +167,12 @@ void write_tables(const std::filesystem::path& dir, const Campaign& c, const std
   for (const auto& t : times) header.push_back(t + "_mean");
   for (const auto& m : metrics)
     for (const char* q : {"_n", "_mean", "_ci95"}) header.push_back(m + q);
+  std::vector<std::string> paired;
+  for (const auto& m : metrics)
+    if (is_paired(m)) paired.push_back(m);
+  if (c.fidelity.size() > 1)
+    for (const auto& m : paired)
+      for (const char* q : {"_paired_diff_n", "_paired_diff_mean", "_paired_diff_ci95"}) header.push_back(m + q);
 
   nlohmann::ordered_json json;
   json["campaign"] = c.name;
@@ -200,6 +232,25 @@ void write_tables(const std::filesystem::path& dir, const Campaign& c, const std
         jm["ci95"] = std::isfinite(mo.ci95()) ? nlohmann::ordered_json(mo.ci95()) : nlohmann::ordered_json();
         jm["sd"] = std::isfinite(mo.sd()) ? nlohmann::ordered_json(mo.sd()) : nlohmann::ordered_json();
         jp["metrics"][m] = jm;
+      }
+      if (c.fidelity.size() > 1) {
+        const std::size_t ref = p - p % c.fidelity.size();
+        for (const auto& m : paired) {
+          const auto it = st.paired.find(m);
+          if (ref == p || it == st.paired.end()) {
+            row.insert(row.end(), {ref == p ? "" : "0", "", ""});
+            continue;
+          }
+          const auto& mo = it->second;
+          row.push_back(std::to_string(mo.n));
+          row.push_back(num(mo.mean));
+          row.push_back(num(mo.ci95()));
+          if (jp["metrics"].contains(m)) {
+            nlohmann::ordered_json jd = {{"reference_point", ref}, {"n", mo.n}, {"mean", mo.mean}};
+            jd["ci95"] = std::isfinite(mo.ci95()) ? nlohmann::ordered_json(mo.ci95()) : nlohmann::ordered_json();
+            jp["metrics"][m]["paired_diff"] = jd;
+          }
+        }
       }
       out << csv_line(row) << "\n";
       json["points"].push_back(std::move(jp));

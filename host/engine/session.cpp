@@ -11,10 +11,6 @@
 namespace semta::engine {
 namespace {
 
-// Chains kept per session: a campaign has a handful of shapes (its fidelity
-// points); past this the least recently used one is released.
-constexpr std::size_t kMaxChains = 8;
-
 // Everything DeviceChain's constructor reads: the [radar] section (all the
 // derived radar parameters come from it alone) and the plan's stage flags.
 std::string shape_key(const RunSetup& setup) {

@@ -30,6 +30,10 @@ class Session {
 
   std::size_t chains_built() const { return chains_built_; }
 
+  // Chains kept: a campaign has a handful of shapes (its fidelity points);
+  // past this the least recently used one is released.
+  static constexpr std::size_t kMaxChains = 8;
+
  private:
   struct ShapeChain {
     std::string shape;  // the key: radar section, stage flags, precision

@@ -14,6 +14,7 @@
 #include <set>
 #include <thread>
 
+#include "campaign/mpi_ranks.hpp"
 #include "campaign/trial_fields.hpp"
 #include "campaign/trial_store.hpp"
 #include "support/cli.hpp"
@@ -171,6 +172,23 @@ TEST(SystemCampaign, BadPointFailsBeforeAnyTrial) {
   const auto r2 = test::run_cli("campaign " + write_campaign(dir, unknown).string() + " --out " + (dir / "c").string());
   EXPECT_EQ(r2.status, 2);
   EXPECT_NE(r2.err.find("campaign.repeats: unknown key"), std::string::npos) << r2.err;
+  fs::remove_all(dir);
+}
+
+// mpirun -n 2: each rank runs half the tasks into one directory; rank 0
+// writes the tables, equal to a one-process run's but for the measured times.
+TEST(SystemCampaign, MpiRanksGiveTheSameRows) {
+  if (!campaign::mpi_built()) GTEST_SKIP() << "built without MPI (scripts/setup.sh installs libopenmpi-dev)";
+  if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
+  const auto dir = test::fresh_temp_dir("campaign");
+  const auto file = write_campaign(dir, kTinyCampaign);
+  auto r = test::run_cli("campaign " + file.string() + " --out " + (dir / "one").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string cmd = "mpirun -n 2 --allow-run-as-root --oversubscribe " + std::string(test::kSemtaBinary) +
+                          " campaign " + file.string() + " --out " + (dir / "mpi").string() + " >" +
+                          (dir / "mpi.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << test::read_text(dir / "mpi.txt");
+  EXPECT_EQ(without_times(read_csv(dir / "mpi" / "trials.csv")), without_times(read_csv(dir / "one" / "trials.csv")));
   fs::remove_all(dir);
 }
 
