@@ -1418,6 +1418,7 @@ CAMPAIGN_ERRORS = [
     ("detection_rate_high_snr", "detection rate, truth SNR > 15 dB"),
     ("continuity", "track continuity"),
     ("multi_track_rmse_position_m", "multistatic track RMSE, position [m]"),
+    ("detection_rate", "detection rate (all simulated frames)"),
 ]
 
 
@@ -1450,7 +1451,10 @@ def pareto(points):
 
 def campaign_error_vs_runtime(summary):
     pts = campaign_points(summary)
-    errors = [(n, l) for n, l in CAMPAIGN_ERRORS[:4] + CAMPAIGN_ERRORS[6:] if any(metric(p, n)[0] is not None for p in pts)]
+    lower_is_better = ("track_rmse_position_m", "track_rmse_range_m", "meas_rmse_range_m", "meas_rmse_angle_deg",
+                       "multi_track_rmse_position_m")
+    errors = [(n, l) for n, l in CAMPAIGN_ERRORS
+              if n in lower_is_better and any(metric(p, n)[0] is not None for p in pts)]
     if not pts or not errors:
         raise LeftOut("no point has a run time and an error")
     fig, axes = plt.subplots(1, len(errors), figsize=(4.6 * len(errors), 4.2), squeeze=False)
@@ -1509,6 +1513,43 @@ def campaign_errors_vs_axis(summary, key):
     return fig
 
 
+def campaign_detection_vs_snr(summary):
+    pts = [p for p in campaign_points(summary)
+           if metric(p, "truth_snr_db_mean")[0] is not None and metric(p, "detection_rate")[0] is not None]
+    if len(pts) < 2:
+        raise LeftOut("fewer than two points with truth_snr_db_mean and detection_rate (an SNR sweep makes them)")
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4.2))
+    for fid in dict.fromkeys(p["fidelity"] for p in pts):
+        group = sorted((p for p in pts if p["fidelity"] == fid), key=lambda p: metric(p, "truth_snr_db_mean")[0])
+        snr = [metric(p, "truth_snr_db_mean")[0] for p in group]
+        pd, pd_ci = zip(*(metric(p, "detection_rate") for p in group))
+        a1.errorbar(snr, pd, yerr=pd_ci, marker="o", capsize=3, label=f"measured ({fid})")
+        pred = [metric(p, "predicted_detection_rate_cpi")[0] for p in group]
+        if all(v is not None for v in pred):
+            a1.plot(snr, pred, "--", color="0.3", label="radar equation + Albersheim, one CPI")
+        rm = [(x, *metric(p, "meas_rmse_range_m")) for x, p in zip(snr, group) if metric(p, "meas_rmse_range_m")[0] is not None]
+        if rm:
+            xs, ys, cs = zip(*rm)
+            a2.errorbar(xs, ys, yerr=cs, marker="o", capsize=3, label=f"measured RMSE ({fid})")
+        crb = [(x, metric(p, "predicted_crb_range_std_m")[0]) for x, p in zip(snr, group)
+               if metric(p, "predicted_crb_range_std_m")[0] is not None]
+        if crb:
+            xs, ys = zip(*crb)
+            a2.plot(xs, ys, "--", color="0.3", label="Cramer-Rao bound")
+    a1.set_xlabel("truth SNR of one CPI [dB] (mean over frames)")
+    a1.set_ylabel("detection rate (frames with an on-target measurement)")
+    a1.set_ylim(-0.05, 1.05)
+    a2.set_xlabel("truth SNR of one CPI [dB] (mean over frames)")
+    a2.set_ylabel("measurement range error [m]")
+    a2.set_yscale("log")
+    for a in (a1, a2):
+        a.grid(True, which="both", alpha=0.3)
+        a.legend(fontsize=7)
+    fig.suptitle(f"campaign {summary['campaign']}: detection and range error against SNR")
+    fig.tight_layout()
+    return fig
+
+
 def campaign_main(argv):
     p = OneLineParser(prog="plot.py", description="Figures of a semta campaign directory.")
     p.add_argument("campaign_dir")
@@ -1527,7 +1568,8 @@ def campaign_main(argv):
         return 2
     style()
     keys = sorted({k for pt in summary["points"] for k in pt["sweep"]})
-    views = {"campaignErrorVsRunTime": lambda: campaign_error_vs_runtime(summary)}
+    views = {"campaignErrorVsRunTime": lambda: campaign_error_vs_runtime(summary),
+             "campaignDetectionVsSnr": lambda: campaign_detection_vs_snr(summary)}
     for k in keys:
         views["campaignErrorsVs_" + k.replace(".", "_")] = (lambda k=k: campaign_errors_vs_axis(summary, k))
     figdir = cdir / "figures"

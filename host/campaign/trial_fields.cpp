@@ -1,8 +1,11 @@
 #include "campaign/trial_fields.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <map>
+
+#include "core/constants.hpp"
 
 namespace semta::campaign {
 namespace {
@@ -72,6 +75,24 @@ void detection_figures(Row& row, const std::string& prefix, int frames, int with
 
 }  // namespace
 
+double albersheim_pd(double snr_db, double pfa) {
+  // Albersheim (1981) for one pulse, nonfluctuating target (Richards eq. 6.33):
+  //   SNR_dB = 9.98 log10(A + 0.12 A B + 1.7 B), A = ln(0.62 / Pfa), B = ln(Pd / (1 - Pd)),
+  // solved for B; accurate to ~0.2 dB for 0.1 <= Pd <= 0.9 and 1e-7 <= Pfa <= 1e-3.
+  const double a = std::log(0.62 / pfa);
+  const double z = std::pow(10.0, snr_db / (6.2 + 4.54 / std::sqrt(1.44)));
+  const double b = (z - a) / (0.12 * a + 1.7);
+  return 1.0 / (1.0 + std::exp(-b));
+}
+
+double crb_range_std_m(double snr_db, const sim::RadarParameters& radar) {
+  // var(tau) = 1 / (8 pi^2 B_rms^2 SNR), B_rms^2 = B^2 / 12 (flat spectrum), with the 0.01
+  // resolution floor of scenarios/curves/crb_variance.csv (scripts/make_crb_curves.py).
+  const double snr = std::pow(10.0, snr_db / 10.0);
+  const double res_m = kSpeedOfLight / (2.0 * radar.bw);
+  return res_m * std::max(std::sqrt(12.0 / (8.0 * kPi * kPi * snr)), 0.01);
+}
+
 std::string format_number(double v) {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
@@ -115,7 +136,11 @@ Fields trial_fields(const Campaign& c, const Point& p, int trial, const engine::
   row.errors("track", pooled(report.errors, &metrics::UnitErrors::track));
   row.errors("track_smoothed", pooled(report.errors, &metrics::UnitErrors::track_smoothed));
   row.errors("meas", pooled(report.errors, &metrics::UnitErrors::measurement));
-  int frames = 0, with_track = 0, high = 0, high_det = 0, false_meas = 0;
+  int frames = 0, with_track = 0, high = 0, high_det = 0, false_meas = 0, simulated = 0, detected = 0;
+  double snr_sum = 0;
+  int snr_frames = 0;
+  for (const auto& u : res.units)
+    for (const auto& t : u.truth) snr_sum += t.snr_db, ++snr_frames;
   bool has_first = false;
   double first = 0;
   for (const auto& e : report.errors) {
@@ -124,12 +149,29 @@ Fields trial_fields(const Campaign& c, const Point& p, int trial, const engine::
     high += e.frames_high_snr;
     high_det += e.frames_high_snr_detected;
     false_meas += e.false_measurements;
+    simulated += e.frames_simulated;
+    detected += e.frames_detected;
     if (e.first_track_on_target_s && (!has_first || *e.first_track_on_target_s < first)) {
       first = *e.first_track_on_target_s;
       has_first = true;
     }
   }
   detection_figures(row, "", frames, with_track, high, high_det, false_meas, first, has_first);
+  // Detection against SNR (the SNR sweep): truth SNR of one CPI (radar equation, beam on
+  // the target), mean over every unit and frame, and the fraction of simulated frames with
+  // an on-target measurement.
+  row.num("truth_snr_db_mean", snr_frames > 0 ? snr_sum / snr_frames : NAN);
+  row.num("detection_rate", simulated > 0 ? static_cast<double>(detected) / simulated : NAN);
+  // Predictions at each frame's truth SNR, averaged over the frames.
+  double pd_sum = 0, crb_sq_sum = 0;
+  for (const auto& u : res.units)
+    for (const auto& t : u.truth) {
+      pd_sum += albersheim_pd(t.snr_db, res.scene.radar.Pfa);
+      const double sd = crb_range_std_m(t.snr_db, res.radar);
+      crb_sq_sum += sd * sd;
+    }
+  row.num("predicted_detection_rate_cpi", snr_frames > 0 ? pd_sum / snr_frames : NAN);
+  row.num("predicted_crb_range_std_m", snr_frames > 0 ? std::sqrt(crb_sq_sum / snr_frames) : NAN);
 
   // Per unit.
   for (std::size_t i = 0; i < report.errors.size(); ++i) {

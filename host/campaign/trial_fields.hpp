@@ -40,4 +40,8 @@ inline bool is_measured_time(const std::string& column) {
 
 std::string format_number(double v);
 
+// The predictions next to the measured detection rate and range error of an SNR sweep.
+double albersheim_pd(double snr_db, double pfa);
+double crb_range_std_m(double snr_db, const sim::RadarParameters& radar);
+
 }  // namespace semta::campaign

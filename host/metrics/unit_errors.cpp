@@ -103,6 +103,8 @@ UnitErrors unit_errors(const UnitOutcome& unit, const scenario::Scene& scene, co
   e.measurement = meas.summary();
   for (std::size_t f = 0; f < unit.truth.size(); ++f) {
     const bool simulated = f < unit.frame_simulated.size() && unit.frame_simulated[f] != 0;
+    e.frames_simulated += simulated;
+    e.frames_detected += simulated && detected[f];
     if (simulated && unit.truth[f].snr_db > kHighSnrDb) {
       ++e.frames_high_snr;
       e.frames_high_snr_detected += detected[f];

@@ -48,6 +48,8 @@ struct UnitErrors {
   // Detection statistics.
   int frames_high_snr = 0;           // truth SNR above kHighSnrDb (and simulated)
   int frames_high_snr_detected = 0;  // ... with an on-target measurement
+  int frames_simulated = 0;          // frames whose signal level ran
+  int frames_detected = 0;           // ... with an on-target measurement (any SNR)
   int on_target_measurements = 0;
   int false_measurements = 0;
   double false_per_100_frames = 0;
