@@ -1,10 +1,11 @@
 #include "engine/run.hpp"
 
-#include "cl/context.hpp"
+#include <utility>
+
 #include "cl/fft/backend_choice.hpp"
 #include "core/constants.hpp"
-#include "dsp/range_doppler_processor.hpp"
 #include "engine/run_setup.hpp"
+#include "engine/session.hpp"
 #include "engine/unit_runner.hpp"
 
 namespace semta::engine {
@@ -29,6 +30,11 @@ dsp::ChainConfig chain_config(const RunSetup& s, cl::fft::FftBackend fft) {
 }
 
 RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
+  Session session(options.device, options.fft);
+  return session.run(scene, options);
+}
+
+RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) {
   Stopwatch wall;
   const RunSetup setup(scene);
   RunReport report;
@@ -36,32 +42,21 @@ RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
   result.scene = scene;
   result.plan = setup.plan;
   result.radar = setup.radar;
+  result.device = ctx_.device().name + " (" + ctx_.device().platform_name + ")";
 
-  cl::ClContext ctx(cl::select_device(options.device));
-  result.device = ctx.device().name + " (" + ctx.device().platform_name + ")";
-  const auto precision = setup.plan.precision;
-  dsp::require_precision(precision, ctx.device());
-  if (options.progress)
-    ctx.programs().set_build_notice(
-        [&](std::string_view) { options.progress->setup_step("compiling kernels for this device, once"); });
-  Stopwatch fft_watch;
-  cl::fft::BackendSelectionOptions fft_options;
-  if (options.progress)
-    fft_options.before_measuring = [&] {
-      options.progress->setup_step("measuring the FFT backends for this FFT shape, once (--fft fftw skips it)");
-    };
-  const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(setup.radar, precision);
-  const auto choice = cl::fft::choose_backend(ctx, layouts, options.fft.value_or(""), fft_options);
-  const auto backend = choice.backend;
-  result.fft_measured = choice.reason == cl::fft::BackendChoiceReason::measured;
-  result.fft_choice = std::string(cl::fft::describe(choice.reason));
-  result.fft_backend = std::string(cl::fft::backend_name(backend));
-  result.setup_fft_choice_s = fft_watch.seconds();
-
-  dsp::DeviceChain chain(ctx, chain_config(setup, backend));
-  result.setup_s = wall.seconds();
-  result.programs_built = ctx.programs().stats().builds;
-  result.programs_from_disk = ctx.programs().stats().disk_hits;
+  Stopwatch setup_watch;
+  auto& shape = chain_for(setup, options);
+  const double context_s = std::exchange(pending_setup_s_, 0.0);  // the session's own start, charged once
+  result.setup_s = setup_watch.seconds() + context_s;
+  result.fft_backend = std::string(cl::fft::backend_name(shape.backend));
+  result.fft_measured = std::exchange(shape.fft_measured, false);
+  result.fft_choice = shape.fft_choice;
+  result.setup_fft_choice_s = std::exchange(shape.fft_choice_s, 0.0);
+  result.programs_built = static_cast<int>(ctx_.programs().stats().builds - programs_built_reported_);
+  result.programs_from_disk = static_cast<int>(ctx_.programs().stats().disk_hits - programs_from_disk_reported_);
+  programs_built_reported_ = ctx_.programs().stats().builds;
+  programs_from_disk_reported_ = ctx_.programs().stats().disk_hits;
+  dsp::DeviceChain& chain = *shape.chain;
   for (const auto& unit : setup.units) {
     const auto before = chain.timer().seconds();
     UnitRunner runner(setup, chain, unit);
@@ -87,7 +82,7 @@ RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
     report.errors.push_back(metrics::unit_errors({u.unit, u.truth, u.measurements, u.tracks, u.smoothed, simulated},
                                                  scene, setup.radar));
   }
-  result.wall_s = wall.seconds();
+  result.wall_s = wall.seconds() + context_s;
   return report;
 }
 

@@ -88,7 +88,7 @@ struct RunResult {
   double wall_s = 0;
   // Before the first frame: device context, program builds or cache loads,
   // the FFT backend choice (any measurement) and FFT plans, buffers.
-  double setup_s = 0;
+  double setup_s = 0;  // 0 when a session (campaign) reused them
   double setup_fft_choice_s = 0;  // of which the backend choice
   int programs_built = 0, programs_from_disk = 0;
 };
