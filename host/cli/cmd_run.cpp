@@ -58,7 +58,8 @@ std::string fixed(double v, int digits) {
 void print_summary(const engine::RunReport& report, const io::RunDirectory& dir, std::ostream& out) {
   const auto& r = report.result;
   out << "semta run: " << r.scene.source << " -> " << dir.path().string() << "\n";
-  out << "device " << r.device << ", FFT " << r.fft_backend << ", " << r.units.size() << " unit(s), "
+  out << "device " << r.device << ", FFT " << r.fft_backend << " (" << r.fft_choice << "), setup "
+      << fixed(r.setup_s, 2) << " s, " << r.units.size() << " unit(s), "
             << (r.units.empty() ? 0 : r.units.front().frames.size()) << " frames each, wall "
             << fixed(r.wall_s, 2) << " s\n";
   out << "unit  track RMSE: position   range  velocity  angle    continuity  first track  measurements  "
