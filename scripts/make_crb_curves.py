@@ -6,7 +6,7 @@ set the error variance of each measurement. Until a calibration campaign
 exists, semta uses the CRB of each coordinate instead. This script writes them
 as a dimensionless table (standard deviation in units of the resolution of the
 coordinate, versus SNR in dB) so that one file serves every radar; the
-radar-dependent factors are applied in C++ (host/detect/variance_model.cpp).
+radar-dependent factors are applied in C++ (host/sim/variance_model.cpp).
 
 Bounds (complex baseband, white noise, one target, SNR = peak power of the
 power-cube cell over the mean noise power of that cube, i.e. the integrated

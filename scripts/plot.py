@@ -12,7 +12,10 @@ directory or an argument is unknown.
 
 The run directory is the one host/io/run_writer.cpp and host/io/run_h5.cpp
 write (the design's "Run directory" contract); docs/figures.md describes each
-figure and the reason lines. The binary embeds this file (`semta plot`,
+figure and the reason lines. The figures only read: the derived radar
+(metrics.json "radar"), the errors against truth and their on-target flags
+(errors.csv), the target aspect (run.h5 /truth/aspect_deg) are the engine's;
+nothing here derives them again from scenario.toml. The binary embeds this file (`semta plot`,
 `semta run` with save_figs), so it uses only numpy, h5py, matplotlib and the
 standard library.
 """
@@ -35,15 +38,6 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 from matplotlib.transforms import Bbox  # noqa: E402
-
-SPEED_OF_LIGHT = 299792458.0
-BOLTZMANN = 1.380649e-23
-T0_K = 290.0  # standard noise temperature of the noise figure
-
-# Criteria of host/multi/error_estimation (metrics.json "definitions").
-ON_TARGET_DISTANCE_M = 100.0
-MEASUREMENT_RANGE_BINS = 3.0
-MEASUREMENT_DOPPLER_BINS = 2.0
 
 FORMATS = ("png", "svg", "pdf")
 DPI = 130
@@ -152,34 +146,26 @@ class Run:
             node = node[k]
         return node
 
-    # radar constants from the resolved scene
-    @property
-    def f_c(self):
-        return float(self.get("radar", "f_c"))
+    def radar(self, name):
+        """A quantity of the derived radar (sim::derive_radar), as metrics.json "radar" records it."""
+        m = self.metrics()
+        if not m or name not in m.get("radar", {}):
+            raise LeftOut(f"no {name} in metrics.json \"radar\" (the derived radar of the run)")
+        return float(m["radar"][name])
 
     @property
-    def wavelength_m(self):
-        return SPEED_OF_LIGHT / self.f_c
+    def unambiguous_velocity_mps(self):
+        """The Doppler axis spans +- this (lambda prf / 4)."""
+        return self.radar("unambiguous_velocity_mps")
 
-    @property
-    def range_bin_m(self):
-        return SPEED_OF_LIGHT / (2.0 * float(self.get("radar", "f_s")))
-
-    @property
-    def velocity_bin_mps(self):
-        return self.wavelength_m * float(self.get("radar", "prf")) / (2.0 * int(self.get("radar", "n_p")))
-
-    @property
-    def velocity_span_mps(self):
-        """Unambiguous radial velocity interval (the Doppler axis wraps with this period)."""
-        return self.wavelength_m * float(self.get("radar", "prf")) / 2.0
-
-    @property
-    def target_altitude_m(self):
-        traj = self.get("target", "trajectory", default={})
-        if traj.get("model", "model") == "model":
-            return float(traj.get("alt", 0.0))
-        return float(traj.get("pos_st", [0.0, 0.0, 0.0])[2])
+    def definition(self, name):
+        """A criterion of the errors against truth (metrics.json units[].errors.definitions)."""
+        m = self.metrics() or {}
+        for u in m.get("units", []):
+            d = u.get("errors", {}).get("definitions", {})
+            if name in d:
+                return float(d[name])
+        raise LeftOut(f"no {name} in metrics.json error definitions")
 
     def csv(self, name, why_missing, text_cols=()):
         if name not in self._csv:
@@ -212,6 +198,10 @@ class Run:
         if not self.has("tracks_smoothed.csv"):
             return None
         return self.csv("tracks_smoothed.csv", "bi_single = false", text_cols=("status",))
+
+    def errors(self):
+        """errors.csv: per unit and frame, each measurement and the nearest confirmed track against the truth."""
+        return self.csv("errors.csv", "the run wrote no errors against truth", text_cols=("source",))
 
     def metrics(self):
         if self._metrics is None and self.has("metrics.json"):
@@ -267,8 +257,9 @@ def unit_color(unit):
     return f"C{unit % 10}"
 
 
-def wrap_velocity(v, span):
-    return (np.asarray(v, float) + span / 2.0) % span - span / 2.0
+def wrap_velocity(v, half):
+    """v folded into the Doppler axis' unambiguous interval [-half, half)."""
+    return (np.asarray(v, float) + half) % (2.0 * half) - half
 
 
 def db10(p):
@@ -320,10 +311,16 @@ def missing_frame_reason(run):
         return f"{what}: the run has no unit {unit}"
     if not sel.any():
         return f"{what}: the run has {frames} frames per unit"
-    snr = float(t["snr_db"][sel][0])
-    min_snr = run.get("radar", "min_SNR")
-    if run.get("simulation", "fast_simulation", default=False) and min_snr is not None and snr < float(min_snr):
-        return f"{what}: skipped by fast_simulation (truth SNR {snr:.1f} dB < min_SNR {float(min_snr):g} dB)"
+    # What the engine did with the frame: run.h5 /frames records "skipped" for fast_simulation.
+    frames_rec = run.h5().get("frames")
+    if frames_rec is not None and "integration" in frames_rec:
+        sel_f = (frames_rec["unit"][()].astype(np.int64) == int(unit)) & \
+            (frames_rec["frame"][()].astype(np.int64) == int(frame))
+        done = [text_attr(x) for x in frames_rec["integration"][()][sel_f]]
+        if done == ["skipped"]:
+            snr = float(t["snr_db"][sel][0])
+            min_snr = float(run.get("radar", "min_SNR"))
+            return f"{what}: skipped by fast_simulation (truth SNR {snr:.1f} dB < min_SNR {min_snr:g} dB)"
     return f"{what}: the frame was not processed"
 
 
@@ -397,7 +394,7 @@ class SavedFrame:
         if not self.truth:
             return None, False
         v = self.truth["radial_velocity_mps"]
-        w = float(wrap_velocity(v, self.run.velocity_span_mps))
+        w = float(wrap_velocity(v, self.run.unambiguous_velocity_mps))
         return w, abs(w - v) > 1e-6
 
     def range_window(self, half_bins=40):
@@ -497,7 +494,7 @@ def mark_frame(ax, fr, mask=None, zoom=False):
         handles.append(Line2D([], [], ls="", marker="s", mfc="none", mec="white", mew=1.0, ms=8, label=label))
     m = fr.measurements
     if m is not None and m.n:
-        ax.scatter(m["range_m"] / 1e3, wrap_velocity(m["radial_velocity_mps"], fr.run.velocity_span_mps),
+        ax.scatter(m["range_m"] / 1e3, wrap_velocity(m["radial_velocity_mps"], fr.run.unambiguous_velocity_mps),
                    s=70 if zoom else 110, marker="+", c=MEAS_MARK, lw=1.4, zorder=5)
         handles.append(Line2D([], [], ls="", marker="+", color=MEAS_MARK, mew=1.6, ms=9,
                               label=f"measurements of the frame ({m.n})"))
@@ -598,7 +595,7 @@ def view_rcs_freq(run):
         label = f"aspect {aspect[k]:g}°" + (f" ({name})" if name else "")
         ax.plot(freq / 1e9, table[k], lw=1.6 if i == 0 else 1.2, color=f"C{i}", label=label)
     rcs_reference_lines(ax, run)
-    f_c = run.f_c
+    f_c = float(run.get("radar", "f_c"))
     bw = float(run.get("radar", "bw", default=0.0))
     ax.axvspan((f_c - bw / 2) / 1e9, (f_c + bw / 2) / 1e9, color="0.5", alpha=0.15, lw=0,
                label=f"radar band f_c ± bw/2 ({bw / 1e6:g} MHz)")
@@ -613,19 +610,14 @@ def view_rcs_freq(run):
 
 
 def aspects_seen(run):
-    """Per unit, the aspect (deg, 0 nose-on, 90 broadside: target's left) of the line of sight to the unit."""
-    t = run.truth()
-    u = run.units()
-    out = {}
-    for i in range(u.n):
-        unit = int(u["unit"][i])
-        tu = t.where(t.ints("unit") == unit)
-        if tu.n == 0:
-            continue
-        heading = np.arctan2(tu["vy_mps"], tu["vx_mps"])
-        los = np.arctan2(u["y_m"][i] - tu["y_m"], u["x_m"][i] - tu["x_m"])
-        out[unit] = np.degrees(los - heading) % 360.0
-    return out
+    """Per unit, the aspect (deg, 0 nose-on, 90 broadside: target's left) of the line of sight to the unit, as
+    the engine computed it (run.h5 /truth/aspect_deg)."""
+    t = run.h5()["truth"]
+    if "aspect_deg" not in t:
+        raise LeftOut("run.h5 has no /truth/aspect_deg")
+    unit = t["unit"][()].astype(np.int64)
+    aspect = t["aspect_deg"][()]
+    return {int(u): aspect[unit == u] for u in np.unique(unit)}
 
 
 def view_rcs_ang(run):
@@ -756,7 +748,8 @@ def view_rx_signal(run):
     pulse = shown_pulse(rx.shape[0])
     r = fr.truth_range_m()
     t_p_us = float(run.get("radar", "t_p", default=0.0)) * 1e6
-    tau_us = 2 * r / SPEED_OF_LIGHT * 1e6 if r is not None else None
+    # The truth's echo delay, read off the axes' pairing of range and fast time (range_m = c t / 2).
+    tau_us = float(np.interp(r, fr.range_m, t_us)) if r is not None else None
     fig, (ax0, ax1, ax2) = plt.subplots(3, 1, figsize=(12, 9.5), height_ratios=[1, 1, 1.1], layout="constrained")
     s = rx[pulse]
     # whole PRI, then the echo window of the truth
@@ -783,9 +776,7 @@ def view_rx_signal(run):
         p_el = np.mean(np.abs(el) ** 2, axis=(0, 1))
         ax2.plot(t_us, 10 * np.log10(p_el), lw=0.8, color="C2",
                  label=f"one element, mean over {el.shape[0]} elements x {el.shape[1]} pulses")
-    f_s = float(run.get("radar", "f_s"))
-    nf = float(run.get("radar", "rx_nf", default=0.0))
-    noise = BOLTZMANN * T0_K * f_s * 10 ** (nf / 10)
+    noise = run.radar("noise_power_w")
     ax2.axhline(10 * np.log10(noise), color="C3", ls="--", lw=1.3, zorder=5,
                 label=f"k·T0·f_s·F = {10 * np.log10(noise):.1f} dBW (thermal noise of one element)")
     ax2.set_ylabel("power (dBW)")
@@ -930,19 +921,20 @@ def view_incoherent_cube(run):
 
 # ---------------------------------------------------------------- figures: detections, SNR
 
-def on_target(run, det, truth):
-    """Measurements within 3 range bins and 2 Doppler bins of the unit's truth (metrics.json's criterion)."""
-    key = {(int(u), int(f)): i for i, (u, f) in enumerate(zip(truth["unit"], truth["frame"]))}
-    idx = np.array([key.get((int(u), int(f)), -1) for u, f in zip(det["unit"], det["frame"])], dtype=np.int64)
-    ok = idx >= 0
-    dr = np.full(det.n, np.nan)
-    dv = np.full(det.n, np.nan)
-    dr[ok] = det["range_m"][ok] - truth["range_m"][idx[ok]]
-    dv[ok] = wrap_velocity(det["radial_velocity_mps"][ok] - truth["radial_velocity_mps"][idx[ok]],
-                           run.velocity_span_mps)
-    hit = ok & (np.abs(dr) <= MEASUREMENT_RANGE_BINS * run.range_bin_m) & \
-        (np.abs(dv) <= MEASUREMENT_DOPPLER_BINS * run.velocity_bin_mps)
-    return hit, idx
+def measurement_on_target(run, det):
+    """Per row of detections.csv, whether it is on target: errors.csv's flag (metrics.json's criterion)."""
+    e = run.errors()
+    e = e.where(e["source"] == "measurement")
+    flag = {(int(u), int(i)): bool(o) for u, i, o in zip(e["unit"], e["id"], e["on_target"])}
+    seen = {}
+    hit = np.zeros(det.n, dtype=bool)
+    for j, u in enumerate(det.ints("unit")):
+        i = seen.get(int(u), 0)  # the row's place among its unit's rows (errors.csv id)
+        seen[int(u)] = i + 1
+        if (int(u), i) not in flag:
+            raise LeftOut(f"errors.csv has no measurement row for unit {int(u)}, measurement {i}")
+        hit[j] = flag[(int(u), i)]
+    return hit
 
 
 def view_detections(run):
@@ -950,8 +942,8 @@ def view_detections(run):
     det = run.detections()
     if det.n == 0:
         raise LeftOut("detections.csv has no measurements (nothing was detected)")
-    hit, _ = on_target(run, det, truth)
-    span = run.velocity_span_mps
+    hit = measurement_on_target(run, det)
+    half = run.unambiguous_velocity_mps
     fig, axs = plt.subplots(2, 2, figsize=(13, 8.5), layout="constrained")
     (a_r, a_v), (a_a, a_rv) = axs
     units = unit_ids(run)
@@ -962,7 +954,7 @@ def view_detections(run):
         d = det.where(sel)
         h = hit[sel]
         tv = t["radial_velocity_mps"]
-        tvw = wrap_velocity(tv, span)
+        tvw = wrap_velocity(tv, half)
         kw = dict(color=TRUTH_COLOR, lw=0.9, zorder=6)
         a_r.plot(t["time_s"], t["range_m"] / 1e3, **kw)
         a_v.plot(t["time_s"], tv, **kw)
@@ -992,8 +984,8 @@ def view_detections(run):
     fig.legend(handles=handles, loc="outside lower center", ncols=len(handles))
     n_false = int((~hit).sum())
     fig.suptitle(f"viewDetections: clustered detections (measurements) vs truth — {det.n} measurements, "
-                 f"{n_false} off target (> {MEASUREMENT_RANGE_BINS:g} range or {MEASUREMENT_DOPPLER_BINS:g} "
-                 f"Doppler bins from truth)")
+                 f"{n_false} off target (> {run.definition('measurement_range_bins'):g} range or "
+                 f"{run.definition('measurement_doppler_bins'):g} Doppler bins from truth)")
     return fig
 
 
@@ -1007,7 +999,7 @@ def view_snr(run):
     units = [u for u in units if (truth.ints("unit") == u).any()]
     fig, axs = plt.subplots(len(units), 1, figsize=(11, 1.6 + 2.5 * len(units)), sharex=True, squeeze=False,
                             layout="constrained")
-    hit = on_target(run, det, truth)[0] if det is not None else None
+    hit = measurement_on_target(run, det) if det is not None else None
     fast = run.get("simulation", "fast_simulation", default=False)
     min_snr = float(run.get("radar", "min_SNR", default=float("nan")))
     for ax, unit in zip(axs[:, 0], units):
@@ -1130,92 +1122,28 @@ def view_tracking_single(run):
     return fig
 
 
-class Geometry:
-    """Range, radial velocity and angle of a ground-plane point at the target altitude, seen by one unit
-    (sim::line_of_sight with track::ConvertedMeasurementModel's altitude)."""
-
-    def __init__(self, run, unit):
-        u = run.units()
-        i = int(np.nonzero(u.ints("unit") == unit)[0][0])
-        self.p = np.array([u["x_m"][i], u["y_m"][i], u["z_m"][i]])
-        b = math.radians(u["boresight_deg"][i])
-        self.boresight = np.array([math.cos(b), math.sin(b)])
-        self.axis = np.array([-math.sin(b), math.cos(b)])
-        self.alt = run.target_altitude_m
-
-    def of_state(self, x, y, vx, vy):
-        d = np.stack([x - self.p[0], y - self.p[1], np.full(np.shape(x), self.alt - self.p[2])])
-        r = np.linalg.norm(d, axis=0)
-        rdot = (d[0] * vx + d[1] * vy) / r
-        ang = np.degrees(np.arcsin(np.clip((d[0] * self.axis[0] + d[1] * self.axis[1]) / r, -1, 1)))
-        return r, rdot, ang
-
-    def position(self, r, angle_deg):
-        dz = self.alt - self.p[2]
-        g = np.sqrt(np.maximum(r * r - dz * dz, 0))
-        w = np.clip(r * np.sin(np.radians(angle_deg)), -g, g)
-        u = np.sqrt(np.maximum((g - np.abs(w)) * (g + np.abs(w)), 0))
-        x = self.p[0] + self.boresight[0] * u + self.axis[0] * w
-        y = self.p[1] + self.boresight[1] * u + self.axis[1] * w
-        return x, y
+ERROR_COLUMNS = (("range_error_m", "range error (m)", "rmse_range_m", "m"),
+                 ("radial_velocity_error_mps", "radial velocity error (m/s)", "rmse_radial_velocity_mps", "m/s"),
+                 ("angle_error_deg", "angle error (deg)", "rmse_angle_deg", "°"),
+                 ("position_error_m", "position error (m, x/y)", "rmse_position_m", "m"))
 
 
-def track_errors(tracks, unit, truth_u, geo):
-    """Per frame, the unit's nearest confirmed track within ON_TARGET_DISTANCE_M (metrics.json's rule): errors."""
-    tf = {int(f): i for i, f in enumerate(truth_u["frame"])}
-    best = {}
-    conf = tracks.where((tracks["status"] == "confirmed") & (tracks.ints("unit") == unit))
-    for j in range(conf.n):
-        f = int(conf["frame"][j])
-        if f not in tf:
-            continue
-        i = tf[f]
-        d = math.hypot(conf["x_m"][j] - truth_u["x_m"][i], conf["y_m"][j] - truth_u["y_m"][i])
-        if f not in best or d < best[f][1]:
-            best[f] = (j, d)
-    rows = sorted((f, j, d) for f, (j, d) in best.items() if d <= ON_TARGET_DISTANCE_M)
-    if not rows:
-        return None
-    f = np.array([r[0] for r in rows])
-    j = np.array([r[1] for r in rows])
-    i = np.array([tf[x] for x in f])
-    r, rdot, ang = geo.of_state(conf["x_m"][j], conf["y_m"][j], conf["vx_mps"][j], conf["vy_mps"][j])
-    return {"time_s": truth_u["time_s"][i], "range": r - truth_u["range_m"][i],
-            "velocity": rdot - truth_u["radial_velocity_mps"][i], "angle": ang - truth_u["angle_deg"][i],
-            "position": np.array([r[2] for r in rows])}
-
-
-ERROR_COLUMNS = (("range", "range error (m)", "rmse_range_m", "m"),
-                 ("velocity", "radial velocity error (m/s)", "rmse_radial_velocity_mps", "m/s"),
-                 ("angle", "angle error (deg)", "rmse_angle_deg", "°"),
-                 ("position", "position error (m, x/y)", "rmse_position_m", "m"))
-
-
-def error_series(run, unit, truth, det, hit, tracks, smoothed):
-    """(metrics.json key, label, errors, plot style) of one unit's measurements, track and smoothed track."""
-    geo = Geometry(run, unit)
-    tu = truth.where(truth.ints("unit") == unit).sorted_by("frame")
+def error_series(errors, unit, det, tracks, smoothed):
+    """(metrics.json key, label, errors.csv rows, plot style) of one unit's on-target measurements (with a valid
+    angle), track and smoothed track: the rows metrics.json's RMSEs are taken over."""
+    e = errors.where((errors.ints("unit") == unit) & (errors["on_target"] > 0))
     series = []
-    if det is not None:
-        d = det.where((det.ints("unit") == unit) & hit & np.isfinite(det["angle_deg"]))
-        if d.n:
-            tf = {int(f): i for i, f in enumerate(tu["frame"])}
-            i = np.array([tf[int(f)] for f in d["frame"]])
-            px, py = geo.position(d["range_m"], d["angle_deg"])
-            e = {"time_s": d["time_s"], "range": d["range_m"] - tu["range_m"][i],
-                 "velocity": wrap_velocity(d["radial_velocity_mps"] - tu["radial_velocity_mps"][i],
-                                           run.velocity_span_mps),
-                 "angle": d["angle_deg"] - tu["angle_deg"][i],
-                 "position": np.hypot(px - tu["x_m"][i], py - tu["y_m"][i])}
-            series.append(("measurement", "measurements", e, dict(ls="", marker=".", ms=4, color="0.45")))
-    if tracks is not None:
-        e = track_errors(tracks, unit, tu, geo)
-        if e is not None:
-            series.append(("track", "track", e, dict(lw=1.5, color=unit_color(unit))))
-    if smoothed is not None:
-        e = track_errors(smoothed, unit, tu, geo)
-        if e is not None:
-            series.append(("track_smoothed", "smoothed track", e, dict(lw=1.2, ls="--", color="black")))
+    for source, label, have, kw in (
+            ("measurement", "measurements", det is not None, dict(ls="", marker=".", ms=4, color="0.45")),
+            ("track", "track", tracks is not None, dict(lw=1.5, color=unit_color(unit))),
+            ("track_smoothed", "smoothed track", smoothed is not None, dict(lw=1.2, ls="--", color="black"))):
+        if not have:
+            continue
+        rows = e.where(e["source"] == source)
+        if source == "measurement":
+            rows = rows.where(np.isfinite(rows["angle_error_deg"]))
+        if rows.n:
+            series.append((source, label, rows, kw))
     return series
 
 
@@ -1235,11 +1163,11 @@ def view_errors_single(run):
     if not run.has("units.csv"):
         raise LeftOut("no units.csv (the unit positions are needed for the errors)")
     units = [u for u in unit_ids(run) if (truth.ints("unit") == u).any()]
-    hit = on_target(run, det, truth)[0] if det is not None else None
-    per_unit = {u: error_series(run, u, truth, det, hit, tracks, smoothed) for u in units}
+    errors = run.errors()
+    per_unit = {u: error_series(errors, u, det, tracks, smoothed) for u in units}
     if not any(per_unit.values()):
         raise LeftOut("no measurement on target and no confirmed track within "
-                      f"{ON_TARGET_DISTANCE_M:g} m of the truth (nothing to compare)")
+                      f"{run.definition('on_target_distance_m'):g} m of the truth (nothing to compare)")
     fig, axs = plt.subplots(len(units), 4, figsize=(16, 1.4 + 2.9 * len(units)), squeeze=False, sharex=True,
                             layout="constrained")
     for row, unit in enumerate(units):
@@ -1252,16 +1180,17 @@ def view_errors_single(run):
                 y = e[key]
                 m = metrics.get(mname, {})
                 if m.get(mkey) is not None and m.get("samples", 0):
-                    rmse, src = float(m[mkey]), ""
+                    rmse = float(m[mkey])
+                    fmt = f"{rmse:.3f}" if key == "angle_error_deg" else f"{rmse:.2f}"
+                    text = f"{label}: RMSE {fmt} {unit_s}"
                 else:
-                    rmse, src = float(np.sqrt(np.mean(y ** 2))), " (computed here)"
-                fmt = f"{rmse:.3f}" if key == "angle" else f"{rmse:.2f}"
+                    text = f"{label} (no RMSE in metrics.json)"
                 order = np.argsort(e["time_s"], kind="stable")
-                ax.plot(e["time_s"][order], y[order], label=f"{label}: RMSE {fmt} {unit_s}{src}", **kw)
+                ax.plot(e["time_s"][order], y[order], label=text, **kw)
             if series:
                 ys = np.abs(np.concatenate([s[2][key] for s in series]))
                 lim = max(float(np.percentile(ys, 99)) * 1.25, 1e-3)
-                ax.set_ylim(0 if key == "position" else -lim, lim)
+                ax.set_ylim(0 if key == "position_error_m" else -lim, lim)
                 ax.legend(loc="upper right", fontsize=7.5)
             else:
                 ax.text(0.5, 0.5, "no on-target measurement or confirmed track", transform=ax.transAxes,
@@ -1272,7 +1201,7 @@ def view_errors_single(run):
     for col in range(4):
         axs[-1, col].set_xlabel("time (s)")
     fig.suptitle("viewErrorsSingle: single-unit errors vs truth over time (tracks: nearest confirmed within "
-                 f"{ON_TARGET_DISTANCE_M:g} m; measurements: on target; RMSE from metrics.json; "
+                 f"{run.definition('on_target_distance_m'):g} m; measurements: on target; RMSE from metrics.json; "
                  "y clipped at 1.25 x the 99th percentile)")
     return fig
 

@@ -46,6 +46,14 @@ class NumericalError : public Error {
   using Error::Error;
 };
 
+// A broken contract between two parts of semta: a caller passed what the
+// callee documents it never takes (records of two tracks to one smoother,
+// a search position outside the sector). Always a bug, never bad input.
+class InternalError : public Error {
+ public:
+  using Error::Error;
+};
+
 // The run was interrupted by SIGINT/SIGTERM; partial outputs were discarded.
 class Interrupted : public Error {
  public:

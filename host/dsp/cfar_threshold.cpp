@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+
+#include "core/errors.hpp"
 
 namespace semta::dsp {
 
@@ -49,7 +50,8 @@ std::vector<double> cfar_alpha_table(const CfarWindow& w, int n_s, double pfa, i
   std::vector<double> alpha(static_cast<std::size_t>(n_s));
   for (int r = 0; r < n_s; ++r) {
     const int n = cfar_training_cells(w, r, n_s);
-    if (n <= 0) throw std::invalid_argument("CFAR window leaves no training cells at range bin " + std::to_string(r));
+    if (n <= 0) throw ConfigError("[radar] num_guard, num_train: the CFAR window leaves no training cells at range bin " +
+                                    std::to_string(r));
     alpha[static_cast<std::size_t>(r)] = cfar_alpha_integrated(n, cpis, pfa);
   }
   return alpha;

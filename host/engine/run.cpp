@@ -46,6 +46,7 @@ RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
   result.scene = scene;
   result.plan = setup.plan;
   result.radar = setup.radar;
+  result.target_altitude_m = setup.tracker.target_altitude_m;
 
   cl::ClContext ctx(cl::select_device(options.device));
   result.device = ctx.device().name + " (" + ctx.device().platform_name + ")";
@@ -86,7 +87,7 @@ RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
     std::vector<char> simulated;
     for (const auto& f : u.frames) simulated.push_back(f.integration != FrameIntegration::skipped);
     report.errors.push_back(metrics::unit_errors({u.unit, u.truth, u.measurements, u.tracks, u.smoothed, simulated},
-                                                 scene, setup.radar));
+                                                 setup.radar, setup.tracker.target_altitude_m));
   }
   result.wall_s = wall.seconds();
   return report;

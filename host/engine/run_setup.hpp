@@ -1,6 +1,7 @@
 #pragma once
 // The immutable pieces of a run that every unit shares: the scene, its
-// radar, the plan, the target models and the frame clock.
+// radar, the tracker's configuration, the plan, the target models and the
+// frame clock.
 #include "core/philox.hpp"
 #include "engine/plan.hpp"
 #include "scenario/scene.hpp"
@@ -9,6 +10,7 @@
 #include "sim/radar_parameters.hpp"
 #include "sim/rcs_model.hpp"
 #include "sim/trajectory.hpp"
+#include "track/tracker_config.hpp"
 
 namespace semta::engine {
 
@@ -16,6 +18,7 @@ struct RunSetup {
   explicit RunSetup(const scenario::Scene& s)
       : scene(s),
         radar(sim::derive_radar(s)),
+        tracker(track::tracker_config(s, radar)),
         plan(make_plan(s)),
         key{static_cast<std::uint32_t>(s.simulation.seed), 0},
         trajectory(s.trajectory),
@@ -25,6 +28,7 @@ struct RunSetup {
 
   scenario::Scene scene;
   sim::RadarParameters radar;
+  track::TrackerConfig tracker;  // every unit's tracker; its target altitude is the one metrics use
   Plan plan;
   PhiloxKey key;
   sim::Trajectory trajectory;

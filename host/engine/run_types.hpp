@@ -76,6 +76,7 @@ struct RunResult {
   scenario::Scene scene;
   Plan plan;
   sim::RadarParameters radar;
+  double target_altitude_m = 0;  // the tracker's known target altitude (track::TrackerConfig)
   std::vector<UnitResult> units;
   sim::RcsTables rcs_tables;
   std::vector<double> trajectory_time_s;

@@ -12,7 +12,6 @@
 #include "track/beam_scheduler.hpp"
 #include "track/mode_control.hpp"
 #include "track/track_manager.hpp"
-#include "track/tracker_config.hpp"
 
 namespace semta::engine {
 namespace {
@@ -70,7 +69,7 @@ UnitResult UnitRunner::run(const RunOptions& options, std::optional<SavedFrame>*
 
   UnitResult result;
   result.unit = unit_;
-  track::TrackManager tracker(unit_, track::tracker_config(scene));
+  track::TrackManager tracker(unit_, setup_.tracker);
   const track::ModeController modes;
   track::BeamScheduler scheduler(track::search_sector(scene.radar));
   track::BeamCommand command{track::RadarMode::search, scheduler.next_angle(track::RadarMode::search, std::nullopt)};

@@ -62,6 +62,7 @@ void write_truth(H5Writer& h5, const engine::RunResult& r) {
   h5.doubles("/truth/radial_velocity_mps", column(all, [](const auto& t) { return t.radial_velocity_mps; }));
   h5.doubles("/truth/angle_deg", column(all, [](const auto& t) { return rad_to_deg(t.angle_rad); }));
   h5.doubles("/truth/snr_db", column(all, [](const auto& t) { return t.snr_db; }));
+  h5.doubles("/truth/aspect_deg", column(all, [](const auto& t) { return rad_to_deg(t.aspect_rad); }));
 }
 
 void write_measurements(H5Writer& h5, const engine::RunResult& r) {
@@ -163,8 +164,24 @@ void write_frame(H5Writer& h5, const engine::RunResult& r) {
   h5.uints("/frame/detection_map", declared, {n_p, n_s});
 }
 
+// Per unit, the summaries as attributes of /errors/unit_<k>; the rows they
+// are taken over (errors.csv) as the datasets of /errors.
 void write_errors(H5Writer& h5, const RunReport& report) {
   h5.group("/errors");
+  std::vector<metrics::ErrorRow> rows;
+  for (const auto& e : report.errors) rows.insert(rows.end(), e.rows.begin(), e.rows.end());
+  h5.doubles("/errors/unit", column(rows, [](const auto& x) { return static_cast<double>(x.unit); }));
+  h5.doubles("/errors/frame", column(rows, [](const auto& x) { return static_cast<double>(x.frame); }));
+  h5.doubles("/errors/time_s", column(rows, [](const auto& x) { return x.time_s; }));
+  std::vector<std::string> source;
+  for (const auto& x : rows) source.emplace_back(metrics::to_string(x.source));
+  h5.strings("/errors/source", source);
+  h5.doubles("/errors/id", column(rows, [](const auto& x) { return static_cast<double>(x.id); }));
+  h5.doubles("/errors/on_target", column(rows, [](const auto& x) { return x.on_target ? 1.0 : 0.0; }));
+  h5.doubles("/errors/range_error_m", column(rows, [](const auto& x) { return x.range_m; }));
+  h5.doubles("/errors/radial_velocity_error_mps", column(rows, [](const auto& x) { return x.radial_velocity_mps; }));
+  h5.doubles("/errors/angle_error_deg", column(rows, [](const auto& x) { return rad_to_deg(x.angle_rad); }));
+  h5.doubles("/errors/position_error_m", column(rows, [](const auto& x) { return x.position_m; }));
   for (const auto& e : report.errors) {
     const std::string g = "/errors/unit_" + std::to_string(e.unit);
     h5.group(g);
@@ -207,6 +224,10 @@ void write_run_h5(const std::filesystem::path& path, const RunReport& report) {
     h5.attribute("/", "cpi_per_frame", static_cast<std::int64_t>(r.radar.cpi_per_frame));
     h5.attribute("/", "range_bin_m", r.radar.range_bin_m);
     h5.attribute("/", "velocity_bin_mps", r.radar.velocity_bin_mps);
+    h5.attribute("/", "wavelength_m", r.radar.lambda);
+    h5.attribute("/", "unambiguous_velocity_mps", r.radar.unambiguous_velocity_mps);
+    h5.attribute("/", "noise_power_w", r.radar.noise_power_w);
+    h5.attribute("/", "target_altitude_m", r.target_altitude_m);
     write_axes(h5, r);
     h5.group("/trajectory");
     h5.doubles("/trajectory/time_s", r.trajectory_time_s);

@@ -69,6 +69,17 @@ void write_tracks(const RunDirectory& dir, const engine::RunResult& r) {
   if (r.plan.bidirectional_single) track_table(r.units, true).write(dir.file("tracks_smoothed.csv"));
 }
 
+void write_errors(const RunDirectory& dir, const engine::RunReport& report) {
+  NumericCsv t({"unit", "frame", "time_s", "source", "id", "on_target", "range_error_m", "radial_velocity_error_mps",
+              "angle_error_deg", "position_error_m"});
+  for (const auto& e : report.errors)
+    for (const auto& row : e.rows)
+      t.row().add(row.unit).add(row.frame).add(row.time_s).add(std::string(metrics::to_string(row.source)))
+          .add(row.id).add(row.on_target ? 1 : 0).add(row.range_m).add(row.radial_velocity_mps)
+          .add(rad_to_deg(row.angle_rad)).add(row.position_m);
+  t.write(dir.file("errors.csv"));
+}
+
 nlohmann::json metrics_json(const engine::RunReport& report) {
   const auto& r = report.result;
   nlohmann::json j;
@@ -81,6 +92,18 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
   j["seed"] = r.scene.simulation.seed;
   j["wall_s"] = r.wall_s;
   j["simulation_time_s"] = r.scene.multi.simulation_time;
+  // The derived radar (sim::derive_radar) the figures read instead of
+  // deriving it again from scenario.toml.
+  j["radar"] = {{"wavelength_m", r.radar.lambda},
+                {"samples_per_pri", r.radar.samples_per_pri},
+                {"pulse_samples", r.radar.pulse_samples},
+                {"n_fft", r.radar.n_fft},
+                {"range_bin_m", r.radar.range_bin_m},
+                {"velocity_bin_mps", r.radar.velocity_bin_mps},
+                {"unambiguous_velocity_mps", r.radar.unambiguous_velocity_mps},
+                {"noise_power_w", r.radar.noise_power_w},
+                {"frame_s", r.radar.frame_s},
+                {"target_altitude_m", r.target_altitude_m}};
   int cpis = 0, skipped = 0, cells = 0, measurements = 0;
   std::map<std::string, double> host, device;
   nlohmann::json units = nlohmann::json::array();
@@ -119,7 +142,10 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
     je["definitions"] = {{"track_on_target", "nearest confirmed track within " +
                                                  format_double(metrics::kOnTargetDistanceM) + " m of the truth"},
                          {"measurement_on_target", "within 3 range bins and 2 Doppler bins of the truth"},
-                         {"high_snr", "truth snr_db above 15 dB"}};
+                         {"high_snr", "truth snr_db above 15 dB"},
+                         {"on_target_distance_m", metrics::kOnTargetDistanceM},
+                         {"measurement_range_bins", metrics::kMeasurementRangeBins},
+                         {"measurement_doppler_bins", metrics::kMeasurementDopplerBins}};
     ju["errors"] = je;
     nlohmann::json stages;
     stages["host"] = u.host_seconds.all();
@@ -148,6 +174,7 @@ void write_run(const RunDirectory& dir, const engine::RunReport& report) {
   write_truth(dir, r);
   write_detections(dir, r);
   if (r.plan.tracks_csv) write_tracks(dir, r);
+  write_errors(dir, report);
   if (r.plan.write_h5) write_run_h5(dir.file("run.h5"), report);
   write_metrics(dir, report);
 }

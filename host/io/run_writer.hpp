@@ -1,6 +1,6 @@
 #pragma once
 // The run directory contract of DESIGN.md: scenario.toml, units.csv,
-// truth.csv, detections.csv, tracks.csv, metrics.json (and run.h5, figures/
+// truth.csv, detections.csv, tracks.csv, errors.csv, metrics.json (and run.h5, figures/
 // when asked), each written atomically.
 #include <nlohmann/json.hpp>
 
@@ -14,6 +14,9 @@ void write_units(const RunDirectory& dir, const engine::RunResult& result);
 void write_truth(const RunDirectory& dir, const engine::RunResult& result);
 void write_detections(const RunDirectory& dir, const engine::RunResult& result);
 void write_tracks(const RunDirectory& dir, const engine::RunResult& result);
+// errors.csv: metrics::ErrorRow per unit and frame (what the RMSEs of
+// metrics.json are taken over, and what viewErrorsSingle draws).
+void write_errors(const RunDirectory& dir, const engine::RunReport& report);
 nlohmann::json metrics_json(const engine::RunReport& report);
 void write_metrics(const RunDirectory& dir, const engine::RunReport& report);
 

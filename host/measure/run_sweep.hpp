@@ -1,6 +1,6 @@
 #pragma once
 // The touching runs of two neighbouring rows, for the Clusterer
-// (clustering.cpp). Internal to host/detect.
+// (clustering.cpp). Internal to host/measure.
 //
 // A run is a maximal stretch of consecutive detected range bins of one row,
 // held as its first and last bin in two arrays (index = run id). The sweep

@@ -1,7 +1,7 @@
 #pragma once
 // Union-find over run ids for the Clusterer (clustering.cpp), the forest kept
 // with every link pointing to a smaller id: the root of a set is its smallest
-// run, i.e. the one met first in list order. Internal to host/detect.
+// run, i.e. the one met first in list order. Internal to host/measure.
 #include <cstdint>
 
 namespace semta::measure::union_find {

@@ -6,7 +6,6 @@
 #include "core/constants.hpp"
 #include "sim/geometry.hpp"
 #include "track/measurement_model.hpp"
-#include "track/tracker_config.hpp"
 
 namespace semta::metrics {
 namespace {
@@ -29,8 +28,8 @@ double velocity_difference(double a, double b, const sim::RadarParameters& radar
   return d;
 }
 
-void add_track_errors(std::span<const track::TrackRecord> records, const UnitOutcome& unit, double alt,
-                      RmseAccumulator& acc, std::vector<char>* on_target) {
+void add_track_errors(std::span<const track::TrackRecord> records, ErrorSource source, const UnitOutcome& unit,
+                      double alt, RmseAccumulator& acc, std::vector<char>* on_target, std::vector<ErrorRow>& rows) {
   std::map<int, const track::TrackRecord*> best;  // frame -> nearest confirmed track
   std::map<int, double> best_d;
   for (const auto& r : records) {
@@ -44,16 +43,28 @@ void add_track_errors(std::span<const track::TrackRecord> records, const UnitOut
     }
   }
   for (const auto& [frame, r] : best) {
-    if (best_d[frame] > kOnTargetDistanceM) continue;
     const auto& t = unit.truth[static_cast<std::size_t>(frame)];
     const auto g = geometry_of(unit.unit, r->mean[0], r->mean[1], r->mean[2], r->mean[3], alt);
-    acc.add(g.range_m - t.range_m, g.radial_velocity_mps - t.radial_velocity_mps, g.angle_rad - t.angle_rad,
-            best_d[frame]);
+    const bool on = best_d[frame] <= kOnTargetDistanceM;
+    const double dr = g.range_m - t.range_m, dv = g.radial_velocity_mps - t.radial_velocity_mps;
+    const double da = g.angle_rad - t.angle_rad;
+    rows.push_back({unit.unit.index, frame, t.time_s, source, r->track, on, dr, dv, da, best_d[frame]});
+    if (!on) continue;
+    acc.add(dr, dv, da, best_d[frame]);
     if (on_target) (*on_target)[static_cast<std::size_t>(frame)] = 1;
   }
 }
 
 }  // namespace
+
+std::string_view to_string(ErrorSource source) {
+  switch (source) {
+    case ErrorSource::measurement: return "measurement";
+    case ErrorSource::track: return "track";
+    case ErrorSource::track_smoothed: return "track_smoothed";
+  }
+  return "?";
+}
 
 void RmseAccumulator::add(double dr, double dv, double da, double dp) {
   ++n_;
@@ -74,31 +85,37 @@ ErrorSummary RmseAccumulator::summary() const {
   return s;
 }
 
-UnitErrors unit_errors(const UnitOutcome& unit, const scenario::Scene& scene, const sim::RadarParameters& radar) {
+UnitErrors unit_errors(const UnitOutcome& unit, const sim::RadarParameters& radar, double target_altitude_m) {
   UnitErrors e;
   e.unit = unit.unit.index;
   e.frames = static_cast<int>(unit.truth.size());
-  const double alt = track::tracker_config(scene).target_altitude_m;
+  const double alt = target_altitude_m;
   const track::ConvertedMeasurementModel model(unit.unit, alt);
 
   // Measurements against truth.
   RmseAccumulator meas;
   std::vector<char> detected(unit.truth.size(), 0);
-  for (const auto& m : unit.measurements) {
+  for (std::size_t i = 0; i < unit.measurements.size(); ++i) {
+    const auto& m = unit.measurements[i];
     const auto& t = unit.truth[static_cast<std::size_t>(m.frame)];
     const double dr = m.range_m - t.range_m;
     const double dv = velocity_difference(m.radial_velocity_mps, t.radial_velocity_mps, radar);
     const bool on = std::abs(dr) <= kMeasurementRangeBins * radar.range_bin_m &&
                     std::abs(dv) <= kMeasurementDopplerBins * radar.velocity_bin_mps;
+    double da = std::nan(""), dp = std::nan("");
+    if (m.angle_valid) {
+      const auto p = model.position(m.range_m, m.angle_rad);
+      da = m.angle_rad - t.angle_rad;
+      dp = std::hypot(p[0] - t.x_m, p[1] - t.y_m);
+    }
+    e.rows.push_back({e.unit, m.frame, m.time_s, ErrorSource::measurement, static_cast<int>(i), on, dr, dv, da, dp});
     if (!on) {
       ++e.false_measurements;
       continue;
     }
     ++e.on_target_measurements;
     detected[static_cast<std::size_t>(m.frame)] = 1;
-    if (!m.angle_valid) continue;
-    const auto p = model.position(m.range_m, m.angle_rad);
-    meas.add(dr, dv, m.angle_rad - t.angle_rad, std::hypot(p[0] - t.x_m, p[1] - t.y_m));
+    if (m.angle_valid) meas.add(dr, dv, da, dp);
   }
   e.measurement = meas.summary();
   for (std::size_t f = 0; f < unit.truth.size(); ++f) {
@@ -113,10 +130,10 @@ UnitErrors unit_errors(const UnitOutcome& unit, const scenario::Scene& scene, co
   // Tracks against truth.
   RmseAccumulator trk, smooth;
   std::vector<char> on_target(unit.truth.size(), 0);
-  add_track_errors(unit.tracks, unit, alt, trk, &on_target);
+  add_track_errors(unit.tracks, ErrorSource::track, unit, alt, trk, &on_target, e.rows);
   e.track = trk.summary();
   if (!unit.smoothed.empty()) {
-    add_track_errors(unit.smoothed, unit, alt, smooth, nullptr);
+    add_track_errors(unit.smoothed, ErrorSource::track_smoothed, unit, alt, smooth, nullptr, e.rows);
     e.track_smoothed = smooth.summary();
   }
   int first = -1;

@@ -12,12 +12,15 @@
 // RMSEs: range, radial velocity, angle and ground position. Measurements'
 // positions come from the tracker's converted-measurement model (known
 // altitude), so track and measurement positions compare like for like.
+// The per-frame errors the RMSEs are taken over are kept as rows
+// (errors.csv, run.h5 /errors): the figures read them, nothing downstream
+// recomputes geometry.
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "measure/measurement.hpp"
-#include "scenario/scene.hpp"
 #include "sim/geometry.hpp"
 #include "sim/radar_parameters.hpp"
 #include "sim/truth.hpp"
@@ -29,6 +32,30 @@ inline constexpr double kOnTargetDistanceM = 100.0;
 inline constexpr double kMeasurementRangeBins = 3.0;
 inline constexpr double kMeasurementDopplerBins = 2.0;
 inline constexpr double kHighSnrDb = 15.0;
+
+// What an error row measures.
+enum class ErrorSource { measurement, track, track_smoothed };
+std::string_view to_string(ErrorSource source);
+
+// One row of errors.csv: an estimate against the truth of its unit and frame
+// (estimate - truth). Measurement rows: every measurement, in the order of
+// detections.csv; id is its place among its unit's rows there; the angle and
+// position errors are NaN when the measurement has no valid angle. Track
+// rows: per frame, the nearest confirmed track (the one metrics measure); id
+// is its track number. on_target is the criterion above; the RMSEs are over
+// the on-target rows (measurements: with a valid angle).
+struct ErrorRow {
+  int unit = 0;
+  int frame = 0;
+  double time_s = 0;
+  ErrorSource source = ErrorSource::measurement;
+  int id = 0;
+  bool on_target = false;
+  double range_m = 0;
+  double radial_velocity_mps = 0;  // wrapped into the Doppler axis' unambiguous interval
+  double angle_rad = 0;
+  double position_m = 0;  // ground-plane distance to the true position
+};
 
 struct ErrorSummary {
   int samples = 0;
@@ -51,6 +78,7 @@ struct UnitErrors {
   int on_target_measurements = 0;
   int false_measurements = 0;
   double false_per_100_frames = 0;
+  std::vector<ErrorRow> rows;  // measurements, then track, then track_smoothed; each in frame order
 };
 
 // What one unit's errors are computed from: its truth, measurements and
@@ -65,7 +93,9 @@ struct UnitOutcome {
   std::span<const char> frame_simulated;
 };
 
-UnitErrors unit_errors(const UnitOutcome& unit, const scenario::Scene& scene, const sim::RadarParameters& radar);
+// target_altitude_m: the tracker's known altitude (track::TrackerConfig),
+// which turns a measurement's (range, angle) into a ground position.
+UnitErrors unit_errors(const UnitOutcome& unit, const sim::RadarParameters& radar, double target_altitude_m);
 
 // Accumulates squared errors into an ErrorSummary.
 class RmseAccumulator {

@@ -5,6 +5,7 @@
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "scenario/radar_grid.hpp"
 
 namespace semta::scenario {
 namespace {
@@ -43,18 +44,18 @@ void validate_scene(const Scene& s, const Locations& where) {
             num(r.f_s));
   c.require(r.t_p < 1.0 / r.prf, "radar", "t_p",
             "< 1/prf = " + num(1.0 / r.prf) + " s (the pulse must end before the next one)", num(r.t_p));
-  const double pulse_samples = r.t_p * r.f_s;
-  c.require(pulse_samples >= 2.0, "radar", "t_p", ">= 2 samples at f_s (t_p * f_s >= 2)", num(r.t_p));
+  const RadarGrid grid = radar_grid(r);
+  c.require(r.t_p * r.f_s >= 2.0, "radar", "t_p", ">= 2 samples at f_s (t_p * f_s >= 2)", num(r.t_p));
   c.require(r.f_s / r.prf >= 4.0, "radar", "prf", "<= f_s / 4 so a PRI holds at least 4 samples", num(r.prf));
-  const int samples_per_pri = static_cast<int>(std::floor(r.f_s / r.prf + 1e-9));
+  const int samples_per_pri = grid.samples_per_pri;
   const double max_cube = static_cast<double>(samples_per_pri) * r.n_p * std::max(r.n_ant, 2);
   c.require(max_cube <= 268435456.0, "radar", "n_p",
             "a CPI of at most 2^28 complex samples (n_ant * n_p * f_s/prf)", num(r.n_p));
   c.require(r.bw * r.t_p >= 1.0, "radar", "bw", ">= 1/t_p (time-bandwidth product >= 1)", num(r.bw));
 
   // Array.
-  const double lambda = kSpeedOfLight / r.f_c;
-  const double d = r.element_spacing > 0 ? r.element_spacing : lambda / 2;
+  const double lambda = grid.lambda_m;
+  const double d = grid.element_spacing_m;
   c.require(d <= lambda, "radar", "element_spacing",
             "<= one wavelength (" + num(lambda) + " m) to keep grating lobes out of visible space", num(d));
   if (r.n_ant >= 2) {
@@ -68,8 +69,8 @@ void validate_scene(const Scene& s, const Locations& where) {
   }
 
   // Detection.
-  const double unambiguous_m = kSpeedOfLight / (2 * r.prf);
-  const double window_end_m = (samples_per_pri - 1) * kSpeedOfLight / (2 * r.f_s);
+  const double unambiguous_m = grid.unambiguous_range_m;
+  const double window_end_m = grid.window_end_m;
   c.require(r.rng_limits[0] < r.rng_limits[1], "radar", "rng_limits", "[min, max] with min < max",
             "[" + num(r.rng_limits[0]) + ", " + num(r.rng_limits[1]) + "]");
   c.require(r.rng_limits[1] <= std::min(unambiguous_m, window_end_m), "radar", "rng_limits",
@@ -106,7 +107,7 @@ void validate_scene(const Scene& s, const Locations& where) {
             "[" + num(rcs.freq[0]) + ", " + num(rcs.freq[1]) + "]");
 
   // Simulation options.
-  const double cpi_s = r.n_p / r.prf;
+  const double cpi_s = grid.cpi_s;
   c.require(m.frame_time == 0 || m.frame_time >= r.cpi_per_frame * cpi_s * (1 - 1e-12), "simulation", "frame_time",
             "0 or >= cpi_per_frame * n_p / prf = " + num(r.cpi_per_frame * cpi_s) + " s", num(m.frame_time));
   c.require(!m.save_figs || !m.save_format.empty(), "simulation", "save_format", "at least one format with save_figs",

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/constants.hpp"
+#include "scenario/radar_grid.hpp"
 
 namespace semta::sim {
 
@@ -17,9 +18,10 @@ int smooth_fft_length(int min_length) {
 
 RadarParameters derive_radar(const scenario::Scene& scene) {
   const auto& r = scene.radar;
+  const auto grid = scenario::radar_grid(r);
   RadarParameters p;
   p.f_c = r.f_c;
-  p.lambda = kSpeedOfLight / r.f_c;
+  p.lambda = grid.lambda_m;
   p.f_s = r.f_s;
   p.t_p = r.t_p;
   p.bw = r.bw;
@@ -27,13 +29,13 @@ RadarParameters derive_radar(const scenario::Scene& scene) {
   p.prf = r.prf;
   p.pri = 1.0 / r.prf;
   p.n_p = r.n_p;
-  p.samples_per_pri = static_cast<int>(std::floor(r.f_s / r.prf + 1e-9));
+  p.samples_per_pri = grid.samples_per_pri;
   p.samples_padded = (p.samples_per_pri + 15) / 16 * 16;
-  p.pulse_samples = static_cast<int>(std::ceil(r.t_p * r.f_s - 1e-9));
+  p.pulse_samples = grid.pulse_samples;
   p.n_fft = smooth_fft_length(p.samples_per_pri + p.pulse_samples - 1);
 
   p.n_ant = r.n_ant;
-  p.element_spacing = r.element_spacing > 0 ? r.element_spacing : p.lambda / 2;
+  p.element_spacing = grid.element_spacing_m;
   p.beamwidth_rad = deg_to_rad(r.beamwidth_deg);
   p.mono_coeff = r.mono_coeff;
   p.phase_bits = r.phase_bits;
@@ -45,11 +47,12 @@ RadarParameters derive_radar(const scenario::Scene& scene) {
   p.noise_figure = db_to_power(r.rx_nf_db);
   p.noise_power_w = kBoltzmann * kReferenceTemperature * r.f_s * p.noise_figure;
 
-  p.cpi_s = r.n_p / r.prf;
+  p.cpi_s = grid.cpi_s;
   p.cpi_per_frame = r.cpi_per_frame;
   p.frame_s = scene.simulation.frame_time > 0 ? scene.simulation.frame_time : r.cpi_per_frame * p.cpi_s;
 
-  p.range_bin_m = kSpeedOfLight / (2 * r.f_s);
+  p.range_bin_m = grid.range_bin_m;
+  p.unambiguous_velocity_mps = grid.unambiguous_velocity_mps;
   p.velocity_bin_mps = p.lambda * r.prf / (2 * r.n_p);
   p.range_gate_first = static_cast<int>(std::ceil(r.rng_limits[0] / p.range_bin_m));
   p.range_gate_last = std::min(p.samples_per_pri - 1, static_cast<int>(std::floor(r.rng_limits[1] / p.range_bin_m)));

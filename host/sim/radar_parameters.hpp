@@ -1,7 +1,8 @@
 #pragma once
 // The radar of a scene in SI units with the derived sizes of the chain
 // (samples per PRI, pulse samples, FFT length, bins). Computed once from the
-// Scene; every stage reads its numbers from here.
+// Scene (the sampling grid by scenario::radar_grid, which the validation
+// shares); every stage reads its numbers from here.
 #include <cstddef>
 
 #include "scenario/scene.hpp"
@@ -38,6 +39,7 @@ struct RadarParameters {
   // Axes.
   double range_bin_m = 0;      // c / (2 f_s)
   double velocity_bin_mps = 0; // lambda prf / (2 n_p)
+  double unambiguous_velocity_mps = 0;  // lambda prf / 4: the Doppler axis spans +- this
   int range_gate_first = 0;    // first range bin inside rng_limits
   int range_gate_last = 0;     // last range bin inside rng_limits
 

@@ -44,6 +44,12 @@ Eigen::Matrix3d TargetRcsModel::body_to_world(const Eigen::Vector3d& v) {
   return r;
 }
 
+double TargetRcsModel::aspect_rad(const Eigen::Vector3d& velocity, const Eigen::Vector3d& target_to_radar) {
+  const Eigen::Vector3d l = body_to_world(velocity).transpose() * target_to_radar;
+  const double a = std::atan2(l.y(), l.x());
+  return a < 0 ? a + kTwoPi : a;
+}
+
 double TargetRcsModel::off_broadside(const Eigen::Vector3d& l) {
   return std::asin(std::clamp(std::abs(l.x()), 0.0, 1.0));
 }

@@ -56,6 +56,11 @@ class TargetRcsModel {
   // its horizontal part; along +y when it does not move).
   static Eigen::Matrix3d body_to_world(const Eigen::Vector3d& velocity);
 
+  // Aspect of the line of sight from the target to the radar: its body-frame
+  // azimuth in [0, 2 pi), 0 nose-on, pi/2 broadside on the left (the
+  // aspect axis of RcsTables).
+  static double aspect_rad(const Eigen::Vector3d& velocity, const Eigen::Vector3d& target_to_radar);
+
   // Angle from broadside of the line of sight l (body frame, unit vector).
   static double off_broadside(const Eigen::Vector3d& los_body);
 

@@ -2,6 +2,7 @@
 
 #include "core/constants.hpp"
 #include "sim/radar_equation.hpp"
+#include "sim/rcs_model.hpp"
 
 namespace semta::sim {
 
@@ -21,6 +22,7 @@ TruthRow truth_at(const RadarUnit& unit, int frame, double t, const Trajectory& 
   row.range_m = los.range_m;
   row.radial_velocity_mps = los.range_rate_mps;
   row.angle_rad = los.angle_rad;
+  row.aspect_rad = TargetRcsModel::aspect_rad(s.velocity, unit.position - s.position);
   row.snr_db = power_to_db(radar_equation_snr(radar, ave_rcs_m2, los.range_m));
   return row;
 }

@@ -12,6 +12,7 @@ struct TruthRow {
   double time_s = 0;
   double x_m = 0, y_m = 0, z_m = 0, vx_mps = 0, vy_mps = 0;
   double range_m = 0, radial_velocity_mps = 0, angle_rad = 0;
+  double aspect_rad = 0;  // of the line of sight to the unit, TargetRcsModel::aspect_rad (run.h5 only)
   double snr_db = 0;  // radar-equation SNR of one CPI for ave_rcs, beam on target (CalculateSNR)
 };
 

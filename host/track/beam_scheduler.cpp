@@ -1,7 +1,6 @@
 #include "track/beam_scheduler.hpp"
 
 #include <cmath>
-#include <stdexcept>
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
@@ -29,13 +28,13 @@ BeamScheduler::BeamScheduler(const SearchSector& s) {
 }
 
 double BeamScheduler::search_angle(int position) const {
-  if (position < 0 || position >= positions_) throw std::out_of_range("track: search position out of range");
+  if (position < 0 || position >= positions_) throw InternalError("track: search position out of range");
   return std::asin(u_min_ + (position + 0.5) * cell_);
 }
 
 double BeamScheduler::next_angle(RadarMode mode, std::optional<double> tracked_angle_rad) {
   if (mode == RadarMode::track) {
-    if (!tracked_angle_rad) throw std::invalid_argument("track: track mode needs a tracked angle");
+    if (!tracked_angle_rad) throw InternalError("track: track mode needs a tracked angle");
     return *tracked_angle_rad;
   }
   const double angle = search_angle(next_);

@@ -38,7 +38,7 @@ class BeamScheduler {
   double search_angle(int position) const;
   int next_search_position() const { return next_; }
 
-  // Track mode takes the tracked angle (std::invalid_argument without one);
+  // Track mode takes the tracked angle (InternalError without one);
   // search mode returns the next search position and advances the scan.
   double next_angle(RadarMode mode, std::optional<double> tracked_angle_rad);
 

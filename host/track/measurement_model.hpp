@@ -23,11 +23,11 @@
 // the scene's geometry (R 4-14 km, sigma_theta ~ 1 deg, sigma_R of metres);
 // a unit test measures it against a Monte Carlo of the nonlinear conversion.
 //
-// Radial velocity is not used: it is the projection of the velocity on the
-// line of sight, a nonlinear function of the whole state, and in this
-// linear converted-position filter it would need an EKF row or a
-// pseudo-measurement; the position track gets velocity from successive
-// positions instead.
+// Radial velocity is not part of this conversion: it is the projection of
+// the velocity on the line of sight, a nonlinear function of the whole
+// state. The tracker uses it in a second, sequential EKF update after this
+// linear position update (track/radial_velocity_updater.hpp,
+// TrackerConfig::use_radial_velocity).
 #include <Eigen/Core>
 
 #include "measure/measurement.hpp"

@@ -1,8 +1,8 @@
 #include "track/smoother.hpp"
 
 #include <map>
-#include <stdexcept>
 
+#include "core/errors.hpp"
 #include "track/measurement_model.hpp"
 
 namespace semta::track {
@@ -16,7 +16,7 @@ BidirectionalSmoother::BidirectionalSmoother(const ConstantVelocityPredictor& pr
 
 GaussianState BidirectionalSmoother::fuse(const GaussianState& forward, const GaussianState& backward) const {
   if (forward.time_s != backward.time_s)
-    throw std::invalid_argument("track: fusing estimates of different times");
+    throw InternalError("track: fusing estimates of different times");
   GaussianMeasurementN<kStateSize> as_measurement;
   as_measurement.value = backward.mean;
   as_measurement.covariance = backward.covariance;
@@ -27,9 +27,9 @@ GaussianState BidirectionalSmoother::fuse(const GaussianState& forward, const Ga
 std::vector<SmoothedState> BidirectionalSmoother::smooth(std::span<const TrackRecord> records) const {
   for (std::size_t k = 1; k < records.size(); ++k) {
     if (records[k].track != records[0].track || records[k].unit != records[0].unit)
-      throw std::invalid_argument("track: smoothing records of more than one track");
+      throw InternalError("track: smoothing records of more than one track");
     if (records[k].time_s < records[k - 1].time_s)
-      throw std::invalid_argument("track: smoothing records out of time order");
+      throw InternalError("track: smoothing records out of time order");
   }
   std::vector<SmoothedState> out(records.size());
   std::optional<GaussianState> backward;  // the backward filter, at the time of the last record visited

@@ -51,7 +51,7 @@ class BidirectionalSmoother {
                         KalmanUpdaterOptions options = {});
 
   // The records of one track, in time order (as TrackManager::history
-  // holds them). Throws std::invalid_argument for records of several tracks
+  // holds them). Throws InternalError for records of several tracks
   // or out of time order.
   std::vector<SmoothedState> smooth(std::span<const TrackRecord> records) const;
 

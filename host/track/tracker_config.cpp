@@ -8,18 +8,19 @@
 
 namespace semta::track {
 
-TrackerConfig tracker_config(const scenario::Scene& scene) {
+TrackerConfig tracker_config(const scenario::Scene& scene, const sim::RadarParameters& radar) {
   TrackerConfig c;
   // The altitude the trajectory flies at: alt for the model trajectory, the
   // start height for static and linear ones (a climbing linear target breaks
   // the known-altitude assumption by vel_st[2] t).
-  c.target_altitude_m = scene.trajectory.model == scenario::TrajectoryModel::model ? scene.trajectory.alt : scene.trajectory.pos_st[2];
+  c.target_altitude_m =
+      scene.trajectory.model == scenario::TrajectoryModel::model ? scene.trajectory.alt : scene.trajectory.pos_st[2];
   c.sigma_v = scene.radar.sigma_v;
   c.max_vel_mps = scene.radar.max_vel;
   c.dist_thresh = scene.radar.dist_thresh;
   c.miss_max = scene.radar.miss_max;
   c.confirm_hits = scene.radar.confirm_hits;
-  c.unambiguous_velocity_mps = kSpeedOfLight / scene.radar.f_c * scene.radar.prf / 4;
+  c.unambiguous_velocity_mps = radar.unambiguous_velocity_mps;
   return c;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // What single-unit tracking takes from a scene.
 #include "scenario/scene.hpp"
+#include "sim/radar_parameters.hpp"
 #include "track/updater.hpp"
 
 namespace semta::track {
@@ -24,11 +25,12 @@ struct TrackerConfig {
   // The measured radial velocity as a second update after the position
   // (RadialVelocityUpdater); its Doppler axis is unambiguous to +-lambda prf / 4.
   bool use_radial_velocity = true;
-  double unambiguous_velocity_mps = 0;
+  double unambiguous_velocity_mps = 0;  // sim::RadarParameters::unambiguous_velocity_mps
   KalmanUpdaterOptions updater;
 };
 
-TrackerConfig tracker_config(const scenario::Scene& scene);
+// From the scene's keys and the radar derived from it (sim::derive_radar).
+TrackerConfig tracker_config(const scenario::Scene& scene, const sim::RadarParameters& radar);
 
 // Throws ConfigError naming the key that is out of range.
 void validate(const TrackerConfig& config);

@@ -18,8 +18,12 @@ engine::RunReport run(std::vector<std::string> overrides) {
   return engine::run_scene(scenario::load_default_scene(overrides), {});
 }
 
+// Every measurement and track record finite. Only for runs that have some:
+// over an empty list the check would pass whatever the chain did.
 void expect_finite(const engine::RunReport& r) {
   for (const auto& u : r.result.units) {
+    ASSERT_FALSE(u.measurements.empty()) << "expect_finite on a run without measurements checks nothing";
+    ASSERT_FALSE(u.tracks.empty()) << "expect_finite on a run without tracks checks nothing";
     for (const auto& m : u.measurements) {
       EXPECT_TRUE(std::isfinite(m.range_m) && std::isfinite(m.radial_velocity_mps) && std::isfinite(m.angle_rad));
       EXPECT_TRUE(std::isfinite(m.power_db) && std::isfinite(m.snr_db));
@@ -30,19 +34,47 @@ void expect_finite(const engine::RunReport& r) {
 }
 
 // No scatterers: nothing to detect; noise alone at Pfa 1e-8 over 20 frames
-// gives (almost surely) no measurement and no confirmed track.
+// of 1.2e5 cells (2e-2 false alarms expected before M-of-N; seed 1 has
+// none) gives no measurement and no track, while every frame is processed.
 TEST(StabilityScenes, ZeroScatterersRunClean) {
   const auto r = run({"target.rcs.n_sc=0", "target.rcs.specular_on=false"});
-  expect_finite(r);
-  EXPECT_EQ(r.errors[0].on_target_measurements, 0);
+  const auto& u = r.result.units.at(0);
+  ASSERT_EQ(static_cast<int>(u.frames.size()), r.result.plan.frames);
+  for (const auto& f : u.frames) {
+    EXPECT_NE(f.integration, engine::FrameIntegration::skipped);
+    EXPECT_EQ(f.detected_cells, 0) << "frame " << f.frame;
+  }
+  EXPECT_TRUE(u.measurements.empty());
+  EXPECT_TRUE(u.tracks.empty());
   EXPECT_FALSE(r.errors[0].first_track_on_target_s.has_value());
 }
 
-// A target beyond the receive window (unambiguous range 15 km): no echo.
+// A target beyond the receive window gives no echo: the chain simulates each
+// pulse's own echo (no second-time-around returns), and an echo that starts
+// after the last sample of the window is dropped. A 60 dBsm target, detected
+// on target at 13 km, leaves not one detected cell at 16 km, where its echo
+// starts beyond the window (n_s range bins, 15 km). An echo folded into the
+// PRI instead (delay mod PRI) would sit at ~1 km, inside rng_limits, at
+// ~60 dB SNR.
 TEST(StabilityScenes, TargetBeyondTheReceiveWindow) {
-  const auto r = run({"multi.dist_from_center=16000.0"});
-  expect_finite(r);
-  EXPECT_EQ(r.errors[0].on_target_measurements, 0);
+  const std::vector<std::string> strong = {"target.rcs.ave_rcs=60.0", "target.rcs.peak_rcs=70.0",
+                                           "simulation.steering=truth"};
+  auto at = [&](const char* distance) {
+    auto o = strong;
+    o.push_back(std::string("multi.dist_from_center=") + distance);
+    return run(o);
+  };
+  const auto inside = at("13000.0");
+  ASSERT_GT(inside.errors[0].on_target_measurements, 10) << "the same target inside the window is detected";
+
+  const auto beyond = at("16000.0");
+  const auto& radar = beyond.result.radar;
+  const auto& u = beyond.result.units.at(0);
+  ASSERT_FALSE(u.truth.empty());
+  for (const auto& t : u.truth)
+    ASSERT_GE(t.range_m, radar.samples_per_pri * radar.range_bin_m) << "the echo must start beyond the window";
+  for (const auto& f : u.frames) EXPECT_EQ(f.detected_cells, 0) << "frame " << f.frame;
+  EXPECT_TRUE(u.measurements.empty());
 }
 
 // A 30 dB stronger target (120 dB over the noise per sample after

@@ -6,6 +6,10 @@
 Runs a short scene with save_mat, save_figs and every figure format, then checks
   - run.h5: every documented group, dataset and attribute; shapes and axes consistent
     with each other and with the scene; the tables equal to the CSV files;
+  - errors.csv (= run.h5 /errors): one row per measurement and per frame with a confirmed
+    track, errors recomputed here from truth, detections and tracks, on-target flags by the
+    documented criterion, and the RMSEs of metrics.json equal to the RMS of its on-target rows;
+    the derived radar of metrics.json and run.h5 against an independent evaluation;
   - figures/: every view figure this run can have exists in png, svg and pdf, each a
     valid file, and the PNGs are not blank; the others are left out with a reason line;
   - `semta plot RUN --only viewRDCube` on a reduce_mat run: one reason line, exit 0;
@@ -50,26 +54,30 @@ IMAGE_VIEWS = ("viewRangeCube", "viewRDCube", "viewIncoherentCube")  # mostly co
 
 # ---- the run.h5 contract (host/io/run_h5.cpp; the brief's list) ----
 ROOT_ATTRS = ("f_c_hz", "f_s_hz", "bw_hz", "t_p_s", "prf_hz", "n_p", "n_ant", "cpi_per_frame", "range_bin_m",
-              "velocity_bin_mps", "scene_toml", "device", "fft_backend", "seed")
+              "velocity_bin_mps", "wavelength_m", "unambiguous_velocity_mps", "noise_power_w", "target_altitude_m",
+              "scene_toml", "device", "fft_backend", "seed")
 GROUP_DATASETS = {
     "axes": ("range_m", "fast_time_s", "velocity_mps", "doppler_hz", "range_frequency_hz", "time_s"),
     "trajectory": ("time_s", "position_m", "velocity_mps"),
     "rcs": ("freq_hz", "aspect_deg", "rcs_dbsm"),
     "units": ("position_m", "boresight_deg"),
-    "truth": ("unit", "frame", "time_s", "x_m", "y_m", "z_m", "range_m", "radial_velocity_mps", "angle_deg",
-              "snr_db"),
+    "truth": ("unit", "frame", "time_s", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "range_m", "radial_velocity_mps",
+              "angle_deg", "snr_db", "aspect_deg"),
     "detections": ("unit", "frame", "time_s", "range_m", "radial_velocity_mps", "angle_deg", "power_db", "snr_db",
                    "cells"),
     "tracks": ("unit", "track", "frame", "time_s", "x_m", "y_m", "vx_mps", "vy_mps", "var_x", "var_y", "status"),
+    "errors": ("unit", "frame", "time_s", "source", "id", "on_target", "range_error_m", "radial_velocity_error_mps",
+               "angle_error_deg", "position_error_m"),
 }
+ERRORS_CSV = GROUP_DATASETS["errors"]
 SMOOTHED_DATASETS = GROUP_DATASETS["tracks"]
 ERROR_ATTRS = tuple(f"{p}_{q}" for p in ("track", "track_smoothed", "measurement")
                     for q in ("samples", "rmse_range_m", "rmse_radial_velocity_mps", "rmse_angle_deg",
                               "rmse_position_m")) + ("continuity", "false_per_100_frames")
 FRAME_ATTRS = ("unit", "frame", "steer_angle_deg", "integration", "cpi")
 FRAME_CUBES = ("rx_signal", "rx_sum", "correlation_spectrum", "range_cube", "rd_power", "hit_mask", "detection_map")
-# Columns of truth.csv that run.h5 /truth does not carry (yet): checked to be absent-or-equal, not required.
-TRUTH_CSV_ONLY = ("vx_mps", "vy_mps")
+BOLTZMANN = 1.380649e-23
+T0_K = 290.0
 
 
 class Failed(Exception):
@@ -206,18 +214,17 @@ def check_h5(run_dir, scene):
         metrics = json.loads((run_dir / "metrics.json").read_text())
         frames = int(metrics["frames_per_unit"])
         check(times.size == frames, f"run.h5: /axes/time_s has {times.size} frames, metrics.json {frames}")
-        tables = [("truth", "truth.csv"), ("detections", "detections.csv"), ("tracks", "tracks.csv")]
+        tables = [("truth", "truth.csv"), ("detections", "detections.csv"), ("tracks", "tracks.csv"),
+                  ("errors", "errors.csv")]
         if "tracks_smoothed" in groups:
             tables.append(("tracks_smoothed", "tracks_smoothed.csv"))
         for g, name in tables:
             header, cols, n = read_csv(run_dir / name)
             for col in header:
-                if col not in f[g]:
-                    check(g == "truth" and col in TRUTH_CSV_ONLY, f"run.h5: /{g}/{col} missing ({name} has it)")
-                    continue
+                check(col in f[g], f"run.h5: /{g}/{col} missing ({name} has it)")
                 d = f[g][col][()]
                 check(d.shape == (n,), f"run.h5: /{g}/{col} has shape {d.shape}, {name} has {n} rows")
-                if col == "status":
+                if col in ("status", "source"):
                     check([text_attr(x) for x in d] == cols[col], f"run.h5: /{g}/status differs from {name}")
                 else:
                     ref = np.array([float(x) for x in cols[col]])
@@ -236,6 +243,9 @@ def check_h5(run_dir, scene):
                 check(int(f[g].attrs[f"{kind}_samples"]) == int(e[kind]["samples"]) and
                       close(f[g].attrs[f"{kind}_rmse_range_m"], e[kind]["rmse_range_m"]),
                       f"run.h5: /{g} {kind} errors differ from metrics.json")
+
+        check_derived_radar(f, metrics, radar)
+        check_aspect(f)
 
         fr = f["frame"]
         for a in FRAME_ATTRS:
@@ -279,6 +289,128 @@ def check_h5(run_dir, scene):
         ok(f"run.h5: contract, shapes, axes (n_s {n_s}, n_p {n_p}, n_fft {n_fft}, n_ant {n_ant}) and tables "
            f"({integration} saved frame)")
         return integration
+
+
+def check_derived_radar(f, metrics, radar):
+    """metrics.json "radar" = run.h5's attributes = an evaluation here from the scene's keys."""
+    check("radar" in metrics, "metrics.json: no \"radar\" (the derived radar the figures read)")
+    m = metrics["radar"]
+    f_c, f_s, prf, n_p = float(radar["f_c"]), float(radar["f_s"]), float(radar["prf"]), int(radar["n_p"])
+    lam = SPEED_OF_LIGHT / f_c
+    want = {"wavelength_m": lam, "range_bin_m": SPEED_OF_LIGHT / (2 * f_s), "velocity_bin_mps": lam * prf / (2 * n_p),
+            "unambiguous_velocity_mps": lam * prf / 4,
+            "noise_power_w": BOLTZMANN * T0_K * f_s * 10 ** (float(radar["rx_nf"]) / 10),
+            "samples_per_pri": math.floor(f_s / prf + 1e-9), "pulse_samples": math.ceil(float(radar["t_p"]) * f_s - 1e-9)}
+    for k, v in want.items():
+        check(k in m and close(m[k], v), f"metrics.json radar.{k} = {m.get(k)}, expected {v}")
+        if k in f.attrs:
+            check(close(f.attrs[k], m[k]), f"run.h5 attribute {k} = {f.attrs[k]} differs from metrics.json {m[k]}")
+    check(close(f.attrs["target_altitude_m"], m["target_altitude_m"]), "run.h5 target_altitude_m != metrics.json")
+
+
+def check_aspect(f):
+    """/truth/aspect_deg: the azimuth of the line of sight to the unit in the target's body frame (x along the
+    horizontal velocity, 0 nose-on, 90 broadside left), evaluated here from the truth and the unit positions."""
+    t = f["truth"]
+    units = f["units/position_m"][()]
+    u = t["unit"][()].astype(int)
+    heading = np.arctan2(t["vy_mps"][()], t["vx_mps"][()])
+    los = np.arctan2(units[u, 1] - t["y_m"][()], units[u, 0] - t["x_m"][()])
+    want = np.degrees(los - heading) % 360.0
+    got = t["aspect_deg"][()]
+    d = (got - want + 180.0) % 360.0 - 180.0
+    check(got.size and np.all((got >= 0) & (got < 360)) and np.all(np.abs(d) < 1e-6),
+          f"run.h5 /truth/aspect_deg differs from the body-frame line of sight by up to {np.abs(d).max():.3g} deg")
+
+
+def check_errors(run_dir):
+    """errors.csv against the truth, detections and tracks it is computed from, and against metrics.json."""
+    metrics = json.loads((run_dir / "metrics.json").read_text())
+    m_radar = metrics["radar"]
+    header, e, n = read_csv(run_dir / "errors.csv")
+    check(tuple(header) == ERRORS_CSV, f"errors.csv: columns {header}, expected {ERRORS_CSV}")
+    num = {k: np.array([float(x) for x in e[k]]) for k in header if k != "source"}
+    src = np.array(e["source"])
+    check(set(src) <= {"measurement", "track", "track_smoothed"}, f"errors.csv: sources {set(src)}")
+    _, truth, _ = read_csv(run_dir / "truth.csv")
+    key = {(int(u), int(fr)): i for i, (u, fr) in enumerate(zip(truth["unit"], truth["frame"]))}
+    tv = {k: np.array([float(x) for x in truth[k]]) for k in ("range_m", "radial_velocity_mps", "x_m", "y_m", "time_s")}
+    _, det, n_det = read_csv(run_dir / "detections.csv")
+    meas = src == "measurement"
+    check(int(meas.sum()) == n_det, f"errors.csv: {int(meas.sum())} measurement rows, detections.csv {n_det} rows")
+    # Measurement rows, in detections.csv order: errors recomputed here, and the on-target criterion.
+    rb, vb, half = m_radar["range_bin_m"], m_radar["velocity_bin_mps"], m_radar["unambiguous_velocity_mps"]
+    rows = np.nonzero(meas)[0]
+    count = {}
+    for j, i in enumerate(rows):
+        u, fr = int(det["unit"][j]), int(det["frame"][j])
+        check(int(num["unit"][i]) == u and int(num["frame"][i]) == fr and int(num["id"][i]) == count.get(u, 0),
+              f"errors.csv: measurement row {j} is not detections.csv row {j}")
+        count[u] = count.get(u, 0) + 1
+        t = key[(u, fr)]
+        dr = float(det["range_m"][j]) - tv["range_m"][t]
+        dv = (float(det["radial_velocity_mps"][j]) - tv["radial_velocity_mps"][t] + half) % (2 * half) - half
+        check(close(num["range_error_m"][i], dr, abs_=1e-9) and
+              close(num["radial_velocity_error_mps"][i], dv, abs_=1e-9),
+              f"errors.csv: measurement row {j}: errors {num['range_error_m'][i]}, "
+              f"{num['radial_velocity_error_mps'][i]} != {dr}, {dv} from detections.csv - truth.csv")
+        on = abs(dr) <= 3 * rb and abs(dv) <= 2 * vb
+        check(bool(num["on_target"][i]) == on, f"errors.csv: measurement row {j}: on_target {num['on_target'][i]} "
+                                              f"but |dR| = {abs(dr):.2f} m, |dv| = {abs(dv):.3f} m/s")
+        check(math.isnan(num["angle_error_deg"][i]) == (det["angle_deg"][j] == "nan"),
+              f"errors.csv: measurement row {j}: angle error NaN-ness differs from the measurement's angle")
+    # Track rows: at most one per unit, frame and source, a confirmed track of tracks.csv at that frame, with
+    # its ground distance to the truth as position error.
+    for source, name in (("track", "tracks.csv"), ("track_smoothed", "tracks_smoothed.csv")):
+        sel = np.nonzero(src == source)[0]
+        if not (run_dir / name).is_file():
+            check(sel.size == 0, f"errors.csv: {source} rows without {name}")
+            continue
+        _, trk, _ = read_csv(run_dir / name)
+        pos = {(int(u), int(k), int(fr)): (float(x), float(y), st) for u, k, fr, x, y, st in
+               zip(trk["unit"], trk["track"], trk["frame"], trk["x_m"], trk["y_m"], trk["status"])}
+        seen = set()
+        for i in sel:
+            u, fr, k = int(num["unit"][i]), int(num["frame"][i]), int(num["id"][i])
+            check((u, fr) not in seen, f"errors.csv: two {source} rows for unit {u} frame {fr}")
+            seen.add((u, fr))
+            check((u, k, fr) in pos and pos[(u, k, fr)][2] == "confirmed",
+                  f"errors.csv: {source} row names track {k} of unit {u} at frame {fr}, not confirmed in {name}")
+            x, y, _ = pos[(u, k, fr)]
+            t = key[(u, fr)]
+            d = math.hypot(x - tv["x_m"][t], y - tv["y_m"][t])
+            check(close(num["position_error_m"][i], d, rel=1e-9, abs_=1e-9),
+                  f"errors.csv: {source} row unit {u} frame {fr}: position error {num['position_error_m'][i]} != {d}")
+            check(bool(num["on_target"][i]) == (d <= 100.0), f"errors.csv: {source} row unit {u} frame {fr}: "
+                                                              f"on_target {num['on_target'][i]} at {d:.1f} m")
+    # The RMSEs of metrics.json are the RMS of the on-target rows (measurements: with a valid angle).
+    n_rmse = 0
+    for u in metrics["units"]:
+        errs = u["errors"]
+        for source in ("measurement", "track", "track_smoothed"):
+            if source not in errs:
+                continue
+            sel = (src == source) & (num["unit"] == u["unit"]) & (num["on_target"] > 0)
+            if source == "measurement":
+                check(int(sel.sum()) == int(errs["detection"]["on_target_measurements"]),
+                      f"errors.csv: {int(sel.sum())} on-target measurements, metrics.json "
+                      f"{errs['detection']['on_target_measurements']}")
+                sel &= np.isfinite(num["angle_error_deg"])
+            check(int(sel.sum()) == int(errs[source]["samples"]),
+                  f"errors.csv: unit {u['unit']} {source}: {int(sel.sum())} on-target rows, metrics.json samples "
+                  f"{errs[source]['samples']}")
+            for col, mk in (("range_error_m", "rmse_range_m"), ("radial_velocity_error_mps", "rmse_radial_velocity_mps"),
+                            ("angle_error_deg", "rmse_angle_deg"), ("position_error_m", "rmse_position_m")):
+                if not sel.any():
+                    continue
+                rms = float(np.sqrt(np.mean(num[col][sel] ** 2)))
+                check(close(rms, errs[source][mk], rel=1e-9), f"errors.csv: unit {u['unit']} {source}: RMS of "
+                                                               f"{col} {rms} != metrics.json {mk} {errs[source][mk]}")
+                n_rmse += 1
+    check(n_rmse >= 8, f"errors.csv: only {n_rmse} RMSEs compared (a run without on-target measurements and tracks "
+                       f"checks nothing)")
+    ok(f"errors.csv: {n} rows ({n_det} measurements), recomputed errors and on-target flags, {n_rmse} RMSEs of "
+       f"metrics.json")
 
 
 # ---------------------------------------------------------------- figure files
@@ -358,10 +490,12 @@ def main(argv):
         check(p.returncode == 0, f"semta run exited {p.returncode}:\n{p.stderr[-3000:]}")
         rd = one_run_dir(out)
         ok(f"semta run ({dt:.1f} s) -> {rd.name}")
-        for name in ("scenario.toml", "units.csv", "truth.csv", "detections.csv", "tracks.csv", "metrics.json"):
+        for name in ("scenario.toml", "units.csv", "truth.csv", "detections.csv", "tracks.csv", "errors.csv",
+                     "metrics.json"):
             check((rd / name).is_file(), f"{rd}: {name} missing")
         scene = tomllib.loads((rd / "scenario.toml").read_text())
         integration = check_h5(rd, scene)
+        check_errors(rd)
 
         expected = [v for v in VIEWS if not (v == "viewIncoherentCube" and integration == "binary")]
         check_figures(rd, expected, FORMATS, p.stdout, "semta run with save_figs")

@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "core/errors.hpp"
 #include "dsp/reference/fft_reference.hpp"
 
 namespace {
@@ -113,7 +114,7 @@ TEST(UnitReferenceFft, ColumnsAndRowsAgreeWithPerVectorTransforms) {
     ref::fft(col, false);
     for (std::size_t r = 0; r < rows; ++r) EXPECT_EQ(by_cols[r * cols + c], col[r]);
   }
-  EXPECT_THROW(ref::fft_rows(by_rows, rows + 1, cols, false), std::invalid_argument);
+  EXPECT_THROW(ref::fft_rows(by_rows, rows + 1, cols, false), semta::InternalError);
 }
 
 }  // namespace

@@ -248,13 +248,17 @@ TEST(UnitTrackManager, ConfigFromTheScene) {
   scene.radar.dist_thresh = 3.5;
   scene.radar.miss_max = 4;
   scene.radar.confirm_hits = 2;
-  const TrackerConfig c = tracker_config(scene);
+  const auto radar = semta::sim::derive_radar(scene);
+  const TrackerConfig c = tracker_config(scene, radar);
   EXPECT_EQ(c.target_altitude_m, 750);
   EXPECT_EQ(c.sigma_v, 1.5);
   EXPECT_EQ(c.max_vel_mps, 80);
   EXPECT_EQ(c.dist_thresh, 3.5);
   EXPECT_EQ(c.miss_max, 4);
   EXPECT_EQ(c.confirm_hits, 2);
+  // The Doppler axis of the derived radar: +-lambda prf / 4 (10 GHz, 10 kHz: 74.9 m/s).
+  EXPECT_EQ(c.unambiguous_velocity_mps, radar.unambiguous_velocity_mps);
+  EXPECT_NEAR(c.unambiguous_velocity_mps, semta::kSpeedOfLight / 10e9 * 10e3 / 4, 1e-9);
   EXPECT_NO_THROW(validate(c));
 }
 

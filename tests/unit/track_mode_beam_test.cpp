@@ -99,7 +99,7 @@ TEST(UnitTrackBeam, SearchStepsAcrossTheSectorInSineSpaceAndWraps) {
     EXPECT_EQ(a, beams.search_angle(i % 7)) << i;
     if (i % 7 > 0) EXPECT_NEAR(std::sin(a) - std::sin(beams.search_angle(i % 7 - 1)), cell, 1e-15);
   }
-  EXPECT_THROW(beams.search_angle(7), std::out_of_range);
+  EXPECT_THROW(beams.search_angle(7), semta::InternalError);
 }
 
 TEST(UnitTrackBeam, TrackModeFollowsTheTrackAndSearchResumesWhereItLeftOff) {
@@ -110,7 +110,7 @@ TEST(UnitTrackBeam, TrackModeFollowsTheTrackAndSearchResumesWhereItLeftOff) {
   EXPECT_EQ(beams.next_angle(RadarMode::track, -0.5), -0.5);
   EXPECT_EQ(beams.next_search_position(), 2);
   EXPECT_EQ(beams.next_angle(RadarMode::search, 0.9), beams.search_angle(2));  // a tracked angle is ignored
-  EXPECT_THROW(beams.next_angle(RadarMode::track, std::nullopt), std::invalid_argument);
+  EXPECT_THROW(beams.next_angle(RadarMode::track, std::nullopt), semta::InternalError);
 }
 
 TEST(UnitTrackBeam, SectorEdgeCasesAndBadSectors) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/constants.hpp"
+#include "core/errors.hpp"
 #include "track/smoother.hpp"
 #include "track/track_manager.hpp"
 #include "unit/track_test_support.hpp"
@@ -67,7 +68,7 @@ TEST(UnitTrackSmoother, FusingTwoEqualEstimatesHalvesTheCovariance) {
   EXPECT_LE((c.covariance - 0.5 * f.covariance).cwiseAbs().maxCoeff(), 1e-14);
   EXPECT_LE((c.mean - Eigen::Vector4d(2, 2, 2, 2)).cwiseAbs().maxCoeff(), 1e-14);
   b.time_s = 1;
-  EXPECT_THROW(smoother.fuse(f, b), std::invalid_argument);
+  EXPECT_THROW(smoother.fuse(f, b), semta::InternalError);
 }
 
 TrackRecord record(int frame, double t, bool associated, Eigen::Vector2d z = Eigen::Vector2d::Zero()) {
@@ -113,10 +114,10 @@ TEST(UnitTrackSmoother, RecordsOfSeveralTracksOrOutOfOrderAreRefused) {
   const BidirectionalSmoother smoother = make_smoother();
   std::vector<TrackRecord> rs = {record(0, 0.0, true, {1, 1}), record(1, 0.5, true, {1, 2})};
   rs[1].track = 5;
-  EXPECT_THROW(smoother.smooth(rs), std::invalid_argument);
+  EXPECT_THROW(smoother.smooth(rs), semta::InternalError);
   rs[1].track = 4;
   rs[1].time_s = -1;
-  EXPECT_THROW(smoother.smooth(rs), std::invalid_argument);
+  EXPECT_THROW(smoother.smooth(rs), semta::InternalError);
 }
 
 // smooth_history keeps the records and their order and replaces only the

@@ -2,7 +2,8 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
+
+#include "core/errors.hpp"
 
 namespace semta::dsp::reference {
 namespace {
@@ -80,12 +81,12 @@ void fft(std::span<cd> x, bool inverse) {
 }
 
 void fft_rows(std::span<cd> data, std::size_t rows, std::size_t cols, bool inverse) {
-  if (data.size() != rows * cols) throw std::invalid_argument("fft_rows: data size is not rows * cols");
+  if (data.size() != rows * cols) throw InternalError("fft_rows: data size is not rows * cols");
   for (std::size_t r = 0; r < rows; ++r) fft(data.subspan(r * cols, cols), inverse);
 }
 
 void fft_columns(std::span<cd> data, std::size_t rows, std::size_t cols, bool inverse) {
-  if (data.size() != rows * cols) throw std::invalid_argument("fft_columns: data size is not rows * cols");
+  if (data.size() != rows * cols) throw InternalError("fft_columns: data size is not rows * cols");
   std::vector<cd> column(rows);
   for (std::size_t c = 0; c < cols; ++c) {
     for (std::size_t r = 0; r < rows; ++r) column[r] = data[r * cols + c];

@@ -1,0 +1,24 @@
+#include "scenario/radar_grid.hpp"
+
+#include <cmath>
+
+#include "core/constants.hpp"
+
+namespace semta::scenario {
+
+RadarGrid radar_grid(const RadarSetup& r) {
+  RadarGrid g;
+  g.lambda_m = kSpeedOfLight / r.f_c;
+  g.element_spacing_m = r.element_spacing > 0 ? r.element_spacing : g.lambda_m / 2;
+  // 1e-9: an f_s/prf or t_p f_s that is an integer up to rounding counts as that integer.
+  g.samples_per_pri = static_cast<int>(std::floor(r.f_s / r.prf + 1e-9));
+  g.pulse_samples = static_cast<int>(std::ceil(r.t_p * r.f_s - 1e-9));
+  g.range_bin_m = kSpeedOfLight / (2 * r.f_s);
+  g.cpi_s = r.n_p / r.prf;
+  g.unambiguous_range_m = kSpeedOfLight / (2 * r.prf);
+  g.window_end_m = (g.samples_per_pri - 1) * kSpeedOfLight / (2 * r.f_s);
+  g.unambiguous_velocity_mps = g.lambda_m * r.prf / 4;
+  return g;
+}
+
+}  // namespace semta::scenario
