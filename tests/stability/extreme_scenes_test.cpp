@@ -87,12 +87,16 @@ TEST(StabilityScenes, VeryStrongTarget) {
   EXPECT_LT(r.errors[0].measurement.rmse_range_m, 5.0);
 }
 
-// Pfa extremes: 1e-300 (alpha finite, nothing but the target detected) and
-// 0.1 (a cube full of false alarms, clustered into a handful of big clusters;
-// still finite).
+// Pfa extremes: 1e-300 (alpha finite: CA-CFAR over 248 training cells puts
+// the threshold 36 dB over the noise estimate, so a target of ~56 dB SNR, 30
+// dB over the default, is still detected, and nothing else is; an alpha that
+// overflowed to inf would detect nothing) and 0.1 (a cube full of false
+// alarms, clustered into a handful of big clusters; still finite).
 TEST(StabilityScenes, PfaExtremes) {
-  const auto tiny = run({"radar.Pfa=1e-300", "simulation.steering=truth"});
+  const auto tiny = run({"radar.Pfa=1e-300", "simulation.steering=truth", "target.rcs.ave_rcs=40.0",
+                         "target.rcs.peak_rcs=50.0"});
   expect_finite(tiny);
+  EXPECT_GT(tiny.errors[0].on_target_measurements, 10);
   EXPECT_EQ(tiny.errors[0].false_measurements, 0);
   const auto huge = run({"radar.Pfa=0.1", "simulation.steering=truth", "multi.simulation_time=0.1"});
   expect_finite(huge);
