@@ -9,12 +9,14 @@
 namespace semta::io {
 namespace {
 
+// No sample: null, not an RMSE of 0.
 nlohmann::json summary_json(const metrics::ErrorSummary& s) {
+  auto rmse = [&](double v) { return s.samples > 0 ? nlohmann::json(v) : nlohmann::json(nullptr); };
   return {{"samples", s.samples},
-          {"rmse_range_m", s.rmse_range_m},
-          {"rmse_radial_velocity_mps", s.rmse_radial_velocity_mps},
-          {"rmse_angle_deg", s.rmse_angle_deg},
-          {"rmse_position_m", s.rmse_position_m}};
+          {"rmse_range_m", rmse(s.rmse_range_m)},
+          {"rmse_radial_velocity_mps", rmse(s.rmse_radial_velocity_mps)},
+          {"rmse_angle_deg", rmse(s.rmse_angle_deg)},
+          {"rmse_position_m", rmse(s.rmse_position_m)}};
 }
 
 }  // namespace
@@ -88,6 +90,12 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
   j["device"] = r.device;
   j["fft_backend"] = r.fft_backend;
   j["fft_backend_measured_this_run"] = r.fft_measured;
+  j["fft_backend_choice"] = r.fft_choice;
+  // Before the first frame, apart from the run's stages (stages_s).
+  j["setup_s"] = r.setup_s;
+  j["setup"] = {{"fft_choice_s", r.setup_fft_choice_s},
+                {"programs_built", r.programs_built},
+                {"programs_from_disk_cache", r.programs_from_disk}};
   j["precision"] = std::string(scenario::to_string(r.scene.simulation.precision));
   j["seed"] = r.scene.simulation.seed;
   j["wall_s"] = r.wall_s;

@@ -18,7 +18,7 @@ int smooth_fft_length(int min_length) {
 
 RadarParameters derive_radar(const scenario::Scene& scene) {
   const auto& r = scene.radar;
-  const auto grid = scenario::radar_grid(r);
+  const auto grid = scenario::radar_grid(scene);
   RadarParameters p;
   p.f_c = r.f_c;
   p.lambda = grid.lambda_m;
@@ -49,7 +49,7 @@ RadarParameters derive_radar(const scenario::Scene& scene) {
 
   p.cpi_s = grid.cpi_s;
   p.cpi_per_frame = r.cpi_per_frame;
-  p.frame_s = scene.simulation.frame_time > 0 ? scene.simulation.frame_time : r.cpi_per_frame * p.cpi_s;
+  p.frame_s = grid.frame_s;
 
   p.range_bin_m = grid.range_bin_m;
   p.unambiguous_velocity_mps = grid.unambiguous_velocity_mps;
