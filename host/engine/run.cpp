@@ -43,6 +43,7 @@ RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) 
   result.plan = setup.plan;
   result.radar = setup.radar;
   result.device = ctx_.device().name + " (" + ctx_.device().platform_name + ")";
+  result.target_altitude_m = setup.tracker.target_altitude_m;
 
   Stopwatch setup_watch;
   auto& shape = chain_for(setup, options);
@@ -80,7 +81,7 @@ RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) 
     std::vector<char> simulated;
     for (const auto& f : u.frames) simulated.push_back(f.integration != FrameIntegration::skipped);
     report.errors.push_back(metrics::unit_errors({u.unit, u.truth, u.measurements, u.tracks, u.smoothed, simulated},
-                                                 scene, setup.radar));
+                                                 setup.radar, setup.tracker.target_altitude_m));
   }
   result.wall_s = wall.seconds() + context_s;
   return report;

@@ -8,6 +8,7 @@
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "scenario/radar_grid.hpp"
 #include "scenario/schema.hpp"
 
 namespace semta::scenario {
@@ -81,12 +82,12 @@ void validate_scene(const Scene& s, const Locations& where) {
   c.require(r.t_p < 1.0 / r.prf,
             {{"radar", "t_p", "< 1/prf = " + num(1.0 / r.prf) + " s (the pulse must end before the next one)", num(r.t_p)},
              {"radar", "prf", "< 1/t_p = " + num(1.0 / r.t_p) + " Hz (the pulse must end before the next one)", num(r.prf)}});
-  const double pulse_samples = r.t_p * r.f_s;
-  c.require(pulse_samples >= 2.0, {{"radar", "t_p", ">= 2 samples at f_s (t_p * f_s >= 2)", num(r.t_p)},
+  const RadarGrid grid = radar_grid(s);
+  c.require(r.t_p * r.f_s >= 2.0, {{"radar", "t_p", ">= 2 samples at f_s (t_p * f_s >= 2)", num(r.t_p)},
                                    {"radar", "f_s", ">= 2/t_p = " + num(2.0 / r.t_p) + " Hz (2 samples per pulse)", num(r.f_s)}});
   c.require(r.f_s / r.prf >= 4.0, {{"radar", "prf", "<= f_s / 4 so a PRI holds at least 4 samples", num(r.prf)},
                                    {"radar", "f_s", ">= 4 prf = " + num(4 * r.prf) + " Hz so a PRI holds at least 4 samples", num(r.f_s)}});
-  const int samples_per_pri = static_cast<int>(std::floor(r.f_s / r.prf + 1e-9));
+  const int samples_per_pri = grid.samples_per_pri;
   const double max_cube = static_cast<double>(samples_per_pri) * r.n_p * std::max(r.n_ant, 2);
   {
     const std::string expected = "a CPI of at most 2^28 complex samples (n_ant * n_p * f_s/prf)";
@@ -103,8 +104,8 @@ void validate_scene(const Scene& s, const Locations& where) {
              {"radar", "f_c", ">= 2 bw = " + num(2 * r.bw) + " Hz (the narrowband echo model: fractional bandwidth <= 50%)", num(r.f_c)}});
 
   // Array.
-  const double lambda = kSpeedOfLight / r.f_c;
-  const double d = r.element_spacing > 0 ? r.element_spacing : lambda / 2;
+  const double lambda = grid.lambda_m;
+  const double d = grid.element_spacing_m;
   c.require(d <= lambda, {{"radar", "element_spacing",
                            "<= one wavelength (" + num(lambda) + " m) to keep grating lobes out of visible space", num(d)},
                           {"radar", "f_c", "<= c / element_spacing = " + num(kSpeedOfLight / d) +
@@ -128,8 +129,8 @@ void validate_scene(const Scene& s, const Locations& where) {
   }
 
   // Detection.
-  const double unambiguous_m = kSpeedOfLight / (2 * r.prf);
-  const double window_end_m = (samples_per_pri - 1) * kSpeedOfLight / (2 * r.f_s);
+  const double unambiguous_m = grid.unambiguous_range_m;
+  const double window_end_m = grid.window_end_m;
   c.require(r.rng_limits[0] < r.rng_limits[1], "radar", "rng_limits", "[min, max] with min < max",
             "[" + num(r.rng_limits[0]) + ", " + num(r.rng_limits[1]) + "]");
   {
@@ -193,7 +194,7 @@ void validate_scene(const Scene& s, const Locations& where) {
   }
 
   // Simulation options.
-  const double cpi_s = r.n_p / r.prf;
+  const double cpi_s = grid.cpi_s;
   {
     const std::string expected = "0 or >= cpi_per_frame * n_p / prf = " + num(r.cpi_per_frame * cpi_s) + " s";
     const std::string got = "frame_time = " + num(m.frame_time) + " s";
@@ -201,9 +202,9 @@ void validate_scene(const Scene& s, const Locations& where) {
               {{"simulation", "frame_time", expected, num(m.frame_time)}, {"radar", "cpi_per_frame", expected, got},
                {"radar", "n_p", expected, got}, {"radar", "prf", expected, got}});
   }
-  // The frame period and count as sim/frame_clock.cpp derives them.
-  const double frame_s = m.frame_time > 0 ? m.frame_time : r.cpi_per_frame * cpi_s;
-  const double frames = std::max(1.0, std::floor(u.simulation_time / frame_s + 1e-9));
+  // The frame period and count the run will have (sim/frame_clock.cpp reads the same).
+  const double frame_s = grid.frame_s;
+  const double frames = grid.frames;
   c.require(frames <= kMaxFrames,
             {{"multi", "simulation_time", "at most " + num(kMaxFrames) + " frames of " + num(frame_s) + " s (" +
                                               num(kMaxFrames * frame_s) + " s)", num(u.simulation_time)},
