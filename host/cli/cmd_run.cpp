@@ -75,6 +75,15 @@ void print_summary(const engine::RunReport& report, const io::RunDirectory& dir,
               << std::setw(14) << u.measurements.size() << std::setw(13) << fixed(e.false_per_100_frames, 2)
               << std::setw(10) << fixed(u.wall_s > 0 ? r.scene.multi.simulation_time / u.wall_s : 0, 2) << "x\n";
   }
+  if (report.multistatic_errors) {
+    const auto& m = *report.multistatic_errors;
+    out << "multi " << std::setw(18) << fixed(m.track.rmse_position_m, 2) << " m" << std::setw(17)
+        << fixed(m.track.rmse_velocity_mps, 2) << " m/s" << std::setw(19) << fixed(100 * m.continuity, 1) << " %"
+        << std::setw(10) << (m.first_track_on_target_s ? fixed(*m.first_track_on_target_s, 2) + " s" : std::string("none"))
+        << "   fusion " << multi::to_string(report.multistatic->fusion)
+        << (report.multistatic->bidirectional ? ", bidirectional" : "") << ", NEES " << fixed(m.track.nees.mean_state, 2)
+        << " (4 expected), " << m.frames_without_fused_point << " frame(s) without a fused point\n";
+  }
 }
 
 }  // namespace

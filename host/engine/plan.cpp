@@ -178,11 +178,17 @@ Plan make_plan(const scenario::Scene& scene) {
             (sim_setup.steering == "fixed" ? " at " + fmt(sim_setup.steer_angle_deg) + " deg" : std::string()));
   p.bidirectional_single = r.bi_single;
   stage("bidirectional pass", r.bi_single, "bi_single = " + std::string(r.bi_single ? "true" : "false"));
-  stage("multistatic fusion", false,
-        scene.multi.num_receivers > 1
-            ? "num_receivers = " + std::to_string(scene.multi.num_receivers) +
-                  " would use it; multistatic fusion is not in this build (units are processed independently)"
-            : "num_receivers = 1");
+  p.multistatic = scene.multi.num_receivers > 1;
+  stage("multistatic fusion", p.multistatic,
+        p.multistatic ? "num_receivers = " + std::to_string(scene.multi.num_receivers) + ": fusion = " +
+                            quoted(scene.multi.fusion) + " of each unit's primary confirmed track, brought to a "
+                            "common time (timing_jitter = " + fmt(scene.multi.timing_jitter) + " s), then the "
+                            "multistatic tracker (sigma_v = " + fmt(r.sigma_v) + ", coasting miss_max = " +
+                            std::to_string(r.miss_max) + " frames)"
+                      : "num_receivers = 1: nothing to fuse");
+  p.bidirectional_multi = p.multistatic && r.bi_multi;
+  stage("multistatic bidirectional pass", p.bidirectional_multi,
+        !p.multistatic ? "num_receivers = 1" : "bi_multi = " + std::string(r.bi_multi ? "true" : "false"));
   stage("error estimation", true, "truth of the simulated trajectory");
   p.fast_simulation = sim_setup.fast_simulation;
   p.skipped_frames = p.fast_simulation ? below_min_snr : 0;
@@ -208,9 +214,10 @@ Plan make_plan(const scenario::Scene& scene) {
         !p.write_h5 ? "save_mat = false" : (p.h5_cubes ? "reduce_mat = false" : "reduce_mat = true"));
   stage("figures", p.figures, "save_figs = " + std::string(p.figures ? "true" : "false"));
   stage("tracks.csv", p.tracks_csv, "save_track_single = " + std::string(p.tracks_csv ? "true" : "false"));
-  stage("tracks_multi.csv", false,
-        "needs multistatic fusion, not in this build (save_track = " +
-            std::string(sim_setup.save_track ? "true" : "false") + ")");
+  p.tracks_multi_csv = p.multistatic && sim_setup.save_track;
+  stage("tracks_multi.csv", p.tracks_multi_csv,
+        !p.multistatic ? "num_receivers = 1: no multistatic track"
+                       : "save_track = " + std::string(sim_setup.save_track ? "true" : "false"));
 
   // Device buffers of the stages that run (dsp/buffer_names.hpp names them).
   p.sample_is_double = sim_setup.precision == "double";

@@ -48,6 +48,9 @@ struct Plan {
   bool element_cube = false;           // materialise the per-element receive cube (run.h5 only)
   bool figures = false;                // save_figs
   bool tracks_csv = false;             // save_track_single
+  bool multistatic = false;            // num_receivers > 1: fusion and the multistatic tracker
+  bool bidirectional_multi = false;    // ... and bi_multi
+  bool tracks_multi_csv = false;       // ... and save_track
   bool sample_is_double = false;       // precision = double
 
   std::vector<PlanStage> stages;

@@ -6,6 +6,7 @@
 #include "dsp/range_doppler_processor.hpp"
 #include "engine/run_setup.hpp"
 #include "engine/unit_runner.hpp"
+#include "multi/multistatic_setup.hpp"
 
 namespace semta::engine {
 namespace {
@@ -21,6 +22,19 @@ std::map<std::string, double> difference(const std::map<std::string, double>& af
 }
 
 }  // namespace
+
+void add_multistatic(RunReport& report) {
+  const auto& r = report.result;
+  std::vector<std::vector<double>> times(r.units.size());
+  std::vector<multi::UnitTracks> units;
+  for (std::size_t i = 0; i < r.units.size(); ++i) {
+    for (const auto& f : r.units[i].frames) times[i].push_back(f.time_s);
+    units.push_back({r.units[i].unit.index, r.units[i].tracks, times[i]});
+  }
+  const auto tracker = multi::multistatic_tracker(r.scene);
+  report.multistatic = tracker.run(units, r.plan.frames);
+  report.multistatic_errors = metrics::multistatic_errors(*report.multistatic, units, r.scene);
+}
 
 dsp::ChainConfig chain_config(const RunSetup& s, cl::fft::FftBackend fft) {
   dsp::ChainConfig c;
@@ -88,6 +102,7 @@ RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
     report.errors.push_back(metrics::unit_errors({u.unit, u.truth, u.measurements, u.tracks, u.smoothed, simulated},
                                                  scene, setup.radar));
   }
+  if (setup.plan.multistatic) add_multistatic(report);
   result.wall_s = wall.seconds();
   return report;
 }

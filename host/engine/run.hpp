@@ -5,14 +5,24 @@
 #include "dsp/device_chain.hpp"
 #include "engine/run_setup.hpp"
 #include "engine/run_types.hpp"
+#include "metrics/multistatic_errors.hpp"
 #include "metrics/unit_errors.hpp"
+#include "multi/multistatic.hpp"
 
 namespace semta::engine {
 
 struct RunReport {
   RunResult result;
   std::vector<metrics::UnitErrors> errors;  // per unit
+  // Multistatic fusion and tracking (plan.multistatic: more than one unit).
+  std::optional<multi::MultistaticResult> multistatic;
+  std::optional<metrics::MultistaticErrors> multistatic_errors;
 };
+
+// The multistatic fusion, tracking and errors of a run's units: a function
+// of the units' results and the scene only (a campaign or a server can call
+// it on results it holds). Throws ConfigError for an unknown [multi] fusion.
+void add_multistatic(RunReport& report);
 
 // The device chain's configuration for a scene: the stages and buffers its
 // plan says, on the given FFT backend.

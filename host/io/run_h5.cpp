@@ -183,6 +183,77 @@ void write_errors(H5Writer& h5, const RunReport& report) {
   }
 }
 
+// The multistatic track (/tracks_multi, the rows of tracks_multi.csv plus
+// frame and the full covariance), the fused points before the tracker
+// (/fused) and the multistatic errors (/errors/multistatic).
+void write_multistatic(H5Writer& h5, const RunReport& report) {
+  if (!report.multistatic) return;
+  const auto& m = *report.multistatic;
+  const auto& track = m.track();
+  h5.group("/tracks_multi");
+  h5.attribute("/tracks_multi", "fusion", std::string(multi::to_string(m.fusion)));
+  h5.attribute("/tracks_multi", "bidirectional", static_cast<std::int64_t>(m.bidirectional));
+  h5.doubles("/tracks_multi/frame", column(track, [](const auto& p) { return static_cast<double>(p.frame); }));
+  h5.doubles("/tracks_multi/time_s", column(track, [](const auto& p) { return p.time_s; }));
+  h5.doubles("/tracks_multi/x_m", column(track, [](const auto& p) { return p.state.mean[0]; }));
+  h5.doubles("/tracks_multi/y_m", column(track, [](const auto& p) { return p.state.mean[1]; }));
+  h5.doubles("/tracks_multi/vx_mps", column(track, [](const auto& p) { return p.state.mean[2]; }));
+  h5.doubles("/tracks_multi/vy_mps", column(track, [](const auto& p) { return p.state.mean[3]; }));
+  h5.doubles("/tracks_multi/var_x", column(track, [](const auto& p) { return p.state.covariance(0, 0); }));
+  h5.doubles("/tracks_multi/var_y", column(track, [](const auto& p) { return p.state.covariance(1, 1); }));
+  h5.doubles("/tracks_multi/cov_xy", column(track, [](const auto& p) { return p.state.covariance(0, 1); }));
+  h5.doubles("/tracks_multi/units", column(track, [](const auto& p) { return static_cast<double>(p.units); }));
+  std::vector<double> cov;
+  for (const auto& p : track)
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) cov.push_back(p.state.covariance(i, j));
+  h5.doubles("/tracks_multi/covariance", cov, {static_cast<hsize_t>(track.size()), 4, 4});
+  std::vector<std::string> status;
+  for (const auto& p : track) status.emplace_back(multi::to_string(p.status));
+  h5.strings("/tracks_multi/status", status);
+  std::vector<double> frame, time, x, y, vx, vy, var_x, var_y, cov_xy, units;
+  for (const auto& p : m.fused) {
+    if (!p.state) continue;
+    frame.push_back(p.frame);
+    time.push_back(p.time_s);
+    x.push_back(p.state->mean[0]);
+    y.push_back(p.state->mean[1]);
+    vx.push_back(p.state->mean[2]);
+    vy.push_back(p.state->mean[3]);
+    var_x.push_back(p.state->covariance(0, 0));
+    var_y.push_back(p.state->covariance(1, 1));
+    cov_xy.push_back(p.state->covariance(0, 1));
+    units.push_back(static_cast<double>(p.units.size()));
+  }
+  h5.group("/fused");
+  h5.doubles("/fused/frame", frame);
+  h5.doubles("/fused/time_s", time);
+  h5.doubles("/fused/x_m", x);
+  h5.doubles("/fused/y_m", y);
+  h5.doubles("/fused/vx_mps", vx);
+  h5.doubles("/fused/vy_mps", vy);
+  h5.doubles("/fused/var_x", var_x);
+  h5.doubles("/fused/var_y", var_y);
+  h5.doubles("/fused/cov_xy", cov_xy);
+  h5.doubles("/fused/units", units);
+  if (!report.multistatic_errors) return;
+  const auto& e = *report.multistatic_errors;
+  const std::string g = "/errors/multistatic";
+  h5.group(g);
+  auto put = [&](const std::string& prefix, const metrics::TrackAccuracy& a) {
+    h5.attribute(g, prefix + "_samples", static_cast<std::int64_t>(a.samples));
+    h5.attribute(g, prefix + "_rmse_position_m", a.rmse_position_m);
+    h5.attribute(g, prefix + "_rmse_velocity_mps", a.rmse_velocity_mps);
+    h5.attribute(g, prefix + "_nees_position", a.nees.mean_position);
+    h5.attribute(g, prefix + "_nees_state", a.nees.mean_state);
+  };
+  put("track", e.track);
+  put("fused", e.fused);
+  for (const auto& [unit, a] : e.units) put("unit_" + std::to_string(unit), a);
+  h5.attribute(g, "continuity", e.continuity);
+  h5.attribute(g, "frames_without_fused_point", static_cast<std::int64_t>(e.frames_without_fused_point));
+}
+
 }  // namespace
 
 void write_run_h5(const std::filesystem::path& path, const RunReport& report) {
@@ -238,6 +309,7 @@ void write_run_h5(const std::filesystem::path& path, const RunReport& report) {
     write_tracks(h5, "/tracks", r.units, false);
     if (r.plan.bidirectional_single) write_tracks(h5, "/tracks_smoothed", r.units, true);
     write_errors(h5, report);
+    write_multistatic(h5, report);
     write_frame(h5, r);
     h5.close();
   } catch (...) {

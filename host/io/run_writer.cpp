@@ -17,6 +17,44 @@ nlohmann::json summary_json(const metrics::ErrorSummary& s) {
           {"rmse_position_m", s.rmse_position_m}};
 }
 
+nlohmann::json accuracy_json(const metrics::TrackAccuracy& a) {
+  return {{"samples", a.samples},
+          {"rmse_position_m", a.rmse_position_m},
+          {"rmse_velocity_mps", a.rmse_velocity_mps},
+          {"nees", {{"samples", a.nees.samples}, {"mean_position", a.nees.mean_position},
+                    {"mean_state", a.nees.mean_state}}}};
+}
+
+nlohmann::json multistatic_json(const engine::RunReport& report) {
+  if (!report.multistatic || !report.multistatic_errors) return nullptr;
+  const auto& m = *report.multistatic;
+  const auto& e = *report.multistatic_errors;
+  nlohmann::json j;
+  j["fusion"] = std::string(multi::to_string(m.fusion));
+  j["bidirectional"] = m.bidirectional;
+  j["frames"] = e.frames;
+  j["track"] = accuracy_json(e.track);
+  j["fused_points"] = accuracy_json(e.fused);
+  j["continuity"] = e.continuity;
+  j["frames_with_track_on_target"] = e.frames_with_track_on_target;
+  j["first_track_on_target_s"] = e.first_track_on_target_s ? nlohmann::json(*e.first_track_on_target_s) : nullptr;
+  j["frames_without_fused_point"] = e.frames_without_fused_point;
+  nlohmann::json units = nlohmann::json::array();
+  for (const auto& [unit, a] : e.units) {
+    auto ju = accuracy_json(a);
+    ju["unit"] = unit;
+    units.push_back(ju);
+  }
+  j["units"] = units;
+  j["definitions"] = {
+      {"track", "the multistatic track of tracks_multi.csv, on target (within " +
+                    format_double(metrics::kOnTargetDistanceM) + " m of the truth)"},
+      {"fused_points", "the fusion of the units' primary tracks at each frame, before the multistatic tracker"},
+      {"units", "each unit's primary confirmed track (forward filter), the fusion's input"},
+      {"nees", "mean of e^T P^-1 e over the samples: expected 2 (position) and 4 (state) when consistent"}};
+  return j;
+}
+
 }  // namespace
 
 void write_scenario(const RunDirectory& dir, const scenario::Scene& scene) {
@@ -63,6 +101,18 @@ NumericCsv track_table(const std::vector<engine::UnitResult>& units, bool smooth
   return t;
 }
 }  // namespace
+
+void write_tracks_multi(const RunDirectory& dir, const engine::RunReport& report) {
+  NumericCsv t({"time_s", "x_m", "y_m", "vx_mps", "vy_mps", "var_x", "var_y", "cov_xy", "units", "status"});
+  if (report.multistatic)
+    for (const auto& p : report.multistatic->track()) {
+      const auto& x = p.state.mean;
+      const auto& c = p.state.covariance;
+      t.row().add(p.time_s).add(x[0]).add(x[1]).add(x[2]).add(x[3]).add(c(0, 0)).add(c(1, 1)).add(c(0, 1))
+          .add(p.units).add(std::string(multi::to_string(p.status)));
+    }
+  t.write(dir.file("tracks_multi.csv"));
+}
 
 void write_tracks(const RunDirectory& dir, const engine::RunResult& r) {
   track_table(r.units, false).write(dir.file("tracks.csv"));
@@ -133,7 +183,7 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
   j["detections"] = {{"cells", cells}, {"measurements", measurements}};
   j["stages_s"] = {{"host", host}, {"device", device}};
   j["units"] = units;
-  j["multistatic"] = nullptr;  // multistatic fusion is not in this build (engine::Plan says so)
+  j["multistatic"] = multistatic_json(report);  // null with one unit (engine::Plan leaves fusion out)
   return j;
 }
 
@@ -148,6 +198,7 @@ void write_run(const RunDirectory& dir, const engine::RunReport& report) {
   write_truth(dir, r);
   write_detections(dir, r);
   if (r.plan.tracks_csv) write_tracks(dir, r);
+  if (r.plan.tracks_multi_csv) write_tracks_multi(dir, report);
   if (r.plan.write_h5) write_run_h5(dir.file("run.h5"), report);
   write_metrics(dir, report);
 }

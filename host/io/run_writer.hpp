@@ -14,6 +14,9 @@ void write_units(const RunDirectory& dir, const engine::RunResult& result);
 void write_truth(const RunDirectory& dir, const engine::RunResult& result);
 void write_detections(const RunDirectory& dir, const engine::RunResult& result);
 void write_tracks(const RunDirectory& dir, const engine::RunResult& result);
+// tracks_multi.csv: time_s,x_m,y_m,vx_mps,vy_mps,var_x,var_y,cov_xy,units,status
+// (status "fused" or "coasted"; frames without a multistatic track have no row).
+void write_tracks_multi(const RunDirectory& dir, const engine::RunReport& report);
 nlohmann::json metrics_json(const engine::RunReport& report);
 void write_metrics(const RunDirectory& dir, const engine::RunReport& report);
 

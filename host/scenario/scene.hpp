@@ -51,7 +51,7 @@ struct RadarSetup {  // [radar], SetupRadarScenario.m
   double dist_thresh = 4.0;
   int miss_max = 5;
   double sigma_v = 2.0;
-  bool bi_multi = false;
+  bool bi_multi = true;
   bool bi_single = true;
   std::array<double, 2> search_sector_deg = {-45.0, 45.0};
   int confirm_hits = 3;
@@ -114,6 +114,7 @@ struct MultiSetup {  // [multi], SetupMulti.m
   double spacing_offset = 0.0;
   double simulation_time = 10.0;
   double timing_jitter = 1e-5;
+  std::string fusion = "information";
 };
 
 struct Scene {

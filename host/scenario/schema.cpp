@@ -197,6 +197,11 @@ std::vector<KeySpec> bind_schema(Scene& s) {
   add("multi", "simulation_time", "s", "simulated time", &u.simulation_time, positive());
   add("multi", "timing_jitter", "s", "maximum random deviation of a unit's frame time (uniform, per frame)",
       &u.timing_jitter, non_negative());
+  added("multi", "fusion", "-",
+        "track-to-track fusion of the units' tracks: \"information\" (full covariances, inverse-covariance "
+        "weighting), \"diagonal\" (the seed's per-component inverse-variance average) or "
+        "\"covariance_intersection\" (robust to correlated tracks)",
+        &u.fusion, any(), {"information", "diagonal", "covariance_intersection"});
   return k;
 }
 

@@ -3,6 +3,8 @@
 // the seed's beam-steering feedback (issue 6).
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "engine/run.hpp"
 #include "scenario/loader.hpp"
 
@@ -49,6 +51,25 @@ TEST(SystemEndToEnd, EachUnitTracksTheTarget) {
     EXPECT_GT(e.track.samples, 300) << "unit " << e.unit;
     if (e.track_smoothed.samples > 0) EXPECT_LE(e.track_smoothed.rmse_position_m, e.track.rmse_position_m * 1.05);
   }
+}
+
+// Issue 12: the multistatic track of the default scene has a position RMSE
+// of at most 0.3x the best single unit's track (three views 26.6 deg apart:
+// each unit's range, under 1 m, pins the position along its line of sight).
+TEST(SystemEndToEnd, MultistaticTrackIsAFractionOfTheBestUnit) {
+  const auto& report = tracker_steered();
+  ASSERT_TRUE(report.multistatic_errors);
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& e : report.errors) best = std::min(best, e.track.rmse_position_m);
+  const auto& m = *report.multistatic_errors;
+  EXPECT_GT(m.track.samples, 350);
+  EXPECT_LE(m.track.rmse_position_m, 0.3 * best) << "best unit " << best << " m";
+  EXPECT_GE(m.continuity, 0.95);
+  // Every frame with a fused point has a row of the multistatic track.
+  std::set<int> rows;
+  for (const auto& p : report.multistatic->track()) rows.insert(p.frame);
+  for (const auto& p : report.multistatic->fused)
+    if (p.state) EXPECT_TRUE(rows.count(p.frame)) << "frame " << p.frame;
 }
 
 // Leave out what a scene does not need: frames below min_SNR skip the

@@ -1,0 +1,161 @@
+#include "multi/fusion.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/errors.hpp"
+#include "track/updater.hpp"
+
+namespace semta::multi {
+namespace {
+
+using track::GaussianState;
+using track::MatrixN;
+using track::kStateSize;
+
+double position_trace(const GaussianState& s) { return s.covariance(0, 0) + s.covariance(1, 1); }
+
+GaussianState scaled(const GaussianState& s, double weight) {
+  GaussianState out = s;
+  out.covariance /= weight;
+  return out;
+}
+
+}  // namespace
+
+FusionMethod parse_fusion_method(std::string_view name) {
+  if (name == "information") return FusionMethod::information;
+  if (name == "diagonal") return FusionMethod::diagonal;
+  if (name == "covariance_intersection") return FusionMethod::covariance_intersection;
+  throw ConfigError("[multi] fusion: expected \"information\", \"diagonal\" or \"covariance_intersection\", got \"" +
+                    std::string(name) + "\"");
+}
+
+std::string_view to_string(FusionMethod method) {
+  switch (method) {
+    case FusionMethod::information: return "information";
+    case FusionMethod::diagonal: return "diagonal";
+    case FusionMethod::covariance_intersection: return "covariance_intersection";
+  }
+  return "?";
+}
+
+TrackFuser::TrackFuser(FusionMethod method, const track::BidirectionalSmoother& two_filter)
+    : method_(method), two_filter_(two_filter) {}
+
+std::optional<std::string> TrackFuser::unusable(const GaussianState& s) {
+  if (!s.mean.allFinite()) return "state mean is not finite";
+  if (!s.covariance.allFinite()) return "covariance is not finite (an infinite variance carries no information)";
+  const MatrixN<kStateSize> p = 0.5 * (s.covariance + s.covariance.transpose());
+  if (!(p.diagonal().array() > 0).all()) return "covariance has a variance <= 0 (singular)";
+  // Judged on the correlation form D^-1/2 P D^-1/2, free of units, as the
+  // updater judges S (track/updater.hpp): variances of 1e-12 and 1e12 in one
+  // covariance are fine, a rank-deficient one is not.
+  const auto scale = p.diagonal().cwiseSqrt().cwiseInverse().eval();
+  const MatrixN<kStateSize> c = scale.asDiagonal() * p * scale.asDiagonal();
+  const Eigen::LLT<MatrixN<kStateSize>> llt(c);
+  if (llt.info() != Eigen::Success) return "covariance is singular or indefinite (not positive definite)";
+  const double rcond = llt.rcond();
+  if (!(rcond >= track::kMinInnovationRcond))
+    return "covariance is singular (reciprocal condition " + std::to_string(rcond) + ")";
+  return std::nullopt;
+}
+
+FusedEstimate TrackFuser::fuse(std::span<const UnitEstimate> estimates) const {
+  for (const auto& e : estimates)
+    if (e.state.time_s != estimates.front().state.time_s)
+      throw std::invalid_argument("multi: fusing estimates of different times");
+  if (method_ == FusionMethod::diagonal) return fuse_diagonal(estimates);
+  std::vector<UnitEstimate> usable;
+  FusedEstimate refused_only;
+  for (const auto& e : estimates) {
+    if (auto why = unusable(e.state)) refused_only.refused.push_back({e.unit, *why});
+    else usable.push_back(e);
+  }
+  // A unit the chain refuses (a combination too ill-conditioned to solve)
+  // is dropped and the chain rerun, so the CI weights of the units used
+  // always sum to one.
+  for (;;) {
+    std::vector<double> weights(usable.size(), 1.0);
+    if (method_ == FusionMethod::covariance_intersection) {
+      double total = 0;
+      for (const auto& e : usable) total += 1.0 / position_trace(e.state);
+      for (std::size_t i = 0; i < usable.size(); ++i) weights[i] = (1.0 / position_trace(usable[i].state)) / total;
+    }
+    FusedEstimate f = fuse_chain(usable, weights);
+    if (f.refused.empty()) {
+      f.refused = refused_only.refused;
+      return f;
+    }
+    for (const auto& r : f.refused) {
+      refused_only.refused.push_back(r);
+      std::erase_if(usable, [&](const UnitEstimate& e) { return e.unit == r.unit; });
+    }
+  }
+}
+
+FusedEstimate TrackFuser::fuse_chain(std::span<const UnitEstimate> estimates, std::span<const double> weights) const {
+  FusedEstimate f;
+  if (estimates.empty()) return f;
+  if (estimates.size() == 1) {  // one unit is that unit, bit for bit
+    f.state = estimates.front().state;
+    f.units.push_back(estimates.front().unit);
+    return f;
+  }
+  GaussianState acc = scaled(estimates.front().state, weights.front());
+  f.units.push_back(estimates.front().unit);
+  for (std::size_t i = 1; i < estimates.size(); ++i) {
+    try {
+      acc = two_filter_.fuse(acc, scaled(estimates[i].state, weights[i]));
+      f.units.push_back(estimates[i].unit);
+    } catch (const NumericalError& e) {
+      f.refused.push_back({estimates[i].unit, std::string("fusion with the other units is ill-conditioned: ") + e.what()});
+    }
+  }
+  f.state = acc;
+  return f;
+}
+
+FusedEstimate TrackFuser::fuse_diagonal(std::span<const UnitEstimate> estimates) const {
+  FusedEstimate f;
+  std::vector<const UnitEstimate*> usable;
+  for (const auto& e : estimates) {
+    const auto d = e.state.covariance.diagonal();
+    if (!e.state.mean.allFinite()) f.refused.push_back({e.unit, "state mean is not finite"});
+    else if (!d.allFinite()) f.refused.push_back({e.unit, "a variance is not finite (it carries no information)"});
+    else if (!(d.array() > 0).all()) f.refused.push_back({e.unit, "a variance is <= 0"});
+    else usable.push_back(&e);
+  }
+  if (usable.empty()) return f;
+  if (usable.size() == 1) {
+    f.state = usable.front()->state;
+    f.units.push_back(usable.front()->unit);
+    return f;
+  }
+  track::VectorN<kStateSize> information = track::VectorN<kStateSize>::Zero(), weighted = information;
+  for (const auto* e : usable) {
+    const auto w = e->state.covariance.diagonal().cwiseInverse().eval();
+    information += w;
+    weighted += w.cwiseProduct(e->state.mean);
+    f.units.push_back(e->unit);
+  }
+  GaussianState s;
+  s.time_s = usable.front()->state.time_s;
+  s.covariance = information.cwiseInverse().asDiagonal();
+  s.mean = weighted.cwiseQuotient(information);
+  f.state = s;
+  return f;
+}
+
+GaussianState intersect(const GaussianState& a, const GaussianState& b, const track::BidirectionalSmoother& two_filter) {
+  const double ta = position_trace(a), tb = position_trace(b);
+  const double w = tb / (ta + tb);
+  // A weight that rounds to 0 or 1 leaves the other estimate alone (and
+  // keeps the scaled covariances finite).
+  if (!(w > 1e-12)) return b;
+  if (!(w < 1 - 1e-12)) return a;
+  return two_filter.fuse(scaled(a, w), scaled(b, 1.0 - w));
+}
+
+}  // namespace semta::multi
