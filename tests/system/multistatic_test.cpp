@@ -22,25 +22,26 @@ double best_unit_rmse(const engine::RunReport& r) {
   return best;
 }
 
-// The default scene cut to 4 s (every frame simulated: the units stay
-// above min_SNR), with the timing jitter given.
+// The default scene (10 s) with the timing jitter given.
 const engine::RunReport& default_scene_with_jitter(double jitter_s) {
   static std::map<double, engine::RunReport> cache;
   auto it = cache.find(jitter_s);
   if (it == cache.end())
     it = cache
              .emplace(jitter_s, engine::run_scene(scenario::load_default_scene(
-                                                      {"multi.simulation_time=4.0",
-                                                       "multi.timing_jitter=" + std::to_string(jitter_s)}),
+                                                      {"multi.timing_jitter=" + std::to_string(jitter_s)}),
                                                   {}))
              .first;
   return it->second;
 }
 
 // Time alignment: 10 ms of jitter (0.4 frame) moves the fused RMSE by less
-// than 10% against no jitter. The bound is the issue's; without the
-// alignment the 10 ms at 30 m/s alone would add ~0.2 m rms against a fused
-// RMSE under 1 m.
+// than 10% against no jitter on the default scene. The bound is the
+// issue's; without the alignment 10 ms at 30 m/s would add up to 0.3 m
+// against a fused RMSE under 1 m. (The jitter also changes the random
+// realisation: the frames see the target at other times and aspects; on a
+// 4 s scene, where the first second's transient dominates, that alone
+// moved the RMSE by 25%.)
 TEST(SystemMultistatic, TimingJitterIsAlignedAway) {
   const auto& a = default_scene_with_jitter(0.0);
   const auto& b = default_scene_with_jitter(0.010);

@@ -39,10 +39,17 @@ SPEED_OF_LIGHT = 299792458.0
 PLOT_PY = Path(__file__).resolve().parents[2] / "scripts" / "plot.py"
 FORMATS = ("png", "svg", "pdf")
 
-# The seed's view figures this build draws (viewTrackingMulti / viewErrorsMulti: multistatic, not in this build).
-VIEWS = ("viewRCSFreq", "viewRCSAng", "viewTraj", "viewRxSignal", "viewCorrelationFFT", "viewRangeTimeDomain",
+# The seed's view figures; the multistatic ones need more than one unit.
+MULTI_VIEWS = ("viewTrackingMulti", "viewErrorsMulti")
+MULTI_LEFT_OUT = "num_receivers = 1: no multistatic fusion (no tracks_multi.csv)"
+TRACKS_MULTI_COLUMNS = ["time_s", "x_m", "y_m", "vx_mps", "vy_mps", "var_x", "var_y", "cov_xy", "units", "status"]
+MULTI_ERROR_ATTRS = tuple(f"{p}_{q}" for p in ("track", "fused")
+                          for q in ("samples", "rmse_position_m", "rmse_velocity_mps", "nees_position", "nees_state")) + (
+    "continuity", "frames_without_fused_point")
+SINGLE_VIEWS = ("viewRCSFreq", "viewRCSAng", "viewTraj", "viewRxSignal", "viewCorrelationFFT", "viewRangeTimeDomain",
          "viewRangeCube", "viewRDCube", "viewIncoherentCube", "viewDetections", "viewSNR", "viewTrackingSingle",
          "viewErrorsSingle")
+VIEWS = SINGLE_VIEWS + MULTI_VIEWS
 H5_VIEWS = ("viewRCSFreq", "viewRCSAng", "viewRxSignal", "viewCorrelationFFT", "viewRangeTimeDomain",
             "viewRangeCube", "viewRDCube", "viewIncoherentCube")
 CSV_VIEWS = ("viewTraj", "viewDetections", "viewSNR", "viewTrackingSingle", "viewErrorsSingle")
@@ -363,7 +370,9 @@ def main(argv):
         scene = tomllib.loads((rd / "scenario.toml").read_text())
         integration = check_h5(rd, scene)
 
-        expected = [v for v in VIEWS if not (v == "viewIncoherentCube" and integration == "binary")]
+        expected = [v for v in SINGLE_VIEWS if not (v == "viewIncoherentCube" and integration == "binary")]
+        for name in MULTI_VIEWS:
+            expect_left_out(p.stdout, name, MULTI_LEFT_OUT, "semta run (one unit)")
         check_figures(rd, expected, FORMATS, p.stdout, "semta run with save_figs")
         if integration == "binary":
             expect_left_out(p.stdout, "viewIncoherentCube", "the saved frame is binary (M-of-N)", "semta run")
@@ -404,8 +413,8 @@ def main(argv):
             if needle == "viewBogus":
                 check("viewRDCube" in err[0], "plot.py: the unknown --only line does not list the valid names")
         p, _ = run(py + [rd, "--only", "viewTrackingMulti"])
-        check(p.returncode == 0 and len(lines(p.stdout)) == 1 and "left out: multistatic" in p.stdout,
-              f"plot.py --only viewTrackingMulti: expected one 'left out: multistatic' line, got {p.stdout!r}")
+        check(p.returncode == 0 and lines(p.stdout) == [f"viewTrackingMulti: left out: {MULTI_LEFT_OUT}"],
+              f"plot.py --only viewTrackingMulti (one unit): expected one 'left out' line, got {p.stdout!r}")
         ok("plot.py: unknown names and formats, non-run directories exit 2 with one line")
 
         # 5. The CSV-only figures without run.h5, then without tracks.csv.
@@ -427,7 +436,48 @@ def main(argv):
         check_figures(bare, ["viewErrorsSingle"], ("png",), p.stdout, "plot.py without tracks.csv")
         ok("CSV-only figures without run.h5 and without tracks.csv")
 
-        # 6. Deterministic output.
+        # 6. Three units: tracks_multi.csv, the multistatic block of metrics.json, run.h5 /tracks_multi,
+        # /fused, /errors/multistatic, and the two multistatic figures.
+        out_m = tmp / "multi"
+        p, dt = run([semta, "run", "--set", "simulation.save_figs=true", "--set", "multi.simulation_time=1.0",
+                     "--out", out_m])
+        check(p.returncode == 0, f"semta run (3 units) exited {p.returncode}:\n{p.stderr[-3000:]}")
+        rm = one_run_dir(out_m)
+        check(any(ln.startswith("multi ") for ln in p.stdout.splitlines()),
+              f"semta run (3 units): no multistatic row in the summary:\n{p.stdout}")
+        header, cols, n = read_csv(rm / "tracks_multi.csv")
+        check(header == TRACKS_MULTI_COLUMNS, f"tracks_multi.csv: columns {header}, expected {TRACKS_MULTI_COLUMNS}")
+        check(n > 20, f"tracks_multi.csv: only {n} rows for 39 frames")
+        for c in TRACKS_MULTI_COLUMNS[:-1]:
+            check(all(math.isfinite(float(v)) for v in cols[c]), f"tracks_multi.csv: {c} holds NaN or inf")
+        check(set(cols["status"]) <= {"fused", "coasted"}, f"tracks_multi.csv: statuses {set(cols['status'])}")
+        m = json.loads((rm / "metrics.json").read_text())["multistatic"]
+        check(m is not None, "metrics.json: multistatic is null for 3 units")
+        for k in ("fusion", "track", "fused_points", "units", "continuity", "first_track_on_target_s",
+                  "frames_without_fused_point"):
+            check(k in m, f"metrics.json multistatic: {k} missing")
+        check(len(m["units"]) == 3 and all("nees" in u for u in m["units"]), "metrics.json: per-unit NEES missing")
+        with h5py.File(rm / "run.h5", "r") as f:
+            for c in TRACKS_MULTI_COLUMNS:
+                check(f"tracks_multi/{c}" in f, f"run.h5: /tracks_multi/{c} missing")
+                d = f[f"tracks_multi/{c}"][()]
+                if c == "status":
+                    check([text_attr(x) for x in d] == cols[c], "run.h5: /tracks_multi/status differs from the CSV")
+                else:
+                    check(np.allclose(d, [float(x) for x in cols[c]], rtol=1e-9, atol=1e-9),
+                          f"run.h5: /tracks_multi/{c} differs from tracks_multi.csv")
+            check(f["tracks_multi/covariance"].shape == (n, 4, 4), "run.h5: /tracks_multi/covariance not rows x 4 x 4")
+            check("fused/x_m" in f and f["fused/x_m"].size > 0, "run.h5: /fused missing or empty")
+            g = f["errors/multistatic"]
+            for a in MULTI_ERROR_ATTRS:
+                check(a in g.attrs, f"run.h5: /errors/multistatic attribute {a} missing")
+            check(close(g.attrs["track_rmse_position_m"], m["track"]["rmse_position_m"]),
+                  "run.h5: /errors/multistatic differs from metrics.json")
+        check_figures(rm, MULTI_VIEWS, ("png",), p.stdout, "semta run (3 units) with save_figs")
+        ok(f"3 units ({dt:.1f} s): tracks_multi.csv, metrics.json multistatic, run.h5 /tracks_multi /fused "
+           f"/errors/multistatic, viewTrackingMulti and viewErrorsMulti")
+
+        # 7. Deterministic output.
         twice = []
         for k in range(2):
             d = tmp / f"again{k}"
