@@ -114,7 +114,7 @@ struct MultiSetup {  // [multi], SetupMulti.m
   double spacing_offset = 0.0;
   double simulation_time = 10.0;
   double timing_jitter = 1e-5;
-  std::string fusion = "information";
+  std::string fusion = "covariance_intersection";
 };
 
 struct Scene {

@@ -3,7 +3,10 @@
 // no unit at all.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <cmath>
+#include <iostream>
+#include <map>
 #include <random>
 
 #include "multi/multistatic.hpp"
@@ -198,6 +201,77 @@ TEST(UnitMultiTracker, CovarianceIntersectionStaysConsistentWhereTheKalmanRuleDo
   const double ci = mean_nees(multi::MultistaticUpdate::covariance_intersection);
   EXPECT_GT(kalman, 3 * 4.0) << "the Kalman rule on correlated points";
   EXPECT_LT(ci, 4.0 * 1.5) << "covariance intersection";
+}
+
+// Consistency with consistent inputs: 20 seeds of 3 units, each a track
+// whose error is an AR(1) sequence (correlated in time, as a filter's is)
+// with exactly its stated covariance, a 0.7 m x 9 m ellipse across its own
+// line of sight (26.6 deg apart) with position-velocity cross terms. The
+// information fusion's NEES is then chi-square(4) per sample; the mean of
+// the per-frame 20-run averages lies within the 95% bounds of
+// chi-square(80) / 20 = [2.86, 5.33] (Wilson-Hilferty). The diagonal average
+// drops the cross terms and is not consistent; covariance intersection is
+// conservative (below 4), never overconfident.
+TEST(UnitMultiTracker, FusedPointsAreConsistentWhenTheUnitsAre) {
+  constexpr int kSeeds = 20, kFrames = 100;
+  auto cov = [](double los) {
+    Eigen::Matrix2d r;
+    r << std::cos(los), -std::sin(los), std::sin(los), std::cos(los);
+    Eigen::Matrix4d p = Eigen::Matrix4d::Identity() * 4.0;
+    p.topLeftCorner<2, 2>() = r * Eigen::Vector2d(0.49, 81).asDiagonal() * r.transpose();
+    p(0, 2) = p(2, 0) = 0.3;
+    p(1, 3) = p(3, 1) = 0.9;
+    return p;
+  };
+  std::map<multi::FusionMethod, double> sum;
+  std::map<multi::FusionMethod, double> sum_track;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    std::mt19937 rng(100 + seed);
+    std::normal_distribution<double> n01;
+    Synthetic s;
+    s.records.resize(3);
+    s.times.resize(3);
+    for (int u = 0; u < 3; ++u) {
+      const Eigen::Matrix4d p = cov((u - 1) * 0.4636);
+      const Eigen::Matrix4d l = p.llt().matrixL();
+      Eigen::Vector4d w = Eigen::Vector4d::Zero();
+      for (int f = 0; f < kFrames; ++f) {
+        const double t = f * kFrameS;
+        s.times[u].push_back(t);
+        const double a = 0.95;
+        Eigen::Vector4d z;
+        for (int i = 0; i < 4; ++i) z[i] = n01(rng);
+        w = f == 0 ? z : (a * w + std::sqrt(1 - a * a) * z).eval();  // stationary N(0, I)
+        auto rec = record(u, 0, f, t, truth(t) + l * w);
+        rec.covariance = p;
+        s.records[u].push_back(rec);
+      }
+    }
+    for (auto method : {multi::FusionMethod::information, multi::FusionMethod::diagonal,
+                        multi::FusionMethod::covariance_intersection}) {
+      const auto r = tracker(method).run(s.units(), kFrames);
+      for (const auto& p : r.fused) {
+        const Eigen::Vector4d e = p.state->mean - truth(p.time_s);
+        sum[method] += e.dot(p.state->covariance.llt().solve(e));
+      }
+      for (const auto& p : r.forward) {
+        const Eigen::Vector4d e = p.state.mean - truth(p.time_s);
+        sum_track[method] += e.dot(p.state.covariance.llt().solve(e));
+      }
+    }
+  }
+  const double samples = kSeeds * kFrames;
+  const double info = sum[multi::FusionMethod::information] / samples;
+  EXPECT_GE(info, 2.86);
+  EXPECT_LE(info, 5.33);
+  EXPECT_GT(sum[multi::FusionMethod::diagonal] / samples, 5.33) << "the diagonal average ignores the cross terms";
+  EXPECT_LE(sum[multi::FusionMethod::covariance_intersection] / samples, 5.33);
+  EXPECT_LE(sum_track[multi::FusionMethod::information] / samples, 5.33) << "the multistatic tracker (CI update)";
+  std::cout << "fused-point NEES (4 dof): information " << info << ", diagonal "
+            << sum[multi::FusionMethod::diagonal] / samples << ", CI "
+            << sum[multi::FusionMethod::covariance_intersection] / samples
+            << "; multistatic track (information + CI update) " << sum_track[multi::FusionMethod::information] / samples
+            << "\n";
 }
 
 }  // namespace

@@ -38,6 +38,27 @@ TEST(UnitPlan, SingleUnitThresholdSceneLeavesOutWhatItDoesNotNeed) {
   EXPECT_EQ(small.scatterers, 1);
 }
 
+// Issue 12: fusion and its inputs with several units, left out with one.
+TEST(UnitPlan, MultistaticFusionNeedsMoreThanOneUnit) {
+  const auto def = make_plan(semta::scenario::load_default_scene());
+  EXPECT_TRUE(def.multistatic);
+  EXPECT_TRUE(def.includes("multistatic fusion"));
+  const auto& why = def.stage("multistatic fusion")->reason;
+  EXPECT_NE(why.find("num_receivers = 3"), std::string::npos) << why;
+  EXPECT_NE(why.find("fusion = \"covariance_intersection\""), std::string::npos) << why;
+  EXPECT_NE(why.find("timing_jitter"), std::string::npos) << why;
+  EXPECT_TRUE(def.includes("multistatic bidirectional pass"));
+  EXPECT_TRUE(def.includes("tracks_multi.csv"));
+  const auto one = make_plan(semta::scenario::load_default_scene({"multi.num_receivers=1"}));
+  EXPECT_FALSE(one.multistatic);
+  EXPECT_FALSE(one.includes("multistatic fusion"));
+  EXPECT_FALSE(one.includes("multistatic bidirectional pass"));
+  EXPECT_FALSE(one.includes("tracks_multi.csv"));
+  const auto no_save = make_plan(semta::scenario::load_default_scene({"simulation.save_track=false"}));
+  EXPECT_TRUE(no_save.includes("multistatic fusion"));
+  EXPECT_FALSE(no_save.includes("tracks_multi.csv"));
+}
+
 TEST(UnitPlan, IntegrationFollowsIntType) {
   const auto bin = make_plan(semta::scenario::load_default_scene({"radar.int_type=binary"}));
   EXPECT_TRUE(bin.binary_integration);
