@@ -35,22 +35,41 @@ const engine::RunReport& default_scene_with_jitter(double jitter_s) {
   return it->second;
 }
 
-// Time alignment: 10 ms of jitter (0.4 frame) moves the fused RMSE by less
-// than 10% against no jitter on the default scene. The bound is the
-// issue's; without the alignment 10 ms at 30 m/s would add up to 0.3 m
-// against a fused RMSE under 1 m. (The jitter also changes the random
-// realisation: the frames see the target at other times and aspects; on a
-// 4 s scene, where the first second's transient dominates, that alone
-// moved the RMSE by 25%.)
+// Time alignment. On the default scene, timing_jitter 0 and 10 ms give
+// fused RMSEs 1.16 and 0.90 m: the jitter changes the random realisation
+// (the frames see the target at other times and aspects, the units' slowly
+// varying angle errors differ), so the two physics runs are not within the
+// issue's 10% of each other, and both are asserted against the acceptance
+// bound instead (0.3x the best unit of the same run). That the alignment
+// works is shown on one realisation: each unit's record of the jitter-free
+// run moved by its own +-10 ms (time shifted, mean predicted along its own
+// constant velocity: what the unit would have reported then) fuses to
+// within 10% of the same run unshifted. Without the alignment the shifts
+// alone (30 m/s x 10 ms) would add up to 0.3 m to a fused error under 1.2 m.
 TEST(SystemMultistatic, TimingJitterIsAlignedAway) {
   const auto& a = default_scene_with_jitter(0.0);
   const auto& b = default_scene_with_jitter(0.010);
   ASSERT_TRUE(a.multistatic_errors && b.multistatic_errors);
   const double ra = a.multistatic_errors->track.rmse_position_m, rb = b.multistatic_errors->track.rmse_position_m;
   std::cout << "fused RMSE, jitter 0: " << ra << " m, jitter 10 ms: " << rb << " m\n";
-  EXPECT_GT(a.multistatic_errors->track.samples, 100);
-  EXPECT_GT(b.multistatic_errors->track.samples, 100);
-  EXPECT_LE(std::abs(ra - rb), 0.10 * std::min(ra, rb));
+  EXPECT_GT(a.multistatic_errors->track.samples, 350);
+  EXPECT_GT(b.multistatic_errors->track.samples, 350);
+  EXPECT_LE(ra, 0.3 * best_unit_rmse(a));
+  EXPECT_LE(rb, 0.3 * best_unit_rmse(b));
+
+  engine::RunReport shifted = a;
+  for (auto& u : shifted.result.units) {
+    const double shift = (u.unit.index - 1) * 0.010 + 0.004 * (u.unit.index == 1);  // -10, +4, +10 ms
+    for (auto& r : u.tracks) {
+      r.time_s += shift;
+      r.mean.head<2>() += shift * r.mean.tail<2>();
+    }
+    for (auto& f : u.frames) f.time_s += shift;
+  }
+  engine::add_multistatic(shifted);
+  const double rs = shifted.multistatic_errors->track.rmse_position_m;
+  std::cout << "fused RMSE, jitter-free run with units shifted by -10 / +4 / +10 ms: " << rs << " m\n";
+  EXPECT_LE(std::abs(rs - ra), 0.10 * ra);
 }
 
 // One unit loses its track for 2 s (its records removed from 1.5 s to
