@@ -54,6 +54,9 @@ struct Plan {
   bool figures = false;                // save_figs
   bool tracks_csv = false;             // save_track_single
   scenario::Precision precision = scenario::Precision::single;  // [simulation] precision of the kernels
+  bool multistatic = false;            // num_receivers > 1: fusion and the multistatic tracker
+  bool bidirectional_multi = false;    // ... and bi_multi
+  bool tracks_multi_csv = false;       // ... and save_track
 
   std::vector<PlanStage> stages;
   std::vector<PlanBuffer> buffers;

@@ -34,6 +34,8 @@ enum class FigureFormat { png, svg, pdf };
 // [simulation] synthesis: per-element echo synthesis when the plan asks
 // for it (automatic) or always (per_element).
 enum class Synthesis { automatic, per_element };
+// [multi] fusion: track-to-track fusion of the units' tracks.
+enum class FusionMethod { information, diagonal, covariance_intersection };
 // [target.rcs] rcs_model.
 enum class RcsModelType { model, constant };
 // [target.trajectory] model.
@@ -74,6 +76,10 @@ struct Choices<FigureFormat> {
 template <>
 struct Choices<Synthesis> {
   static constexpr std::array<std::string_view, 2> names = {"auto", "per_element"};
+};
+template <>
+struct Choices<FusionMethod> {
+  static constexpr std::array<std::string_view, 3> names = {"information", "diagonal", "covariance_intersection"};
 };
 template <>
 struct Choices<RcsModelType> {
