@@ -217,12 +217,11 @@ void validate_scene(const Scene& s, const Locations& where) {
     c.require(m.saved_frame < frames,
               {{"simulation", "saved_frame", "< the " + num(frames) + " frames of the run (run.h5 holds this frame's cubes)", std::to_string(m.saved_frame)},
                {"multi", "simulation_time", "long enough for saved_frame = " + std::to_string(m.saved_frame) + " (" + num(frames) + " frames)", num(u.simulation_time)}});
-  c.require(!m.save_figs || !m.save_format.empty(),
-            {{"simulation", "save_format", "at least one format with save_figs", "[]"},
-             {"simulation", "save_figs", "false with save_format = []", "true"}});
-  c.require(!m.send_alert || !m.alert_address.empty(),
-            {{"simulation", "alert_address", "an e-mail address with send_alert", "\"\""},
-             {"simulation", "send_alert", "false without alert_address", "true"}});
+  // A key that needs another names the one missing.
+  c.require(!m.save_figs || !m.save_format.empty(), "simulation", "save_format", "at least one format with save_figs",
+            "[]");
+  c.require(!m.send_alert || !m.alert_address.empty(), "simulation", "alert_address",
+            "an e-mail address with send_alert", "\"\"");
   c.require(m.saved_unit < u.num_receivers,
             {{"simulation", "saved_unit", "< num_receivers = " + std::to_string(u.num_receivers), std::to_string(m.saved_unit)},
              {"multi", "num_receivers", "> saved_unit = " + std::to_string(m.saved_unit), std::to_string(u.num_receivers)}});

@@ -7,6 +7,9 @@
 #include <fstream>
 
 #include "core/errors.hpp"
+#include "dsp/cfar_threshold.hpp"
+#include "engine/plan.hpp"
+#include "scenario/schema.hpp"
 #include "scenario/loader.hpp"
 #include "support/cli.hpp"
 
@@ -34,14 +37,14 @@ const std::vector<BadScene>& catalogue() {
       {"float_for_integer", "[radar]\nn_p = 64.5\n", {}, {"[radar] n_p", "expected an integer", "got 64.5"}},
       {"number_for_bool", "[simulation]\nsave_mat = 1\n", {}, {"[simulation] save_mat", "true or false"}},
       {"negative_prf_override", "", {"radar.prf=-5"}, {"--set radar.prf=-5", "[radar] prf", "> 0", "got -5"}},
-      {"zero_pulses", "[radar]\nn_p = 0\n", {}, {"[radar] n_p", ">= 2", "got 0"}},
+      {"zero_pulses", "[radar]\nn_p = 0\n", {}, {"[radar] n_p", "in [2, 2147483647]", "got 0"}},
       {"nan_frequency", "[radar]\nf_c = nan\n", {}, {"[radar] f_c", "got nan"}},
       {"inf_bandwidth", "[radar]\nbw = inf\n", {}, {"[radar] bw", "got inf"}},
-      {"pfa_one", "[radar]\nPfa = 1.0\n", {}, {"[radar] Pfa", "(0, 1)", "got 1"}},
+      {"pfa_one", "[radar]\nPfa = 1.0\n", {}, {"[radar] Pfa", "(0, 0.367879441171)", "got 1"}},
       {"unknown_window", "[radar]\nr_win = \"kaiser\"\n", {}, {"[radar] r_win", "one of none, hamming", "\"kaiser\""}},
       {"unknown_detector", "[radar]\ndetect_type = \"ml\"\n", {}, {"[radar] detect_type", "CFAR, threshold"}},
       {"guard_wrong_length", "[radar]\nnum_guard = [2]\n", {}, {"[radar] num_guard", "an array of 2 integers"}},
-      {"negative_train", "[radar]\nnum_train = [8, -1]\n", {}, {"[radar] num_train", ">= 0", "got -1"}},
+      {"negative_train", "[radar]\nnum_train = [8, -1]\n", {}, {"[radar] num_train", "in [0, 2147483647]", "got -1"}},
       {"sampling_below_bandwidth", "[radar]\nf_s = 5e6\n", {}, {"[radar] f_s", ">= bw", "got 5000000"}},
       {"pulse_longer_than_pri", "[radar]\nt_p = 2e-4\n", {}, {"[radar] t_p", "< 1/prf", "got 0.0002"}},
       {"range_beyond_unambiguous", "[radar]\nrng_limits = [500.0, 20000.0]\n", {}, {"[radar] rng_limits", "unambiguous range", "got 20000"}},
@@ -69,6 +72,49 @@ const std::vector<BadScene>& catalogue() {
       {"override_without_section", "", {"prf=1000"}, {"--set prf=1000", "section.key=value"}},
       {"override_without_value", "", {"radar.prf"}, {"--set radar.prf", "section.key=value"}},
       {"section_not_table", "radar = 5\n", {}, {"[radar] must be a table"}},
+      // Issue 11, by class. Integers are range-checked in 64 bits before narrowing.
+      {"integer_wraps_32_bits", "[radar]\nn_p = 4294967360\n", {}, {"bad.toml:2", "[radar] n_p", "2147483647", "got 4294967360"}},
+      {"integer_wraps_32_bits_override", "", {"radar.n_p=4294967360"}, {"--set radar.n_p=4294967360", "got 4294967360"}},
+      {"integer_array_element_wraps", "[radar]\nnum_guard = [2, 4294967298]\n", {}, {"[radar] num_guard", "got 4294967298"}},
+      {"integer_wraps_negative", "[multi]\nnum_receivers = -4294967295\n", {}, {"[multi] num_receivers", "got -4294967295"}},
+      // A --set value is one TOML value on one line.
+      {"override_newline", "", {"radar.prf=5000\nn_p = 3"}, {"--set radar.prf=5000\\nn_p = 3", "on one line"}},
+      {"override_carriage_return", "", {"radar.prf=5000\r"}, {"on one line"}},
+      {"override_two_values", "", {"radar.prf=5000 6000"}, {"[radar] prf", "got \"5000 6000\""}},
+      // OBSOLETE keys are called obsolete whichever way they come.
+      {"obsolete_override", "", {"radar.EKF=true"}, {"--set radar.EKF=true", "OBSOLETE"}},
+      {"obsolete_override_clear_cube", "", {"simulation.clear_cube=false"}, {"[simulation] clear_cube", "OBSOLETE"}},
+      // Messages stay one line, whatever the value.
+      {"huge_array_value", "[radar]\nnum_guard = [" + [] { std::string s; for (int i = 0; i < 500; ++i) s += (i ? "," : "") + std::to_string(i); return s; }() + "]\n", {},
+       {"[radar] num_guard", "(500 elements)"}},
+      {"multiline_string_value", "[radar]\nr_win = \"\"\"\nhamming\nx\"\"\"\n", {}, {"[radar] r_win", "\\n"}},
+      // Cross-key checks name the key the user gave, where it was given.
+      {"guard_blamed_not_train", "", {"radar.num_guard=[2, 200]"}, {"--set radar.num_guard=[2, 200]", "[radar] num_guard", "Doppler cells"}},
+      {"bandwidth_blamed_not_sampling", "", {"radar.bw=5e7"}, {"--set radar.bw=5e7", "[radar] bw", "<= f_s"}},
+      {"prf_blamed_not_pulses", "[radar]\nprf = 5\n", {}, {"bad.toml:2", "[radar] prf", "2^28"}},
+      {"cpi_per_frame_blamed", "", {"radar.cpi_per_frame=1"}, {"--set radar.cpi_per_frame=1", "[radar] cpi_per_frame", ">= det_m"}},
+      // Consistency found only mid-run before: now before the first frame.
+      {"jitter_reorders_frames", "[multi]\ntiming_jitter = 0.02\n", {}, {"bad.toml:2", "[multi] timing_jitter", "time order"}},
+      {"jitter_reorders_frames_override", "", {"multi.timing_jitter=0.013"}, {"--set multi.timing_jitter=0.013", "time order"}},
+      {"too_many_frames", "[multi]\nsimulation_time = 1e9\n", {}, {"[multi] simulation_time", "at most 1000000 frames"}},
+      // Physical keys bounded to what the models are valid for.
+      {"carrier_16_hz", "[radar]\nf_c = 16.0\n", {}, {"[radar] f_c", "in [3000000, 300000000000]", "got 16"}},
+      {"carrier_1e308", "", {"radar.f_c=1e308"}, {"--set radar.f_c=1e308", "[radar] f_c", "got 1e+308"}},
+      {"fractional_bandwidth", "[radar]\nf_c = 1.5e7\n", {}, {"[radar] f_c", ">= 2 bw", "narrowband"}},
+      {"transmit_power_huge", "[radar]\ntx_pow = 1e300\n", {}, {"[radar] tx_pow", "(0, 1000000000]"}},
+      {"position_huge", "[target.trajectory]\npos_st = [1e308, 0.0, 500.0]\n", {}, {"[target.trajectory] pos_st", "got 1e+308"}},
+      {"velocity_beyond_model", "[target.trajectory]\nyvel = 3e8\n", {}, {"[target.trajectory] yvel", "100000"}},
+      {"excursion_too_fast", "[target.trajectory]\nper = 1e-6\n", {}, {"[target.trajectory] per", "peak speed"}},
+      {"rcs_table_frequency", "[target.rcs]\nfreq = [1.0, 2.0]\n", {}, {"[target.rcs] freq", "in [3000000"}},
+      {"pfa_half_loses_monopulse", "[radar]\nPfa = 0.5\n", {}, {"[radar] Pfa", "0.367879", "got 0.5"}},
+      {"threshold_below_noise", "[radar]\nthresh = -3.0\n", {}, {"[radar] thresh", "in [0, 200]"}},
+      // Promises the run cannot keep.
+      {"single_element_beamwidth", "[radar]\nn_ant = 1\n", {}, {"bad.toml:2", "[radar] n_ant", "within 25%", "n_ant = 1"}},
+      {"saved_frame_past_last", "[simulation]\nsave_mat = true\nsaved_frame = 5000\n", {}, {"[simulation] saved_frame", "frames of the run", "got 5000"}},
+      {"saved_frame_past_last_figs", "", {"simulation.save_figs=true", "simulation.saved_frame=390"}, {"--set simulation.saved_frame=390", "< the 390 frames"}},
+      {"filename_too_long", "[simulation]\nfilename = \"" + std::string(300, 'a') + "\"\n", {}, {"[simulation] filename", "at most 200 characters", "got 300 characters"}},
+      // The bound the rng_limits message names is the one that applies.
+      {"range_one_bin_short", "[radar]\nrng_limits = [500.0, 14985.0]\n", {}, {"[radar] rng_limits", "last range bin of a PRI", "less one bin", "got 14985"}},
   };
   return c;
 }
@@ -91,7 +137,38 @@ TEST_P(UnitSceneCatalogue, RejectedWithOneClearLine) {
 INSTANTIATE_TEST_SUITE_P(Unit, UnitSceneCatalogue, ::testing::ValuesIn(catalogue()),
                          [](const auto& info) { return std::string(info.param.name); });
 
-TEST(UnitSceneCatalogueSize, AtLeastThirtyCases) { EXPECT_GE(catalogue().size(), 30u); }
+TEST(UnitSceneCatalogueSize, AtLeastEightyCases) { EXPECT_GE(catalogue().size(), 80u); }
+
+// The Pfa bound of the schema: below 1/e the CA-CFAR factor exceeds 1 for
+// every window and integration, so a declared cell stands above its noise
+// estimate and has a monopulse value (measure/monopulse.hpp). At Pfa = 0.5
+// it does not: that gave a quarter of the measurements no angle.
+TEST(UnitSceneBounds, PfaBelowOneOverEKeepsTheThresholdAboveTheNoise) {
+  const double pfa = semta::scenario::kMaxPfa * (1 - 1e-9);
+  for (int k : {1, 2, 4, 8, 32})
+    for (int n : {1, 2, 3, 8, 48, 248, 1000, 100000})
+      EXPECT_GT(semta::dsp::cfar_alpha_integrated(n, k, pfa), 1.0) << "N = " << n << ", K = " << k;
+  EXPECT_LT(semta::dsp::cfar_alpha(248, 0.5), 1.0);  // the case the bound removes
+}
+
+// A target through a unit (range 0: a NaN echo) is refused by the plan,
+// before the first frame, naming the closest approach.
+TEST(UnitSceneBounds, TargetThroughAUnitIsRefusedBeforeTheFirstFrame) {
+  const auto scene = semta::scenario::parse_scene(
+      "[target.trajectory]\nmodel = \"static\"\npos_st = [0.0, 0.0, 0.0]\n[multi]\ndist_from_center = 0.0\n", "near.toml");
+  std::string message;
+  try {
+    (void)semta::engine::make_plan(scene);
+  } catch (const semta::ConfigError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("the target comes within 0 m of unit"), std::string::npos) << message;
+  EXPECT_NE(message.find("closest approach"), std::string::npos) << message;
+  const auto far = semta::scenario::parse_scene("[target.trajectory]\nmodel = \"static\"\npos_st = [0.0, 0.0, 20.0]\n"
+                                                "[target.rcs]\nrcs_model = \"constant\"\n[multi]\ndist_from_center = 0.0\n",
+                                                "near.toml");
+  EXPECT_NO_THROW((void)semta::engine::make_plan(far));  // 20 m: more than a range bin (7.5 m)
+}
 
 // The same through the program: exit status 2 and exactly one line.
 TEST(SystemCliInput, NegativePrfExitsTwoWithOneLine) {
