@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "cl/context.hpp"
+#include "cl/stderr_capture.hpp"
 #include "cl/fft/fft_error.hpp"
 #include "cl/fft/fft_factors.hpp"
 
@@ -43,7 +44,16 @@ ClfftPlan::ClfftPlan(ClContext& ctx, const FftLayout& layout)
     check_clfft(clfftSetPlanScale(plan_, CLFFT_FORWARD, 1.0f), "clfftSetPlanScale(forward)", layout);
     check_clfft(clfftSetPlanScale(plan_, CLFFT_BACKWARD, 1.0f), "clfftSetPlanScale(backward)", layout);
     const auto t0 = std::chrono::steady_clock::now();
-    check_clfft(clfftBakePlan(plan_, 1, &queue_, nullptr, nullptr), "clfftBakePlan", layout);
+    {
+      // clFFT builds its generated kernels itself: the compiler's lines go to
+      // the error of a failed bake, never to stderr of a run that works.
+      StderrCapture compiler_output;
+      const clfftStatus baked = clfftBakePlan(plan_, 1, &queue_, nullptr, nullptr);
+      const std::string log = compiler_output.release();
+      if (baked != CLFFT_SUCCESS)
+        throw FftError("clFFT", "clfftBakePlan", baked, std::string(clfft_status_name(baked)),
+                       layout.describe() + (log.empty() ? std::string() : "; compiler output:\n" + log));
+    }
     bake_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::size_t temp_bytes = 0;
     check_clfft(clfftGetTmpBufSize(plan_, &temp_bytes), "clfftGetTmpBufSize", layout);
