@@ -21,7 +21,7 @@ int run_plot(const std::string& run_dir, const std::vector<std::string>& only, c
   const auto scene = scenario::load_scene_file(dir / "scenario.toml");
   int status = 0;
   try {
-    status = make_figures(dir, only, formats.empty() ? scene.simulation.save_format : formats, std::cerr);
+    status = make_figures(dir, only, formats.empty() ? format_words(scene.simulation.save_format) : formats, std::cerr);
   } catch (const Interrupted& e) {
     io::RunDirectory::existing(dir).remove_temporaries();
     std::cerr << "semta: " << e.what() << "; the figures written before it are complete, no half-written one is left\n";

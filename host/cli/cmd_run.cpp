@@ -108,7 +108,7 @@ int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::
     // Bad flags, and anything the scene makes impossible (the plan's
     // closest approach), fail before anything is written.
     (void)cl::select_device(device);
-    if (!fft.empty()) (void)cl::fft::parse_backend(fft);
+    if (!fft.empty() && fft != "auto") (void)cl::fft::parse_backend(fft);
     (void)engine::make_plan(scene);
     io::throw_if_interrupted("before the run started");
 
@@ -125,7 +125,7 @@ int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::
     progress.finish();
     io::throw_if_interrupted("after the last frame");
     io::write_run(*dir, report);
-    if (report.result.plan.figures && make_figures(dir->path(), {}, scene.simulation.save_format, std::cerr) != 0)
+    if (report.result.plan.figures && make_figures(dir->path(), {}, format_words(scene.simulation.save_format), std::cerr) != 0)
       throw IoError("save_figs: scripts/plot.py failed for " + dir->path().string() +
                     " (the run's other files are complete; it said why above)");
     std::ostringstream summary;

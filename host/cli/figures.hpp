@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "scenario/choices.hpp"
+
 namespace semta::cli {
 
 // plot.py's exit status: 0 done, 2 bad input or a corrupt file (it printed
@@ -15,5 +17,8 @@ namespace semta::cli {
 // interrupted semta or plot.py (SIGINT/SIGTERM, to semta or its group).
 int make_figures(const std::filesystem::path& run_dir, const std::vector<std::string>& only,
                   const std::vector<std::string>& formats, std::ostream& log);
+
+// The words of the scene's save_format, as plot.py --format takes them.
+std::vector<std::string> format_words(const std::vector<scenario::FigureFormat>& formats);
 
 }  // namespace semta::cli

@@ -11,6 +11,10 @@
 #include "scenario/scene.hpp"
 #include "sim/radar_parameters.hpp"
 
+namespace semta::dsp {
+struct ChainConfig;
+}
+
 namespace semta::engine {
 
 struct PlanStage {
@@ -48,7 +52,7 @@ struct Plan {
   bool element_cube = false;           // materialise the per-element receive cube (run.h5 only)
   bool figures = false;                // save_figs
   bool tracks_csv = false;             // save_track_single
-  bool sample_is_double = false;       // precision = double
+  scenario::Precision precision = scenario::Precision::single;  // [simulation] precision of the kernels
 
   std::vector<PlanStage> stages;
   std::vector<PlanBuffer> buffers;
@@ -60,6 +64,11 @@ struct Plan {
 };
 
 Plan make_plan(const scenario::Scene& scene);
+
+// The device chain's configuration for the plan's decisions (the FFT
+// backend left at its default; the run sets it). make_plan lists the
+// buffers of this configuration, the run builds its chain from it.
+dsp::ChainConfig chain_config(const Plan& plan, const sim::RadarParameters& radar, const scenario::Scene& scene);
 
 // The text `semta plan` prints.
 std::string describe_plan(const Plan& plan, const scenario::Scene& scene);

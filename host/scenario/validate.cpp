@@ -146,7 +146,7 @@ void validate_scene(const Scene& s, const Locations& where) {
   }
   const int window_range = 2 * (r.num_guard[0] + r.num_train[0]) + 1;
   const int window_doppler = 2 * (r.num_guard[1] + r.num_train[1]) + 1;
-  if (r.detect_type == "CFAR") {
+  if (r.detect_type == Detector::cfar) {
     const auto pair = [](const std::array<int, 2>& a) { return "[" + std::to_string(a[0]) + ", " + std::to_string(a[1]) + "]"; };
     const std::string doppler = "a CFAR window of at most n_p = " + std::to_string(r.n_p) + " Doppler cells (2 (guard + train) + 1)";
     const std::string doppler_got = std::to_string(window_doppler) + " Doppler cells";
@@ -168,7 +168,7 @@ void validate_scene(const Scene& s, const Locations& where) {
             "[" + num(r.search_sector_deg[0]) + ", " + num(r.search_sector_deg[1]) + "]");
 
   // Target.
-  if (rcs.rcs_model == "model" && rcs.specular_on) {
+  if (rcs.rcs_model == RcsModelType::model && rcs.specular_on) {
     c.require(rcs.theta_ave_deg < rcs.theta_zero_deg,
               {{"target.rcs", "theta_ave", "< theta_zero = " + num(rcs.theta_zero_deg) + " deg (the specular lobe falls away from broadside)", num(rcs.theta_ave_deg)},
                {"target.rcs", "theta_zero", "> theta_ave = " + num(rcs.theta_ave_deg) + " deg (the specular lobe falls away from broadside)", num(rcs.theta_zero_deg)}});
@@ -183,7 +183,7 @@ void validate_scene(const Scene& s, const Locations& where) {
   }
   c.require(rcs.freq[0] < rcs.freq[1], "target.rcs", "freq", "[min, max] with min < max",
             "[" + num(rcs.freq[0]) + ", " + num(rcs.freq[1]) + "]");
-  if (s.trajectory.model == "model") {
+  if (s.trajectory.model == TrajectoryModel::model) {
     // Peak speed of the model trajectory: along-track yvel plus the sinusoid's 2 pi exc / per.
     const double peak_speed = std::hypot(s.trajectory.yvel, kTwoPi * s.trajectory.exc / s.trajectory.per);
     const std::string expected = "a peak speed sqrt(yvel^2 + (2 pi exc / per)^2) <= " + num(kMaxSpeed) + " m/s";
