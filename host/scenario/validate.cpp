@@ -183,6 +183,13 @@ void validate_scene(const Scene& s, const Locations& where) {
   }
   c.require(rcs.freq[0] < rcs.freq[1], "target.rcs", "freq", "[min, max] with min < max",
             "[" + num(rcs.freq[0]) + ", " + num(rcs.freq[1]) + "]");
+  {
+    // The RCS tables (sim/rcs_model.cpp): n_freq x floor(360 / res_a) values.
+    const double cells = static_cast<double>(rcs.n_freq) * std::floor(360.0 / rcs.res_a_deg + 1e-9);
+    const std::string expected = "RCS tables of at most 1e7 values (n_freq * 360 / res_a)";
+    const std::string got = num(cells) + " values";
+    c.require(cells <= 1e7, {{"target.rcs", "res_a", expected, got}, {"target.rcs", "n_freq", expected, got}});
+  }
   if (s.trajectory.model == TrajectoryModel::model) {
     // Peak speed of the model trajectory: along-track yvel plus the sinusoid's 2 pi exc / per.
     const double peak_speed = std::hypot(s.trajectory.yvel, kTwoPi * s.trajectory.exc / s.trajectory.per);

@@ -290,7 +290,8 @@ TEST(SystemHardening, InterruptedAtTwentyMomentsLeavesNothingHalfWritten) {
       EXPECT_NE(message.find("interrupted"), std::string::npos) << message;
       const auto dir = out / "semta";
       std::string kept;
-      for (const auto& e : fs::recursive_directory_iterator(out)) {
+      std::error_code ec_ignored;  // interrupted before the --out directory was made: nothing to look at
+      for (const auto& e : fs::recursive_directory_iterator(out, fs::directory_options::none, ec_ignored)) {
         if (!e.is_regular_file()) continue;
         const auto rel = fs::relative(e.path(), out).string();
         EXPECT_EQ(rel.find(".tmp"), std::string::npos) << "moment " << k << ": temporary left: " << rel;

@@ -28,7 +28,7 @@ TEST(SystemPlanMemory, ChainAllocatesExactlyThePlannedBuffers) {
       {"target.rcs.rcs_model=constant", "multi.num_receivers=1"},
       {"target.rcs.dim=2000.0"},  // per-element synthesis
       {"simulation.save_mat=true"},
-      {"radar.n_ant=1", "radar.beamwidth=60.0"},
+      {"radar.n_ant=1", "radar.beamwidth=120.0"},
       {"simulation.precision=double"},
   };
   for (const auto& overrides : scenes) {

@@ -56,7 +56,7 @@ TEST(UnitPlan, ExtendedTargetUsesPerElementSynthesis) {
 }
 
 TEST(UnitPlan, SingleElementHasNoMonopulse) {
-  const auto p = make_plan(semta::scenario::load_default_scene({"radar.n_ant=1", "radar.beamwidth=60.0"}));
+  const auto p = make_plan(semta::scenario::load_default_scene({"radar.n_ant=1", "radar.beamwidth=120.0"}));
   EXPECT_FALSE(p.monopulse);
   EXPECT_EQ(p.buffer("cross cube"), nullptr);
 }

@@ -108,6 +108,7 @@ const std::vector<BadScene>& catalogue() {
       {"rcs_table_frequency", "[target.rcs]\nfreq = [1.0, 2.0]\n", {}, {"[target.rcs] freq", "in [3000000"}},
       {"pfa_half_loses_monopulse", "[radar]\nPfa = 0.5\n", {}, {"[radar] Pfa", "0.367879", "got 0.5"}},
       {"threshold_below_noise", "[radar]\nthresh = -3.0\n", {}, {"[radar] thresh", "in [0, 200]"}},
+      {"rcs_tables_too_large", "[target.rcs]\nres_a = 1e-6\n", {}, {"bad.toml:2", "[target.rcs] res_a", "at most 1e7 values"}},
       // Promises the run cannot keep.
       {"single_element_beamwidth", "[radar]\nn_ant = 1\n", {}, {"bad.toml:2", "[radar] n_ant", "within 25%", "n_ant = 1"}},
       {"saved_frame_past_last", "[simulation]\nsave_mat = true\nsaved_frame = 5000\n", {}, {"[simulation] saved_frame", "frames of the run", "got 5000"}},
