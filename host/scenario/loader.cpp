@@ -132,7 +132,9 @@ class Assigner {
                        std::int64_t field_max = std::numeric_limits<std::int64_t>::max()) const {
     auto i = n.as_integer();
     Limits l = spec_.limits;
+    const double field_min = -static_cast<double>(field_max) - 1;
     if (!l.max || *l.max > static_cast<double>(field_max)) l = {l.min, static_cast<double>(field_max), l.min_exclusive, false};
+    if (!l.min || *l.min < field_min) l = {field_min, l.max, false, l.max_exclusive};
     if (!i) fail(expectation(spec_, l, what), describe_node(n));
     const auto v = static_cast<long double>(i->get());
     bool ok = true;

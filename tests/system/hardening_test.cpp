@@ -207,6 +207,21 @@ int wait_for(pid_t pid, double limit_s) {
   return -1;
 }
 
+// Waits until a name starting with `prefix` is in `dir` (polling every
+// millisecond); the exit status if the run ended first, else -1.
+int wait_for_file(pid_t pid, const fs::path& dir, const std::string& prefix, double limit_s) {
+  const double end = now_s() + limit_s;
+  int status = 0;
+  while (now_s() < end) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.path().filename().string().rfind(prefix, 0) == 0) return -1;
+    if (waitpid(pid, &status, WNOHANG) == pid) return status;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return -1;
+}
+
 bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
@@ -238,8 +253,9 @@ std::string incomplete(const fs::path& p) {
 }
 
 // Interrupts the short run at 20 moments spread over its life (measured on
-// an uninterrupted run of the same scene): the frame loop, writing the CSVs,
-// run.h5 and metrics.json, and drawing the figures. SIGINT goes to the
+// an uninterrupted run of the same scene): loading and the frame loop (6),
+// writing the CSVs and run.h5 (4, at the sight of a file), and drawing the
+// figures (10). SIGINT goes to the
 // process group (a Ctrl-C: semta and python3 both get it), SIGTERM to semta
 // alone, alternately. Every exit is 130 with one line, and every file left
 // under a final name is whole.
@@ -260,15 +276,23 @@ TEST(SystemHardening, InterruptedAtTwentyMomentsLeavesNothingHalfWritten) {
     t_metrics = mtime_s(out / "semta" / "metrics.json") - t0;
     ASSERT_TRUE(t_units > 0 && t_metrics >= t_units && t_end > t_metrics);
   }
-  std::vector<double> moments;
-  for (int i = 0; i < 6; ++i) moments.push_back(t_units * (i + 0.5) / 6);                       // loading, frames
-  for (int i = 0; i < 4; ++i) moments.push_back(t_units + (t_metrics - t_units) * i / 3.0);      // CSVs, run.h5
-  for (int i = 0; i < 10; ++i) moments.push_back(t_metrics + (t_end - t_metrics) * (i + 0.5) / 11);  // figures
+  // A moment is a time after the start or, for the output files (written in
+  // tens of milliseconds), the first sight of a file: the signal then lands
+  // while the next one is being written.
+  struct Moment {
+    double at_s;
+    std::string file;  // non-empty: signal as soon as this name (or a prefix of it) shows in the run directory
+  };
+  std::vector<Moment> moments;
+  for (int i = 0; i < 6; ++i) moments.push_back({t_units * (i + 0.5) / 6, ""});  // loading, kernels, frames
+  for (const char* f : {"units.csv", "truth.csv", "tracks.csv", "run.h5.tmp-"}) moments.push_back({t_end, f});
+  for (int i = 0; i < 10; ++i) moments.push_back({t_metrics + (t_end - t_metrics) * (i + 0.5) / 11, ""});  // figures
 
   std::map<std::string, int> phases;
   for (std::size_t k = 0; k < moments.size(); ++k) {
     const int sig = k % 2 == 0 ? SIGINT : SIGTERM;
-    double at = moments[k];
+    double at = moments[k].at_s;
+    const std::string& file = moments[k].file;
     bool interrupted = false;
     for (int attempt = 0; attempt < 4 && !interrupted; ++attempt, at *= 0.7) {
       const auto out = base / ("m" + std::to_string(k) + "-" + std::to_string(attempt));
@@ -276,7 +300,11 @@ TEST(SystemHardening, InterruptedAtTwentyMomentsLeavesNothingHalfWritten) {
       const double t0 = now_s();
       const pid_t pid = start_run(out, err);
       ASSERT_GT(pid, 0);
-      if (wait_for(pid, at - (now_s() - t0)) >= 0) continue;  // finished before the moment (a faster run): earlier
+      if (!file.empty()) {
+        if (wait_for_file(pid, out / "semta", file, 600) >= 0) continue;  // the run ended without it
+      } else if (wait_for(pid, at - (now_s() - t0)) >= 0) {
+        continue;  // finished before the moment (a faster run): try earlier
+      }
       if (sig == SIGINT) ::kill(-pid, SIGINT);
       else ::kill(pid, SIGTERM);
       const int status = wait_for(pid, 300);
@@ -303,7 +331,8 @@ TEST(SystemHardening, InterruptedAtTwentyMomentsLeavesNothingHalfWritten) {
                                 : !fs::exists(dir / "metrics.json") ? "writing files"
                                                                     : "drawing figures";
       ++phases[phase];
-      std::cout << "moment " << k << " at " << at << " s of " << t_end << " s, signal " << sig << ": " << phase
+      std::cout << "moment " << k << (file.empty() ? " at " + std::to_string(at) + " s" : " at the sight of " + file)
+                << " of a " << t_end << " s run, signal " << sig << ": " << phase
                 << "; kept " << kept << "\n";
     }
     EXPECT_TRUE(interrupted) << "moment " << k << ": every attempt finished before its signal";
