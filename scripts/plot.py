@@ -18,16 +18,28 @@ figure and the reason lines. The binary embeds this file (`semta plot`,
 `semta run` with save_figs), so it uses only numpy, h5py, matplotlib and the
 standard library.
 """
+import os
 import signal
 import sys
 
+# Temporary figure files being written (save_atomic).
+_WRITING = set()
+
 
 def _interrupted(signum, frame):
-    raise KeyboardInterrupt
+    # SIGINT (a Ctrl-C to the group) or SIGTERM (semta forwards it): remove
+    # the half-written figure and leave at once. Raising KeyboardInterrupt
+    # instead can land in a weakref callback or finaliser, where Python prints
+    # "Exception ignored in ..." with a traceback and carries on.
+    for tmp in list(_WRITING):
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+    os._exit(130)
 
 
-# SIGTERM (semta forwards it) unwinds like Ctrl-C: save_atomic removes the
-# half-written figure and the script exits 130 without a traceback.
+signal.signal(signal.SIGINT, _interrupted)
 signal.signal(signal.SIGTERM, _interrupted)
 
 MISSING_MODULES = 3  # exit status: numpy, h5py or matplotlib not installed
@@ -37,7 +49,6 @@ try:
     import csv
     import json
     import math
-    import os
     import tempfile
     import tomllib
     from pathlib import Path
@@ -55,8 +66,6 @@ except ImportError as e:
     print(f"plot.py: Python module {e.name or e} is not installed (scripts/setup.sh installs numpy, h5py and "
           "matplotlib)", file=sys.stderr)
     sys.exit(MISSING_MODULES)
-except KeyboardInterrupt:
-    sys.exit(130)
 
 SPEED_OF_LIGHT = 299792458.0
 BOLTZMANN = 1.380649e-23
@@ -1366,6 +1375,7 @@ os.umask(UMASK)
 def save_atomic(fig, figdir, name, fmt):
     final = figdir / f"{name}.{fmt}"
     fd, tmp = tempfile.mkstemp(dir=figdir, prefix=f".{name}.", suffix=f".{fmt}.tmp")
+    _WRITING.add(tmp)  # a signal from here on removes it (semta removes it too, should we die first)
     os.close(fd)
     metadata = {"png": {"Software": "semta plot.py"}, "svg": {"Date": None, "Creator": "semta plot.py"},
                 "pdf": {"CreationDate": None, "ModDate": None, "Creator": "semta plot.py"}}[fmt]
@@ -1379,6 +1389,8 @@ def save_atomic(fig, figdir, name, fmt):
         except OSError:
             pass
         raise
+    finally:
+        _WRITING.discard(tmp)
     return final
 
 
@@ -1477,8 +1489,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    try:
-        status = main(sys.argv[1:])
-    except KeyboardInterrupt:  # SIGINT or SIGTERM: the figure being written was removed; semta says what was kept
-        status = 130
-    sys.exit(status)
+    sys.exit(main(sys.argv[1:]))
