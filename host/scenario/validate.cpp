@@ -223,7 +223,7 @@ void validate_scene(const Scene& s, const Locations& where) {
   if (m.save_mat || m.save_figs)
     c.require(m.saved_frame < frames,
               {{"simulation", "saved_frame", "< the " + num(frames) + " frames of the run (run.h5 holds this frame's cubes)", std::to_string(m.saved_frame)},
-               {"multi", "simulation_time", "long enough for saved_frame = " + std::to_string(m.saved_frame) + " (" + num(frames) + " frames)", num(u.simulation_time)}});
+               {"multi", "simulation_time", "long enough for saved_frame = " + std::to_string(m.saved_frame) + " (it gives " + num(frames) + " frame(s))", num(u.simulation_time)}});
   // A key that needs another names the one missing.
   c.require(!m.save_figs || !m.save_format.empty(), "simulation", "save_format", "at least one format with save_figs",
             "[]");

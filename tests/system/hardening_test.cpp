@@ -286,7 +286,7 @@ TEST(SystemHardening, InterruptedAtTwentyMomentsLeavesNothingHalfWritten) {
   std::vector<Moment> moments;
   for (int i = 0; i < 6; ++i) moments.push_back({t_units * (i + 0.5) / 6, ""});  // loading, kernels, frames
   for (const char* f : {"units.csv", "truth.csv", "tracks.csv", "run.h5.tmp-"}) moments.push_back({t_end, f});
-  for (int i = 0; i < 10; ++i) moments.push_back({t_metrics + (t_end - t_metrics) * (i + 0.5) / 11, ""});  // figures
+  for (int i = 0; i < 10; ++i) moments.push_back({t_metrics + (t_end - t_metrics) * (i + 0.5) / 11.5, ""});  // figures
 
   std::map<std::string, int> phases;
   for (std::size_t k = 0; k < moments.size(); ++k) {
@@ -310,6 +310,10 @@ TEST(SystemHardening, InterruptedAtTwentyMomentsLeavesNothingHalfWritten) {
       const int status = wait_for(pid, 300);
       if (status < 0) ::kill(-pid, SIGKILL);
       ASSERT_GE(status, 0) << "moment " << k << ": no exit 300 s after the signal";
+      // Exit 0: the run ended between our look and the signal (a run a little
+      // faster than the reference). Try earlier; a run that ignored signals
+      // would end so at every attempt and fail below.
+      if (WIFEXITED(status) && WEXITSTATUS(status) == 0) continue;
       interrupted = true;
       const std::string message = semta::test::read_text(err);
       EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130)
@@ -335,7 +339,7 @@ TEST(SystemHardening, InterruptedAtTwentyMomentsLeavesNothingHalfWritten) {
                 << " of a " << t_end << " s run, signal " << sig << ": " << phase
                 << "; kept " << kept << "\n";
     }
-    EXPECT_TRUE(interrupted) << "moment " << k << ": every attempt finished before its signal";
+    EXPECT_TRUE(interrupted) << "moment " << k << ": every attempt finished (exit 0) before or despite its signal";
   }
   for (const auto& [phase, n] : phases) std::cout << n << " moment(s) " << phase << "\n";
   fs::remove_all(base);
