@@ -13,6 +13,15 @@ struct SceneOptions {
   std::vector<std::string> overrides;
 };
 
+struct CampaignCliOptions {
+  std::string campaign_file;
+  std::string out;
+  int jobs = 1;
+  int pocl_threads = 0;
+  std::string shard;
+  std::string resume;
+};
+
 class Commands {
  public:
   void register_all(CLI::App& app);
@@ -33,6 +42,9 @@ class Commands {
   std::string plot_run_dir_;
   std::vector<std::string> plot_only_;
   std::vector<std::string> plot_formats_;
+  CampaignCliOptions campaign_;
+  std::string merge_out_;
+  std::vector<std::string> merge_dirs_;
 };
 
 int run_devices();
@@ -41,6 +53,8 @@ int run_scene(const SceneOptions& opts, bool schema_defaults);
 int run_run(const SceneOptions& opts, const std::string& out_dir, const std::string& device, const std::string& fft,
             const std::string& post_url, const std::optional<std::string>& seed);
 int run_tune(const SceneOptions& opts, const std::string& device);
+int run_campaign(const CampaignCliOptions& options);
+int run_campaign_merge(const std::string& out, const std::vector<std::string>& dirs);
 int run_plot(const std::string& run_dir, const std::vector<std::string>& only, const std::vector<std::string>& formats);
 
 }  // namespace semta::cli

@@ -31,6 +31,9 @@ enum class Precision { single, fp64 };
 enum class Steering { tracker, truth, fixed };
 // [simulation] save_format: figure files.
 enum class FigureFormat { png, svg, pdf };
+// [simulation] synthesis: per-element echo synthesis when the plan asks
+// for it (automatic) or always (per_element).
+enum class Synthesis { automatic, per_element };
 // [target.rcs] rcs_model.
 enum class RcsModelType { model, constant };
 // [target.trajectory] model.
@@ -67,6 +70,10 @@ struct Choices<Steering> {
 template <>
 struct Choices<FigureFormat> {
   static constexpr std::array<std::string_view, 3> names = {"png", "svg", "pdf"};
+};
+template <>
+struct Choices<Synthesis> {
+  static constexpr std::array<std::string_view, 2> names = {"auto", "per_element"};
 };
 template <>
 struct Choices<RcsModelType> {
