@@ -118,7 +118,7 @@ int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::
     // Bad flags, and anything the scene makes impossible (the plan's
     // closest approach), fail before anything is written.
     (void)cl::select_device(device);
-    if (!fft.empty()) (void)cl::fft::parse_backend(fft);
+    if (!fft.empty() && fft != "auto") (void)cl::fft::parse_backend(fft);
     (void)engine::make_plan(scene);
     io::throw_if_interrupted("before the run started");
 

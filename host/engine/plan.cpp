@@ -5,10 +5,8 @@
 #include <sstream>
 
 #include "core/constants.hpp"
-#include "dsp/device_chain.hpp"
 #include "core/errors.hpp"
-#include "dsp/buffer_names.hpp"
-#include "dsp/echo_synthesizer.hpp"
+#include "dsp/device_chain.hpp"
 #include "sim/frame_clock.hpp"
 #include "sim/geometry.hpp"
 #include "sim/radar_equation.hpp"

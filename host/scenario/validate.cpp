@@ -184,6 +184,13 @@ void validate_scene(const Scene& s, const Locations& where) {
   }
   c.require(rcs.freq[0] < rcs.freq[1], "target.rcs", "freq", "[min, max] with min < max",
             "[" + num(rcs.freq[0]) + ", " + num(rcs.freq[1]) + "]");
+  {
+    // The RCS tables (sim/rcs_model.cpp): n_freq x floor(360 / res_a) values.
+    const double cells = static_cast<double>(rcs.n_freq) * std::floor(360.0 / rcs.res_a_deg + 1e-9);
+    const std::string expected = "RCS tables of at most 1e7 values (n_freq * 360 / res_a)";
+    const std::string got = num(cells) + " values";
+    c.require(cells <= 1e7, {{"target.rcs", "res_a", expected, got}, {"target.rcs", "n_freq", expected, got}});
+  }
   if (s.trajectory.model == TrajectoryModel::model) {
     // Peak speed of the model trajectory: along-track yvel plus the sinusoid's 2 pi exc / per.
     const double peak_speed = std::hypot(s.trajectory.yvel, kTwoPi * s.trajectory.exc / s.trajectory.per);
@@ -217,13 +224,12 @@ void validate_scene(const Scene& s, const Locations& where) {
   if (m.save_mat || m.save_figs)
     c.require(m.saved_frame < frames,
               {{"simulation", "saved_frame", "< the " + num(frames) + " frames of the run (run.h5 holds this frame's cubes)", std::to_string(m.saved_frame)},
-               {"multi", "simulation_time", "long enough for saved_frame = " + std::to_string(m.saved_frame) + " (" + num(frames) + " frames)", num(u.simulation_time)}});
-  c.require(!m.save_figs || !m.save_format.empty(),
-            {{"simulation", "save_format", "at least one format with save_figs", "[]"},
-             {"simulation", "save_figs", "false with save_format = []", "true"}});
-  c.require(!m.send_alert || !m.alert_address.empty(),
-            {{"simulation", "alert_address", "an e-mail address with send_alert", "\"\""},
-             {"simulation", "send_alert", "false without alert_address", "true"}});
+               {"multi", "simulation_time", "long enough for saved_frame = " + std::to_string(m.saved_frame) + " (it gives " + num(frames) + " frame(s))", num(u.simulation_time)}});
+  // A key that needs another names the one missing.
+  c.require(!m.save_figs || !m.save_format.empty(), "simulation", "save_format", "at least one format with save_figs",
+            "[]");
+  c.require(!m.send_alert || !m.alert_address.empty(), "simulation", "alert_address",
+            "an e-mail address with send_alert", "\"\"");
   c.require(m.saved_unit < u.num_receivers,
             {{"simulation", "saved_unit", "< num_receivers = " + std::to_string(u.num_receivers), std::to_string(m.saved_unit)},
              {"multi", "num_receivers", "> saved_unit = " + std::to_string(m.saved_unit), std::to_string(u.num_receivers)}});
