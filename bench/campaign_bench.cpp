@@ -89,6 +89,24 @@ void BM_CampaignTrialOverhead(benchmark::State& state) {
 }
 BENCHMARK(BM_CampaignTrialOverhead)->Arg(0)->Arg(1)->Arg(2)->Iterations(4)->Unit(benchmark::kSecond)->UseRealTime();
 
+// The runner's own per-trial work, alone: the row assembled from a report
+// and recorded durably (temporary file, fsync, rename, fsync of the folder).
+void BM_CampaignTrialRecord(benchmark::State& state) {
+  campaign::Campaign c;
+  c.name = "bench";
+  c.overrides = {"multi.num_receivers=1", "multi.simulation_time=0.2"};
+  const auto points = campaign::campaign_points(c);
+  engine::Session session("", std::string("fftw"));
+  const auto report = session.run(campaign::trial_scene(c, points[0], 0), {});
+  const auto dir = scratch("record");
+  const campaign::TrialStore store(dir);
+  store.create();
+  long long task = 0;
+  for (auto _ : state) store.write(task++, campaign::trial_fields(c, points[0], 0, report));
+  fs::remove_all(dir);
+}
+BENCHMARK(BM_CampaignTrialRecord)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // Trials per second of a 16-trial campaign (0.2 s one-unit trials), for
 // --jobs J (range 0) and --pocl-threads T (range 1; 0: PoCL's default, one per core).
 void BM_CampaignJobs(benchmark::State& state) {

@@ -1443,7 +1443,7 @@ def pareto(points):
     order = sorted(range(len(points)), key=lambda i: (points[i][0], points[i][1]))
     front, best = [], math.inf
     for i in order:
-        if points[i][1] < best:
+        if points[i][1] < best - 1e-6 * abs(best):  # equal to rounding (fp32 vs fp64): not better
             front.append(i)
             best = points[i][1]
     return front

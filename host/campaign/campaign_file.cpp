@@ -216,8 +216,9 @@ std::string write_campaign_toml(const Campaign& c) {
 std::vector<Point> campaign_points(const Campaign& c) {
   std::vector<Point> points;
   std::vector<std::size_t> idx(c.sweep.size(), 0);
+  const std::vector<Fidelity> fidelity = c.fidelity.empty() ? std::vector<Fidelity>{{"base", {}}} : c.fidelity;
   while (true) {
-    for (const auto& f : c.fidelity) {
+    for (const auto& f : fidelity) {
       Point p;
       p.index = static_cast<int>(points.size());
       p.fidelity = f.name;

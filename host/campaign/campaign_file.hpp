@@ -30,7 +30,7 @@ struct Fidelity {
 
 struct Campaign {
   std::string name;
-  std::string scene;  // "default" (built-in) or an absolute path
+  std::string scene = "default";  // "default" (built-in) or an absolute path
   std::vector<std::string> overrides;
   std::vector<SweepAxis> sweep;
   std::vector<Fidelity> fidelity;  // at least one ("base" when the file names none)

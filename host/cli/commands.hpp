@@ -15,7 +15,7 @@ struct SceneOptions {
 struct CampaignCliOptions {
   std::string campaign_file;
   std::string out;
-  int jobs = 1;
+  int jobs = 2;  // measured best on the 2-core machine (bench/README.md, BM_CampaignJobs)
   int pocl_threads = 0;
   std::string shard;
   std::string resume;
