@@ -175,6 +175,29 @@ TEST(SystemCampaign, BadPointFailsBeforeAnyTrial) {
   fs::remove_all(dir);
 }
 
+// send_alert in the campaign's overrides: one mail when the campaign ends
+// (with 2 workers), not one per trial.
+TEST(SystemCampaign, AlertFiresOnceAtTheEnd) {
+  const auto dir = test::fresh_temp_dir("campaign");
+  const auto fake = dir / "sendmail", mail = dir / "mail.txt";
+  std::ofstream(fake) << "#!/bin/sh\ncat >> " << mail.string() << "\necho '--end of mail--' >> " << mail.string() << "\n";
+  fs::permissions(fake, fs::perms::owner_all);
+  std::string text = kTinyCampaign;
+  text.replace(text.find("set = [\"multi.num_receivers=1\""), 7,
+               "set = [\"simulation.send_alert=true\", \"simulation.alert_address=ops@example.org\", ");
+  const auto r = test::run_cli("campaign " + write_campaign(dir, text).string() + " --out " + (dir / "c").string() +
+                                   " --jobs 2",
+                               "SEMTA_SENDMAIL=" + fake.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto got = test::read_text(mail);
+  EXPECT_NE(got.find("Subject: semta campaign finished: tiny"), std::string::npos) << got;
+  EXPECT_NE(got.find("track RMSE position"), std::string::npos);
+  std::size_t mails = 0;
+  for (auto at = got.find("--end of mail--"); at != std::string::npos; at = got.find("--end of mail--", at + 1)) ++mails;
+  EXPECT_EQ(mails, 1u);
+  fs::remove_all(dir);
+}
+
 // mpirun -n 2: each rank runs half the tasks into one directory; rank 0
 // writes the tables, equal to a one-process run's but for the measured times.
 TEST(SystemCampaign, MpiRanksGiveTheSameRows) {
