@@ -102,7 +102,8 @@ std::string fixed(double v, int digits) {
 std::string summary_text(const fs::path& dir) {
   const auto j = nlohmann::json::parse(read_text(dir / "summary.json"));
   std::ostringstream os;
-  os << "point  fidelity          sweep                      trials  wall/trial (median)  track RMSE position (95% CI)\n";
+  os << "point  fidelity          sweep                      trials  wall/trial (median)  setup/trial  "
+        "track RMSE position (95% CI)\n";
   for (const auto& p : j["points"]) {
     std::string sweep;
     for (const auto& [k, v] : p["sweep"].items()) sweep += (sweep.empty() ? "" : " ") + k + "=" + v.dump();
@@ -114,10 +115,13 @@ std::string summary_text(const fs::path& dir) {
              (r["ci95"].is_null() ? std::string("-") : fixed(r["ci95"].get<double>(), 2)) + " m";
     }
     const auto& w = p["run_time"]["wall_s"]["median"];
+    // The session's per-trial overhead: 0 but for the first trial of each shape in each worker.
+    const auto& setup = p["run_time"]["time_setup_s"]["median"];
     os << std::setw(5) << p["point"].get<int>() << "  " << std::left << std::setw(16)
        << p["fidelity"].get<std::string>() << "  " << std::setw(25) << (sweep.empty() ? "-" : sweep) << std::right
        << std::setw(8) << p["trials"].get<long long>() << std::setw(19)
-       << (w.is_null() ? std::string("-") : fixed(w.get<double>(), 3) + " s") << "  " << rmse << "\n";
+       << (w.is_null() ? std::string("-") : fixed(w.get<double>(), 3) + " s") << std::setw(13)
+       << (setup.is_null() ? std::string("-") : fixed(setup.get<double>(), 4) + " s") << "  " << rmse << "\n";
   }
   return os.str();
 }
