@@ -36,7 +36,7 @@ struct Campaign {
   std::vector<Fidelity> fidelity;  // at least one ("base" when the file names none)
   int trials = 1;
   std::uint32_t seed = 1;
-  std::string fft = "auto";  // vkfft, clfft, fftw, or auto (resolved once, before the first trial)
+  std::string fft = "auto";  // vkfft, clfft, fftw, or auto: a plain run's choice, resolved once before the first trial
   std::string device;        // --device of every trial (empty: the default device)
 };
 

@@ -14,7 +14,7 @@
 #include "campaign/trial_fields.hpp"
 #include "cl/context.hpp"
 #include "cl/device.hpp"
-#include "cl/fft/fastest_backend.hpp"
+#include "cl/fft/backend_choice.hpp"
 #include "core/errors.hpp"
 #include "core/timing.hpp"
 #include "dsp/range_doppler_processor.hpp"
@@ -25,12 +25,14 @@
 namespace semta::campaign {
 namespace {
 
+// The backend a plain run of point 0 would use (cl/fft/backend_choice.hpp:
+// a cached measurement, else FFTW on a CPU device, else measured), fixed
+// for the whole campaign.
 std::string measure_fft(const Campaign& c, const scenario::Scene& scene) {
   cl::ClContext ctx(cl::select_device(c.device));
   const auto plan = engine::make_plan(scene);
-  const auto precision = plan.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single;
-  const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(sim::derive_radar(scene), precision);
-  return std::string(cl::fft::backend_name(cl::fft::select_fastest_backend(ctx, layouts).backend));
+  const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(sim::derive_radar(scene), plan.precision);
+  return std::string(cl::fft::backend_name(cl::fft::choose_backend(ctx, layouts, "").backend));
 }
 
 // The trials of `tasks` in order, on one session; `notify` after each record.

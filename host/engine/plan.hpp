@@ -12,6 +12,10 @@
 #include "scenario/scene.hpp"
 #include "sim/radar_parameters.hpp"
 
+namespace semta::dsp {
+struct ChainConfig;
+}
+
 namespace semta::engine {
 
 struct PlanStage {
@@ -49,7 +53,7 @@ struct Plan {
   bool element_cube = false;           // materialise the per-element receive cube (run.h5 only)
   bool figures = false;                // save_figs
   bool tracks_csv = false;             // save_track_single
-  bool sample_is_double = false;       // precision = double
+  scenario::Precision precision = scenario::Precision::single;  // [simulation] precision of the kernels
 
   std::vector<PlanStage> stages;
   std::vector<PlanBuffer> buffers;
@@ -68,6 +72,11 @@ Plan make_plan(const scenario::Scene& scene);
 inline PhiloxKey philox_key(const scenario::SimulationSetup& s) {
   return {static_cast<std::uint32_t>(s.seed), static_cast<std::uint32_t>(s.trial)};
 }
+
+// The device chain's configuration for the plan's decisions (the FFT
+// backend left at its default; the run sets it). make_plan lists the
+// buffers of this configuration, the run builds its chain from it.
+dsp::ChainConfig chain_config(const Plan& plan, const sim::RadarParameters& radar, const scenario::Scene& scene);
 
 // The text `semta plan` prints.
 std::string describe_plan(const Plan& plan, const scenario::Scene& scene);

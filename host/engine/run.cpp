@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "cl/context.hpp"
 #include "core/constants.hpp"
 #include "engine/run_setup.hpp"
 #include "engine/session.hpp"
@@ -23,17 +24,7 @@ std::map<std::string, double> difference(const std::map<std::string, double>& af
 }  // namespace
 
 dsp::ChainConfig chain_config(const RunSetup& s, cl::fft::FftBackend fft) {
-  dsp::ChainConfig c;
-  c.radar = s.radar;
-  c.setup = s.scene.radar;
-  c.tables = s.plan.per_element_synthesis ? s.radar.n_ant : 1;
-  c.scatterers = s.plan.scatterers;
-  c.per_element = s.plan.per_element_synthesis;
-  c.element_cube = s.plan.element_cube;
-  c.cfar = s.plan.cfar;
-  c.binary = s.plan.binary_integration;
-  c.incoherent = s.plan.incoherent_integration;
-  c.precision = s.plan.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single;
+  auto c = chain_config(s.plan, s.radar, s.scene);
   c.fft = fft;
   return c;
 }
@@ -53,12 +44,22 @@ RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) 
   result.radar = setup.radar;
   result.device = ctx_.device().name + " (" + ctx_.device().platform_name + ")";
 
+  // Setup: whatever this session has not built yet for the scene's shape.
   Stopwatch setup_watch;
-  auto& shape = chain_for(setup);
+  const auto programs_before = ctx_.programs().stats();
+  if (options.progress)
+    ctx_.programs().set_build_notice(
+        [&](std::string_view) { options.progress->setup_step("compiling kernels for this device, once"); });
+  auto& shape = chain_for(setup, options);
+  ctx_.programs().set_build_notice({});
   const double context_s = std::exchange(pending_setup_s_, 0.0);  // the session's own start, charged once
   result.setup_s = setup_watch.seconds() + context_s;
+  result.setup_fft_choice_s = std::exchange(shape.fft_choice_s, 0.0);
   result.fft_backend = std::string(cl::fft::backend_name(shape.backend));
   result.fft_measured = std::exchange(shape.fft_measured, false);
+  result.fft_choice = shape.fft_choice;
+  result.programs_built = ctx_.programs().stats().builds - programs_before.builds;
+  result.programs_from_disk = ctx_.programs().stats().disk_hits - programs_before.disk_hits;
   dsp::DeviceChain& chain = *shape.chain;
   for (const auto& unit : setup.units) {
     const auto before = chain.timer().seconds();
@@ -81,7 +82,7 @@ RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) 
   }
   for (const auto& u : result.units) {
     std::vector<char> simulated;
-    for (const auto& f : u.frames) simulated.push_back(f.integration != "skipped");
+    for (const auto& f : u.frames) simulated.push_back(f.integration != FrameIntegration::skipped);
     report.errors.push_back(metrics::unit_errors({u.unit, u.truth, u.measurements, u.tracks, u.smoothed, simulated},
                                                  scene, setup.radar));
   }

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "cl/device.hpp"
-#include "cl/fft/fastest_backend.hpp"
+#include "cl/fft/backend_choice.hpp"
 #include "dsp/range_doppler_processor.hpp"
 #include "engine/run_setup.hpp"
 #include "scenario/writer.hpp"
@@ -21,21 +21,23 @@ std::string shape_key(const RunSetup& setup) {
          " scatterers=" + std::to_string(c.scatterers) + " per_element=" + std::to_string(c.per_element) +
          " element_cube=" + std::to_string(c.element_cube) + " cfar=" + std::to_string(c.cfar) +
          " binary=" + std::to_string(c.binary) + " incoherent=" + std::to_string(c.incoherent) +
-         " fp64=" + std::to_string(c.precision == dsp::Precision::fp64);
+         " fp64=" + std::to_string(c.precision == dsp::Precision::fp64) +
+         " migration=" + std::to_string(c.migration_compensation);
 }
 
 }  // namespace
 
 Session::Session(const std::string& device, const std::optional<std::string>& fft)
     : ctx_(cl::select_device(device)) {
-  if (fft) forced_fft_ = cl::fft::parse_backend(*fft);
+  fft_request_ = fft.value_or("");
+  if (!cl::fft::is_backend_request(fft_request_)) (void)cl::fft::parse_backend(fft_request_);  // throws InputError
   pending_setup_s_ = started_.seconds();  // programs are compiled in chain_for, per shape
 }
 
 Session::~Session() = default;
 
-Session::ShapeChain& Session::chain_for(const RunSetup& setup) {
-  const auto precision = setup.plan.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single;
+Session::ShapeChain& Session::chain_for(const RunSetup& setup, const RunOptions& options) {
+  const auto precision = setup.plan.precision;
   dsp::require_precision(precision, ctx_.device());
   const std::string key = shape_key(setup);
   auto it = std::find_if(chains_.begin(), chains_.end(), [&](const ShapeChain& c) { return c.shape == key; });
@@ -46,14 +48,18 @@ Session::ShapeChain& Session::chain_for(const RunSetup& setup) {
   if (chains_.size() >= kMaxChains) chains_.erase(chains_.begin());
   ShapeChain made;
   made.shape = key;
-  if (forced_fft_) {
-    made.backend = *forced_fft_;
-  } else {
-    const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(setup.radar, precision);
-    const auto choice = cl::fft::select_fastest_backend(ctx_, layouts);
-    made.backend = choice.backend;
-    made.fft_measured = choice.measured;
-  }
+  Stopwatch fft_watch;
+  cl::fft::BackendSelectionOptions fft_options;
+  if (options.progress)
+    fft_options.before_measuring = [&] {
+      options.progress->setup_step("measuring the FFT backends for this FFT shape, once (--fft fftw skips it)");
+    };
+  const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(setup.radar, precision);
+  const auto choice = cl::fft::choose_backend(ctx_, layouts, fft_request_, fft_options);
+  made.backend = choice.backend;
+  made.fft_measured = choice.reason == cl::fft::BackendChoiceReason::measured;
+  made.fft_choice = std::string(cl::fft::describe(choice.reason));
+  made.fft_choice_s = fft_watch.seconds();
   made.chain = std::make_unique<dsp::DeviceChain>(ctx_, chain_config(setup, made.backend));
   ++chains_built_;
   chains_.push_back(std::move(made));

@@ -18,7 +18,7 @@ namespace semta::engine {
 
 class Session {
  public:
-  // Selects the device (InputError when unusable) and parses --fft.
+  // Selects the device (InputError when unusable); `fft` is --fft (cl/fft/backend_choice.hpp).
   Session(const std::string& device, const std::optional<std::string>& fft);
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
@@ -38,14 +38,16 @@ class Session {
   struct ShapeChain {
     std::string shape;  // the key: radar section, stage flags, precision
     cl::fft::FftBackend backend;
-    bool fft_measured = false;
+    bool fft_measured = false;     // reported by the first run of the shape only
+    double fft_choice_s = 0;       // likewise
+    std::string fft_choice;        // how it was chosen
     std::unique_ptr<dsp::DeviceChain> chain;
   };
-  ShapeChain& chain_for(const RunSetup& setup);
+  ShapeChain& chain_for(const RunSetup& setup, const RunOptions& options);
 
   Stopwatch started_;  // before ctx_: times the context's creation
   cl::ClContext ctx_;
-  std::optional<cl::fft::FftBackend> forced_fft_;
+  std::string fft_request_;
   std::vector<ShapeChain> chains_;  // most recently used last
   std::size_t chains_built_ = 0;
   double pending_setup_s_ = 0;  // context creation, charged to the first run
