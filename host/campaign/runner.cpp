@@ -31,8 +31,9 @@ namespace {
 std::string measure_fft(const Campaign& c, const scenario::Scene& scene) {
   cl::ClContext ctx(cl::select_device(c.device));
   const auto plan = engine::make_plan(scene);
-  const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(sim::derive_radar(scene), plan.precision);
-  return std::string(cl::fft::backend_name(cl::fft::choose_backend(ctx, layouts, "").backend));
+  const auto precision = plan.precision;
+  const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(sim::derive_radar(scene), precision);
+  return std::string(cl::fft::backend_name(cl::fft::select_fastest_backend(ctx, layouts).backend));
 }
 
 // The trials of `tasks` in order, on one session; `notify` after each record.

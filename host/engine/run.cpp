@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "cl/context.hpp"
+#include "cl/fft/backend_choice.hpp"
 #include "core/constants.hpp"
 #include "engine/run_setup.hpp"
 #include "engine/session.hpp"
@@ -43,23 +43,21 @@ RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) 
   result.plan = setup.plan;
   result.radar = setup.radar;
   result.device = ctx_.device().name + " (" + ctx_.device().platform_name + ")";
+  result.target_altitude_m = setup.tracker.target_altitude_m;
 
-  // Setup: whatever this session has not built yet for the scene's shape.
   Stopwatch setup_watch;
-  const auto programs_before = ctx_.programs().stats();
-  if (options.progress)
-    ctx_.programs().set_build_notice(
-        [&](std::string_view) { options.progress->setup_step("compiling kernels for this device, once"); });
   auto& shape = chain_for(setup, options);
-  ctx_.programs().set_build_notice({});
   const double context_s = std::exchange(pending_setup_s_, 0.0);  // the session's own start, charged once
   result.setup_s = setup_watch.seconds() + context_s;
   result.setup_fft_choice_s = std::exchange(shape.fft_choice_s, 0.0);
   result.fft_backend = std::string(cl::fft::backend_name(shape.backend));
   result.fft_measured = std::exchange(shape.fft_measured, false);
   result.fft_choice = shape.fft_choice;
-  result.programs_built = ctx_.programs().stats().builds - programs_before.builds;
-  result.programs_from_disk = ctx_.programs().stats().disk_hits - programs_before.disk_hits;
+  result.setup_fft_choice_s = std::exchange(shape.fft_choice_s, 0.0);
+  result.programs_built = static_cast<int>(ctx_.programs().stats().builds - programs_built_reported_);
+  result.programs_from_disk = static_cast<int>(ctx_.programs().stats().disk_hits - programs_from_disk_reported_);
+  programs_built_reported_ = ctx_.programs().stats().builds;
+  programs_from_disk_reported_ = ctx_.programs().stats().disk_hits;
   dsp::DeviceChain& chain = *shape.chain;
   for (const auto& unit : setup.units) {
     const auto before = chain.timer().seconds();
@@ -84,7 +82,7 @@ RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) 
     std::vector<char> simulated;
     for (const auto& f : u.frames) simulated.push_back(f.integration != FrameIntegration::skipped);
     report.errors.push_back(metrics::unit_errors({u.unit, u.truth, u.measurements, u.tracks, u.smoothed, simulated},
-                                                 scene, setup.radar));
+                                                 setup.radar, setup.tracker.target_altitude_m));
   }
   result.wall_s = wall.seconds() + context_s;
   return report;

@@ -76,6 +76,7 @@ struct RunResult {
   scenario::Scene scene;
   Plan plan;
   sim::RadarParameters radar;
+  double target_altitude_m = 0;  // the tracker's known target altitude (track::TrackerConfig)
   std::vector<UnitResult> units;
   sim::RcsTables rcs_tables;
   std::vector<double> trajectory_time_s;
@@ -88,7 +89,7 @@ struct RunResult {
   double wall_s = 0;
   // Before the first frame: device context, program builds or cache loads,
   // the FFT backend choice (any measurement) and FFT plans, buffers.
-  double setup_s = 0;  // 0 when a session (engine/session.hpp) reused them: a campaign's later trials
+  double setup_s = 0;  // 0 when a session (campaign) reused them
   double setup_fft_choice_s = 0;  // of which the backend choice
   int programs_built = 0, programs_from_disk = 0;
 };

@@ -29,8 +29,10 @@ std::string shape_key(const RunSetup& setup) {
 
 Session::Session(const std::string& device, const std::optional<std::string>& fft)
     : ctx_(cl::select_device(device)) {
-  fft_request_ = fft.value_or("");
-  if (!cl::fft::is_backend_request(fft_request_)) (void)cl::fft::parse_backend(fft_request_);  // throws InputError
+  if (fft) {
+    if (!cl::fft::is_backend_request(*fft)) (void)cl::fft::parse_backend(*fft);  // InputError naming it
+    fft_request_ = *fft;
+  }
   pending_setup_s_ = started_.seconds();  // programs are compiled in chain_for, per shape
 }
 
@@ -48,6 +50,9 @@ Session::ShapeChain& Session::chain_for(const RunSetup& setup, const RunOptions&
   if (chains_.size() >= kMaxChains) chains_.erase(chains_.begin());
   ShapeChain made;
   made.shape = key;
+  if (options.progress)
+    ctx_.programs().set_build_notice(
+        [&](std::string_view) { options.progress->setup_step("compiling kernels for this device, once"); });
   Stopwatch fft_watch;
   cl::fft::BackendSelectionOptions fft_options;
   if (options.progress)
@@ -61,6 +66,7 @@ Session::ShapeChain& Session::chain_for(const RunSetup& setup, const RunOptions&
   made.fft_choice = std::string(cl::fft::describe(choice.reason));
   made.fft_choice_s = fft_watch.seconds();
   made.chain = std::make_unique<dsp::DeviceChain>(ctx_, chain_config(setup, made.backend));
+  ctx_.programs().set_build_notice({});  // the notice captured this run's options
   ++chains_built_;
   chains_.push_back(std::move(made));
   return chains_.back();

@@ -38,19 +38,20 @@ class Session {
   struct ShapeChain {
     std::string shape;  // the key: radar section, stage flags, precision
     cl::fft::FftBackend backend;
-    bool fft_measured = false;     // reported by the first run of the shape only
-    double fft_choice_s = 0;       // likewise
-    std::string fft_choice;        // how it was chosen
+    bool fft_measured = false;
+    std::string fft_choice;   // how the backend was chosen (cl/fft/backend_choice.hpp)
+    double fft_choice_s = 0;  // spent choosing it, charged to the run that built the chain
     std::unique_ptr<dsp::DeviceChain> chain;
   };
   ShapeChain& chain_for(const RunSetup& setup, const RunOptions& options);
 
   Stopwatch started_;  // before ctx_: times the context's creation
   cl::ClContext ctx_;
-  std::string fft_request_;
+  std::string fft_request_;  // --fft: "", "auto" or a backend name
   std::vector<ShapeChain> chains_;  // most recently used last
   std::size_t chains_built_ = 0;
   double pending_setup_s_ = 0;  // context creation, charged to the first run
+  std::size_t programs_built_reported_ = 0, programs_from_disk_reported_ = 0;
 };
 
 }  // namespace semta::engine
