@@ -49,7 +49,6 @@ RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) 
   auto& shape = chain_for(setup, options);
   const double context_s = std::exchange(pending_setup_s_, 0.0);  // the session's own start, charged once
   result.setup_s = setup_watch.seconds() + context_s;
-  result.setup_fft_choice_s = std::exchange(shape.fft_choice_s, 0.0);
   result.fft_backend = std::string(cl::fft::backend_name(shape.backend));
   result.fft_measured = std::exchange(shape.fft_measured, false);
   result.fft_choice = shape.fft_choice;

@@ -18,7 +18,7 @@ namespace semta::engine {
 
 class Session {
  public:
-  // Selects the device (InputError when unusable); `fft` is --fft (cl/fft/backend_choice.hpp).
+  // Selects the device (InputError when unusable) and parses --fft.
   Session(const std::string& device, const std::optional<std::string>& fft);
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;

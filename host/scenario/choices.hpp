@@ -29,8 +29,6 @@ enum class SystemMode { full };
 enum class Precision { single, fp64 };
 // [simulation] steering: who points the beam.
 enum class Steering { tracker, truth, fixed };
-// [simulation] synthesis: the echo synthesis path (auto: the plan decides).
-enum class Synthesis { automatic, per_element };
 // [simulation] save_format: figure files.
 enum class FigureFormat { png, svg, pdf };
 // [simulation] synthesis: per-element echo synthesis when the plan asks
@@ -68,10 +66,6 @@ struct Choices<Precision> {
 template <>
 struct Choices<Steering> {
   static constexpr std::array<std::string_view, 3> names = {"tracker", "truth", "fixed"};
-};
-template <>
-struct Choices<Synthesis> {
-  static constexpr std::array<std::string_view, 2> names = {"auto", "per_element"};
 };
 template <>
 struct Choices<FigureFormat> {
