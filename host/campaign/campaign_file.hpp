@@ -30,13 +30,13 @@ struct Fidelity {
 
 struct Campaign {
   std::string name;
-  std::string scene;  // "default" (built-in) or an absolute path
+  std::string scene = "default";  // "default" (built-in) or an absolute path
   std::vector<std::string> overrides;
   std::vector<SweepAxis> sweep;
   std::vector<Fidelity> fidelity;  // at least one ("base" when the file names none)
   int trials = 1;
   std::uint32_t seed = 1;
-  std::string fft = "auto";  // vkfft, clfft, fftw, or auto (resolved once, before the first trial)
+  std::string fft = "auto";  // vkfft, clfft, fftw, or auto: a plain run's choice, resolved once before the first trial
   std::string device;        // --device of every trial (empty: the default device)
 };
 

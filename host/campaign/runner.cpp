@@ -14,7 +14,7 @@
 #include "campaign/trial_fields.hpp"
 #include "cl/context.hpp"
 #include "cl/device.hpp"
-#include "cl/fft/fastest_backend.hpp"
+#include "cl/fft/backend_choice.hpp"
 #include "core/errors.hpp"
 #include "core/timing.hpp"
 #include "dsp/range_doppler_processor.hpp"
@@ -25,6 +25,9 @@
 namespace semta::campaign {
 namespace {
 
+// The backend a plain run of point 0 would use (cl/fft/backend_choice.hpp:
+// a cached measurement, else FFTW on a CPU device, else measured), fixed
+// for the whole campaign.
 std::string measure_fft(const Campaign& c, const scenario::Scene& scene) {
   cl::ClContext ctx(cl::select_device(c.device));
   const auto plan = engine::make_plan(scene);

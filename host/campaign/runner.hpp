@@ -42,7 +42,7 @@ struct RunnerOptions {
   std::function<void(const RunProgress&)> progress;  // after every recorded trial (from this process)
 };
 
-// Resolves campaign.fft = "auto" to the fastest backend for point 0 on the
+// Resolves campaign.fft = "auto" to the backend a plain run of point 0 uses on the
 // campaign's device, measured in a child process (so that the parent never
 // holds OpenCL state across fork) or in this process when `in_process`.
 std::string resolve_fft(const Campaign& c, const scenario::Scene& point0, bool in_process);

@@ -21,7 +21,8 @@ std::string shape_key(const RunSetup& setup) {
          " scatterers=" + std::to_string(c.scatterers) + " per_element=" + std::to_string(c.per_element) +
          " element_cube=" + std::to_string(c.element_cube) + " cfar=" + std::to_string(c.cfar) +
          " binary=" + std::to_string(c.binary) + " incoherent=" + std::to_string(c.incoherent) +
-         " fp64=" + std::to_string(c.precision == dsp::Precision::fp64);
+         " fp64=" + std::to_string(c.precision == dsp::Precision::fp64) +
+         " migration=" + std::to_string(c.migration_compensation);
 }
 
 }  // namespace
