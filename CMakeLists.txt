@@ -42,6 +42,15 @@ find_library(FFTW3F_THREADS_LIB fftw3f_threads REQUIRED)
 find_library(FFTW3_THREADS_LIB fftw3_threads REQUIRED)
 find_path(VKFFT_INCLUDE_DIR vkFFT.h REQUIRED)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
+# Post-processing server (host/server): HTTP, SQLite, SHA-256 content hashes;
+# the dashboard's charts come from libjs-chart.js, read at run time.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(SQLite3 REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+find_file(SEMTA_CHARTJS chart.umd.js chart.min.js PATHS /usr/share/javascript/chart.js NO_DEFAULT_PATH)
+if(NOT SEMTA_CHARTJS)
+  set(SEMTA_CHARTJS /usr/share/javascript/chart.js/chart.min.js)
+endif()
 
 include(cmake/EmbedFiles.cmake)
 
@@ -64,6 +73,7 @@ semta_embed_files(
     ${CMAKE_SOURCE_DIR}/scenarios/default.toml
     ${CMAKE_SOURCE_DIR}/scripts/plot.py
     ${SEMTA_CURVE_FILES}
+    ${CMAKE_SOURCE_DIR}/host/server/dashboard.html
   BASES ${CMAKE_SOURCE_DIR}/kernels ${RANDOM123_INCLUDE_DIR} ${CMAKE_SOURCE_DIR})
 
 file(GLOB_RECURSE SEMTA_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/*.cpp)
@@ -78,6 +88,8 @@ target_compile_options(semta PRIVATE -Wall -Wextra -Wpedantic -Wno-restrict)
 target_link_libraries(semta PUBLIC OpenCL::OpenCL Eigen3::Eigen tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json clFFT ${HDF5_C_LIBRARIES} PkgConfig::FFTW3
   ${FFTW3F_THREADS_LIB} ${FFTW3_THREADS_LIB} Threads::Threads)
+target_link_libraries(semta PUBLIC PkgConfig::HTTPLIB SQLite::SQLite3 OpenSSL::Crypto)
+target_compile_definitions(semta PUBLIC SEMTA_CHARTJS="${SEMTA_CHARTJS}")
 
 file(GLOB SEMTA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/cli/*.cpp)
 add_executable(semta_cli ${SEMTA_CLI_SOURCES})

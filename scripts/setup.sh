@@ -9,7 +9,7 @@ packages=(
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
   libvkfft-dev libclfft-dev libfftw3-dev
   libeigen3-dev librandom123-dev libtomlplusplus-dev libcli11-dev
-  libhdf5-dev nlohmann-json3-dev libcpp-httplib-dev libsqlite3-dev
+  libhdf5-dev nlohmann-json3-dev libcpp-httplib-dev libsqlite3-dev libjs-chart.js chromium
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-pip
 )

@@ -15,6 +15,7 @@
 #include "cli/commands.hpp"
 #include "cli/figures.hpp"
 #include "cli/progress.hpp"
+#include "cli/run_post.hpp"
 #include "cli/scene_input.hpp"
 #include "core/constants.hpp"
 #include "core/errors.hpp"
@@ -80,13 +81,13 @@ void print_summary(const engine::RunReport& report, const io::RunDirectory& dir,
 }  // namespace
 
 int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::string& device, const std::string& fft,
-            const std::string& post_url, std::int64_t seed) {
+            const std::string& post_url, const std::string& token_file, std::int64_t seed) {
   SceneOptions opts = opts_in;
   if (seed >= 0) opts.overrides.push_back("simulation.seed=" + std::to_string(seed));
   const auto scene = load_scene(opts);
-  if (!post_url.empty() || !scene.simulation.server_IP.empty())
-    throw InputError("--post / simulation.server_IP: the post-processing server is not in this build "
-                     "(run without it; results are in the run directory)");
+  const std::string post_to = !post_url.empty() ? post_url : scene.simulation.server_IP;
+  std::optional<RunPoster> poster;
+  if (!post_to.empty()) poster.emplace(post_to, token_file);
 
   // Bad flags fail before anything is written.
   (void)cl::select_device(device);
@@ -96,6 +97,7 @@ int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::
   g_interrupted.store(false);
   const std::string stamp = scene.simulation.timestampfile ? io::utc_timestamp() : std::string();
   const io::RunDirectory dir(out_dir.empty() ? "results" : out_dir, scene.simulation.filename, stamp);
+  if (poster) poster->send_earlier(dir.path().parent_path(), std::cerr);
   try {
     io::write_scenario(dir, scene);
     ProgressPrinter progress(scene.simulation.readout, ::isatty(STDERR_FILENO) != 0);
@@ -104,8 +106,10 @@ int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::
     if (!fft.empty()) options.fft = fft;
     options.interrupted = &g_interrupted;
     options.progress = &progress;
+    if (poster) poster->attach(options, scene, dir.path(), std::cerr);
     const auto report = engine::run_scene(scene, options);
     progress.finish();
+    if (poster) poster->finish(dir.path(), std::cerr);
     if (g_interrupted.load()) throw Interrupted("interrupted");
     io::write_run(dir, report);
     if (report.result.plan.figures && make_figures(dir.path(), {}, scene.simulation.save_format, std::cerr) != 0)

@@ -28,10 +28,27 @@ void Commands::register_all(CLI::App& app) {
   run->add_option("--device", device_, "OpenCL device: an index from `semta devices`, cpu or gpu");
   run->add_option("--fft", fft_, "FFT backend: vkfft, clfft or fftw (default: the fastest measured)")
       ->check(CLI::IsMember({"vkfft", "clfft", "fftw"}));
-  run->add_option("--post", post_url_, "URL of a running post-processing server");
+  run->add_option("--post", post_url_, "URL of a running post-processing server (semta serve)");
+  run->add_option("--token-file", token_file_, "bearer token for --post (default: $SEMTA_POST_TOKEN)");
   run->callback([this] {
-    selected_ = [this] { return run_run(scene_, out_dir_, device_, fft_, post_url_, seed_); };
+    selected_ = [this] { return run_run(scene_, out_dir_, device_, fft_, post_url_, token_file_, seed_); };
   });
+
+  auto* serve = app.add_subcommand("serve", "post-processing server and dashboard for units' results");
+  serve->add_option("--listen", listen_, "ADDR:PORT to listen on (default 127.0.0.1:8470)");
+  serve->add_option("--data", data_dir_, "directory of the database and stored files (default semta-data)");
+  serve->add_option("--token-file", token_file_, "file whose first line is the bearer token uploads need");
+  serve->add_option("--max-body-mb", max_body_mb_, "largest request body in MiB (default 64)")
+      ->check(CLI::Range(0.001, 4096.0));
+  serve->callback([this] {
+    selected_ = [this] { return run_serve(listen_, data_dir_, token_file_, max_body_mb_); };
+  });
+
+  auto* post = app.add_subcommand("post", "send what a run left in its spool to a post-processing server");
+  post->add_option("run_dir", post_run_dir_, "run directory")->required();
+  post->add_option("url", post_url_, "server URL, e.g. http://127.0.0.1:8470")->required();
+  post->add_option("--token-file", token_file_, "bearer token (default: $SEMTA_POST_TOKEN)");
+  post->callback([this] { selected_ = [this] { return run_post(post_run_dir_, post_url_, token_file_); }; });
 
   auto* plot = app.add_subcommand("plot", "make the figures of a run directory (scripts/plot.py)");
   plot->add_option("run_dir", plot_run_dir_, "run directory")->required();

@@ -70,6 +70,7 @@ RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
     auto u = runner.run(options, saved_unit ? &result.saved : nullptr);
     u.device_seconds = difference(chain.timer().seconds(), before);
     result.units.push_back(std::move(u));
+    if (options.unit_finished) options.unit_finished(result.units.back());
   }
 
   if (setup.plan.write_h5 || setup.plan.figures) {

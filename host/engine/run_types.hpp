@@ -3,6 +3,7 @@
 // measurements, tracks, per-frame records, timings and the saved frame.
 #include <atomic>
 #include <complex>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -89,6 +90,8 @@ struct RunOptions {
   std::optional<std::string> fft;     // --fft
   const std::atomic<bool>* interrupted = nullptr;  // set by SIGINT/SIGTERM
   ProgressSink* progress = nullptr;
+  // Called with each unit's result as soon as the unit has finished (semta run --post sends it).
+  std::function<void(const UnitResult&)> unit_finished;
 };
 
 }  // namespace semta::engine

@@ -1,0 +1,173 @@
+#include "server/post_processing.hpp"
+
+#include <span>
+
+#include "core/constants.hpp"
+#include "core/errors.hpp"
+#include "io/csv.hpp"
+#include "sim/radar_parameters.hpp"
+#include "track/track_manager.hpp"
+#include "track/tracker_config.hpp"
+
+namespace semta::server {
+namespace {
+
+nlohmann::json summary_json(const metrics::ErrorSummary& s) {
+  return {{"samples", s.samples},
+          {"rmse_range_m", s.rmse_range_m},
+          {"rmse_radial_velocity_mps", s.rmse_radial_velocity_mps},
+          {"rmse_angle_deg", s.rmse_angle_deg},
+          {"rmse_position_m", s.rmse_position_m}};
+}
+
+nlohmann::json unit_errors_json(const metrics::UnitErrors& e) {
+  nlohmann::json j;
+  j["track"] = summary_json(e.track);
+  j["track_smoothed"] = summary_json(e.track_smoothed);
+  j["measurement"] = summary_json(e.measurement);
+  j["continuity"] = e.continuity;
+  j["continuity_after_first"] = e.continuity_after_first;
+  j["first_track_on_target_s"] = e.first_track_on_target_s ? nlohmann::json(*e.first_track_on_target_s) : nullptr;
+  j["frames_with_track_on_target"] = e.frames_with_track_on_target;
+  j["false_per_100_frames"] = e.false_per_100_frames;
+  return j;
+}
+
+bool same_rows(const std::vector<track::TrackRow>& a, const std::vector<track::TrackRow>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const auto &x = a[i], &y = b[i];
+    if (x.unit != y.unit || x.track != y.track || x.frame != y.frame || x.time_s != y.time_s || x.x_m != y.x_m ||
+        x.y_m != y.y_m || x.vx_mps != y.vx_mps || x.vy_mps != y.vy_mps || x.var_x != y.var_x ||
+        x.var_y != y.var_y || x.status != y.status)
+      return false;
+  }
+  return true;
+}
+
+std::string track_csv(const std::vector<UnitPost>& units, bool smoothed) {
+  io::NumericCsv t({"unit", "track", "frame", "time_s", "x_m", "y_m", "vx_mps", "vy_mps", "var_x", "var_y", "status"});
+  for (const auto& u : units)
+    for (const auto& row : track::track_rows(smoothed ? u.smoothed : u.forward))
+      t.row().add(row.unit).add(row.track).add(row.frame).add(row.time_s).add(row.x_m).add(row.y_m).add(row.vx_mps)
+          .add(row.vy_mps).add(row.var_x).add(row.var_y).add(std::string(row.status));
+  return t.text();
+}
+
+void add_series(io::NumericCsv& t, const std::string& series, int unit, const std::vector<metrics::FrameError>& s) {
+  for (const auto& e : s)
+    t.row().add(series).add(unit).add(e.frame).add(e.time_s)
+        .add(e.position_error_m ? io::format_double(*e.position_error_m) : std::string("nan"));
+}
+
+// Confirmed track points, the part of a track history a map shows.
+nlohmann::json track_points(const std::vector<track::TrackRecord>& records) {
+  nlohmann::json pts = nlohmann::json::array();
+  for (const auto& r : records)
+    if (r.status == track::TrackStatus::confirmed)
+      pts.push_back({{"t", r.time_s}, {"x", r.mean[0]}, {"y", r.mean[1]}, {"track", r.track}});
+  return pts;
+}
+
+nlohmann::json series_json(const std::vector<metrics::FrameError>& s) {
+  nlohmann::json pts = nlohmann::json::array();
+  for (const auto& e : s)
+    if (e.position_error_m) pts.push_back({{"t", e.time_s}, {"e", *e.position_error_m}});
+  return pts;
+}
+
+}  // namespace
+
+UnitPost post_process_unit(const UnitData& d) {
+  UnitPost p;
+  p.unit = d.unit.index;
+  track::TrackManager tracker(d.unit, track::tracker_config(d.scene));
+  std::span<const measure::Measurement> all(d.measurements);
+  std::size_t at = 0;
+  for (const auto& f : d.frames) {
+    std::size_t end = at;
+    while (end < all.size() && all[end].frame == f.frame) ++end;
+    tracker.step(f.frame, f.time_s, all.subspan(at, end - at));
+    at = end;
+  }
+  p.forward = tracker.history();
+  p.smoothed = tracker.smoothed_history();
+  p.reproduces_unit_tracks = same_rows(track::track_rows(p.forward), d.tracks);
+
+  std::vector<char> simulated;
+  for (const auto& f : d.frames) simulated.push_back(f.simulated ? 1 : 0);
+  p.errors = metrics::unit_errors({d.unit, d.truth, d.measurements, p.forward, p.smoothed, simulated}, d.scene,
+                                  sim::derive_radar(d.scene));
+  p.forward_errors = metrics::track_error_series(p.forward, d.truth);
+  p.smoothed_errors = metrics::track_error_series(p.smoothed, d.truth);
+  return p;
+}
+
+PostResult post_process(const std::vector<UnitData>& units) {
+  if (units.empty()) throw InputError("post-processing: no unit has sent its results");
+  const auto& scene = units.front().scene;
+  for (const auto& u : units)
+    if (u.scene.simulation.seed != scene.simulation.seed || u.scene.multi.num_receivers != scene.multi.num_receivers ||
+        u.scene.multi.simulation_time != scene.multi.simulation_time)
+      throw InputError("unit " + std::to_string(u.unit.index) + ": its scenario.toml differs from unit " +
+                       std::to_string(units.front().unit.index) + "'s (seed, num_receivers or simulation_time)");
+
+  PostResult r;
+  for (const auto& u : units) r.units.push_back(post_process_unit(u));
+
+  io::NumericCsv errors({"series", "unit", "frame", "time_s", "position_error_m"});
+  nlohmann::json ju = nlohmann::json::array();
+  for (const auto& u : r.units) {
+    add_series(errors, "forward", u.unit, u.forward_errors);
+    add_series(errors, "smoothed", u.unit, u.smoothed_errors);
+    ju.push_back({{"unit", u.unit},
+                  {"reproduces_unit_tracks", u.reproduces_unit_tracks},
+                  {"errors", unit_errors_json(u.errors)}});
+  }
+  r.metrics["scene"] = scene.source;
+  r.metrics["seed"] = scene.simulation.seed;
+  r.metrics["expected_units"] = scene.multi.num_receivers;
+  r.metrics["units_processed"] = r.units.size();
+  r.metrics["units"] = ju;
+  r.metrics["multistatic"] = nullptr;
+
+  r.files["tracks.csv"] = track_csv(r.units, false);
+  r.files["tracks_smoothed.csv"] = track_csv(r.units, true);
+  r.files["errors.csv"] = errors.text();
+  r.files["metrics.json"] = r.metrics.dump(2) + "\n";
+  return r;
+}
+
+nlohmann::json dashboard_json(const std::string& run, const std::vector<UnitData>& units, const PostResult* post) {
+  nlohmann::json j;
+  j["run"] = run;
+  j["units"] = nlohmann::json::array();
+  j["truth"] = nlohmann::json::array();
+  for (const auto& u : units) {
+    nlohmann::json ju{{"unit", u.unit.index},
+                      {"x", u.unit.position.x()},
+                      {"y", u.unit.position.y()},
+                      {"boresight_deg", rad_to_deg(u.unit.boresight_rad)},
+                      {"measurements", u.measurements.size()}};
+    nlohmann::json sent = nlohmann::json::array();
+    for (const auto& t : u.tracks)
+      if (t.status == "confirmed") sent.push_back({{"t", t.time_s}, {"x", t.x_m}, {"y", t.y_m}, {"track", t.track}});
+    ju["tracks_sent"] = sent;
+    if (post)
+      for (const auto& p : post->units)
+        if (p.unit == u.unit.index) {
+          ju["tracks"] = track_points(p.forward);
+          ju["tracks_smoothed"] = track_points(p.smoothed);
+          ju["errors"] = series_json(p.forward_errors);
+          ju["errors_smoothed"] = series_json(p.smoothed_errors);
+        }
+    j["units"].push_back(ju);
+  }
+  // The target's true path (the same for every unit; the first unit's frame times).
+  if (!units.empty())
+    for (const auto& t : units.front().truth) j["truth"].push_back({{"t", t.time_s}, {"x", t.x_m}, {"y", t.y_m}});
+  j["metrics"] = post ? post->metrics : nlohmann::json(nullptr);
+  return j;
+}
+
+}  // namespace semta::server
