@@ -17,7 +17,8 @@ using nlohmann::json;
 
 void reply(httplib::Response& res, int status, const json& body) {
   res.status = status;
-  res.set_content(body.dump() + "\n", "application/json");
+  // replace: a message may quote bytes a client sent that are not UTF-8.
+  res.set_content(body.dump(-1, ' ', false, json::error_handler_t::replace) + "\n", "application/json");
 }
 
 void error(httplib::Response& res, int status, const std::string& message) {
