@@ -1,6 +1,7 @@
 #include "server/post_server.hpp"
 
 #include <httplib.h>
+#include <sys/socket.h>
 
 #include <fstream>
 #include <iostream>
@@ -79,6 +80,14 @@ PostServer::PostServer(const ServerOptions& options)
   const int threads = options_.threads;
   http_->new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
   http_->set_payload_max_length(options_.max_body_bytes);
+  // httplib listens with a backlog of 5: a burst of clients overflows it and
+  // their handshakes are dropped. The socket is taken here (before bind) and
+  // listened on again below with the system's maximum.
+  int listen_fd = -1;
+  http_->set_socket_options([&listen_fd](int sock) {
+    httplib::default_socket_options(sock);
+    listen_fd = sock;
+  });
   routes();
   if (options_.port == 0) {
     port_ = http_->bind_to_any_port(options_.host);
@@ -89,6 +98,7 @@ PostServer::PostServer(const ServerOptions& options)
                        ": cannot bind (in use, or not an address of this machine)");
     port_ = options_.port;
   }
+  if (listen_fd >= 0) ::listen(listen_fd, SOMAXCONN);
   worker_ = std::thread([this] { worker_loop(); });
   for (const auto& run : store_.runs_processing()) enqueue(run);  // resume what a crash cut off
 }

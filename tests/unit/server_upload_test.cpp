@@ -8,6 +8,7 @@
 #include "core/errors.hpp"
 #include "scenario/loader.hpp"
 #include "server/content_hash.hpp"
+#include "server/post_client.hpp"
 #include "server/run_store.hpp"
 #include "server/unit_upload.hpp"
 #include "sim/geometry.hpp"
@@ -182,6 +183,23 @@ TEST(UnitServerStore, StoresOnceStartsProcessingOnceAndSurvivesReopening) {
     EXPECT_THROW(store.create_run("r2", 3), server::Conflict);
   }
   fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(UnitServerClient, UrlsTokensAndRunNames) {
+  using namespace semta;
+  EXPECT_EQ(server::post_url("127.0.0.1:8470"), "http://127.0.0.1:8470");  // [simulation] server_IP
+  EXPECT_EQ(server::post_url("http://h:1"), "http://h:1");
+  EXPECT_THROW(server::PostClient("ftp://h:1", std::nullopt), InputError);
+  EXPECT_THROW(server::PostClient("http://h:1/api", std::nullopt), InputError);
+  const auto a = server::run_name_for("/x/semta_20261216T162908Z", "scene A");
+  EXPECT_TRUE(server::is_valid_run_name(a)) << a;
+  EXPECT_EQ(a.rfind("semta_20261216T162908Z-", 0), 0u);
+  EXPECT_NE(a, server::run_name_for("/x/semta_20261216T162908Z", "scene B"));
+  EXPECT_TRUE(server::is_valid_run_name(server::run_name_for("/x/.hidden dir", "s")));
 }
 
 }  // namespace
