@@ -22,3 +22,21 @@ std::vector<FrameError> track_error_series(std::span<const track::TrackRecord> r
 }
 
 }  // namespace semta::metrics
+
+#include "sim/trajectory.hpp"
+
+namespace semta::metrics {
+
+std::vector<FrameError> multistatic_error_series(std::span<const multi::MultiTrackPoint> track,
+                                                 const scenario::Scene& scene) {
+  const sim::Trajectory trajectory(scene.trajectory);
+  std::vector<FrameError> out;
+  for (const auto& p : track) {
+    const auto truth = trajectory.at(p.time_s).position;
+    const double d = std::hypot(p.state.mean[0] - truth.x(), p.state.mean[1] - truth.y());
+    out.push_back({p.frame, p.time_s, d <= kOnTargetDistanceM ? std::optional<double>(d) : std::nullopt});
+  }
+  return out;
+}
+
+}  // namespace semta::metrics

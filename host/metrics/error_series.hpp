@@ -22,3 +22,16 @@ std::vector<FrameError> track_error_series(std::span<const track::TrackRecord> r
                                            std::span<const sim::TruthRow> truth);
 
 }  // namespace semta::metrics
+
+#include "multi/multistatic.hpp"
+#include "scenario/scene.hpp"
+
+namespace semta::metrics {
+
+// The same for the multistatic track: per point, its ground position error
+// against the trajectory at the point's (common) time, when within
+// kOnTargetDistanceM (as multistatic_errors counts them).
+std::vector<FrameError> multistatic_error_series(std::span<const multi::MultiTrackPoint> track,
+                                                 const scenario::Scene& scene);
+
+}  // namespace semta::metrics

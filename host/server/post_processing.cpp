@@ -4,7 +4,9 @@
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "engine/plan.hpp"
 #include "io/csv.hpp"
+#include "io/run_writer.hpp"
 #include "sim/radar_parameters.hpp"
 #include "track/track_manager.hpp"
 #include "track/tracker_config.hpp"
@@ -76,6 +78,46 @@ nlohmann::json series_json(const std::vector<metrics::FrameError>& s) {
   return pts;
 }
 
+// tracks_multi.csv as io::write_tracks_multi writes it (a test compares the two byte for byte).
+std::string tracks_multi_csv(const engine::RunReport& report) {
+  io::NumericCsv t({"time_s", "x_m", "y_m", "vx_mps", "vy_mps", "var_x", "var_y", "cov_xy", "units", "status"});
+  if (report.multistatic)
+    for (const auto& p : report.multistatic->track()) {
+      const auto& x = p.state.mean;
+      const auto& c = p.state.covariance;
+      t.row().add(p.time_s).add(x[0]).add(x[1]).add(x[2]).add(x[3]).add(c(0, 0)).add(c(1, 1)).add(c(0, 1))
+          .add(p.units).add(std::string(multi::to_string(p.status)));
+    }
+  return t.text();
+}
+
+// The units as the engine returns them, for engine::add_multistatic.
+engine::RunReport run_report(const std::vector<UnitData>& data, const std::vector<UnitPost>& post) {
+  engine::RunReport report;
+  auto& r = report.result;
+  r.scene = data.front().scene;
+  r.plan = engine::make_plan(r.scene);
+  r.radar = sim::derive_radar(r.scene);
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    engine::UnitResult u;
+    u.unit = data[i].unit;
+    u.truth = data[i].truth;
+    u.measurements = data[i].measurements;
+    u.tracks = post[i].forward;
+    u.smoothed = post[i].smoothed;
+    for (const auto& f : data[i].frames) {
+      engine::FrameRecord rec;
+      rec.frame = f.frame;
+      rec.time_s = f.time_s;
+      rec.integration = f.simulated ? "simulated" : "skipped";
+      u.frames.push_back(rec);
+    }
+    r.units.push_back(std::move(u));
+    report.errors.push_back(post[i].errors);
+  }
+  return report;
+}
+
 }  // namespace
 
 UnitPost post_process_unit(const UnitData& d) {
@@ -114,6 +156,11 @@ PostResult post_process(const std::vector<UnitData>& units) {
 
   PostResult r;
   for (const auto& u : units) r.units.push_back(post_process_unit(u));
+  r.report = run_report(units, r.units);
+  if (r.report.result.plan.multistatic) {
+    engine::add_multistatic(r.report);
+    r.multistatic_errors = metrics::multistatic_error_series(r.report.multistatic->track(), scene);
+  }
 
   io::NumericCsv errors({"series", "unit", "frame", "time_s", "position_error_m"});
   nlohmann::json ju = nlohmann::json::array();
@@ -129,11 +176,14 @@ PostResult post_process(const std::vector<UnitData>& units) {
   r.metrics["expected_units"] = scene.multi.num_receivers;
   r.metrics["units_processed"] = r.units.size();
   r.metrics["units"] = ju;
-  r.metrics["multistatic"] = nullptr;
+  // The multistatic block exactly as semta run's metrics.json has it.
+  r.metrics["multistatic"] = io::metrics_json(r.report)["multistatic"];
+  if (r.report.multistatic) add_series(errors, "multistatic", -1, r.multistatic_errors);
 
   r.files["tracks.csv"] = track_csv(r.units, false);
   r.files["tracks_smoothed.csv"] = track_csv(r.units, true);
   r.files["errors.csv"] = errors.text();
+  if (r.report.multistatic) r.files["tracks_multi.csv"] = tracks_multi_csv(r.report);
   r.files["metrics.json"] = r.metrics.dump(2) + "\n";
   return r;
 }
@@ -166,6 +216,12 @@ nlohmann::json dashboard_json(const std::string& run, const std::vector<UnitData
   // The target's true path (the same for every unit; the first unit's frame times).
   if (!units.empty())
     for (const auto& t : units.front().truth) j["truth"].push_back({{"t", t.time_s}, {"x", t.x_m}, {"y", t.y_m}});
+  if (post && post->report.multistatic) {
+    j["multi"] = nlohmann::json::array();
+    for (const auto& p : post->report.multistatic->track())
+      j["multi"].push_back({{"t", p.time_s}, {"x", p.state.mean[0]}, {"y", p.state.mean[1]}, {"units", p.units}});
+    j["multi_errors"] = series_json(post->multistatic_errors);
+  }
   j["metrics"] = post ? post->metrics : nlohmann::json(nullptr);
   return j;
 }

@@ -3,12 +3,16 @@
 // server): each unit's tracker runs again over its measurements (the same
 // TrackManager as `semta run`), then the bidirectional pass (track/smoother),
 // then the errors against truth (metrics/). The result is a set of files,
-// the ones a run directory holds for them, plus dashboard.json.
+// the ones a run directory holds for them, plus dashboard.json. With more
+// than one unit in the scene, the multistatic fusion and tracking of the
+// units that arrived follow (engine::add_multistatic, as `semta run`), and
+// their errors (metrics/multistatic_errors).
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "engine/run.hpp"
 #include "metrics/error_series.hpp"
 #include "metrics/unit_errors.hpp"
 #include "server/unit_upload.hpp"
@@ -27,8 +31,10 @@ struct UnitPost {
 
 struct PostResult {
   std::vector<UnitPost> units;
+  engine::RunReport report;  // the units as `semta run` holds them, with the multistatic result
+  std::vector<metrics::FrameError> multistatic_errors;
   nlohmann::json metrics;
-  // tracks.csv, tracks_smoothed.csv, errors.csv, metrics.json, dashboard.json
+  // tracks.csv, tracks_smoothed.csv, tracks_multi.csv, errors.csv, metrics.json (dashboard.json: PostServer)
   std::map<std::string, std::string> files;
 };
 

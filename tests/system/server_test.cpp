@@ -64,9 +64,17 @@ TEST(SystemServer, SpoolThenPostGivesTheRunsOwnTracks) {
     EXPECT_EQ(m["units"][u]["errors"]["track"], local["units"][u]["errors"]["track"]);
     EXPECT_EQ(m["units"][u]["errors"]["track_smoothed"], local["units"][u]["errors"]["track_smoothed"]);
   }
+  // The multistatic fusion and tracking of the server equal semta run's.
+  auto multi = cli.Get("/api/runs/" + s.run + "/results/tracks_multi.csv");
+  ASSERT_TRUE(multi && multi->status == 200);
+  ASSERT_TRUE(fs::exists(s.run_dir / "tracks_multi.csv"));
+  EXPECT_EQ(multi->body, test::read_text(s.run_dir / "tracks_multi.csv"));
+  ASSERT_TRUE(m["multistatic"].is_object()) << m.dump();
+  EXPECT_EQ(m["multistatic"], local["multistatic"]);
   auto errors = cli.Get("/api/runs/" + s.run + "/results/errors.csv");
   ASSERT_TRUE(errors && errors->status == 200);
   EXPECT_EQ(errors->body.rfind("series,unit,frame,time_s,position_error_m\n", 0), 0u);
+  EXPECT_NE(errors->body.find("\nmultistatic,-1,"), std::string::npos);
   fs::remove_all(data);
 }
 
@@ -131,7 +139,10 @@ TEST(SystemServer, RunPostLiveAndTheDashboardInABrowser) {
     EXPECT_GT(tracks[name + " bidirectional"].get<int>(), 0) << tracks.dump();
     EXPECT_GT(errors[name].get<int>(), 0) << errors.dump();
   }
-  // The metrics table: a forward and a bidirectional row per unit.
+  EXPECT_GT(tracks["multistatic"].get<int>(), 10) << tracks.dump();
+  EXPECT_GT(errors["multistatic"].get<int>(), 0) << errors.dump();
+  // The metrics table: a forward and a bidirectional row per unit, and the multistatic row.
+  EXPECT_NE(html.find("<td class=\"l\">multistatic ("), std::string::npos);
   std::size_t rows = 0;
   for (std::size_t p = html.find("id=\"metrics\""); (p = html.find("<td class=\"l\">unit ", p + 1)) != std::string::npos;)
     ++rows;
