@@ -154,6 +154,48 @@ TEST(SystemServer, RunPostLiveAndTheDashboardInABrowser) {
   fs::remove_all(data);
 }
 
+// A unit that has not arrived: the dashboard shows the units that did while
+// the run is receiving; processing on request fuses those; the late unit,
+// when it comes, makes the run complete and it is processed again with all.
+TEST(SystemServer, PartialRunProcessesOnRequestAndAgainWhenTheLastUnitArrives) {
+  const auto& s = test::spooled_run();
+  ASSERT_EQ(s.units.size(), 3u) << s.cli.err;
+  const auto data = test::fresh_temp_dir("serve-partial");
+  test::ServerProcess srv(data / "db");
+  httplib::Client cli(srv.url());
+  for (int u : {0, 2}) ASSERT_EQ(test::upload(cli, "partial", u, s.units.at(u))->status, 201);
+  auto run = test::get_json(cli, "/api/runs/partial");
+  EXPECT_EQ(run["status"], "receiving");
+  const auto live = test::get_json(cli, "/api/runs/partial/dashboard");
+  ASSERT_EQ(live["units"].size(), 2u) << live.dump().substr(0, 500);
+  EXPECT_EQ(live["units"][1]["unit"], 2);
+  EXPECT_GT(live["units"][1]["tracks_sent"].size(), 0u);
+  EXPECT_GT(live["truth"].size(), 0u);
+  EXPECT_TRUE(live["metrics"].is_null());
+
+  EXPECT_EQ(cli.Post("/api/runs/partial/process")->status, 202);
+  run = test::wait_for_status(cli, "partial", "processed");
+  ASSERT_EQ(run["status"], "processed") << run.dump();
+  EXPECT_EQ(run["units_processed"], 2);
+  auto m = json::parse(cli.Get("/api/runs/partial/results/metrics.json")->body);
+  EXPECT_EQ(m["units_processed"], 2);
+  ASSERT_TRUE(m["multistatic"].is_object());
+  EXPECT_GT(m["multistatic"]["track"]["samples"].get<int>(), 0);
+
+  ASSERT_EQ(test::upload(cli, "partial", 1, s.units.at(1))->status, 201);
+  for (int i = 0; i < 1200; ++i) {  // hang guard
+    run = test::get_json(cli, "/api/runs/partial");
+    if (run["status"] == "processed" && run["units_processed"] == 3) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  EXPECT_EQ(run["units_processed"], 3) << run.dump();
+  EXPECT_EQ(run["times_processed"], 2);
+  m = json::parse(cli.Get("/api/runs/partial/results/metrics.json")->body);
+  const auto local = json::parse(test::read_text(s.run_dir / "metrics.json"));
+  EXPECT_EQ(m["multistatic"], local["multistatic"]);
+  fs::remove_all(data);
+}
+
 // Every kind of bad request gets its status and a message, and the server
 // goes on serving.
 TEST(SystemServer, BadRequestsGetTheirStatusAndTheServerKeepsServing) {
