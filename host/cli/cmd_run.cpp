@@ -16,6 +16,7 @@
 #include "cli/commands.hpp"
 #include "cli/figures.hpp"
 #include "cli/progress.hpp"
+#include "cli/run_post.hpp"
 #include "cli/scene_input.hpp"
 #include "cli/signals.hpp"
 #include "core/constants.hpp"
@@ -101,7 +102,7 @@ std::string joined(const std::vector<std::string>& names) {
 }  // namespace
 
 int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::string& device, const std::string& fft,
-            const std::string& post_url, const std::optional<std::string>& seed) {
+            const std::string& post_url, const std::string& token_file, const std::optional<std::string>& seed) {
   // From the first moment on, SIGINT/SIGTERM only set a flag that every
   // phase polls: loading, device and kernel setup, the frame loop, each file
   // commit and the figures. Each ends in exit 130 and one line.
@@ -111,9 +112,9 @@ int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::
     SceneOptions opts = opts_in;
     if (seed) opts.overrides.push_back("simulation.seed=" + checked_seed(*seed));
     const auto scene = load_scene(opts);
-    if (!post_url.empty() || !scene.simulation.server_IP.empty())
-      throw InputError("--post / simulation.server_IP: the post-processing server is not in this build "
-                       "(run without it; results are in the run directory)");
+    const std::string post_to = !post_url.empty() ? post_url : scene.simulation.server_IP;
+    std::optional<RunPoster> poster;
+    if (!post_to.empty()) poster.emplace(post_to, token_file);
 
     // Bad flags, and anything the scene makes impossible (the plan's
     // closest approach), fail before anything is written.
@@ -124,6 +125,7 @@ int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::
 
     const std::string stamp = scene.simulation.timestampfile ? io::utc_timestamp() : std::string();
     dir.emplace(out_dir.empty() ? "results" : out_dir, scene.simulation.filename, stamp);
+    if (poster) poster->send_earlier(dir->path().parent_path(), std::cerr);
     io::write_scenario(*dir, scene);
     ProgressPrinter progress(scene.simulation.readout, ::isatty(STDERR_FILENO) != 0);
     engine::RunOptions options;
@@ -131,8 +133,10 @@ int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::
     if (!fft.empty()) options.fft = fft;
     options.interrupted = &signals.flag();
     options.progress = &progress;
+    if (poster) poster->attach(options, scene, dir->path(), std::cerr);
     const auto report = engine::run_scene(scene, options);
     progress.finish();
+    if (poster) poster->finish(dir->path(), std::cerr);
     io::throw_if_interrupted("after the last frame");
     io::write_run(*dir, report);
     if (report.result.plan.figures && make_figures(dir->path(), {}, format_words(scene.simulation.save_format), std::cerr) != 0)

@@ -38,6 +38,11 @@ class Commands {
   std::string post_url_;
   std::string seed_;
   CLI::Option* seed_option_ = nullptr;
+  std::string token_file_;
+  std::string listen_ = "127.0.0.1:8470";
+  std::string data_dir_ = "semta-data";
+  double max_body_mb_ = 64;
+  std::string post_run_dir_;
   bool schema_defaults_ = false;
   std::string plot_run_dir_;
   std::vector<std::string> plot_only_;
@@ -51,10 +56,14 @@ int run_devices();
 int run_plan(const SceneOptions& opts);
 int run_scene(const SceneOptions& opts, bool schema_defaults);
 int run_run(const SceneOptions& opts, const std::string& out_dir, const std::string& device, const std::string& fft,
-            const std::string& post_url, const std::optional<std::string>& seed);
+            const std::string& post_url, const std::string& token_file,
+            const std::optional<std::string>& seed);
 int run_tune(const SceneOptions& opts, const std::string& device);
 int run_campaign(const CampaignCliOptions& options);
 int run_campaign_merge(const std::string& out, const std::vector<std::string>& dirs);
+int run_serve(const std::string& listen, const std::string& data_dir, const std::string& token_file,
+              double max_body_mb);
+int run_post(const std::string& run_dir, const std::string& url, const std::string& token_file);
 int run_plot(const std::string& run_dir, const std::vector<std::string>& only, const std::vector<std::string>& formats);
 
 }  // namespace semta::cli
