@@ -8,42 +8,67 @@ format (default: the scene's [simulation] save_format). A figure the run
 cannot have (no run.h5, no cubes, a binary frame, no tracks.csv, ...) is left
 out with one line on stdout saying why. Exit 0 when everything that could be
 drawn was written, 1 when drawing a figure failed, 2 when RUN_DIR is not a run
-directory or an argument is unknown.
+directory, one of its files is truncated or corrupt (named in one line), or an
+argument is unknown, 3 when numpy, h5py or matplotlib is missing, 130 on
+SIGINT/SIGTERM (the figure being written is removed, no traceback).
 
 The run directory is the one host/io/run_writer.cpp and host/io/run_h5.cpp
 write (the design's "Run directory" contract); docs/figures.md describes each
-figure and the reason lines. The binary embeds this file (`semta plot`,
+figure and the reason lines. The figures only read: the derived radar
+(metrics.json "radar"), the errors against truth and their on-target flags
+(errors.csv), the target aspect (run.h5 /truth/aspect_deg) are the engine's;
+nothing here derives them again from scenario.toml. The binary embeds this file (`semta plot`,
 `semta run` with save_figs), so it uses only numpy, h5py, matplotlib and the
 standard library.
 """
-import argparse
-import csv
-import json
-import math
 import os
+import signal
 import sys
-import tempfile
-import tomllib
-from pathlib import Path
 
-import numpy as np
+# Temporary figure files being written (save_atomic).
+_WRITING = set()
 
-import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.lines import Line2D  # noqa: E402
-from matplotlib.patches import Rectangle  # noqa: E402
-from matplotlib.transforms import Bbox  # noqa: E402
+def _interrupted(signum, frame):
+    # SIGINT (a Ctrl-C to the group) or SIGTERM (semta forwards it): remove
+    # the half-written figure and leave at once. Raising KeyboardInterrupt
+    # instead can land in a weakref callback or finaliser, where Python prints
+    # "Exception ignored in ..." with a traceback and carries on.
+    for tmp in list(_WRITING):
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+    os._exit(130)
 
-SPEED_OF_LIGHT = 299792458.0
-BOLTZMANN = 1.380649e-23
-T0_K = 290.0  # standard noise temperature of the noise figure
 
-# Criteria of host/multi/error_estimation (metrics.json "definitions").
-ON_TARGET_DISTANCE_M = 100.0
-MEASUREMENT_RANGE_BINS = 3.0
-MEASUREMENT_DOPPLER_BINS = 2.0
+signal.signal(signal.SIGINT, _interrupted)
+signal.signal(signal.SIGTERM, _interrupted)
+
+MISSING_MODULES = 3  # exit status: numpy, h5py or matplotlib not installed
+
+try:
+    import argparse
+    import csv
+    import json
+    import math
+    import tempfile
+    import tomllib
+    from pathlib import Path
+
+    import numpy as np
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # noqa: E402
+    from matplotlib.lines import Line2D  # noqa: E402
+    from matplotlib.patches import Rectangle  # noqa: E402
+    from matplotlib.transforms import Bbox  # noqa: E402
+except ImportError as e:
+    print(f"plot.py: Python module {e.name or e} is not installed (scripts/setup.sh installs numpy, h5py and "
+          "matplotlib)", file=sys.stderr)
+    sys.exit(MISSING_MODULES)
 
 FORMATS = ("png", "svg", "pdf")
 DPI = 130
@@ -54,7 +79,7 @@ MAX_IMAGE_COLUMNS = 800  # wider images are peak-held (max over neighbouring ran
 TRUTH_COLOR = "black"
 FALSE_COLOR = "#d62728"
 
-MULTISTATIC_REASON = "multistatic fusion is not in this build (no tracks_multi.csv)"
+MULTI_COLOR = "#e377c2"
 
 
 class LeftOut(Exception):
@@ -63,6 +88,11 @@ class LeftOut(Exception):
 
 class UsageError(Exception):
     """Bad command line or not a run directory: exit 2 with one line."""
+
+
+class CorruptFile(Exception):
+    """A file of the run directory that semta cannot have written (truncated,
+    not parseable): exit 2 naming it, and draw nothing more."""
 
 
 def style():
@@ -114,21 +144,30 @@ class Table:
 
 
 def read_csv(path, text_cols=()):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if not rows:
-        raise LeftOut(f"{path.name} is empty (no header)")
+    # semta writes a header, rows of the header's width, and a final newline:
+    # anything else is a truncated or damaged file, never an empty result.
+    try:
+        with open(path, newline="") as f:
+            text = f.read()
+    except UnicodeDecodeError:
+        raise CorruptFile(f"{path}: not a text CSV file (corrupt)") from None
+    if not text.endswith("\n"):
+        raise CorruptFile(f"{path}: truncated (no final newline)" if text else f"{path}: empty (no header)")
+    rows = list(csv.reader(text.splitlines()))
     header, body = rows[0], rows[1:]
+    for i, r in enumerate(body):
+        if len(r) != len(header):
+            raise CorruptFile(f"{path}: line {i + 2} has {len(r)} fields, the header {len(header)} (truncated or corrupt)")
     cols = {}
     for j, name in enumerate(header):
-        values = [r[j] if j < len(r) else "nan" for r in body]
+        values = [r[j] for r in body]
         if name in text_cols:
             cols[name] = np.array(values, dtype=object)
         else:
             try:
                 cols[name] = np.array([float(v) for v in values], dtype=float)
             except ValueError as e:
-                raise LeftOut(f"{path.name}: column {name}: {e}") from None
+                raise CorruptFile(f"{path}: column {name}: {e} (corrupt)") from None
     return Table(cols, len(body))
 
 
@@ -152,34 +191,26 @@ class Run:
             node = node[k]
         return node
 
-    # radar constants from the resolved scene
-    @property
-    def f_c(self):
-        return float(self.get("radar", "f_c"))
+    def radar(self, name):
+        """A quantity of the derived radar (sim::derive_radar), as metrics.json "radar" records it."""
+        m = self.metrics()
+        if not m or name not in m.get("radar", {}):
+            raise LeftOut(f"no {name} in metrics.json \"radar\" (the derived radar of the run)")
+        return float(m["radar"][name])
 
     @property
-    def wavelength_m(self):
-        return SPEED_OF_LIGHT / self.f_c
+    def unambiguous_velocity_mps(self):
+        """The Doppler axis spans +- this (lambda prf / 4)."""
+        return self.radar("unambiguous_velocity_mps")
 
-    @property
-    def range_bin_m(self):
-        return SPEED_OF_LIGHT / (2.0 * float(self.get("radar", "f_s")))
-
-    @property
-    def velocity_bin_mps(self):
-        return self.wavelength_m * float(self.get("radar", "prf")) / (2.0 * int(self.get("radar", "n_p")))
-
-    @property
-    def velocity_span_mps(self):
-        """Unambiguous radial velocity interval (the Doppler axis wraps with this period)."""
-        return self.wavelength_m * float(self.get("radar", "prf")) / 2.0
-
-    @property
-    def target_altitude_m(self):
-        traj = self.get("target", "trajectory", default={})
-        if traj.get("model", "model") == "model":
-            return float(traj.get("alt", 0.0))
-        return float(traj.get("pos_st", [0.0, 0.0, 0.0])[2])
+    def definition(self, name):
+        """A criterion of the errors against truth (metrics.json units[].errors.definitions)."""
+        m = self.metrics() or {}
+        for u in m.get("units", []):
+            d = u.get("errors", {}).get("definitions", {})
+            if name in d:
+                return float(d[name])
+        raise LeftOut(f"no {name} in metrics.json error definitions")
 
     def csv(self, name, why_missing, text_cols=()):
         if name not in self._csv:
@@ -213,10 +244,33 @@ class Run:
             return None
         return self.csv("tracks_smoothed.csv", "bi_single = false", text_cols=("status",))
 
+    def errors(self):
+        """errors.csv: per unit and frame, each measurement and the nearest confirmed track against the truth."""
+        return self.csv("errors.csv", "the run wrote no errors against truth", text_cols=("source",))
+    def tracks_multi(self):
+        """tracks_multi.csv: the multistatic track (one row per frame it exists)."""
+        if not self.has("tracks_multi.csv"):
+            n = self.get("multi", "num_receivers", default=1)
+            if n is not None and int(n) < 2:
+                raise LeftOut("num_receivers = 1: no multistatic fusion (no tracks_multi.csv)")
+            raise LeftOut("no tracks_multi.csv (save_track = false)")
+        t = self.csv("tracks_multi.csv", "no multistatic track", text_cols=("status",))
+        if t.n == 0:
+            raise LeftOut("tracks_multi.csv has no rows (no unit ever had a confirmed track)")
+        return t
+
+    def multistatic_errors(self):
+        m = self.metrics()
+        return (m or {}).get("multistatic") or {}
+
     def metrics(self):
         if self._metrics is None and self.has("metrics.json"):
-            with open(self.dir / "metrics.json") as f:
-                self._metrics = json.load(f)
+            path = self.dir / "metrics.json"
+            try:
+                with open(path) as f:
+                    self._metrics = json.load(f)
+            except (json.JSONDecodeError, UnicodeDecodeError) as e:
+                raise CorruptFile(f"{path}: not valid JSON ({e}; truncated or corrupt)") from None
         return self._metrics
 
     def unit_errors(self, unit):
@@ -234,10 +288,26 @@ class Run:
             path = self.dir / "run.h5"
             if path.is_file():
                 import h5py
-                self._h5 = h5py.File(path, "r")
+                try:
+                    self._h5 = h5py.File(path, "r")
+                except OSError as e:
+                    raise CorruptFile(f"{path}: not a readable HDF5 file ({e}; truncated or corrupt)") from None
         if self._h5 is None:
             raise LeftOut("no run.h5 (save_mat = false)")
         return self._h5
+
+    def check_files(self):
+        """Reads every CSV, metrics.json and the run.h5 header that the run has; raises CorruptFile."""
+        text_cols = {"tracks.csv": ("status",), "tracks_smoothed.csv": ("status",), "errors.csv": ("source",)}
+        for name in ("units.csv", "truth.csv", "detections.csv", "tracks.csv", "tracks_smoothed.csv", "errors.csv"):
+            if self.has(name):
+                self.csv(name, "", text_cols=text_cols.get(name, ()))
+        self.metrics()
+        if self.has("run.h5"):
+            try:
+                self.h5()
+            except LeftOut:
+                pass
 
     def close(self):
         if self._h5 is not None:
@@ -267,8 +337,9 @@ def unit_color(unit):
     return f"C{unit % 10}"
 
 
-def wrap_velocity(v, span):
-    return (np.asarray(v, float) + span / 2.0) % span - span / 2.0
+def wrap_velocity(v, half):
+    """v folded into the Doppler axis' unambiguous interval [-half, half)."""
+    return (np.asarray(v, float) + half) % (2.0 * half) - half
 
 
 def db10(p):
@@ -320,10 +391,16 @@ def missing_frame_reason(run):
         return f"{what}: the run has no unit {unit}"
     if not sel.any():
         return f"{what}: the run has {frames} frames per unit"
-    snr = float(t["snr_db"][sel][0])
-    min_snr = run.get("radar", "min_SNR")
-    if run.get("simulation", "fast_simulation", default=False) and min_snr is not None and snr < float(min_snr):
-        return f"{what}: skipped by fast_simulation (truth SNR {snr:.1f} dB < min_SNR {float(min_snr):g} dB)"
+    # What the engine did with the frame: run.h5 /frames records "skipped" for fast_simulation.
+    frames_rec = run.h5().get("frames")
+    if frames_rec is not None and "integration" in frames_rec:
+        sel_f = (frames_rec["unit"][()].astype(np.int64) == int(unit)) & \
+            (frames_rec["frame"][()].astype(np.int64) == int(frame))
+        done = [text_attr(x) for x in frames_rec["integration"][()][sel_f]]
+        if done == ["skipped"]:
+            snr = float(t["snr_db"][sel][0])
+            min_snr = float(run.get("radar", "min_SNR"))
+            return f"{what}: skipped by fast_simulation (truth SNR {snr:.1f} dB < min_SNR {min_snr:g} dB)"
     return f"{what}: the frame was not processed"
 
 
@@ -397,7 +474,7 @@ class SavedFrame:
         if not self.truth:
             return None, False
         v = self.truth["radial_velocity_mps"]
-        w = float(wrap_velocity(v, self.run.velocity_span_mps))
+        w = float(wrap_velocity(v, self.run.unambiguous_velocity_mps))
         return w, abs(w - v) > 1e-6
 
     def range_window(self, half_bins=40):
@@ -497,7 +574,7 @@ def mark_frame(ax, fr, mask=None, zoom=False):
         handles.append(Line2D([], [], ls="", marker="s", mfc="none", mec="white", mew=1.0, ms=8, label=label))
     m = fr.measurements
     if m is not None and m.n:
-        ax.scatter(m["range_m"] / 1e3, wrap_velocity(m["radial_velocity_mps"], fr.run.velocity_span_mps),
+        ax.scatter(m["range_m"] / 1e3, wrap_velocity(m["radial_velocity_mps"], fr.run.unambiguous_velocity_mps),
                    s=70 if zoom else 110, marker="+", c=MEAS_MARK, lw=1.4, zorder=5)
         handles.append(Line2D([], [], ls="", marker="+", color=MEAS_MARK, mew=1.6, ms=9,
                               label=f"measurements of the frame ({m.n})"))
@@ -598,7 +675,7 @@ def view_rcs_freq(run):
         label = f"aspect {aspect[k]:g}°" + (f" ({name})" if name else "")
         ax.plot(freq / 1e9, table[k], lw=1.6 if i == 0 else 1.2, color=f"C{i}", label=label)
     rcs_reference_lines(ax, run)
-    f_c = run.f_c
+    f_c = float(run.get("radar", "f_c"))
     bw = float(run.get("radar", "bw", default=0.0))
     ax.axvspan((f_c - bw / 2) / 1e9, (f_c + bw / 2) / 1e9, color="0.5", alpha=0.15, lw=0,
                label=f"radar band f_c ± bw/2 ({bw / 1e6:g} MHz)")
@@ -613,19 +690,14 @@ def view_rcs_freq(run):
 
 
 def aspects_seen(run):
-    """Per unit, the aspect (deg, 0 nose-on, 90 broadside: target's left) of the line of sight to the unit."""
-    t = run.truth()
-    u = run.units()
-    out = {}
-    for i in range(u.n):
-        unit = int(u["unit"][i])
-        tu = t.where(t.ints("unit") == unit)
-        if tu.n == 0:
-            continue
-        heading = np.arctan2(tu["vy_mps"], tu["vx_mps"])
-        los = np.arctan2(u["y_m"][i] - tu["y_m"], u["x_m"][i] - tu["x_m"])
-        out[unit] = np.degrees(los - heading) % 360.0
-    return out
+    """Per unit, the aspect (deg, 0 nose-on, 90 broadside: target's left) of the line of sight to the unit, as
+    the engine computed it (run.h5 /truth/aspect_deg)."""
+    t = run.h5()["truth"]
+    if "aspect_deg" not in t:
+        raise LeftOut("run.h5 has no /truth/aspect_deg")
+    unit = t["unit"][()].astype(np.int64)
+    aspect = t["aspect_deg"][()]
+    return {int(u): aspect[unit == u] for u in np.unique(unit)}
 
 
 def view_rcs_ang(run):
@@ -756,7 +828,8 @@ def view_rx_signal(run):
     pulse = shown_pulse(rx.shape[0])
     r = fr.truth_range_m()
     t_p_us = float(run.get("radar", "t_p", default=0.0)) * 1e6
-    tau_us = 2 * r / SPEED_OF_LIGHT * 1e6 if r is not None else None
+    # The truth's echo delay, read off the axes' pairing of range and fast time (range_m = c t / 2).
+    tau_us = float(np.interp(r, fr.range_m, t_us)) if r is not None else None
     fig, (ax0, ax1, ax2) = plt.subplots(3, 1, figsize=(12, 9.5), height_ratios=[1, 1, 1.1], layout="constrained")
     s = rx[pulse]
     # whole PRI, then the echo window of the truth
@@ -783,9 +856,7 @@ def view_rx_signal(run):
         p_el = np.mean(np.abs(el) ** 2, axis=(0, 1))
         ax2.plot(t_us, 10 * np.log10(p_el), lw=0.8, color="C2",
                  label=f"one element, mean over {el.shape[0]} elements x {el.shape[1]} pulses")
-    f_s = float(run.get("radar", "f_s"))
-    nf = float(run.get("radar", "rx_nf", default=0.0))
-    noise = BOLTZMANN * T0_K * f_s * 10 ** (nf / 10)
+    noise = run.radar("noise_power_w")
     ax2.axhline(10 * np.log10(noise), color="C3", ls="--", lw=1.3, zorder=5,
                 label=f"k·T0·f_s·F = {10 * np.log10(noise):.1f} dBW (thermal noise of one element)")
     ax2.set_ylabel("power (dBW)")
@@ -930,19 +1001,20 @@ def view_incoherent_cube(run):
 
 # ---------------------------------------------------------------- figures: detections, SNR
 
-def on_target(run, det, truth):
-    """Measurements within 3 range bins and 2 Doppler bins of the unit's truth (metrics.json's criterion)."""
-    key = {(int(u), int(f)): i for i, (u, f) in enumerate(zip(truth["unit"], truth["frame"]))}
-    idx = np.array([key.get((int(u), int(f)), -1) for u, f in zip(det["unit"], det["frame"])], dtype=np.int64)
-    ok = idx >= 0
-    dr = np.full(det.n, np.nan)
-    dv = np.full(det.n, np.nan)
-    dr[ok] = det["range_m"][ok] - truth["range_m"][idx[ok]]
-    dv[ok] = wrap_velocity(det["radial_velocity_mps"][ok] - truth["radial_velocity_mps"][idx[ok]],
-                           run.velocity_span_mps)
-    hit = ok & (np.abs(dr) <= MEASUREMENT_RANGE_BINS * run.range_bin_m) & \
-        (np.abs(dv) <= MEASUREMENT_DOPPLER_BINS * run.velocity_bin_mps)
-    return hit, idx
+def measurement_on_target(run, det):
+    """Per row of detections.csv, whether it is on target: errors.csv's flag (metrics.json's criterion)."""
+    e = run.errors()
+    e = e.where(e["source"] == "measurement")
+    flag = {(int(u), int(i)): bool(o) for u, i, o in zip(e["unit"], e["id"], e["on_target"])}
+    seen = {}
+    hit = np.zeros(det.n, dtype=bool)
+    for j, u in enumerate(det.ints("unit")):
+        i = seen.get(int(u), 0)  # the row's place among its unit's rows (errors.csv id)
+        seen[int(u)] = i + 1
+        if (int(u), i) not in flag:
+            raise LeftOut(f"errors.csv has no measurement row for unit {int(u)}, measurement {i}")
+        hit[j] = flag[(int(u), i)]
+    return hit
 
 
 def view_detections(run):
@@ -950,8 +1022,8 @@ def view_detections(run):
     det = run.detections()
     if det.n == 0:
         raise LeftOut("detections.csv has no measurements (nothing was detected)")
-    hit, _ = on_target(run, det, truth)
-    span = run.velocity_span_mps
+    hit = measurement_on_target(run, det)
+    half = run.unambiguous_velocity_mps
     fig, axs = plt.subplots(2, 2, figsize=(13, 8.5), layout="constrained")
     (a_r, a_v), (a_a, a_rv) = axs
     units = unit_ids(run)
@@ -962,7 +1034,7 @@ def view_detections(run):
         d = det.where(sel)
         h = hit[sel]
         tv = t["radial_velocity_mps"]
-        tvw = wrap_velocity(tv, span)
+        tvw = wrap_velocity(tv, half)
         kw = dict(color=TRUTH_COLOR, lw=0.9, zorder=6)
         a_r.plot(t["time_s"], t["range_m"] / 1e3, **kw)
         a_v.plot(t["time_s"], tv, **kw)
@@ -992,8 +1064,8 @@ def view_detections(run):
     fig.legend(handles=handles, loc="outside lower center", ncols=len(handles))
     n_false = int((~hit).sum())
     fig.suptitle(f"viewDetections: clustered detections (measurements) vs truth — {det.n} measurements, "
-                 f"{n_false} off target (> {MEASUREMENT_RANGE_BINS:g} range or {MEASUREMENT_DOPPLER_BINS:g} "
-                 f"Doppler bins from truth)")
+                 f"{n_false} off target (> {run.definition('measurement_range_bins'):g} range or "
+                 f"{run.definition('measurement_doppler_bins'):g} Doppler bins from truth)")
     return fig
 
 
@@ -1007,7 +1079,7 @@ def view_snr(run):
     units = [u for u in units if (truth.ints("unit") == u).any()]
     fig, axs = plt.subplots(len(units), 1, figsize=(11, 1.6 + 2.5 * len(units)), sharex=True, squeeze=False,
                             layout="constrained")
-    hit = on_target(run, det, truth)[0] if det is not None else None
+    hit = measurement_on_target(run, det) if det is not None else None
     fast = run.get("simulation", "fast_simulation", default=False)
     min_snr = float(run.get("radar", "min_SNR", default=float("nan")))
     for ax, unit in zip(axs[:, 0], units):
@@ -1130,92 +1202,28 @@ def view_tracking_single(run):
     return fig
 
 
-class Geometry:
-    """Range, radial velocity and angle of a ground-plane point at the target altitude, seen by one unit
-    (sim::line_of_sight with track::ConvertedMeasurementModel's altitude)."""
-
-    def __init__(self, run, unit):
-        u = run.units()
-        i = int(np.nonzero(u.ints("unit") == unit)[0][0])
-        self.p = np.array([u["x_m"][i], u["y_m"][i], u["z_m"][i]])
-        b = math.radians(u["boresight_deg"][i])
-        self.boresight = np.array([math.cos(b), math.sin(b)])
-        self.axis = np.array([-math.sin(b), math.cos(b)])
-        self.alt = run.target_altitude_m
-
-    def of_state(self, x, y, vx, vy):
-        d = np.stack([x - self.p[0], y - self.p[1], np.full(np.shape(x), self.alt - self.p[2])])
-        r = np.linalg.norm(d, axis=0)
-        rdot = (d[0] * vx + d[1] * vy) / r
-        ang = np.degrees(np.arcsin(np.clip((d[0] * self.axis[0] + d[1] * self.axis[1]) / r, -1, 1)))
-        return r, rdot, ang
-
-    def position(self, r, angle_deg):
-        dz = self.alt - self.p[2]
-        g = np.sqrt(np.maximum(r * r - dz * dz, 0))
-        w = np.clip(r * np.sin(np.radians(angle_deg)), -g, g)
-        u = np.sqrt(np.maximum((g - np.abs(w)) * (g + np.abs(w)), 0))
-        x = self.p[0] + self.boresight[0] * u + self.axis[0] * w
-        y = self.p[1] + self.boresight[1] * u + self.axis[1] * w
-        return x, y
+ERROR_COLUMNS = (("range_error_m", "range error (m)", "rmse_range_m", "m"),
+                 ("radial_velocity_error_mps", "radial velocity error (m/s)", "rmse_radial_velocity_mps", "m/s"),
+                 ("angle_error_deg", "angle error (deg)", "rmse_angle_deg", "°"),
+                 ("position_error_m", "position error (m, x/y)", "rmse_position_m", "m"))
 
 
-def track_errors(tracks, unit, truth_u, geo):
-    """Per frame, the unit's nearest confirmed track within ON_TARGET_DISTANCE_M (metrics.json's rule): errors."""
-    tf = {int(f): i for i, f in enumerate(truth_u["frame"])}
-    best = {}
-    conf = tracks.where((tracks["status"] == "confirmed") & (tracks.ints("unit") == unit))
-    for j in range(conf.n):
-        f = int(conf["frame"][j])
-        if f not in tf:
-            continue
-        i = tf[f]
-        d = math.hypot(conf["x_m"][j] - truth_u["x_m"][i], conf["y_m"][j] - truth_u["y_m"][i])
-        if f not in best or d < best[f][1]:
-            best[f] = (j, d)
-    rows = sorted((f, j, d) for f, (j, d) in best.items() if d <= ON_TARGET_DISTANCE_M)
-    if not rows:
-        return None
-    f = np.array([r[0] for r in rows])
-    j = np.array([r[1] for r in rows])
-    i = np.array([tf[x] for x in f])
-    r, rdot, ang = geo.of_state(conf["x_m"][j], conf["y_m"][j], conf["vx_mps"][j], conf["vy_mps"][j])
-    return {"time_s": truth_u["time_s"][i], "range": r - truth_u["range_m"][i],
-            "velocity": rdot - truth_u["radial_velocity_mps"][i], "angle": ang - truth_u["angle_deg"][i],
-            "position": np.array([r[2] for r in rows])}
-
-
-ERROR_COLUMNS = (("range", "range error (m)", "rmse_range_m", "m"),
-                 ("velocity", "radial velocity error (m/s)", "rmse_radial_velocity_mps", "m/s"),
-                 ("angle", "angle error (deg)", "rmse_angle_deg", "°"),
-                 ("position", "position error (m, x/y)", "rmse_position_m", "m"))
-
-
-def error_series(run, unit, truth, det, hit, tracks, smoothed):
-    """(metrics.json key, label, errors, plot style) of one unit's measurements, track and smoothed track."""
-    geo = Geometry(run, unit)
-    tu = truth.where(truth.ints("unit") == unit).sorted_by("frame")
+def error_series(errors, unit, det, tracks, smoothed):
+    """(metrics.json key, label, errors.csv rows, plot style) of one unit's on-target measurements (with a valid
+    angle), track and smoothed track: the rows metrics.json's RMSEs are taken over."""
+    e = errors.where((errors.ints("unit") == unit) & (errors["on_target"] > 0))
     series = []
-    if det is not None:
-        d = det.where((det.ints("unit") == unit) & hit & np.isfinite(det["angle_deg"]))
-        if d.n:
-            tf = {int(f): i for i, f in enumerate(tu["frame"])}
-            i = np.array([tf[int(f)] for f in d["frame"]])
-            px, py = geo.position(d["range_m"], d["angle_deg"])
-            e = {"time_s": d["time_s"], "range": d["range_m"] - tu["range_m"][i],
-                 "velocity": wrap_velocity(d["radial_velocity_mps"] - tu["radial_velocity_mps"][i],
-                                           run.velocity_span_mps),
-                 "angle": d["angle_deg"] - tu["angle_deg"][i],
-                 "position": np.hypot(px - tu["x_m"][i], py - tu["y_m"][i])}
-            series.append(("measurement", "measurements", e, dict(ls="", marker=".", ms=4, color="0.45")))
-    if tracks is not None:
-        e = track_errors(tracks, unit, tu, geo)
-        if e is not None:
-            series.append(("track", "track", e, dict(lw=1.5, color=unit_color(unit))))
-    if smoothed is not None:
-        e = track_errors(smoothed, unit, tu, geo)
-        if e is not None:
-            series.append(("track_smoothed", "smoothed track", e, dict(lw=1.2, ls="--", color="black")))
+    for source, label, have, kw in (
+            ("measurement", "measurements", det is not None, dict(ls="", marker=".", ms=4, color="0.45")),
+            ("track", "track", tracks is not None, dict(lw=1.5, color=unit_color(unit))),
+            ("track_smoothed", "smoothed track", smoothed is not None, dict(lw=1.2, ls="--", color="black"))):
+        if not have:
+            continue
+        rows = e.where(e["source"] == source)
+        if source == "measurement":
+            rows = rows.where(np.isfinite(rows["angle_error_deg"]))
+        if rows.n:
+            series.append((source, label, rows, kw))
     return series
 
 
@@ -1235,11 +1243,11 @@ def view_errors_single(run):
     if not run.has("units.csv"):
         raise LeftOut("no units.csv (the unit positions are needed for the errors)")
     units = [u for u in unit_ids(run) if (truth.ints("unit") == u).any()]
-    hit = on_target(run, det, truth)[0] if det is not None else None
-    per_unit = {u: error_series(run, u, truth, det, hit, tracks, smoothed) for u in units}
+    errors = run.errors()
+    per_unit = {u: error_series(errors, u, det, tracks, smoothed) for u in units}
     if not any(per_unit.values()):
         raise LeftOut("no measurement on target and no confirmed track within "
-                      f"{ON_TARGET_DISTANCE_M:g} m of the truth (nothing to compare)")
+                      f"{run.definition('on_target_distance_m'):g} m of the truth (nothing to compare)")
     fig, axs = plt.subplots(len(units), 4, figsize=(16, 1.4 + 2.9 * len(units)), squeeze=False, sharex=True,
                             layout="constrained")
     for row, unit in enumerate(units):
@@ -1252,16 +1260,17 @@ def view_errors_single(run):
                 y = e[key]
                 m = metrics.get(mname, {})
                 if m.get(mkey) is not None and m.get("samples", 0):
-                    rmse, src = float(m[mkey]), ""
+                    rmse = float(m[mkey])
+                    fmt = f"{rmse:.3f}" if key == "angle_error_deg" else f"{rmse:.2f}"
+                    text = f"{label}: RMSE {fmt} {unit_s}"
                 else:
-                    rmse, src = float(np.sqrt(np.mean(y ** 2))), " (computed here)"
-                fmt = f"{rmse:.3f}" if key == "angle" else f"{rmse:.2f}"
+                    text = f"{label} (no RMSE in metrics.json)"
                 order = np.argsort(e["time_s"], kind="stable")
-                ax.plot(e["time_s"][order], y[order], label=f"{label}: RMSE {fmt} {unit_s}{src}", **kw)
+                ax.plot(e["time_s"][order], y[order], label=text, **kw)
             if series:
                 ys = np.abs(np.concatenate([s[2][key] for s in series]))
                 lim = max(float(np.percentile(ys, 99)) * 1.25, 1e-3)
-                ax.set_ylim(0 if key == "position" else -lim, lim)
+                ax.set_ylim(0 if key == "position_error_m" else -lim, lim)
                 ax.legend(loc="upper right", fontsize=7.5)
             else:
                 ax.text(0.5, 0.5, "no on-target measurement or confirmed track", transform=ax.transAxes,
@@ -1272,13 +1281,189 @@ def view_errors_single(run):
     for col in range(4):
         axs[-1, col].set_xlabel("time (s)")
     fig.suptitle("viewErrorsSingle: single-unit errors vs truth over time (tracks: nearest confirmed within "
-                 f"{ON_TARGET_DISTANCE_M:g} m; measurements: on target; RMSE from metrics.json; "
+                 f"{run.definition('on_target_distance_m'):g} m; measurements: on target; RMSE from metrics.json; "
                  "y clipped at 1.25 x the 99th percentile)")
     return fig
 
 
-def view_multistatic(run):
-    raise LeftOut(MULTISTATIC_REASON)
+def truth_interpolator(truth):
+    """Truth x, y, vx, vy at any time, interpolated over every unit's truth rows (all on one trajectory)."""
+    order = np.argsort(truth["time_s"], kind="stable")
+    t = truth["time_s"][order]
+    cols = {k: truth[k][order] for k in ("x_m", "y_m", "vx_mps", "vy_mps")}
+    return lambda times: {k: np.interp(times, t, v) for k, v in cols.items()}
+
+
+def primary_tracks(tracks, unit):
+    """Per frame, the unit's confirmed track with the most associated records so far (the fusion's input,
+    host/multi primary_records): frame -> row index."""
+    u = tracks.where(tracks.ints("unit") == unit)
+    seen, best = {}, {}
+    for j in range(u.n):
+        k = int(u["track"][j])
+        seen[k] = seen.get(k, 0) + 1
+        if u["status"][j] != "confirmed":
+            continue
+        f = int(u["frame"][j])
+        if f not in best or seen[k] > best[f][1] or (seen[k] == best[f][1] and k < best[f][2]):
+            best[f] = (j, seen[k], k)
+    frames = sorted(best)
+    return u, np.array([best[f][0] for f in frames], dtype=int)
+
+
+def ellipse_points(cxx, cyy, cxy, sigmas=2.0, n=64):
+    vals, vecs = np.linalg.eigh(np.array([[cxx, cxy], [cxy, cyy]]))
+    a = np.linspace(0, 2 * np.pi, n)
+    circle = np.stack([np.cos(a), np.sin(a)])
+    return vecs @ (sigmas * np.sqrt(np.maximum(vals, 0))[:, None] * circle)
+
+
+def view_tracking_multi(run):
+    multi = run.tracks_multi()
+    truth = run.truth()
+    units = run.units()
+    tracks = run.tracks() if run.has("tracks.csv") else None
+    traj = trajectory_from_truth(truth)
+    at = truth_interpolator(truth)
+    fig, (ax0, ax1) = plt.subplots(1, 2, figsize=(14, 6.6), width_ratios=[1.0, 1.0], layout="constrained")
+    # The trajectory, the units' primary tracks and the multistatic track (m).
+    ax0.plot(traj["x_m"], traj["y_m"], color="0.55", lw=6, alpha=0.35, zorder=2, solid_capstyle="round")
+    ax0.plot(traj["x_m"], traj["y_m"], color=TRUTH_COLOR, lw=1.0, zorder=7)
+    handles = [Line2D([], [], color="0.55", lw=6, alpha=0.35, label="truth trajectory")]
+    mse = run.multistatic_errors()
+    if tracks is not None:
+        for u in unit_ids(run):
+            tu, rows = primary_tracks(tracks, u)
+            if len(rows):
+                ax0.plot(tu["x_m"][rows], tu["y_m"][rows], color=unit_color(u), lw=1.0, zorder=4)
+                e = next((x for x in mse.get("units", []) if x.get("unit") == u), {})
+                rm = f", RMSE {e['rmse_position_m']:.2f} m" if e.get("samples") else ""
+                handles.append(Line2D([], [], color=unit_color(u), lw=1.0, label=f"unit {u} primary track{rm}"))
+    ax0.plot(multi["x_m"], multi["y_m"], color=MULTI_COLOR, lw=2.2, zorder=8)
+    tr = mse.get("track", {})
+    rm = f", RMSE {tr['rmse_position_m']:.2f} m" if tr.get("samples") else ""
+    handles.append(Line2D([], [], color=MULTI_COLOR, lw=2.2, label=f"multistatic track ({mse.get('fusion', '?')}"
+                          f"{', bidirectional' if mse.get('bidirectional') else ''}){rm}"))
+    xmin, xmax = traj["x_m"].min(), traj["x_m"].max()
+    ymin, ymax = traj["y_m"].min(), traj["y_m"].max()
+    pad = max(0.12 * max(xmax - xmin, ymax - ymin), 50.0)
+    ax0.dataLim = Bbox([[xmin - pad, ymin - pad], [xmax + pad, ymax + pad]])
+    ax0.autoscale_view(tight=True)
+    ax0.set_aspect("equal", adjustable="datalim")
+    ax0.set_xlabel("x, east (m)")
+    ax0.set_ylabel("y, north (m)")
+    ax0.legend(handles=handles, loc="best", fontsize=8)
+    ax0.set_title("tracks about the trajectory", fontsize=10)
+    # Why fusion gains: at the middle of the run, each unit's estimate and its 2-sigma ellipse (long across
+    # its line of sight) and the fused one, relative to the truth.
+    k = multi.n // 2
+    t0 = multi["time_s"][k]
+    tt = at(np.array([t0]))
+    ax1.plot([0], [0], "+", color=TRUTH_COLOR, ms=14, mew=2, zorder=9, label="truth")
+    if tracks is not None:
+        for u in unit_ids(run):
+            tu, rows = primary_tracks(tracks, u)
+            if not len(rows):
+                continue
+            j = rows[np.argmin(np.abs(tu["time_s"][rows] - t0))]
+            dx, dy = tu["x_m"][j] - tt["x_m"][0], tu["y_m"][j] - tt["y_m"][0]
+            # tracks.csv holds no x-y covariance: the unit's ellipse is drawn with the cross term of a
+            # range/cross-range error along and across its line of sight (the long axis across it).
+            ui = int(np.nonzero(units.ints("unit") == u)[0][0])
+            los = np.array([tt["x_m"][0] - units["x_m"][ui], tt["y_m"][0] - units["y_m"][ui]])
+            los /= np.linalg.norm(los)
+            vx, vy = tu["var_x"][j], tu["var_y"][j]
+            c, s_ = los
+            # var_x = a c^2 + b s^2, var_y = a s^2 + b c^2 for along (a) and across (b) variances.
+            det = c ** 4 - s_ ** 4
+            if abs(det) > 1e-6:
+                a = (vx * c * c - vy * s_ * s_) / det
+                b = (vy * c * c - vx * s_ * s_) / det
+                a, b = max(a, 0.0), max(b, 0.0)
+                cxy = (a - b) * c * s_
+            else:
+                cxy = 0.0
+            e = ellipse_points(vx, vy, cxy)
+            ax1.plot(dx, dy, "o", color=unit_color(u), ms=6, zorder=8, label=f"unit {u} track")
+            ax1.plot(dx + e[0], dy + e[1], color=unit_color(u), lw=1.0)
+            ax1.annotate("", xy=(dx + 6 * los[0], dy + 6 * los[1]), xytext=(dx, dy),
+                         arrowprops=dict(arrowstyle="->", color=unit_color(u), lw=0.8))
+    e = ellipse_points(multi["var_x"][k], multi["var_y"][k], multi["cov_xy"][k])
+    fx, fy = multi["x_m"][k] - tt["x_m"][0], multi["y_m"][k] - tt["y_m"][0]
+    ax1.plot(fx, fy, "s", color=MULTI_COLOR, ms=7, zorder=10, label=f"multistatic ({int(multi['units'][k])} units)")
+    ax1.plot(fx + e[0], fy + e[1], color=MULTI_COLOR, lw=2.0, zorder=10)
+    ax1.set_aspect("equal", adjustable="datalim")
+    ax1.set_xlabel("x error (m)")
+    ax1.set_ylabel("y error (m)")
+    ax1.legend(loc="best", fontsize=8)
+    ax1.set_title(f"estimates at t = {t0:.2f} s relative to the truth, 2-sigma ellipses (arrows: line of sight)",
+                  fontsize=10)
+    fig.suptitle("viewTrackingMulti: multistatic fusion of the units' tracks and the multistatic track")
+    return fig
+
+
+def view_errors_multi(run):
+    multi = run.tracks_multi()
+    truth = run.truth()
+    tracks = run.tracks() if run.has("tracks.csv") else None
+    at = truth_interpolator(truth)
+    mse = run.multistatic_errors()
+    tt = at(multi["time_s"])
+    ex, ey = multi["x_m"] - tt["x_m"], multi["y_m"] - tt["y_m"]
+    ev = np.hypot(multi["vx_mps"] - tt["vx_mps"], multi["vy_mps"] - tt["vy_mps"])
+    fig, axs = plt.subplots(4, 1, figsize=(13, 12), sharex=True, layout="constrained")
+    tr = mse.get("track", {})
+    for u in unit_ids(run) if tracks is not None else []:
+        tu, rows = primary_tracks(tracks, u)
+        if not len(rows):
+            continue
+        ut = at(tu["time_s"][rows])
+        e = next((x for x in mse.get("units", []) if x.get("unit") == u), {})
+        lab = f"unit {u}" + (f": RMSE {e['rmse_position_m']:.2f} m" if e.get("samples") else "")
+        axs[0].plot(tu["time_s"][rows], np.hypot(tu["x_m"][rows] - ut["x_m"], tu["y_m"][rows] - ut["y_m"]),
+                    color=unit_color(u), lw=0.9, label=lab)
+        labv = f"unit {u}" + (f": RMSE {e['rmse_velocity_mps']:.2f} m/s" if e.get("samples") else "")
+        axs[1].plot(tu["time_s"][rows], np.hypot(tu["vx_mps"][rows] - ut["vx_mps"], tu["vy_mps"][rows] - ut["vy_mps"]),
+                    color=unit_color(u), lw=0.9, label=labv)
+    lab = "multistatic" + (f": RMSE {tr['rmse_position_m']:.2f} m" if tr.get("samples") else "")
+    axs[0].plot(multi["time_s"], np.hypot(ex, ey), color=MULTI_COLOR, lw=1.8, label=lab)
+    axs[0].set_yscale("log")
+    axs[0].set_ylabel("position error (m)")
+    axs[0].legend(loc="upper right", fontsize=8)
+    labv = "multistatic" + (f": RMSE {tr['rmse_velocity_mps']:.2f} m/s" if tr.get("samples") else "")
+    axs[1].plot(multi["time_s"], ev, color=MULTI_COLOR, lw=1.8, label=labv)
+    axs[1].set_yscale("log")
+    axs[1].set_ylabel("ground velocity error (m/s)")
+    axs[1].legend(loc="upper right", fontsize=8)
+    # Position NEES (2 degrees of freedom) of the multistatic track from tracks_multi.csv's 2x2 covariance.
+    det = multi["var_x"] * multi["var_y"] - multi["cov_xy"] ** 2
+    ok = det > 0
+    nees = np.full(multi.n, np.nan)
+    nees[ok] = (multi["var_y"][ok] * ex[ok] ** 2 - 2 * multi["cov_xy"][ok] * ex[ok] * ey[ok] +
+                multi["var_x"][ok] * ey[ok] ** 2) / det[ok]
+    axs[2].plot(multi["time_s"], nees, color=MULTI_COLOR, lw=0.9, label="multistatic, position NEES")
+    axs[2].axhline(2, color="0.3", ls="--", lw=1, label="2: consistent (chi-square, 2 dof)")
+    if tr.get("nees", {}).get("samples"):
+        axs[2].axhline(tr["nees"]["mean_position"], color=MULTI_COLOR, ls=":", lw=1.2,
+                       label=f"mean {tr['nees']['mean_position']:.2f} (metrics.json)")
+    for e in mse.get("units", []):
+        if e.get("nees", {}).get("samples"):
+            axs[2].axhline(e["nees"]["mean_position"], color=unit_color(int(e["unit"])), ls=":", lw=1.0,
+                           label=f"unit {e['unit']} mean {e['nees']['mean_position']:.2f}")
+    axs[2].set_yscale("log")
+    axs[2].set_ylabel("NEES")
+    axs[2].legend(loc="upper right", fontsize=7.5, ncol=2)
+    axs[3].step(multi["time_s"], multi["units"], where="mid", color=MULTI_COLOR, lw=1.4)
+    coasted = multi["status"] == "coasted"
+    if coasted.any():
+        axs[3].plot(multi["time_s"][coasted], multi["units"][coasted], "x", color="black", label="coasted")
+        axs[3].legend(loc="lower right", fontsize=8)
+    axs[3].set_ylabel("units fused")
+    axs[3].set_xlabel("time (s)")
+    axs[3].set_ylim(-0.2, max(float(np.nanmax(multi["units"])), 1) + 0.5)
+    fig.suptitle("viewErrorsMulti: multistatic errors vs truth over time beside each unit's primary track "
+                 f"({mse.get('frames_without_fused_point', 0)} frames without a fused point)")
+    return fig
 
 
 VIEWS = {
@@ -1294,12 +1479,11 @@ VIEWS = {
     "viewDetections": view_detections,
     "viewSNR": view_snr,
     "viewTrackingSingle": view_tracking_single,
-    "viewTrackingMulti": view_multistatic,
+    "viewTrackingMulti": view_tracking_multi,
     "viewErrorsSingle": view_errors_single,
-    "viewErrorsMulti": view_multistatic,
+    "viewErrorsMulti": view_errors_multi,
 }
-# Drawn without --only; the multistatic views only answer when asked for.
-DEFAULT_VIEWS = [n for n in VIEWS if n not in ("viewTrackingMulti", "viewErrorsMulti")]
+DEFAULT_VIEWS = list(VIEWS)  # drawn without --only
 
 
 # ---------------------------------------------------------------- output
@@ -1311,6 +1495,7 @@ os.umask(UMASK)
 def save_atomic(fig, figdir, name, fmt):
     final = figdir / f"{name}.{fmt}"
     fd, tmp = tempfile.mkstemp(dir=figdir, prefix=f".{name}.", suffix=f".{fmt}.tmp")
+    _WRITING.add(tmp)  # a signal from here on removes it (semta removes it too, should we die first)
     os.close(fd)
     metadata = {"png": {"Software": "semta plot.py"}, "svg": {"Date": None, "Creator": "semta plot.py"},
                 "pdf": {"CreationDate": None, "ModDate": None, "Creator": "semta plot.py"}}[fmt]
@@ -1324,6 +1509,8 @@ def save_atomic(fig, figdir, name, fmt):
         except OSError:
             pass
         raise
+    finally:
+        _WRITING.discard(tmp)
     return final
 
 
@@ -1350,6 +1537,9 @@ def parse_args(argv):
 
 
 def main(argv):
+    if argv and not argv[0].startswith("-") and (Path(argv[0]) / "summary.json").is_file() \
+            and not (Path(argv[0]) / "scenario.toml").is_file():
+        return campaign_main(argv)  # a campaign directory (semta campaign)
     try:
         args = parse_args(argv)
         run_dir = Path(args.run_dir)
@@ -1371,6 +1561,18 @@ def main(argv):
         return 2
     formats = list(dict.fromkeys(formats))
     names = list(dict.fromkeys(args.only)) if args.only else DEFAULT_VIEWS
+    # Every file is checked before the first figure, so a truncated one stops
+    # the script naming it, instead of some figures claiming it is absent.
+    try:
+        run.check_files()
+    except CorruptFile as e:
+        print(f"plot.py: {e}", file=sys.stderr)
+        run.close()
+        return 2
+    except ImportError as e:
+        print(f"plot.py: Python module {e.name or e} is not installed (scripts/setup.sh installs numpy, h5py and "
+              "matplotlib)", file=sys.stderr)
+        return MISSING_MODULES
     style()
     figdir = run_dir / "figures"
     status = 0
@@ -1382,6 +1584,13 @@ def main(argv):
                 print(f"{name}: left out: {e}", flush=True)
                 plt.close("all")
                 continue
+            except CorruptFile as e:
+                print(f"plot.py: {e}", file=sys.stderr, flush=True)
+                return 2
+            except ImportError as e:
+                print(f"plot.py: Python module {e.name or e} is not installed (scripts/setup.sh installs numpy, h5py "
+                      "and matplotlib)", file=sys.stderr, flush=True)
+                return MISSING_MODULES
             except Exception as e:  # a bug in a figure: report it, draw the others, exit 1
                 print(f"{name}: failed: {type(e).__name__}: {e}", file=sys.stderr, flush=True)
                 plt.close("all")
@@ -1399,6 +1608,194 @@ def main(argv):
             print(f"{name}: wrote " + ", ".join(str(p.relative_to(run_dir)) for p in written), flush=True)
     finally:
         run.close()
+    return status
+
+
+# ---------------------------------------------------------------- campaigns
+# The figures of a campaign directory (host/campaign/summary.hpp writes
+# summary.json): error against run time per point (log time, CI bars, the
+# Pareto front marked) and every error against every sweep axis.
+
+CAMPAIGN_ERRORS = [
+    ("track_rmse_position_m", "track RMSE, position [m]"),
+    ("track_rmse_range_m", "track RMSE, range [m]"),
+    ("meas_rmse_range_m", "measurement RMSE, range [m]"),
+    ("meas_rmse_angle_deg", "measurement RMSE, angle [deg]"),
+    ("detection_rate_high_snr", "detection rate, truth SNR > 15 dB"),
+    ("continuity", "track continuity"),
+    ("multi_track_rmse_position_m", "multistatic track RMSE, position [m]"),
+    ("detection_rate", "detection rate (all simulated frames)"),
+]
+
+
+def campaign_points(summary):
+    return [p for p in summary["points"] if p.get("run_time", {}).get("wall_s", {}).get("median") is not None]
+
+
+def point_label(p):
+    sweep = ", ".join(f"{k.split('.')[-1]}={v}" for k, v in p["sweep"].items())
+    return p["fidelity"] + (f" ({sweep})" if sweep else "")
+
+
+def metric(p, name):
+    m = p["metrics"].get(name)
+    if not m or m.get("mean") is None:
+        return None, None
+    return m["mean"], m.get("ci95") or 0.0
+
+
+def pareto(points):
+    """Indices of the points no other point beats in both run time and error (lower is better)."""
+    order = sorted(range(len(points)), key=lambda i: (points[i][0], points[i][1]))
+    front, best = [], math.inf
+    for i in order:
+        if points[i][1] < best - 1e-6 * abs(best):  # equal to rounding (fp32 vs fp64): not better
+            front.append(i)
+            best = points[i][1]
+    return front
+
+
+def campaign_error_vs_runtime(summary):
+    pts = campaign_points(summary)
+    lower_is_better = ("track_rmse_position_m", "track_rmse_range_m", "meas_rmse_range_m", "meas_rmse_angle_deg",
+                       "multi_track_rmse_position_m")
+    errors = [(n, l) for n, l in CAMPAIGN_ERRORS
+              if n in lower_is_better and any(metric(p, n)[0] is not None for p in pts)]
+    if not pts or not errors:
+        raise LeftOut("no point has a run time and an error")
+    fig, axes = plt.subplots(1, len(errors), figsize=(4.6 * len(errors), 4.2), squeeze=False)
+    for ax, (name, label) in zip(axes[0], errors):
+        xy = []
+        for k, p in enumerate(pts):
+            mean, ci = metric(p, name)
+            if mean is None:
+                continue
+            rt = p["run_time"]["wall_s"]
+            x, lo, hi = rt["median"], rt["q25"], rt["q75"]
+            ax.errorbar([x], [mean], yerr=[[ci], [ci]], xerr=[[max(x - lo, 0)], [max(hi - x, 0)]], fmt="o",
+                        capsize=3, color=f"C{k % 10}", label=point_label(p))
+            xy.append((x, mean))
+        front = pareto(xy)
+        if len(front) > 1:
+            fx, fy = zip(*sorted(xy[i] for i in front))
+            ax.plot(fx, fy, "--", color="0.4", lw=1, zorder=0, label="Pareto front")
+        for i in front:
+            ax.plot([xy[i][0]], [xy[i][1]], "s", mfc="none", mec="black", ms=11, zorder=0)
+        ax.set_xscale("log")
+        ax.set_xlabel("run time per trial [s] (median, quartiles)")
+        ax.set_ylabel(label + " (mean, 95% CI)")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0][0].legend(fontsize=7, loc="best")
+    fig.suptitle(f"campaign {summary['campaign']}: error against run time, {summary['trials_per_point']} trials per point")
+    fig.tight_layout()
+    return fig
+
+
+def campaign_errors_vs_axis(summary, key):
+    pts = campaign_points(summary)
+    errors = [(n, l) for n, l in CAMPAIGN_ERRORS if any(metric(p, n)[0] is not None for p in pts)]
+    if not errors:
+        raise LeftOut("no point has an error")
+    fig, axes = plt.subplots(1, len(errors), figsize=(4.2 * len(errors), 4.0), squeeze=False)
+    groups = {}
+    for p in pts:
+        rest = tuple((k, v) for k, v in p["sweep"].items() if k != key)
+        groups.setdefault((p["fidelity"], rest), []).append(p)
+    for ax, (name, label) in zip(axes[0], errors):
+        for g, (gk, members) in enumerate(groups.items()):
+            rows = [(m["sweep"][key], *metric(m, name)) for m in members if metric(m, name)[0] is not None]
+            if not rows or not all(isinstance(r[0], (int, float)) for r in rows):
+                continue
+            rows.sort()
+            xs, ys, cs = zip(*rows)
+            text = gk[0] + "".join(f", {k.split('.')[-1]}={v}" for k, v in gk[1])
+            ax.errorbar(xs, ys, yerr=cs, marker="o", capsize=3, color=f"C{g % 10}", label=text)
+        ax.set_xlabel(key)
+        ax.set_ylabel(label + " (mean, 95% CI)")
+        ax.grid(True, alpha=0.3)
+    axes[0][0].legend(fontsize=7, loc="best")
+    fig.suptitle(f"campaign {summary['campaign']}: errors against {key}")
+    fig.tight_layout()
+    return fig
+
+
+def campaign_detection_vs_snr(summary):
+    pts = [p for p in campaign_points(summary)
+           if metric(p, "truth_snr_db_mean")[0] is not None and metric(p, "detection_rate")[0] is not None]
+    if len(pts) < 2:
+        raise LeftOut("fewer than two points with truth_snr_db_mean and detection_rate (an SNR sweep makes them)")
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4.2))
+    for fid in dict.fromkeys(p["fidelity"] for p in pts):
+        group = sorted((p for p in pts if p["fidelity"] == fid), key=lambda p: metric(p, "truth_snr_db_mean")[0])
+        snr = [metric(p, "truth_snr_db_mean")[0] for p in group]
+        pd, pd_ci = zip(*(metric(p, "detection_rate") for p in group))
+        a1.errorbar(snr, pd, yerr=pd_ci, marker="o", capsize=3, label=f"measured ({fid})")
+        pred = [metric(p, "predicted_detection_rate_cpi")[0] for p in group]
+        if all(v is not None for v in pred):
+            a1.plot(snr, pred, "--", color="0.3", label="radar equation + Albersheim, one CPI")
+        rm = [(x, *metric(p, "meas_rmse_range_m")) for x, p in zip(snr, group) if metric(p, "meas_rmse_range_m")[0] is not None]
+        if rm:
+            xs, ys, cs = zip(*rm)
+            a2.errorbar(xs, ys, yerr=cs, marker="o", capsize=3, label=f"measured RMSE ({fid})")
+        crb = [(x, metric(p, "predicted_crb_range_std_m")[0]) for x, p in zip(snr, group)
+               if metric(p, "predicted_crb_range_std_m")[0] is not None]
+        if crb:
+            xs, ys = zip(*crb)
+            a2.plot(xs, ys, "--", color="0.3", label="Cramer-Rao bound")
+    a1.set_xlabel("truth SNR of one CPI [dB] (mean over frames)")
+    a1.set_ylabel("detection rate (frames with an on-target measurement)")
+    a1.set_ylim(-0.05, 1.05)
+    a2.set_xlabel("truth SNR of one CPI [dB] (mean over frames)")
+    a2.set_ylabel("measurement range error [m]")
+    a2.set_yscale("log")
+    for a in (a1, a2):
+        a.grid(True, which="both", alpha=0.3)
+        a.legend(fontsize=7)
+    fig.suptitle(f"campaign {summary['campaign']}: detection and range error against SNR")
+    fig.tight_layout()
+    return fig
+
+
+def campaign_main(argv):
+    p = OneLineParser(prog="plot.py", description="Figures of a semta campaign directory.")
+    p.add_argument("campaign_dir")
+    p.add_argument("--only", action="append", default=[])
+    p.add_argument("--format", action="append", default=[], dest="formats")
+    try:
+        a = p.parse_args(argv)
+        for fmt in a.formats:
+            if fmt not in FORMATS:
+                raise UsageError(f"unknown format '{fmt}' for --format (valid: {', '.join(FORMATS)})")
+        cdir = Path(a.campaign_dir)
+        with open(cdir / "summary.json") as f:
+            summary = json.load(f)
+    except (UsageError, OSError, json.JSONDecodeError) as e:
+        print(f"plot.py: {e}", file=sys.stderr)
+        return 2
+    style()
+    keys = sorted({k for pt in summary["points"] for k in pt["sweep"]})
+    views = {"campaignErrorVsRunTime": lambda: campaign_error_vs_runtime(summary),
+             "campaignDetectionVsSnr": lambda: campaign_detection_vs_snr(summary)}
+    for k in keys:
+        views["campaignErrorsVs_" + k.replace(".", "_")] = (lambda k=k: campaign_errors_vs_axis(summary, k))
+    figdir = cdir / "figures"
+    figdir.mkdir(exist_ok=True)
+    status = 0
+    for name, make in views.items():
+        if a.only and name not in a.only:
+            continue
+        try:
+            fig = make()
+        except LeftOut as e:
+            print(f"{name}: left out: {e}", flush=True)
+            continue
+        except Exception as e:
+            print(f"{name}: failed: {type(e).__name__}: {e}", file=sys.stderr, flush=True)
+            status = 1
+            continue
+        written = [save_atomic(fig, figdir, name, fmt) for fmt in (a.formats or ["png"])]
+        plt.close(fig)
+        print(f"{name}: wrote " + ", ".join(str(w.relative_to(cdir)) for w in written), flush=True)
     return status
 
 

@@ -24,20 +24,67 @@ void Commands::register_all(CLI::App& app) {
   auto* run = app.add_subcommand("run", "simulate and process a scene; writes a run directory");
   add_scene_options(run, scene_);
   run->add_option("--out", out_dir_, "parent directory of the run directory (default: results)");
-  run->add_option("--seed", seed_, "seed of every random number (overrides simulation.seed)");
+  // As text: the range check and the message are ours (cmd_run.cpp), on what was typed.
+  seed_option_ = run->add_option("--seed", seed_, "seed of every random number (overrides simulation.seed)");
   run->add_option("--device", device_, "OpenCL device: an index from `semta devices`, cpu or gpu");
-  run->add_option("--fft", fft_, "FFT backend: vkfft, clfft or fftw (default: the fastest measured)")
-      ->check(CLI::IsMember({"vkfft", "clfft", "fftw"}));
-  run->add_option("--post", post_url_, "URL of a running post-processing server");
+  run->add_option("--fft", fft_,
+                  "FFT backend: vkfft, clfft, fftw, or auto (measure once per device and FFT shape, cached). "
+                  "Default: a cached measurement (semta tune), else FFTW on a CPU device and the measured one on others")
+      ->check(CLI::IsMember({"vkfft", "clfft", "fftw", "auto"}));
+  run->add_option("--post", post_url_, "URL of a running post-processing server (semta serve)");
+  run->add_option("--token-file", token_file_, "bearer token for --post (default: $SEMTA_POST_TOKEN)");
   run->callback([this] {
-    selected_ = [this] { return run_run(scene_, out_dir_, device_, fft_, post_url_, seed_); };
+    selected_ = [this] {
+      const auto seed = seed_option_->count() ? std::optional<std::string>(seed_) : std::nullopt;
+      return run_run(scene_, out_dir_, device_, fft_, post_url_, token_file_, seed);
+    };
   });
+
+  auto* tune = app.add_subcommand(
+      "tune", "measure the FFT backends for a scene's FFT shapes on a device and cache the fastest for later runs");
+  add_scene_options(tune, scene_);
+  tune->add_option("--device", device_, "OpenCL device: an index from `semta devices`, cpu or gpu");
+  tune->callback([this] { selected_ = [this] { return run_tune(scene_, device_); }; });
+
+  auto* serve = app.add_subcommand("serve", "post-processing server and dashboard for units' results");
+  serve->add_option("--listen", listen_, "ADDR:PORT to listen on (default 127.0.0.1:8470)");
+  serve->add_option("--data", data_dir_, "directory of the database and stored files (default semta-data)");
+  serve->add_option("--token-file", token_file_, "file whose first line is the bearer token uploads need");
+  serve->add_option("--max-body-mb", max_body_mb_, "largest request body in MiB (default 64)")
+      ->check(CLI::Range(0.001, 4096.0));
+  serve->callback([this] {
+    selected_ = [this] { return run_serve(listen_, data_dir_, token_file_, max_body_mb_); };
+  });
+
+  auto* post = app.add_subcommand("post", "send what a run left in its spool to a post-processing server");
+  post->add_option("run_dir", post_run_dir_, "run directory")->required();
+  post->add_option("url", post_url_, "server URL, e.g. http://127.0.0.1:8470")->required();
+  post->add_option("--token-file", token_file_, "bearer token (default: $SEMTA_POST_TOKEN)");
+  post->callback([this] { selected_ = [this] { return run_post(post_run_dir_, post_url_, token_file_); }; });
 
   auto* plot = app.add_subcommand("plot", "make the figures of a run directory (scripts/plot.py)");
   plot->add_option("run_dir", plot_run_dir_, "run directory")->required();
   plot->add_option("--only", plot_only_, "figure names (viewRDCube, viewTrackingSingle, ...)");
   plot->add_option("--format", plot_formats_, "png, svg or pdf (default: the run's save_format)");
   plot->callback([this] { selected_ = [this] { return run_plot(plot_run_dir_, plot_only_, plot_formats_); }; });
+
+  auto* campaign = app.add_subcommand("campaign", "Monte Carlo trials over sweep x fidelity points (campaign directory)");
+  campaign->add_option("campaign", campaign_.campaign_file, "campaign file (TOML; scenarios/campaigns/README.md)");
+  campaign->add_option("--out", campaign_.out, "campaign directory (default: results/<campaign name>)");
+  campaign->add_option("--jobs", campaign_.jobs, "trials at once, each worker its own device session")
+      ->capture_default_str();
+  campaign->add_option("--pocl-threads", campaign_.pocl_threads,
+                       "POCL_MAX_PTHREAD_COUNT of each worker (0: PoCL's own choice)");
+  campaign->add_option("--shard", campaign_.shard, "run the K-th of N deterministic slices: K/N");
+  campaign->add_option("--resume", campaign_.resume, "continue the campaign in DIR: run only the missing trials");
+  campaign->callback([this, campaign] {
+    if (campaign->got_subcommand("merge")) return;
+    selected_ = [this] { return run_campaign(campaign_); };
+  });
+  auto* merge = campaign->add_subcommand("merge", "join shard directories into one campaign directory");
+  merge->add_option("out", merge_out_, "the merged campaign directory (new)")->required();
+  merge->add_option("dirs", merge_dirs_, "shard directories")->required();
+  merge->callback([this] { selected_ = [this] { return run_campaign_merge(merge_out_, merge_dirs_); }; });
 }
 
 }  // namespace semta::cli

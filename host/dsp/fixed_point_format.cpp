@@ -11,9 +11,9 @@ FixedPointConfig fixed_point_config(const scenario::FixedPointSetup& s) {
   c.twiddle = {s.fft_twiddle_word, s.fft_twiddle_fraction};
   c.power = {s.power_word, s.power_fraction};
   c.cfar_sum = {s.cfar_sum_word, s.cfar_sum_fraction};
-  c.rounding = s.rounding == "truncate" ? FxpRounding::truncate : FxpRounding::nearest;
-  c.overflow = s.overflow == "wrap" ? FxpOverflow::wrap : FxpOverflow::saturate;
-  c.scaling = s.fft_scaling == "per_stage" ? FftScaling::per_stage : FftScaling::block_floating_point;
+  c.rounding = s.rounding == scenario::FxpRoundingChoice::truncate ? FxpRounding::truncate : FxpRounding::nearest;
+  c.overflow = s.overflow == scenario::FxpOverflowChoice::wrap ? FxpOverflow::wrap : FxpOverflow::saturate;
+  c.scaling = s.fft_scaling == scenario::FxpScalingChoice::per_stage ? FftScaling::per_stage : FftScaling::block_floating_point;
   return c;
 }
 

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "core/constants.hpp"
-#include "dsp/buffer_names.hpp"
-#include "dsp/echo_synthesizer.hpp"
+#include "core/errors.hpp"
+#include "dsp/device_chain.hpp"
 #include "sim/frame_clock.hpp"
 #include "sim/geometry.hpp"
 #include "sim/radar_equation.hpp"
@@ -23,7 +23,11 @@ std::string fmt(double v, int precision = 3) {
   return os.str();
 }
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+std::string quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
+template <scenario::SceneChoice E>
+std::string quoted(E e) {
+  return quoted(scenario::to_string(e));
+}
 
 // Phase error across the array of the factorised path: the outermost
 // scatterer, (dim/2)/R off the target centre, seen by the outermost element,
@@ -57,6 +61,23 @@ bool Plan::includes(const std::string& name) const {
   return s && s->included;
 }
 
+dsp::ChainConfig chain_config(const Plan& p, const sim::RadarParameters& radar, const scenario::Scene& scene) {
+  dsp::ChainConfig c;
+  c.radar = radar;
+  c.setup = scene.radar;
+  c.tables = p.per_element_synthesis ? radar.n_ant : 1;
+  c.scatterers = p.scatterers;
+  c.per_element = p.per_element_synthesis;
+  c.element_cube = p.element_cube;
+  c.cfar = p.cfar;
+  c.binary = p.binary_integration;
+  c.incoherent = p.incoherent_integration;
+  c.precision = p.precision;
+  if (scene.simulation.fixed_point)
+    c.fixed_point = dsp::make_fixed_point_tables(dsp::fixed_point_config(scene.fixed_point), radar, scene.radar);
+  return c;
+}
+
 Plan make_plan(const scenario::Scene& scene) {
   const auto radar = sim::derive_radar(scene);
   const auto& r = scene.radar;
@@ -69,28 +90,41 @@ Plan make_plan(const scenario::Scene& scene) {
 
   const sim::Trajectory trajectory(scene.trajectory);
   const auto units = sim::make_units(scene.multi);
-  const PhiloxKey key{static_cast<std::uint32_t>(sim_setup.seed), 0};
+  const PhiloxKey key = philox_key(sim_setup);
   const sim::FrameClock clock(radar, scene.multi.simulation_time, scene.multi.timing_jitter, key);
   p.frames = clock.frames();
 
   // Closest approach over every unit and frame, and the frames below min_SNR.
-  double min_range = std::numeric_limits<double>::infinity();
+  double min_range = std::numeric_limits<double>::infinity(), closest_time_s = 0;
+  int closest_unit = 0;
   const double ave_rcs = db_to_power(rcs.ave_rcs_dbsm);
   int below_min_snr = 0;
   for (const auto& u : units)
     for (int f = 0; f < p.frames; ++f) {
       const double t = clock.measurement_time(u.index, f, false);
       const auto los = sim::line_of_sight(u, trajectory.at(t).position);
-      min_range = std::min(min_range, los.range_m);
+      if (los.range_m < min_range) min_range = los.range_m, closest_unit = u.index, closest_time_s = t;
       if (power_to_db(sim::radar_equation_snr(radar, ave_rcs, los.range_m)) < r.min_SNR_db) ++below_min_snr;
     }
+  // The point-target radar equation (1/R^4) and the scatterer geometry mean
+  // nothing closer than one range bin or inside the target itself; at R = 0
+  // the echo is NaN. Found here, before the first frame.
+  {
+    const double closest_allowed_m =
+        std::max(kSpeedOfLight / (2 * r.f_s), rcs.rcs_model == scenario::RcsModelType::model ? 0.5 * rcs.dim : 0.0);
+    if (!(min_range >= closest_allowed_m))
+      throw ConfigError("[target.trajectory] / [multi]: the target comes within " + fmt(min_range) + " m of unit " +
+                        std::to_string(closest_unit) + " at t = " + fmt(closest_time_s) +
+                        " s; expected a closest approach of at least " + fmt(closest_allowed_m) +
+                        " m (one range bin c/(2 f_s), and dim/2 of the scatterer ensemble)");
+  }
 
   stage("trajectory", true,
         "model = " + quoted(scene.trajectory.model) + ", " + std::to_string(p.frames) + " frames of " +
             fmt(radar.frame_s * 1e3) + " ms per unit");
 
   // Target reflectivity.
-  p.rcs_ensemble = rcs.rcs_model == "model";
+  p.rcs_ensemble = rcs.rcs_model == scenario::RcsModelType::model;
   p.specular = p.rcs_ensemble && rcs.specular_on;
   if (p.rcs_ensemble)
     stage("rcs ensemble", true, "rcs_model = \"model\": " + std::to_string(rcs.n_sc) + " point scatterers over dim = " +
@@ -108,16 +142,19 @@ Plan make_plan(const scenario::Scene& scene) {
                                      ? 0.5 * rcs.dim / min_range
                                      : 0.0;
   const double phase_error = kTwoPi * 0.5 * (radar.n_ant - 1) * radar.element_spacing * half_extent_rad / radar.lambda;
-  p.per_element_synthesis = radar.n_ant > 1 && phase_error > kFactorisedPhaseErrorLimitRad;
+  const bool forced_per_element = sim_setup.synthesis == scenario::Synthesis::per_element;
+  p.per_element_synthesis = radar.n_ant > 1 && (forced_per_element || phase_error > kFactorisedPhaseErrorLimitRad);
   {
     std::string why = "target half-extent " + fmt(rad_to_deg(half_extent_rad)) + " deg at the closest range " +
                       fmt(min_range / 1e3) + " km gives " + fmt(phase_error) + " rad phase error across n_ant = " +
                       std::to_string(radar.n_ant) + " elements";
     if (radar.n_ant == 1) why = "n_ant = 1: a single element";
+    else if (forced_per_element) why = "synthesis = \"per_element\" (" + why + ")";
     if (p.per_element_synthesis)
       stage("echo synthesis", true,
-            "per element: " + why + " (> " + fmt(kFactorisedPhaseErrorLimitRad) + " rad), beamwidth " +
-                fmt(r.beamwidth_deg) + " deg");
+            "per element: " + why +
+                (forced_per_element ? std::string() : " (> " + fmt(kFactorisedPhaseErrorLimitRad) + " rad)") +
+                ", beamwidth " + fmt(r.beamwidth_deg) + " deg");
     else
       stage("echo synthesis", true,
             "factorised (one synthesis per pulse x steering vector): " + why + " (<= " +
@@ -136,10 +173,11 @@ Plan make_plan(const scenario::Scene& scene) {
   p.monopulse = radar.n_ant >= 2;
   stage("monopulse", p.monopulse,
         p.monopulse ? "n_ant = " + std::to_string(radar.n_ant) + ": difference channel, mono_coeff = " + fmt(r.mono_coeff)
-                    : "n_ant = 1: no difference channel; angle = beam angle");
+                    : "n_ant = 1: no difference channel, so no measured angle (detections.csv angle_deg = nan; the "
+                      "tracker takes the beam angle with a beamwidth-wide variance)");
 
   // Detection.
-  p.cfar = r.detect_type == "CFAR";
+  p.cfar = r.detect_type == scenario::Detector::cfar;
   stage("cfar", p.cfar,
         p.cfar ? "detect_type = \"CFAR\", Pfa = " + fmt(r.Pfa) + ", guard [" + std::to_string(r.num_guard[0]) + ", " +
                      std::to_string(r.num_guard[1]) + "], train [" + std::to_string(r.num_train[0]) + ", " +
@@ -151,14 +189,15 @@ Plan make_plan(const scenario::Scene& scene) {
 
   // Integration: search frames are binary, track frames incoherent; which
   // frames exist depends on int_type and the beam control.
-  const bool tracker_steers = sim_setup.steering == "tracker";
-  if (r.int_type == "binary") {
-    p.binary_integration = true;
-  } else if (r.int_type == "incoherent") {
-    p.incoherent_integration = true;
-  } else {  // auto: the tracker's mode picks per frame; without tracker steering the mode still follows the tracker
-    p.binary_integration = true;
-    p.incoherent_integration = true;
+  const bool tracker_steers = sim_setup.steering == scenario::Steering::tracker;
+  switch (r.int_type) {
+    case scenario::IntegrationType::binary: p.binary_integration = true; break;
+    case scenario::IntegrationType::incoherent: p.incoherent_integration = true; break;
+    case scenario::IntegrationType::automatic:
+      // The tracker's mode picks per frame; without tracker steering the mode still follows the tracker.
+      p.binary_integration = true;
+      p.incoherent_integration = true;
+      break;
   }
   stage("binary m-of-n integration", p.binary_integration,
         p.binary_integration ? "int_type = " + quoted(r.int_type) + ": " + std::to_string(r.det_m) + " of " +
@@ -176,14 +215,20 @@ Plan make_plan(const scenario::Scene& scene) {
   p.steering_feedback = tracker_steers;
   stage("beam steering feedback", tracker_steers,
         "steering = " + quoted(sim_setup.steering) +
-            (sim_setup.steering == "fixed" ? " at " + fmt(sim_setup.steer_angle_deg) + " deg" : std::string()));
+            (sim_setup.steering == scenario::Steering::fixed ? " at " + fmt(sim_setup.steer_angle_deg) + " deg" : std::string()));
   p.bidirectional_single = r.bi_single;
   stage("bidirectional pass", r.bi_single, "bi_single = " + std::string(r.bi_single ? "true" : "false"));
-  stage("multistatic fusion", false,
-        scene.multi.num_receivers > 1
-            ? "num_receivers = " + std::to_string(scene.multi.num_receivers) +
-                  " would use it; multistatic fusion is not in this build (units are processed independently)"
-            : "num_receivers = 1");
+  p.multistatic = scene.multi.num_receivers > 1;
+  stage("multistatic fusion", p.multistatic,
+        p.multistatic ? "num_receivers = " + std::to_string(scene.multi.num_receivers) + ": fusion = " +
+                            quoted(scene.multi.fusion) + " of each unit's primary confirmed track, brought to a "
+                            "common time (timing_jitter = " + fmt(scene.multi.timing_jitter) + " s), then the "
+                            "multistatic tracker (sigma_v = " + fmt(r.sigma_v) + ", coasting miss_max = " +
+                            std::to_string(r.miss_max) + " frames)"
+                      : "num_receivers = 1: nothing to fuse");
+  p.bidirectional_multi = p.multistatic && r.bi_multi;
+  stage("multistatic bidirectional pass", p.bidirectional_multi,
+        !p.multistatic ? "num_receivers = 1" : "bi_multi = " + std::string(r.bi_multi ? "true" : "false"));
   stage("error estimation", true, "truth of the simulated trajectory");
   p.fast_simulation = sim_setup.fast_simulation;
   p.skipped_frames = p.fast_simulation ? below_min_snr : 0;
@@ -209,70 +254,16 @@ Plan make_plan(const scenario::Scene& scene) {
         !p.write_h5 ? "save_mat = false" : (p.h5_cubes ? "reduce_mat = false" : "reduce_mat = true"));
   stage("figures", p.figures, "save_figs = " + std::string(p.figures ? "true" : "false"));
   stage("tracks.csv", p.tracks_csv, "save_track_single = " + std::string(p.tracks_csv ? "true" : "false"));
-  stage("tracks_multi.csv", false,
-        "needs multistatic fusion, not in this build (save_track = " +
-            std::string(sim_setup.save_track ? "true" : "false") + ")");
+  p.tracks_multi_csv = p.multistatic && sim_setup.save_track;
+  stage("tracks_multi.csv", p.tracks_multi_csv,
+        !p.multistatic ? "num_receivers = 1: no multistatic track"
+                       : "save_track = " + std::string(sim_setup.save_track ? "true" : "false"));
 
-  // Device buffers of the stages that run (dsp/buffer_names.hpp names them).
-  p.sample_is_double = sim_setup.precision == "double";
-  const std::size_t real_bytes = p.sample_is_double ? 8 : 4;
-  const std::size_t complex_bytes = 2 * real_bytes;
-  const std::size_t n_p = static_cast<std::size_t>(radar.n_p);
-  const std::size_t n_s = static_cast<std::size_t>(radar.samples_per_pri);
-  const std::size_t n_ant = static_cast<std::size_t>(radar.n_ant);
-  const std::size_t channels = static_cast<std::size_t>(radar.channels);
-  const std::size_t cells = n_p * n_s;
-  const std::size_t tables = p.per_element_synthesis ? n_ant : 1;
-  auto buf = [&](const char* name, const char* stage_name, std::string shape, std::size_t bytes) {
-    p.buffers.push_back({name, stage_name, std::move(shape), bytes});
-  };
-  auto x = [](std::initializer_list<std::size_t> dims, const char* what) {
-    std::string s;
-    for (auto d : dims) s += (s.empty() ? "" : " x ") + std::to_string(d);
-    return s + " " + what;
-  };
-  using namespace dsp::buffer_names;
-  buf(kScattererTable, "echo synthesis",
-      x({2, tables, n_p, static_cast<std::size_t>(p.scatterers)}, "entries (two upload slots)"),
-      2 * dsp::EchoSynthesizer::table_bytes(static_cast<int>(tables), radar.n_p, p.scatterers,
-                                            p.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single));
-  const std::size_t n_s_pad = static_cast<std::size_t>(radar.samples_padded);
-  buf(kChirpTable, "echo synthesis", x({n_s_pad}, "complex"), n_s_pad * complex_bytes);
-  buf(kSignal, "echo synthesis", x({tables, n_p, n_s_pad}, "complex"), tables * n_p * n_s_pad * complex_bytes);
-  if (p.per_element_synthesis)
-    buf(kBeamWeights, "beamforming", x({channels, n_ant}, "complex"), channels * n_ant * complex_bytes);
-  else
-    buf(kBeamWeights, "beamforming", x({n_p, channels}, "complex gains"), n_p * channels * complex_bytes);
-  if (p.element_cube) {
-    buf(kElementCube, "run.h5 cubes", x({n_ant, n_p, n_s}, "complex"), n_ant * n_p * n_s * complex_bytes);
-    const std::size_t gains = p.per_element_synthesis ? 0 : n_p * n_ant;
-    buf(kNoiseBasis, "run.h5 cubes", x({n_ant * n_ant + gains}, "complex"), (n_ant * n_ant + gains) * complex_bytes);
-  }
-  const std::size_t n_fft = static_cast<std::size_t>(radar.n_fft);
-  buf(kChannelCube, "range processing", x({channels, n_p, n_fft}, "complex"), channels * n_p * n_fft * complex_bytes);
-  buf(kReferenceSpectrum, "range processing", x({n_fft}, "complex"), n_fft * complex_bytes);
-  buf(kDopplerWindow, "doppler processing", x({n_p}, "real"), n_p * real_bytes);
-  if (p.binary_integration) {  // incoherent frames write straight into the incoherent sums
-    buf(kPowerCube, "doppler processing", x({n_p, n_s}, "real"), cells * real_bytes);
-    if (p.monopulse) buf(kCrossCube, "monopulse", x({n_p, n_s}, "real"), cells * real_bytes);
-  }
-  if (p.cfar) {
-    buf(kCfarRowSums, "cfar", x({n_p, n_s + 1}, "double"), n_p * (n_s + 1) * sizeof(double));
-    buf(kCfarAlpha, "cfar", x({2, n_s}, "double"), 2 * n_s * sizeof(double));
-    buf(kNoiseEstimate, "cfar", x({n_p, n_s}, "real"), cells * real_bytes);
-  } else {
-    buf(kNoiseHistogram, "threshold detector", x({dsp::kNoiseHistogramBins + 2}, "uint"),
-        (dsp::kNoiseHistogramBins + 2) * sizeof(std::uint32_t));
-  }
-  buf(kHitMask, "detection", x({n_p, n_s}, "uint"), cells * sizeof(std::uint32_t));
-  buf(kChainStatus, "detection", "1 uint", sizeof(std::uint32_t));
-  if (p.incoherent_integration) {
-    buf(kIncoherentPower, "incoherent integration", x({n_p, n_s}, "real"), cells * real_bytes);
-    if (p.monopulse) buf(kIncoherentCross, "incoherent integration", x({n_p, n_s}, "real"), cells * real_bytes);
-  }
-  const std::size_t groups = dsp::compaction_groups(cells);
-  buf(kCompactionCounts, "detection", x({groups + 1}, "uint"), (groups + 1) * sizeof(std::uint32_t));
-  buf(kDetectionList, "detection", x({cells}, "records"), cells * 4 * real_bytes);
+  // Device buffers of the stages that run: the chain's classes report what
+  // they will allocate for this configuration, and allocate exactly that.
+  p.precision = sim_setup.precision;
+  for (auto& b : dsp::DeviceChain::buffers(chain_config(p, radar, scene)))
+    p.buffers.push_back({std::move(b.name), std::move(b.stage), std::move(b.shape), b.bytes});
   add_fixed_point_stages(p, scene, radar);
   return p;
 }
@@ -287,7 +278,7 @@ std::string describe_plan(const Plan& p, const scenario::Scene& scene) {
     os << "  " << s.name << std::string(width + 2 - s.name.size(), ' ') << (s.included ? "run       " : "left out  ")
        << s.reason << "\n";
   }
-  os << "\ndevice buffers (" << (p.sample_is_double ? "double" : "single") << " precision)\n";
+  os << "\ndevice buffers (" << scenario::to_string(p.precision) << " precision)\n";
   std::size_t bw = 0, sw = 0;
   for (const auto& b : p.buffers) {
     bw = std::max(bw, b.name.size());

@@ -4,12 +4,17 @@
 // that run need. It is the single place that decides what runs and what is
 // allocated: the device chain allocates exactly plan.buffers, and stages the
 // plan leaves out are never called.
+#include "core/philox.hpp"
 #include <cstddef>
 #include <string>
 #include <vector>
 
 #include "scenario/scene.hpp"
 #include "sim/radar_parameters.hpp"
+
+namespace semta::dsp {
+struct ChainConfig;
+}
 
 namespace semta::engine {
 
@@ -48,7 +53,10 @@ struct Plan {
   bool element_cube = false;           // materialise the per-element receive cube (run.h5 only)
   bool figures = false;                // save_figs
   bool tracks_csv = false;             // save_track_single
-  bool sample_is_double = false;       // precision = double
+  scenario::Precision precision = scenario::Precision::single;  // [simulation] precision of the kernels
+  bool multistatic = false;            // num_receivers > 1: fusion and the multistatic tracker
+  bool bidirectional_multi = false;    // ... and bi_multi
+  bool tracks_multi_csv = false;       // ... and save_track
 
   std::vector<PlanStage> stages;
   std::vector<PlanBuffer> buffers;
@@ -60,6 +68,18 @@ struct Plan {
 };
 
 Plan make_plan(const scenario::Scene& scene);
+
+// The device chain's configuration for the plan's decisions (the FFT
+// backend left at its default; the run sets it). make_plan lists the
+// buffers of this configuration, the run builds its chain from it.
+dsp::ChainConfig chain_config(const Plan& plan, const sim::RadarParameters& radar, const scenario::Scene& scene);
+
+// The Philox key of a run: (seed, trial). Trial t of a campaign draws the same
+// target and noise at every point (common random numbers), and trial 0 is a
+// plain run.
+inline PhiloxKey philox_key(const scenario::SimulationSetup& s) {
+  return {static_cast<std::uint32_t>(s.seed), static_cast<std::uint32_t>(s.trial)};
+}
 
 // The text `semta plan` prints.
 std::string describe_plan(const Plan& plan, const scenario::Scene& scene);

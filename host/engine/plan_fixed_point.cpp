@@ -26,7 +26,7 @@ void add_fixed_point_stages(Plan& p, const scenario::Scene& scene, const sim::Ra
   if (!scene.simulation.fixed_point) return;
   const auto& f = scene.fixed_point;
   const auto tables = dsp::make_fixed_point_tables(dsp::fixed_point_config(f), radar, scene.radar);
-  const std::string options = "rounding = \"" + f.rounding + "\", overflow = \"" + f.overflow + "\"";
+  const std::string options = "rounding = \"" + std::string(scenario::to_string(f.rounding)) + "\", overflow = \"" + std::string(scenario::to_string(f.overflow)) + "\"";
   std::vector<PlanStage> stages = {
       {"fixed-point adc", true,
        std::to_string(f.adc_bits) + " bits per I/Q, noise at " + std::to_string(static_cast<int>(f.adc_noise_dbfs)) +
@@ -34,7 +34,7 @@ void add_fixed_point_stages(Plan& p, const scenario::Scene& scene, const sim::Ra
       {"fixed-point range compression", true,
        "radix-2 FFT " + std::to_string(tables.n_range) + ", " + format("filter", f.range_filter_word, f.range_filter_fraction) +
            ", " + format("twiddles", f.fft_twiddle_word, f.fft_twiddle_fraction) + ", fft_scaling = \"" +
-           f.fft_scaling + "\", " + options},
+           std::string(scenario::to_string(f.fft_scaling)) + "\", " + options},
       {"fixed-point doppler fft", true, "radix-2 FFT " + std::to_string(radar.n_p) + ", d_win in the twiddle format"},
       {"fixed-point power", true, format("power", f.power_word, f.power_fraction) + " (unsigned; cross term signed)"},
   };
@@ -49,15 +49,6 @@ void add_fixed_point_stages(Plan& p, const scenario::Scene& scene, const sim::Ra
   replace(p, "cfar", "fixed-point cfar");
   auto at = std::find_if(p.stages.begin(), p.stages.end(), [](const PlanStage& s) { return s.name == "monopulse"; });
   p.stages.insert(at, stages.begin(), stages.end());
-
-  // The float CFAR is not built; FixedPointProcessor's buffers are.
-  using namespace dsp::buffer_names;
-  std::erase_if(p.buffers, [&](const PlanBuffer& b) {
-    return p.cfar && (b.name == kCfarRowSums || b.name == kCfarAlpha || b.name == kNoiseEstimate);
-  });
-  const auto precision = p.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single;
-  for (const auto& b : dsp::FixedPointProcessor::buffers(tables, precision, p.cfar))
-    p.buffers.push_back({b.name, b.stage, b.shape, b.bytes});
 }
 
 }  // namespace semta::engine

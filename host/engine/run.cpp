@@ -1,11 +1,13 @@
 #include "engine/run.hpp"
 
-#include "cl/context.hpp"
-#include "cl/fft/fastest_backend.hpp"
+#include <utility>
+
+#include "cl/fft/backend_choice.hpp"
 #include "core/constants.hpp"
-#include "dsp/range_doppler_processor.hpp"
 #include "engine/run_setup.hpp"
+#include "engine/session.hpp"
 #include "engine/unit_runner.hpp"
+#include "multi/multistatic_setup.hpp"
 
 namespace semta::engine {
 namespace {
@@ -22,25 +24,31 @@ std::map<std::string, double> difference(const std::map<std::string, double>& af
 
 }  // namespace
 
+void add_multistatic(RunReport& report) {
+  const auto& r = report.result;
+  std::vector<std::vector<double>> times(r.units.size());
+  std::vector<multi::UnitTracks> units;
+  for (std::size_t i = 0; i < r.units.size(); ++i) {
+    for (const auto& f : r.units[i].frames) times[i].push_back(f.time_s);
+    units.push_back({r.units[i].unit.index, r.units[i].tracks, times[i]});
+  }
+  const auto tracker = multi::multistatic_tracker(r.scene, r.radar);
+  report.multistatic = tracker.run(units, r.plan.frames);
+  report.multistatic_errors = metrics::multistatic_errors(*report.multistatic, units, r.scene);
+}
+
 dsp::ChainConfig chain_config(const RunSetup& s, cl::fft::FftBackend fft) {
-  dsp::ChainConfig c;
-  c.radar = s.radar;
-  c.setup = s.scene.radar;
-  c.tables = s.plan.per_element_synthesis ? s.radar.n_ant : 1;
-  c.scatterers = s.plan.scatterers;
-  c.per_element = s.plan.per_element_synthesis;
-  c.element_cube = s.plan.element_cube;
-  c.cfar = s.plan.cfar;
-  c.binary = s.plan.binary_integration;
-  c.incoherent = s.plan.incoherent_integration;
-  c.precision = s.plan.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single;
+  auto c = chain_config(s.plan, s.radar, s.scene);
   c.fft = fft;
-  if (s.scene.simulation.fixed_point)
-    c.fixed_point = dsp::make_fixed_point_tables(dsp::fixed_point_config(s.scene.fixed_point), s.radar, s.scene.radar);
   return c;
 }
 
 RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
+  Session session(options.device, options.fft);
+  return session.run(scene, options);
+}
+
+RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) {
   Stopwatch wall;
   const RunSetup setup(scene);
   RunReport report;
@@ -48,23 +56,22 @@ RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
   result.scene = scene;
   result.plan = setup.plan;
   result.radar = setup.radar;
+  result.device = ctx_.device().name + " (" + ctx_.device().platform_name + ")";
+  result.target_altitude_m = setup.tracker.target_altitude_m;
 
-  cl::ClContext ctx(cl::select_device(options.device));
-  result.device = ctx.device().name + " (" + ctx.device().platform_name + ")";
-  const auto precision = setup.plan.sample_is_double ? dsp::Precision::fp64 : dsp::Precision::single;
-  dsp::require_precision(precision, ctx.device());
-  cl::fft::FftBackend backend;
-  if (options.fft) {
-    backend = cl::fft::parse_backend(*options.fft);
-  } else {
-    const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(setup.radar, precision);
-    const auto choice = cl::fft::select_fastest_backend(ctx, layouts);
-    backend = choice.backend;
-    result.fft_measured = choice.measured;
-  }
-  result.fft_backend = std::string(cl::fft::backend_name(backend));
-
-  dsp::DeviceChain chain(ctx, chain_config(setup, backend));
+  Stopwatch setup_watch;
+  auto& shape = chain_for(setup, options);
+  const double context_s = std::exchange(pending_setup_s_, 0.0);  // the session's own start, charged once
+  result.setup_s = setup_watch.seconds() + context_s;
+  result.fft_backend = std::string(cl::fft::backend_name(shape.backend));
+  result.fft_measured = std::exchange(shape.fft_measured, false);
+  result.fft_choice = shape.fft_choice;
+  result.setup_fft_choice_s = std::exchange(shape.fft_choice_s, 0.0);
+  result.programs_built = static_cast<int>(ctx_.programs().stats().builds - programs_built_reported_);
+  result.programs_from_disk = static_cast<int>(ctx_.programs().stats().disk_hits - programs_from_disk_reported_);
+  programs_built_reported_ = ctx_.programs().stats().builds;
+  programs_from_disk_reported_ = ctx_.programs().stats().disk_hits;
+  dsp::DeviceChain& chain = *shape.chain;
   for (const auto& unit : setup.units) {
     const auto before = chain.timer().seconds();
     const auto saturated_before = chain.saturations();
@@ -74,6 +81,7 @@ RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
     u.device_seconds = difference(chain.timer().seconds(), before);
     for (int i = 0; i < dsp::kFxpStages; ++i) u.saturations[i] = chain.saturations()[i] - saturated_before[i];
     result.units.push_back(std::move(u));
+    if (options.unit_finished) options.unit_finished(result.units.back());
   }
 
   if (setup.plan.write_h5 || setup.plan.figures) {
@@ -88,11 +96,12 @@ RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
   }
   for (const auto& u : result.units) {
     std::vector<char> simulated;
-    for (const auto& f : u.frames) simulated.push_back(f.integration != "skipped");
+    for (const auto& f : u.frames) simulated.push_back(f.integration != FrameIntegration::skipped);
     report.errors.push_back(metrics::unit_errors({u.unit, u.truth, u.measurements, u.tracks, u.smoothed, simulated},
-                                                 scene, setup.radar));
+                                                 setup.radar, setup.tracker.target_altitude_m));
   }
-  result.wall_s = wall.seconds();
+  if (setup.plan.multistatic) add_multistatic(report);
+  result.wall_s = wall.seconds() + context_s;
   return report;
 }
 

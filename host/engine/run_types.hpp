@@ -3,9 +3,11 @@
 // measurements, tracks, per-frame records, timings and the saved frame.
 #include <atomic>
 #include <complex>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/timing.hpp"
@@ -17,15 +19,33 @@
 #include "sim/radar_parameters.hpp"
 #include "sim/rcs_model.hpp"
 #include "sim/truth.hpp"
+#include "track/mode_control.hpp"
 #include "track/track.hpp"
 
 namespace semta::engine {
 
+// How a frame was integrated, or that fast_simulation skipped its signal
+// level (run.h5 /frames/integration writes these words).
+enum class FrameIntegration { binary, incoherent, skipped };
+
+inline std::string_view to_string(FrameIntegration i) {
+  switch (i) {
+    case FrameIntegration::binary: return "binary";
+    case FrameIntegration::incoherent: return "incoherent";
+    case FrameIntegration::skipped: return "skipped";
+  }
+  return "?";
+}
+
+inline FrameIntegration recorded(dsp::FrameIntegration i) {
+  return i == dsp::FrameIntegration::incoherent ? FrameIntegration::incoherent : FrameIntegration::binary;
+}
+
 struct FrameRecord {
   int frame = 0;
   double time_s = 0;
-  std::string mode;         // "search" or "track"
-  std::string integration;  // "binary", "incoherent", or "skipped" (fast_simulation)
+  track::RadarMode mode = track::RadarMode::search;
+  FrameIntegration integration = FrameIntegration::binary;
   double steer_angle_rad = 0;
   int detected_cells = 0;
   int measurements = 0;
@@ -35,7 +55,7 @@ struct FrameRecord {
 struct SavedFrame {
   int unit = 0, frame = 0;
   double steer_angle_rad = 0;
-  std::string integration;
+  dsp::FrameIntegration integration = dsp::FrameIntegration::binary;
   dsp::FrameTap tap;
 };
 
@@ -58,6 +78,7 @@ struct RunResult {
   scenario::Scene scene;
   Plan plan;
   sim::RadarParameters radar;
+  double target_altitude_m = 0;  // the tracker's known target altitude (track::TrackerConfig)
   std::vector<UnitResult> units;
   sim::RcsTables rcs_tables;
   std::vector<double> trajectory_time_s;
@@ -66,7 +87,13 @@ struct RunResult {
   std::string device;
   std::string fft_backend;
   bool fft_measured = false;  // the backend choice was measured this run (not read from the cache)
+  std::string fft_choice;     // how it was chosen (cl/fft/backend_choice.hpp: describe)
   double wall_s = 0;
+  // Before the first frame: device context, program builds or cache loads,
+  // the FFT backend choice (any measurement) and FFT plans, buffers.
+  double setup_s = 0;  // 0 when a session (campaign) reused them
+  double setup_fft_choice_s = 0;  // of which the backend choice
+  int programs_built = 0, programs_from_disk = 0;
 };
 
 // Per frame, for readout lines and the progress bar.
@@ -83,13 +110,18 @@ class ProgressSink {
  public:
   virtual ~ProgressSink() = default;
   virtual void frame_done(const FrameProgress& progress) = 0;
+  // What the run is doing before its first frame (compiling kernels,
+  // measuring FFT backends), said once per kind of wait.
+  virtual void setup_step(const std::string& /*what*/) {}
 };
 
 struct RunOptions {
   std::string device;                 // --device
-  std::optional<std::string> fft;     // --fft
+  std::optional<std::string> fft;     // --fft: a backend name or "auto" (cl/fft/backend_choice.hpp)
   const std::atomic<bool>* interrupted = nullptr;  // set by SIGINT/SIGTERM
   ProgressSink* progress = nullptr;
+  // Called with each unit's result as soon as the unit has finished (semta run --post sends it).
+  std::function<void(const UnitResult&)> unit_finished;
 };
 
 }  // namespace semta::engine

@@ -21,7 +21,7 @@ std::optional<std::string> fixed_point_summary(const engine::RunResult& r) {
   if (!r.scene.simulation.fixed_point) return std::nullopt;
   const auto total = totals(r);
   std::string s = "fixed point (" + std::to_string(r.scene.fixed_point.adc_bits) + "-bit ADC, " +
-                  std::to_string(r.scene.fixed_point.fft_data_word) + "-bit data, " + r.scene.fixed_point.fft_scaling +
+                  std::to_string(r.scene.fixed_point.fft_data_word) + "-bit data, " + std::string(scenario::to_string(r.scene.fixed_point.fft_scaling)) +
                   "): overflows";
   for (int i = 0; i < dsp::kFxpStages; ++i)
     s += (i ? ", " : " ") + std::string(dsp::kFxpStageNames[i]) + " " + std::to_string(total[i]);
@@ -35,7 +35,7 @@ std::optional<std::string> fixed_point_warning(const engine::RunResult& r) {
   for (int i = 0; i < dsp::kFxpStages; ++i)
     if (total[i] > 0) list += (list.empty() ? "" : ", ") + std::string(dsp::kFxpStageNames[i]) + " " + std::to_string(total[i]);
   if (list.empty()) return std::nullopt;
-  return "semta: warning: fixed-point overflow (" + r.scene.fixed_point.overflow + "d) in " + list +
+  return "semta: warning: fixed-point overflow (" + std::string(scenario::to_string(r.scene.fixed_point.overflow)) + "d) in " + list +
          " samples; see fixed_point_overflows in metrics.json";
 }
 

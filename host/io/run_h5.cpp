@@ -1,6 +1,7 @@
 #include "io/run_h5.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "core/constants.hpp"
 #include "io/atomic_file.hpp"
@@ -62,6 +63,7 @@ void write_truth(H5Writer& h5, const engine::RunResult& r) {
   h5.doubles("/truth/radial_velocity_mps", column(all, [](const auto& t) { return t.radial_velocity_mps; }));
   h5.doubles("/truth/angle_deg", column(all, [](const auto& t) { return rad_to_deg(t.angle_rad); }));
   h5.doubles("/truth/snr_db", column(all, [](const auto& t) { return t.snr_db; }));
+  h5.doubles("/truth/aspect_deg", column(all, [](const auto& t) { return rad_to_deg(t.aspect_rad); }));
 }
 
 void write_measurements(H5Writer& h5, const engine::RunResult& r) {
@@ -93,8 +95,8 @@ void write_frames(H5Writer& h5, const engine::RunResult& r) {
       steer.push_back(rad_to_deg(f.steer_angle_rad));
       cells.push_back(f.detected_cells);
       measurements.push_back(f.measurements);
-      mode.push_back(f.mode);
-      integration.push_back(f.integration);
+      mode.emplace_back(track::to_string(f.mode));
+      integration.emplace_back(engine::to_string(f.integration));
     }
   h5.group("/frames");
   h5.doubles("/frames/unit", unit);
@@ -138,7 +140,7 @@ void write_frame(H5Writer& h5, const engine::RunResult& r) {
   h5.attribute("/frame", "unit", static_cast<std::int64_t>(s.unit));
   h5.attribute("/frame", "frame", static_cast<std::int64_t>(s.frame));
   h5.attribute("/frame", "steer_angle_deg", rad_to_deg(s.steer_angle_rad));
-  h5.attribute("/frame", "integration", s.integration);
+  h5.attribute("/frame", "integration", std::string(engine::to_string(engine::recorded(s.integration))));
   h5.attribute("/frame", "cpi", static_cast<std::int64_t>(0));
   const auto& t = s.tap;
   if (!t.cpi_cubes) return;
@@ -153,7 +155,7 @@ void write_frame(H5Writer& h5, const engine::RunResult& r) {
   h5.doubles("/frame/rd_power", t.rd_power, {n_p, n_s});
   if (!t.incoherent_power.empty()) h5.doubles("/frame/incoherent_power", t.incoherent_power, {n_p, n_s});
   h5.uints("/frame/hit_mask", t.hit_mask, {n_p, n_s});
-  const int m = s.integration == "incoherent" ? 1 : r.scene.radar.det_m;
+  const int m = s.integration == dsp::FrameIntegration::incoherent ? 1 : r.scene.radar.det_m;
   std::vector<std::uint32_t> declared(t.hit_mask.size());
   for (std::size_t i = 0; i < declared.size(); ++i) {
     const int r_bin = static_cast<int>(i % n_s);
@@ -163,17 +165,35 @@ void write_frame(H5Writer& h5, const engine::RunResult& r) {
   h5.uints("/frame/detection_map", declared, {n_p, n_s});
 }
 
+// Per unit, the summaries as attributes of /errors/unit_<k>; the rows they
+// are taken over (errors.csv) as the datasets of /errors.
 void write_errors(H5Writer& h5, const RunReport& report) {
   h5.group("/errors");
+  std::vector<metrics::ErrorRow> rows;
+  for (const auto& e : report.errors) rows.insert(rows.end(), e.rows.begin(), e.rows.end());
+  h5.doubles("/errors/unit", column(rows, [](const auto& x) { return static_cast<double>(x.unit); }));
+  h5.doubles("/errors/frame", column(rows, [](const auto& x) { return static_cast<double>(x.frame); }));
+  h5.doubles("/errors/time_s", column(rows, [](const auto& x) { return x.time_s; }));
+  std::vector<std::string> source;
+  for (const auto& x : rows) source.emplace_back(metrics::to_string(x.source));
+  h5.strings("/errors/source", source);
+  h5.doubles("/errors/id", column(rows, [](const auto& x) { return static_cast<double>(x.id); }));
+  h5.doubles("/errors/on_target", column(rows, [](const auto& x) { return x.on_target ? 1.0 : 0.0; }));
+  h5.doubles("/errors/range_error_m", column(rows, [](const auto& x) { return x.range_m; }));
+  h5.doubles("/errors/radial_velocity_error_mps", column(rows, [](const auto& x) { return x.radial_velocity_mps; }));
+  h5.doubles("/errors/angle_error_deg", column(rows, [](const auto& x) { return rad_to_deg(x.angle_rad); }));
+  h5.doubles("/errors/position_error_m", column(rows, [](const auto& x) { return x.position_m; }));
   for (const auto& e : report.errors) {
     const std::string g = "/errors/unit_" + std::to_string(e.unit);
     h5.group(g);
     auto put = [&](const std::string& prefix, const metrics::ErrorSummary& s) {
       h5.attribute(g, prefix + "_samples", static_cast<std::int64_t>(s.samples));
-      h5.attribute(g, prefix + "_rmse_range_m", s.rmse_range_m);
-      h5.attribute(g, prefix + "_rmse_radial_velocity_mps", s.rmse_radial_velocity_mps);
-      h5.attribute(g, prefix + "_rmse_angle_deg", s.rmse_angle_deg);
-      h5.attribute(g, prefix + "_rmse_position_m", s.rmse_position_m);
+      // No sample: NaN (HDF5 has no null), not an RMSE of 0.
+      const auto rmse = [&](double v) { return s.samples > 0 ? v : std::numeric_limits<double>::quiet_NaN(); };
+      h5.attribute(g, prefix + "_rmse_range_m", rmse(s.rmse_range_m));
+      h5.attribute(g, prefix + "_rmse_radial_velocity_mps", rmse(s.rmse_radial_velocity_mps));
+      h5.attribute(g, prefix + "_rmse_angle_deg", rmse(s.rmse_angle_deg));
+      h5.attribute(g, prefix + "_rmse_position_m", rmse(s.rmse_position_m));
     };
     put("track", e.track);
     put("track_smoothed", e.track_smoothed);
@@ -181,6 +201,77 @@ void write_errors(H5Writer& h5, const RunReport& report) {
     h5.attribute(g, "continuity", e.continuity);
     h5.attribute(g, "false_per_100_frames", e.false_per_100_frames);
   }
+}
+
+// The multistatic track (/tracks_multi, the rows of tracks_multi.csv plus
+// frame and the full covariance), the fused points before the tracker
+// (/fused) and the multistatic errors (/errors/multistatic).
+void write_multistatic(H5Writer& h5, const RunReport& report) {
+  if (!report.multistatic) return;
+  const auto& m = *report.multistatic;
+  const auto& track = m.track();
+  h5.group("/tracks_multi");
+  h5.attribute("/tracks_multi", "fusion", std::string(multi::to_string(m.fusion)));
+  h5.attribute("/tracks_multi", "bidirectional", static_cast<std::int64_t>(m.bidirectional));
+  h5.doubles("/tracks_multi/frame", column(track, [](const auto& p) { return static_cast<double>(p.frame); }));
+  h5.doubles("/tracks_multi/time_s", column(track, [](const auto& p) { return p.time_s; }));
+  h5.doubles("/tracks_multi/x_m", column(track, [](const auto& p) { return p.state.mean[0]; }));
+  h5.doubles("/tracks_multi/y_m", column(track, [](const auto& p) { return p.state.mean[1]; }));
+  h5.doubles("/tracks_multi/vx_mps", column(track, [](const auto& p) { return p.state.mean[2]; }));
+  h5.doubles("/tracks_multi/vy_mps", column(track, [](const auto& p) { return p.state.mean[3]; }));
+  h5.doubles("/tracks_multi/var_x", column(track, [](const auto& p) { return p.state.covariance(0, 0); }));
+  h5.doubles("/tracks_multi/var_y", column(track, [](const auto& p) { return p.state.covariance(1, 1); }));
+  h5.doubles("/tracks_multi/cov_xy", column(track, [](const auto& p) { return p.state.covariance(0, 1); }));
+  h5.doubles("/tracks_multi/units", column(track, [](const auto& p) { return static_cast<double>(p.units); }));
+  std::vector<double> cov;
+  for (const auto& p : track)
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) cov.push_back(p.state.covariance(i, j));
+  h5.doubles("/tracks_multi/covariance", cov, {static_cast<hsize_t>(track.size()), 4, 4});
+  std::vector<std::string> status;
+  for (const auto& p : track) status.emplace_back(multi::to_string(p.status));
+  h5.strings("/tracks_multi/status", status);
+  std::vector<double> frame, time, x, y, vx, vy, var_x, var_y, cov_xy, units;
+  for (const auto& p : m.fused) {
+    if (!p.state) continue;
+    frame.push_back(p.frame);
+    time.push_back(p.time_s);
+    x.push_back(p.state->mean[0]);
+    y.push_back(p.state->mean[1]);
+    vx.push_back(p.state->mean[2]);
+    vy.push_back(p.state->mean[3]);
+    var_x.push_back(p.state->covariance(0, 0));
+    var_y.push_back(p.state->covariance(1, 1));
+    cov_xy.push_back(p.state->covariance(0, 1));
+    units.push_back(static_cast<double>(p.units.size()));
+  }
+  h5.group("/fused");
+  h5.doubles("/fused/frame", frame);
+  h5.doubles("/fused/time_s", time);
+  h5.doubles("/fused/x_m", x);
+  h5.doubles("/fused/y_m", y);
+  h5.doubles("/fused/vx_mps", vx);
+  h5.doubles("/fused/vy_mps", vy);
+  h5.doubles("/fused/var_x", var_x);
+  h5.doubles("/fused/var_y", var_y);
+  h5.doubles("/fused/cov_xy", cov_xy);
+  h5.doubles("/fused/units", units);
+  if (!report.multistatic_errors) return;
+  const auto& e = *report.multistatic_errors;
+  const std::string g = "/errors/multistatic";
+  h5.group(g);
+  auto put = [&](const std::string& prefix, const metrics::TrackAccuracy& a) {
+    h5.attribute(g, prefix + "_samples", static_cast<std::int64_t>(a.samples));
+    h5.attribute(g, prefix + "_rmse_position_m", a.rmse_position_m);
+    h5.attribute(g, prefix + "_rmse_velocity_mps", a.rmse_velocity_mps);
+    h5.attribute(g, prefix + "_nees_position", a.nees.mean_position);
+    h5.attribute(g, prefix + "_nees_state", a.nees.mean_state);
+  };
+  put("track", e.track);
+  put("fused", e.fused);
+  for (const auto& [unit, a] : e.units) put("unit_" + std::to_string(unit), a);
+  h5.attribute(g, "continuity", e.continuity);
+  h5.attribute(g, "frames_without_fused_point", static_cast<std::int64_t>(e.frames_without_fused_point));
 }
 
 }  // namespace
@@ -207,6 +298,10 @@ void write_run_h5(const std::filesystem::path& path, const RunReport& report) {
     h5.attribute("/", "cpi_per_frame", static_cast<std::int64_t>(r.radar.cpi_per_frame));
     h5.attribute("/", "range_bin_m", r.radar.range_bin_m);
     h5.attribute("/", "velocity_bin_mps", r.radar.velocity_bin_mps);
+    h5.attribute("/", "wavelength_m", r.radar.lambda);
+    h5.attribute("/", "unambiguous_velocity_mps", r.radar.unambiguous_velocity_mps);
+    h5.attribute("/", "noise_power_w", r.radar.noise_power_w);
+    h5.attribute("/", "target_altitude_m", r.target_altitude_m);
     write_axes(h5, r);
     h5.group("/trajectory");
     h5.doubles("/trajectory/time_s", r.trajectory_time_s);
@@ -238,6 +333,7 @@ void write_run_h5(const std::filesystem::path& path, const RunReport& report) {
     write_tracks(h5, "/tracks", r.units, false);
     if (r.plan.bidirectional_single) write_tracks(h5, "/tracks_smoothed", r.units, true);
     write_errors(h5, report);
+    write_multistatic(h5, report);
     write_frame(h5, r);
     h5.close();
   } catch (...) {

@@ -10,12 +10,52 @@
 namespace semta::io {
 namespace {
 
+// No sample: null, not an RMSE of 0.
 nlohmann::json summary_json(const metrics::ErrorSummary& s) {
+  auto rmse = [&](double v) { return s.samples > 0 ? nlohmann::json(v) : nlohmann::json(nullptr); };
   return {{"samples", s.samples},
-          {"rmse_range_m", s.rmse_range_m},
-          {"rmse_radial_velocity_mps", s.rmse_radial_velocity_mps},
-          {"rmse_angle_deg", s.rmse_angle_deg},
-          {"rmse_position_m", s.rmse_position_m}};
+          {"rmse_range_m", rmse(s.rmse_range_m)},
+          {"rmse_radial_velocity_mps", rmse(s.rmse_radial_velocity_mps)},
+          {"rmse_angle_deg", rmse(s.rmse_angle_deg)},
+          {"rmse_position_m", rmse(s.rmse_position_m)}};
+}
+
+nlohmann::json accuracy_json(const metrics::TrackAccuracy& a) {
+  return {{"samples", a.samples},
+          {"rmse_position_m", a.rmse_position_m},
+          {"rmse_velocity_mps", a.rmse_velocity_mps},
+          {"nees", {{"samples", a.nees.samples}, {"mean_position", a.nees.mean_position},
+                    {"mean_state", a.nees.mean_state}}}};
+}
+
+nlohmann::json multistatic_json(const engine::RunReport& report) {
+  if (!report.multistatic || !report.multistatic_errors) return nullptr;
+  const auto& m = *report.multistatic;
+  const auto& e = *report.multistatic_errors;
+  nlohmann::json j;
+  j["fusion"] = std::string(multi::to_string(m.fusion));
+  j["bidirectional"] = m.bidirectional;
+  j["frames"] = e.frames;
+  j["track"] = accuracy_json(e.track);
+  j["fused_points"] = accuracy_json(e.fused);
+  j["continuity"] = e.continuity;
+  j["frames_with_track_on_target"] = e.frames_with_track_on_target;
+  j["first_track_on_target_s"] = e.first_track_on_target_s ? nlohmann::json(*e.first_track_on_target_s) : nullptr;
+  j["frames_without_fused_point"] = e.frames_without_fused_point;
+  nlohmann::json units = nlohmann::json::array();
+  for (const auto& [unit, a] : e.units) {
+    auto ju = accuracy_json(a);
+    ju["unit"] = unit;
+    units.push_back(ju);
+  }
+  j["units"] = units;
+  j["definitions"] = {
+      {"track", "the multistatic track of tracks_multi.csv, on target (within " +
+                    format_double(metrics::kOnTargetDistanceM) + " m of the truth)"},
+      {"fused_points", "the fusion of the units' primary tracks at each frame, before the multistatic tracker"},
+      {"units", "each unit's primary confirmed track (forward filter), the fusion's input"},
+      {"nees", "mean of e^T P^-1 e over the samples: expected 2 (position) and 4 (state) when consistent"}};
+  return j;
 }
 
 }  // namespace
@@ -65,9 +105,32 @@ NumericCsv track_table(const std::vector<engine::UnitResult>& units, bool smooth
 }
 }  // namespace
 
+void write_tracks_multi(const RunDirectory& dir, const engine::RunReport& report) {
+  NumericCsv t({"time_s", "x_m", "y_m", "vx_mps", "vy_mps", "var_x", "var_y", "cov_xy", "units", "status"});
+  if (report.multistatic)
+    for (const auto& p : report.multistatic->track()) {
+      const auto& x = p.state.mean;
+      const auto& c = p.state.covariance;
+      t.row().add(p.time_s).add(x[0]).add(x[1]).add(x[2]).add(x[3]).add(c(0, 0)).add(c(1, 1)).add(c(0, 1))
+          .add(p.units).add(std::string(multi::to_string(p.status)));
+    }
+  t.write(dir.file("tracks_multi.csv"));
+}
+
 void write_tracks(const RunDirectory& dir, const engine::RunResult& r) {
   track_table(r.units, false).write(dir.file("tracks.csv"));
   if (r.plan.bidirectional_single) track_table(r.units, true).write(dir.file("tracks_smoothed.csv"));
+}
+
+void write_errors(const RunDirectory& dir, const engine::RunReport& report) {
+  NumericCsv t({"unit", "frame", "time_s", "source", "id", "on_target", "range_error_m", "radial_velocity_error_mps",
+              "angle_error_deg", "position_error_m"});
+  for (const auto& e : report.errors)
+    for (const auto& row : e.rows)
+      t.row().add(row.unit).add(row.frame).add(row.time_s).add(std::string(metrics::to_string(row.source)))
+          .add(row.id).add(row.on_target ? 1 : 0).add(row.range_m).add(row.radial_velocity_mps)
+          .add(rad_to_deg(row.angle_rad)).add(row.position_m);
+  t.write(dir.file("errors.csv"));
 }
 
 nlohmann::json metrics_json(const engine::RunReport& report) {
@@ -78,10 +141,28 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
   j["device"] = r.device;
   j["fft_backend"] = r.fft_backend;
   j["fft_backend_measured_this_run"] = r.fft_measured;
-  j["precision"] = r.scene.simulation.precision;
+  j["fft_backend_choice"] = r.fft_choice;
+  // Before the first frame, apart from the run's stages (stages_s).
+  j["setup_s"] = r.setup_s;
+  j["setup"] = {{"fft_choice_s", r.setup_fft_choice_s},
+                {"programs_built", r.programs_built},
+                {"programs_from_disk_cache", r.programs_from_disk}};
+  j["precision"] = std::string(scenario::to_string(r.scene.simulation.precision));
   j["seed"] = r.scene.simulation.seed;
   j["wall_s"] = r.wall_s;
   j["simulation_time_s"] = r.scene.multi.simulation_time;
+  // The derived radar (sim::derive_radar) the figures read instead of
+  // deriving it again from scenario.toml.
+  j["radar"] = {{"wavelength_m", r.radar.lambda},
+                {"samples_per_pri", r.radar.samples_per_pri},
+                {"pulse_samples", r.radar.pulse_samples},
+                {"n_fft", r.radar.n_fft},
+                {"range_bin_m", r.radar.range_bin_m},
+                {"velocity_bin_mps", r.radar.velocity_bin_mps},
+                {"unambiguous_velocity_mps", r.radar.unambiguous_velocity_mps},
+                {"noise_power_w", r.radar.noise_power_w},
+                {"frame_s", r.radar.frame_s},
+                {"target_altitude_m", r.target_altitude_m}};
   int cpis = 0, skipped = 0, cells = 0, measurements = 0;
   std::map<std::string, double> host, device;
   nlohmann::json units = nlohmann::json::array();
@@ -120,7 +201,10 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
     je["definitions"] = {{"track_on_target", "nearest confirmed track within " +
                                                  format_double(metrics::kOnTargetDistanceM) + " m of the truth"},
                          {"measurement_on_target", "within 3 range bins and 2 Doppler bins of the truth"},
-                         {"high_snr", "truth snr_db above 15 dB"}};
+                         {"high_snr", "truth snr_db above 15 dB"},
+                         {"on_target_distance_m", metrics::kOnTargetDistanceM},
+                         {"measurement_range_bins", metrics::kMeasurementRangeBins},
+                         {"measurement_doppler_bins", metrics::kMeasurementDopplerBins}};
     ju["errors"] = je;
     nlohmann::json stages;
     stages["host"] = u.host_seconds.all();
@@ -141,7 +225,7 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
       for (int i = 0; i < dsp::kFxpStages; ++i) total[i] += u.saturations[i];
     j["fixed_point_overflows"] = fixed_point_overflows_json(total);
   }
-  j["multistatic"] = nullptr;  // multistatic fusion is not in this build (engine::Plan says so)
+  j["multistatic"] = multistatic_json(report);  // null with one unit (engine::Plan leaves fusion out)
   return j;
 }
 
@@ -156,6 +240,8 @@ void write_run(const RunDirectory& dir, const engine::RunReport& report) {
   write_truth(dir, r);
   write_detections(dir, r);
   if (r.plan.tracks_csv) write_tracks(dir, r);
+  write_errors(dir, report);
+  if (r.plan.tracks_multi_csv) write_tracks_multi(dir, report);
   if (r.plan.write_h5) write_run_h5(dir.file("run.h5"), report);
   write_metrics(dir, report);
 }

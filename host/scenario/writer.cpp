@@ -3,6 +3,7 @@
 #include <charconv>
 #include <sstream>
 
+#include "scenario/limits_text.hpp"
 #include "scenario/schema.hpp"
 
 namespace semta::scenario {
@@ -41,9 +42,11 @@ struct ValueText {
     for (std::size_t i = 0; i < f.size(); ++i) s += (i ? ", " : "") + std::to_string(f[i]);
     return s + "]";
   }
-  std::string operator()(std::vector<std::string>* f) const {
+  std::string operator()(const ChoiceRef& f) const { return quoted(std::string(f.names[f.get()])); }
+  std::string operator()(const ChoiceListRef& f) const {
+    const auto picked = f.get();
     std::string s = "[";
-    for (std::size_t i = 0; i < f->size(); ++i) s += (i ? ", " : "") + quoted((*f)[i]);
+    for (std::size_t i = 0; i < picked.size(); ++i) s += (i ? ", " : "") + quoted(std::string(f.names[picked[i]]));
     return s + "]";
   }
 };
@@ -62,6 +65,7 @@ std::string write_scene_toml(const Scene& scene_in, const std::string& header_co
       if (k.section != section) continue;
       os << "# " << k.doc;
       if (k.unit != "-") os << " [" << k.unit << "]";
+      if (const auto bounds = limits_text(k.limits); !bounds.empty()) os << ", valid:" << bounds;
       if (!k.choices.empty()) {
         os << " {";
         for (std::size_t i = 0; i < k.choices.size(); ++i) os << (i ? ", " : "") << k.choices[i];

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scenario/radar_grid.hpp"
+
 namespace semta::sim {
 
 FrameClock::FrameClock(const RadarParameters& radar, double simulation_time_s, double timing_jitter_s, PhiloxKey key)
@@ -11,7 +13,7 @@ FrameClock::FrameClock(const RadarParameters& radar, double simulation_time_s, d
       pri_(radar.pri),
       jitter_s_(timing_jitter_s),
       cpi_per_frame_(radar.cpi_per_frame),
-      frames_(std::max(1, static_cast<int>(std::floor(simulation_time_s / radar.frame_s + 1e-9)))),
+      frames_(static_cast<int>(scenario::frame_count(simulation_time_s, radar.frame_s))),
       key_(key) {}
 
 double FrameClock::frame_start(int unit, int frame) const {

@@ -8,7 +8,7 @@
 namespace semta::sim {
 
 TargetRcsModel::TargetRcsModel(const scenario::RcsSetup& s, PhiloxKey key) : average_(db_to_power(s.ave_rcs_dbsm)) {
-  if (s.rcs_model == "constant") {
+  if (s.rcs_model == scenario::RcsModelType::constant) {
     scatterers_.push_back({Eigen::Vector3d::Zero(), std::sqrt(average_)});
     return;
   }
@@ -42,6 +42,12 @@ Eigen::Matrix3d TargetRcsModel::body_to_world(const Eigen::Vector3d& v) {
   Eigen::Matrix3d r;
   r << std::cos(heading), -std::sin(heading), 0, std::sin(heading), std::cos(heading), 0, 0, 0, 1;
   return r;
+}
+
+double TargetRcsModel::aspect_rad(const Eigen::Vector3d& velocity, const Eigen::Vector3d& target_to_radar) {
+  const Eigen::Vector3d l = body_to_world(velocity).transpose() * target_to_radar;
+  const double a = std::atan2(l.y(), l.x());
+  return a < 0 ? a + kTwoPi : a;
 }
 
 double TargetRcsModel::off_broadside(const Eigen::Vector3d& l) {

@@ -1,0 +1,77 @@
+#include "engine/session.hpp"
+
+#include <algorithm>
+
+#include "cl/device.hpp"
+#include "cl/fft/backend_choice.hpp"
+#include "dsp/range_doppler_processor.hpp"
+#include "engine/run_setup.hpp"
+#include "scenario/writer.hpp"
+
+namespace semta::engine {
+namespace {
+
+// Everything DeviceChain's constructor reads: the [radar] section (all the
+// derived radar parameters come from it alone) and the plan's stage flags.
+std::string shape_key(const RunSetup& setup) {
+  scenario::Scene radar_only;
+  radar_only.radar = setup.scene.radar;
+  radar_only.simulation.fixed_point = setup.scene.simulation.fixed_point;  // the integer chain is another shape
+  radar_only.fixed_point = setup.scene.fixed_point;
+  const auto c = chain_config(setup, cl::fft::FftBackend::vkfft);
+  return scenario::write_scene_toml(radar_only, "") + "tables=" + std::to_string(c.tables) +
+         " scatterers=" + std::to_string(c.scatterers) + " per_element=" + std::to_string(c.per_element) +
+         " element_cube=" + std::to_string(c.element_cube) + " cfar=" + std::to_string(c.cfar) +
+         " binary=" + std::to_string(c.binary) + " incoherent=" + std::to_string(c.incoherent) +
+         " fp64=" + std::to_string(c.precision == dsp::Precision::fp64) +
+         " migration=" + std::to_string(c.migration_compensation);
+}
+
+}  // namespace
+
+Session::Session(const std::string& device, const std::optional<std::string>& fft)
+    : ctx_(cl::select_device(device)) {
+  if (fft) {
+    if (!cl::fft::is_backend_request(*fft)) (void)cl::fft::parse_backend(*fft);  // InputError naming it
+    fft_request_ = *fft;
+  }
+  pending_setup_s_ = started_.seconds();  // programs are compiled in chain_for, per shape
+}
+
+Session::~Session() = default;
+
+Session::ShapeChain& Session::chain_for(const RunSetup& setup, const RunOptions& options) {
+  const auto precision = setup.plan.precision;
+  dsp::require_precision(precision, ctx_.device());
+  const std::string key = shape_key(setup);
+  auto it = std::find_if(chains_.begin(), chains_.end(), [&](const ShapeChain& c) { return c.shape == key; });
+  if (it != chains_.end()) {
+    std::rotate(it, it + 1, chains_.end());
+    return chains_.back();
+  }
+  if (chains_.size() >= kMaxChains) chains_.erase(chains_.begin());
+  ShapeChain made;
+  made.shape = key;
+  if (options.progress)
+    ctx_.programs().set_build_notice(
+        [&](std::string_view) { options.progress->setup_step("compiling kernels for this device, once"); });
+  Stopwatch fft_watch;
+  cl::fft::BackendSelectionOptions fft_options;
+  if (options.progress)
+    fft_options.before_measuring = [&] {
+      options.progress->setup_step("measuring the FFT backends for this FFT shape, once (--fft fftw skips it)");
+    };
+  const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(setup.radar, precision);
+  const auto choice = cl::fft::choose_backend(ctx_, layouts, fft_request_, fft_options);
+  made.backend = choice.backend;
+  made.fft_measured = choice.reason == cl::fft::BackendChoiceReason::measured;
+  made.fft_choice = std::string(cl::fft::describe(choice.reason));
+  made.fft_choice_s = fft_watch.seconds();
+  made.chain = std::make_unique<dsp::DeviceChain>(ctx_, chain_config(setup, made.backend));
+  ctx_.programs().set_build_notice({});  // the notice captured this run's options
+  ++chains_built_;
+  chains_.push_back(std::move(made));
+  return chains_.back();
+}
+
+}  // namespace semta::engine
