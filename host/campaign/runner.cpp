@@ -126,20 +126,20 @@ long long run_campaign_tasks(const Campaign& c, const std::vector<Point>& points
                              const RunnerOptions& options) {
   const auto owned = shard_tasks(task_count(c, points.size()), options.shard);
   const auto done = store.done();
-  std::vector<long long> todo;
+  std::vector<long long> pending;
   for (const long long t : owned)
-    if (!done.count(t)) todo.push_back(t);
+    if (!done.count(t)) pending.push_back(t);
   // Run trial-major (trial 0 of every point, then trial 1, ...) so that load
   // from other processes falls on every point alike and a stopped campaign
   // has every point's first trials; point-major when there are more points
   // than a session keeps chains, so that each shape is built once.
   if (points.size() <= engine::Session::kMaxChains)
-    std::stable_sort(todo.begin(), todo.end(), [&](long long a, long long b) {
+    std::stable_sort(pending.begin(), pending.end(), [&](long long a, long long b) {
       return std::pair(a % c.trials, a / c.trials) < std::pair(b % c.trials, b / c.trials);
     });
   RunProgress progress;
   progress.total = static_cast<long long>(owned.size());
-  progress.done = progress.total - static_cast<long long>(todo.size());
+  progress.done = progress.total - static_cast<long long>(pending.size());
   Stopwatch watch;
   auto tick = [&](long long task) {
     progress.task = task;
@@ -148,12 +148,12 @@ long long run_campaign_tasks(const Campaign& c, const std::vector<Point>& points
     progress.elapsed_s = watch.seconds();
     if (options.progress) options.progress(progress);
   };
-  if (todo.empty()) return 0;
+  if (pending.empty()) return 0;
 
-  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(todo.size())));
+  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(pending.size())));
   if (jobs == 1) {
     if (options.pocl_threads > 0) ::setenv("POCL_MAX_PTHREAD_COUNT", std::to_string(options.pocl_threads).c_str(), 1);
-    return run_serial(c, points, store, todo, options.interrupted, tick);
+    return run_serial(c, points, store, pending, options.interrupted, tick);
   }
 
   // J workers, each its own process and device session; each finished trial
@@ -164,8 +164,8 @@ long long run_campaign_tasks(const Campaign& c, const std::vector<Point>& points
   std::vector<pid_t> workers;
   for (int j = 0; j < jobs; ++j) {
     std::vector<long long> mine;
-    for (std::size_t k = static_cast<std::size_t>(j); k < todo.size(); k += static_cast<std::size_t>(jobs))
-      mine.push_back(todo[k]);
+    for (std::size_t k = static_cast<std::size_t>(j); k < pending.size(); k += static_cast<std::size_t>(jobs))
+      mine.push_back(pending[k]);
     std::cout.flush();
     std::cerr.flush();
     const pid_t pid = ::fork();
