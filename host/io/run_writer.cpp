@@ -8,10 +8,9 @@
 #include "scenario/writer.hpp"
 
 namespace semta::io {
-namespace {
 
 // No sample: null, not an RMSE of 0.
-nlohmann::json summary_json(const metrics::ErrorSummary& s) {
+nlohmann::json error_summary_json(const metrics::ErrorSummary& s) {
   auto rmse = [&](double v) { return s.samples > 0 ? nlohmann::json(v) : nlohmann::json(nullptr); };
   return {{"samples", s.samples},
           {"rmse_range_m", rmse(s.rmse_range_m)},
@@ -19,6 +18,8 @@ nlohmann::json summary_json(const metrics::ErrorSummary& s) {
           {"rmse_angle_deg", rmse(s.rmse_angle_deg)},
           {"rmse_position_m", rmse(s.rmse_position_m)}};
 }
+
+namespace {
 
 nlohmann::json accuracy_json(const metrics::TrackAccuracy& a) {
   return {{"samples", a.samples},
@@ -105,7 +106,7 @@ NumericCsv track_table(const std::vector<engine::UnitResult>& units, bool smooth
 }
 }  // namespace
 
-void write_tracks_multi(const RunDirectory& dir, const engine::RunReport& report) {
+NumericCsv tracks_multi_table(const engine::RunReport& report) {
   NumericCsv t({"time_s", "x_m", "y_m", "vx_mps", "vy_mps", "var_x", "var_y", "cov_xy", "units", "status"});
   if (report.multistatic)
     for (const auto& p : report.multistatic->track()) {
@@ -114,7 +115,11 @@ void write_tracks_multi(const RunDirectory& dir, const engine::RunReport& report
       t.row().add(p.time_s).add(x[0]).add(x[1]).add(x[2]).add(x[3]).add(c(0, 0)).add(c(1, 1)).add(c(0, 1))
           .add(p.units).add(std::string(multi::to_string(p.status)));
     }
-  t.write(dir.file("tracks_multi.csv"));
+  return t;
+}
+
+void write_tracks_multi(const RunDirectory& dir, const engine::RunReport& report) {
+  tracks_multi_table(report).write(dir.file("tracks_multi.csv"));
 }
 
 void write_tracks(const RunDirectory& dir, const engine::RunResult& r) {
@@ -184,9 +189,9 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
     ju["cpis"] = u.cpis;
     ju["measurements"] = u.measurements.size();
     nlohmann::json je;
-    je["track"] = summary_json(e.track);
-    if (r.plan.bidirectional_single) je["track_smoothed"] = summary_json(e.track_smoothed);
-    je["measurement"] = summary_json(e.measurement);
+    je["track"] = error_summary_json(e.track);
+    if (r.plan.bidirectional_single) je["track_smoothed"] = error_summary_json(e.track_smoothed);
+    je["measurement"] = error_summary_json(e.measurement);
     je["continuity"] = e.continuity;
     je["continuity_after_first"] = e.continuity_after_first;
     je["first_track_on_target_s"] = e.first_track_on_target_s ? nlohmann::json(*e.first_track_on_target_s) : nullptr;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/run.hpp"
+#include "io/csv.hpp"
 #include "io/run_directory.hpp"
 
 namespace semta::io {
@@ -20,6 +21,10 @@ void write_errors(const RunDirectory& dir, const engine::RunReport& report);
 // tracks_multi.csv: time_s,x_m,y_m,vx_mps,vy_mps,var_x,var_y,cov_xy,units,status
 // (status "fused" or "coasted"; frames without a multistatic track have no row).
 void write_tracks_multi(const RunDirectory& dir, const engine::RunReport& report);
+// Its table, for whoever serves it without a run directory (server/).
+NumericCsv tracks_multi_table(const engine::RunReport& report);
+// One ErrorSummary as metrics.json writes it: RMSEs null without a sample.
+nlohmann::json error_summary_json(const metrics::ErrorSummary& s);
 nlohmann::json metrics_json(const engine::RunReport& report);
 void write_metrics(const RunDirectory& dir, const engine::RunReport& report);
 

@@ -14,19 +14,11 @@
 namespace semta::server {
 namespace {
 
-nlohmann::json summary_json(const metrics::ErrorSummary& s) {
-  return {{"samples", s.samples},
-          {"rmse_range_m", s.rmse_range_m},
-          {"rmse_radial_velocity_mps", s.rmse_radial_velocity_mps},
-          {"rmse_angle_deg", s.rmse_angle_deg},
-          {"rmse_position_m", s.rmse_position_m}};
-}
-
 nlohmann::json unit_errors_json(const metrics::UnitErrors& e) {
   nlohmann::json j;
-  j["track"] = summary_json(e.track);
-  j["track_smoothed"] = summary_json(e.track_smoothed);
-  j["measurement"] = summary_json(e.measurement);
+  j["track"] = io::error_summary_json(e.track);
+  j["track_smoothed"] = io::error_summary_json(e.track_smoothed);
+  j["measurement"] = io::error_summary_json(e.measurement);
   j["continuity"] = e.continuity;
   j["continuity_after_first"] = e.continuity_after_first;
   j["first_track_on_target_s"] = e.first_track_on_target_s ? nlohmann::json(*e.first_track_on_target_s) : nullptr;
@@ -76,19 +68,6 @@ nlohmann::json series_json(const std::vector<metrics::FrameError>& s) {
   for (const auto& e : s)
     if (e.position_error_m) pts.push_back({{"t", e.time_s}, {"e", *e.position_error_m}});
   return pts;
-}
-
-// tracks_multi.csv as io::write_tracks_multi writes it (a test compares the two byte for byte).
-std::string tracks_multi_csv(const engine::RunReport& report) {
-  io::NumericCsv t({"time_s", "x_m", "y_m", "vx_mps", "vy_mps", "var_x", "var_y", "cov_xy", "units", "status"});
-  if (report.multistatic)
-    for (const auto& p : report.multistatic->track()) {
-      const auto& x = p.state.mean;
-      const auto& c = p.state.covariance;
-      t.row().add(p.time_s).add(x[0]).add(x[1]).add(x[2]).add(x[3]).add(c(0, 0)).add(c(1, 1)).add(c(0, 1))
-          .add(p.units).add(std::string(multi::to_string(p.status)));
-    }
-  return t.text();
 }
 
 // The units as the engine returns them, for engine::add_multistatic.
@@ -186,7 +165,7 @@ PostResult post_process(const std::vector<UnitData>& units) {
   r.files["tracks.csv"] = track_csv(r.units, false);
   r.files["tracks_smoothed.csv"] = track_csv(r.units, true);
   r.files["errors.csv"] = errors.text();
-  if (r.report.multistatic) r.files["tracks_multi.csv"] = tracks_multi_csv(r.report);
+  if (r.report.multistatic) r.files["tracks_multi.csv"] = io::tracks_multi_table(r.report).text();
   r.files["metrics.json"] = r.metrics.dump(2) + "\n";
   return r;
 }
