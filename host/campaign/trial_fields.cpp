@@ -173,6 +173,30 @@ Fields trial_fields(const Campaign& c, const Point& p, int trial, const engine::
   row.num("predicted_detection_rate_cpi", snr_frames > 0 ? pd_sum / snr_frames : NAN);
   row.num("predicted_crb_range_std_m", snr_frames > 0 ? std::sqrt(crb_sq_sum / snr_frames) : NAN);
 
+  // Multistatic (more than one unit): the multistatic track against truth, the
+  // fused points before its filter, and the NEES of each (metrics/multistatic_errors.hpp).
+  if (report.multistatic_errors) {
+    const auto& m = *report.multistatic_errors;
+    const auto accuracy = [&row](const std::string& prefix, const metrics::TrackAccuracy& a) {
+      row.count(prefix + "_samples", a.samples);
+      if (a.samples == 0) {
+        for (const char* q : {"_rmse_position_m", "_rmse_velocity_mps", "_nees_position", "_nees_state"})
+          row.none(prefix + q);
+        return;
+      }
+      row.num(prefix + "_rmse_position_m", a.rmse_position_m);
+      row.num(prefix + "_rmse_velocity_mps", a.rmse_velocity_mps);
+      row.num(prefix + "_nees_position", a.nees.samples > 0 ? a.nees.mean_position : NAN);
+      row.num(prefix + "_nees_state", a.nees.samples > 0 ? a.nees.mean_state : NAN);
+    };
+    accuracy("multi_track", m.track);
+    accuracy("multi_fused", m.fused);
+    row.num("multi_continuity", m.frames > 0 ? m.continuity : NAN);
+    if (m.first_track_on_target_s) row.num("multi_first_track_sim_s", *m.first_track_on_target_s);
+    else row.none("multi_first_track_sim_s");
+    row.count("multi_frames_without_fused_point", m.frames_without_fused_point);
+  }
+
   // Per unit.
   for (std::size_t i = 0; i < report.errors.size(); ++i) {
     const auto& e = report.errors[i];

@@ -108,12 +108,16 @@ std::string summary_text(const fs::path& dir) {
     std::string sweep;
     for (const auto& [k, v] : p["sweep"].items()) sweep += (sweep.empty() ? "" : " ") + k + "=" + v.dump();
     const auto& m = p["metrics"];
-    std::string rmse = "-";
-    if (m.contains("track_rmse_position_m")) {
-      const auto& r = m["track_rmse_position_m"];
-      rmse = fixed(r["mean"].get<double>(), 2) + " +- " +
+    const auto rmse_text = [&m](const char* column) -> std::string {
+      if (!m.contains(column)) return "-";
+      const auto& r = m[column];
+      return fixed(r["mean"].get<double>(), 2) + " +- " +
              (r["ci95"].is_null() ? std::string("-") : fixed(r["ci95"].get<double>(), 2)) + " m";
-    }
+    };
+    const std::string rmse = rmse_text("track_rmse_position_m");
+    // The multistatic track, where the point has more than one unit.
+    const std::string multi =
+        m.contains("multi_track_rmse_position_m") ? "   multistatic " + rmse_text("multi_track_rmse_position_m") : "";
     const auto& w = p["run_time"]["wall_s"]["median"];
     // The session's per-trial overhead: 0 but for the first trial of each shape in each worker.
     const auto& setup = p["run_time"]["time_setup_s"]["median"];
@@ -121,7 +125,7 @@ std::string summary_text(const fs::path& dir) {
        << p["fidelity"].get<std::string>() << "  " << std::setw(25) << (sweep.empty() ? "-" : sweep) << std::right
        << std::setw(8) << p["trials"].get<long long>() << std::setw(19)
        << (w.is_null() ? std::string("-") : fixed(w.get<double>(), 3) + " s") << std::setw(13)
-       << (setup.is_null() ? std::string("-") : fixed(setup.get<double>(), 4) + " s") << "  " << rmse << "\n";
+       << (setup.is_null() ? std::string("-") : fixed(setup.get<double>(), 4) + " s") << "  " << rmse << multi << "\n";
   }
   return os.str();
 }

@@ -156,6 +156,37 @@ TEST(SystemCampaign, CommonRandomNumbersAndReplay) {
   fs::remove_all(dir);
 }
 
+// With several units every row carries the multistatic result (multi_*),
+// the same numbers the replayed run writes into metrics.json's multistatic block.
+TEST(SystemCampaign, MultistaticColumnsMatchTheReplayedRun) {
+  const auto dir = test::fresh_temp_dir("campaign");
+  std::string text = kTinyCampaign;
+  const std::string one_unit = "\"multi.num_receivers=1\", \"multi.simulation_time=0.2\"";
+  text.replace(text.find(one_unit), one_unit.size(), "\"multi.num_receivers=2\", \"multi.simulation_time=1.0\"");
+  text.replace(text.find("trials = 4"), 10, "trials = 1");
+  text.replace(text.find("values = [5.0, 12.0]"), 20, "values = [12.0]");
+  const auto r = test::run_cli("campaign " + write_campaign(dir, text).string() + " --out " + (dir / "c").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("multistatic"), std::string::npos) << r.out;
+  const auto t = read_csv(dir / "c" / "trials.csv");
+  ASSERT_EQ(t.size(), 1u + 2);
+  const auto summary = nlohmann::json::parse(test::read_text(dir / "c" / "summary.json"));
+  const std::string cmd = summary["points"][0]["replay_trial_0"].get<std::string>();
+  const auto replay = test::run_cli(cmd.substr(6) + " --out " + (dir / "replay").string() +
+                                    " --set simulation.timestampfile=false --set simulation.filename=replay");
+  ASSERT_EQ(replay.status, 0) << replay.err;
+  const auto m = nlohmann::json::parse(test::read_text(dir / "replay" / "replay" / "metrics.json"))["multistatic"];
+  ASSERT_TRUE(m.is_object());
+  const auto& row = t[1];
+  ASSERT_GT(m["track"]["samples"].get<int>(), 0);
+  EXPECT_EQ(std::stoi(row[column(t, "multi_track_samples")]), m["track"]["samples"].get<int>());
+  EXPECT_EQ(std::stod(row[column(t, "multi_track_rmse_position_m")]), m["track"]["rmse_position_m"].get<double>());
+  EXPECT_EQ(std::stod(row[column(t, "multi_track_nees_state")]), m["track"]["nees"]["mean_state"].get<double>());
+  EXPECT_EQ(std::stod(row[column(t, "multi_continuity")]), m["continuity"].get<double>());
+  EXPECT_TRUE(summary["points"][0]["metrics"].contains("multi_track_rmse_position_m"));
+  fs::remove_all(dir);
+}
+
 TEST(SystemCampaign, BadPointFailsBeforeAnyTrial) {
   const auto dir = test::fresh_temp_dir("campaign");
   std::string text = kTinyCampaign;
