@@ -1,73 +1,48 @@
-/* fixed_point_fft.cl: radix-2 integer FFTs of the fixed-point chain, one row
- * (one transform) per work-item, in place.
+/* fixed_point_fft.cl: the radix-2 integer FFTs of the fixed-point chain, in
+ * place, bit for bit host/dsp/reference/fixed_point_reference.cpp's:
  *
- *   fxp_fft_dif : forward X[k] = sum_n x[n] W^kn, W = exp(-j 2 pi / N), natural order in,
- *                 bit-reversed out (decimation in frequency, Gentleman & Sande 1966):
- *                 top = rq(a + b, s), bot = rq(rq(a - b, s) W^(j 2^st), Ft)
- *   fxp_ifft_dit: inverse, unnormalised, bit-reversed in, natural out (decimation in time):
- *                 t = rq(b conj(W)^(j N/2^(st+1)), Ft), top = rq(a + t, s), bot = rq(a - t, s)
- * rq is fixed_point.h's requantisation into the data word (overflows count
- * to stage `stage` of the counters). The stage shift s is 1 at every stage
- * (block_fp = 0, per-stage scaling, X 2^-log2N) or, block floating point,
- * 1 when the row's largest |component| before the stage is >= 2^(W-3); the
- * number of stages that scaled is the row's exponent, added to exponent[row]
- * (accumulate = 1) or written.
- * Row addressing: element i of row `row` is complex number
- *   (row / inner) * outer_stride + (row % inner) * inner_stride + i * stride
- * (range rows: inner = rows, inner_stride = N, stride = 1; Doppler rows over
- * pulses: inner = n_s, inner_stride = 1, outer_stride = n_s, stride = channels n_s).
- * The FFT of the power-of-two range and Doppler lengths only; twiddles
- * [N/2][re, im] in the twiddle format. Grid: rows.
+ *   forward DIF: X[k] = sum_n x[n] W^kn, W = exp(-j 2 pi / N), natural order in, bit-reversed out
+ *                (decimation in frequency, Gentleman & Sande 1966):
+ *                top = rq(a + b, s), bot = rq(rq(a - b, s) W^(j N/2span), Ft)
+ *   inverse DIT: unnormalised, conjugate twiddles, bit-reversed in, natural out (decimation in time):
+ *                t = rq(b conj(W)^(j N/2span), Ft), top = rq(a + t, s), bot = rq(a - t, s)
+ * for the butterflies (a, b) = (x[g + j], x[g + j + span]) of each stage; DIF
+ * spans N/2 .. 1, DIT 1 .. N/2. rq is fixed_point.h's requantisation into the
+ * data word, overflows counted to stage `stage`. The stage shift s is 1 at
+ * every stage (block_fp = 0, per-stage scaling, X 2^-log2N) or, block
+ * floating point, 1 when the row's largest |component| before the stage is
+ * >= 2^(W-3); the number of stages that scaled is the row's exponent.
+ *
+ * fxp_range_compress: one range row per work-item, the whole compression in
+ *   one pass over a row that stays in cache: DIF FFT, Y[k] = rq(X[k] Hn[k], Fh)
+ *   (Hn in bit-reversed order, filter format), DIT inverse;
+ *   exponent[row] = both FFTs' exponents. Eight butterflies at a time (long8
+ *   lanes, fixed_point_vec.h): spans >= 8 take 8 consecutive j; spans 4, 2, 1
+ *   take a block of 16 values apart into its 8 (a, b) pairs and back. Twiddles
+ *   by span (stage_tw): re at [span - 1 + j], im at [N - 1 + span - 1 + j] =
+ *   W^(j N/2span), j < span, so each stage reads them consecutively.
+ *   Rows: cube [row][N]. Grid: rows. N >= 16.
+ * fxp_doppler_fft: the DIF FFT along pulses, eight neighbouring range bins of
+ *   one channel per work-item, one bin per lane (each lane its own block
+ *   floating-point shift and exponent); bin m of channel c, pulse p at
+ *   (p channels + c) n_s + m; exponent[c n_s + m]. The last bins of a
+ *   channel (n_s not a multiple of 8) run one by one. Twiddles [N/2][re, im].
+ *   Grid: channels * ceil(n_s / 8).
  */
-#include "fixed_point.h"
+#include "fixed_point_vec.h"
 
-typedef struct {
-  __global int* data;
-  size_t base, stride;
-} fxp_row;
+FXP_INLINE long abs_max(long2 v) { return max(v.x < 0 ? -v.x : v.x, v.y < 0 ? -v.y : v.y); }
 
-inline long2 row_get(fxp_row r, int i) {
-  const __global int* p = r.data + 2 * (r.base + (size_t)i * r.stride);
-  return (long2)(p[0], p[1]);
-}
-
-inline void row_set(fxp_row r, int i, long2 v) {
-  __global int* p = r.data + 2 * (r.base + (size_t)i * r.stride);
-  p[0] = (int)v.x;
-  p[1] = (int)v.y;
-}
-
-inline long abs_max(long2 v) { return max(v.x < 0 ? -v.x : v.x, v.y < 0 ? -v.y : v.y); }
-
-/* The row's largest |component| before the first stage; later stages take
- * it from the previous stage's outputs as they are written (the same number
- * the model's scan before each stage finds). */
-inline long row_max(fxp_row r, int n) {
-  long m = 0;
-  for (int i = 0; i < n; ++i) m = max(m, abs_max(row_get(r, i)));
-  return m;
-}
-
-inline fxp_row make_row(__global int* data, int row, int inner, long inner_stride, long outer_stride, long stride) {
-  fxp_row r;
-  r.data = data;
-  r.base = (size_t)(row / inner) * (size_t)outer_stride + (size_t)(row % inner) * (size_t)inner_stride;
-  r.stride = (size_t)stride;
-  return r;
-}
-
-__kernel void fxp_fft_dif(__global int* data, __global const int* twiddle, __global int* exponent,
-                          __global uint* counters, int rows, int log2n, int inner, long inner_stride,
-                          long outer_stride, long stride, int word, int twiddle_fraction, int mode, int block_fp,
-                          int accumulate, int stage) {
-  const int row = (int)get_global_id(0);
-  if (row >= rows) return;
-  const fxp_row r = make_row(data, row, inner, inner_stride, outer_stride, stride);
+/* One row with a stride, one butterfly at a time: the Doppler FFT's last bins. */
+FXP_INLINE int fxp_dif_row(__global int* data, size_t base, size_t stride, int log2n, __global const int* twiddle,
+                           uint* ovf) {
+  const int word = FXP_WORD, twiddle_fraction = FXP_TWIDDLE_FRACTION, mode = FXP_MODE, block_fp = FXP_BLOCK_FP;
+#define AT(i) (data + 2 * (base + (size_t)(i) * stride))
   const int n = 1 << log2n;
-  uint ovf = 0;
+  const long quarter = (long)FXP_QUARTER;
+  long m = 0;
+  for (int i = 0; block_fp && i < n; ++i) m = max(m, abs_max((long2)(AT(i)[0], AT(i)[1])));
   int e = 0;
-  const long quarter = word >= 3 ? (1L << (word - 3)) : 1L;
-  long m = block_fp ? row_max(r, n) : 0;
   for (int st = 0; st < log2n; ++st) {
     const int span = n >> (st + 1), tstep = 1 << st;
     const int s = block_fp ? (m >= quarter ? 1 : 0) : 1;
@@ -75,55 +50,228 @@ __kernel void fxp_fft_dif(__global int* data, __global const int* twiddle, __glo
     e += s;
     for (int g = 0; g < n; g += 2 * span)
       for (int j = 0; j < span; ++j) {
-        const long2 a = row_get(r, g + j), b = row_get(r, g + j + span);
+        __global int* pa = AT(g + j);
+        __global int* pb = AT(g + j + span);
+        const long2 a = (long2)(pa[0], pa[1]), b = (long2)(pb[0], pb[1]);
         const long2 w = (long2)(twiddle[2 * j * tstep], twiddle[2 * j * tstep + 1]);
-        const long2 top = (long2)(fxp_requant(a.x + b.x, s, word, mode, &ovf), fxp_requant(a.y + b.y, s, word, mode, &ovf));
-        const long2 d = (long2)(fxp_requant(a.x - b.x, s, word, mode, &ovf), fxp_requant(a.y - b.y, s, word, mode, &ovf));
+        const long2 top = (long2)(fxp_requant(a.x + b.x, s, word, mode, ovf), fxp_requant(a.y + b.y, s, word, mode, ovf));
+        const long2 d = (long2)(fxp_requant(a.x - b.x, s, word, mode, ovf), fxp_requant(a.y - b.y, s, word, mode, ovf));
         const long2 p = fxp_cmul(d, w);
-        const long2 bot = (long2)(fxp_requant(p.x, twiddle_fraction, word, mode, &ovf),
-                                  fxp_requant(p.y, twiddle_fraction, word, mode, &ovf));
-        row_set(r, g + j, top);
-        row_set(r, g + j + span, bot);
+        const long2 bot = (long2)(fxp_requant(p.x, twiddle_fraction, word, mode, ovf),
+                                  fxp_requant(p.y, twiddle_fraction, word, mode, ovf));
+        pa[0] = (int)top.x;
+        pa[1] = (int)top.y;
+        pb[0] = (int)bot.x;
+        pb[1] = (int)bot.y;
         next = max(next, max(abs_max(top), abs_max(bot)));
       }
     m = next;
   }
-  exponent[row] = accumulate ? exponent[row] + e : e;
-  fxp_count(counters, stage, ovf);
+#undef AT
+  return e;
 }
 
-__kernel void fxp_ifft_dit(__global int* data, __global const int* twiddle, __global int* exponent,
-                           __global uint* counters, int rows, int log2n, int inner, long inner_stride,
-                           long outer_stride, long stride, int word, int twiddle_fraction, int mode, int block_fp,
-                           int accumulate, int stage) {
+/* One DIF butterfly on 8 lanes; s per lane in {0, 1}. */
+FXP_INLINE void fxp_dif8(fxv* ar, fxv* ai, fxv* br, fxv* bi, fxv wr, fxv wi, fxv s, fxv* ovf) {
+  const fxv tr = fxp_rq8_01(*ar + *br, s, ovf), ti = fxp_rq8_01(*ai + *bi, s, ovf);
+  const fxv dr = fxp_rq8_01(*ar - *br, s, ovf), di = fxp_rq8_01(*ai - *bi, s, ovf);
+  fxv pr, pi;
+  fxp_cmul8(dr, di, wr, wi, &pr, &pi);
+  *ar = tr;
+  *ai = ti;
+  *br = fxp_rq8(pr, FXP_TWIDDLE_FRACTION, ovf);
+  *bi = fxp_rq8(pi, FXP_TWIDDLE_FRACTION, ovf);
+}
+
+/* One DIT butterfly on 8 lanes (w already conjugated). */
+FXP_INLINE void fxp_dit8(fxv* ar, fxv* ai, fxv* br, fxv* bi, fxv wr, fxv wi, fxv s, fxv* ovf) {
+  fxv pr, pi;
+  fxp_cmul8(*br, *bi, wr, wi, &pr, &pi);
+  const fxv ur = fxp_rq8(pr, FXP_TWIDDLE_FRACTION, ovf), ui = fxp_rq8(pi, FXP_TWIDDLE_FRACTION, ovf);
+  const fxv a_r = *ar, a_i = *ai;
+  *ar = fxp_rq8_01(a_r + ur, s, ovf);
+  *ai = fxp_rq8_01(a_i + ui, s, ovf);
+  *br = fxp_rq8_01(a_r - ur, s, ovf);
+  *bi = fxp_rq8_01(a_i - ui, s, ovf);
+}
+
+/* A block of 16 values x[0..15] as the 8 butterflies (a, b) of span 4, 2 or
+ * 1: lane l holds the l-th index i with (i & span) == 0 as a, i + span as b. */
+FXP_INLINE int8 fxp_take_a(int16 v, int span) {
+  return span == 4 ? (int8)(v.s0123, v.s89ab) : span == 2 ? (int8)(v.s01, v.s45, v.s89, v.scd) : v.even;
+}
+FXP_INLINE int8 fxp_take_b(int16 v, int span) {
+  return span == 4 ? (int8)(v.s4567, v.scdef) : span == 2 ? (int8)(v.s23, v.s67, v.sab, v.sef) : v.odd;
+}
+FXP_INLINE int16 fxp_put_ab(int8 a, int8 b, int span) {
+  return span == 4   ? (int16)(a.s0123, b.s0123, a.s4567, b.s4567)
+         : span == 2 ? (int16)(a.s01, b.s01, a.s23, b.s23, a.s45, b.s45, a.s67, b.s67)
+                     : (int16)(a.s0, b.s0, a.s1, b.s1, a.s2, b.s2, a.s3, b.s3, a.s4, b.s4, a.s5, b.s5, a.s6, b.s6,
+                               a.s7, b.s7);
+}
+
+/* The twiddles of a span < 8 stage on the lanes: lane l has j = l % span. */
+FXP_INLINE void fxp_small_twiddles(__global const int* twr, __global const int* twi, int span, bool conjugate, fxv* wr,
+                               fxv* wi) {
+  const int8 j = (int8)(0, 1, 2, 3, 4, 5, 6, 7) & (span - 1);
+  const int o = span - 1;
+  *wr = (fxv)(twr[o + j.s0], twr[o + j.s1], twr[o + j.s2], twr[o + j.s3], twr[o + j.s4], twr[o + j.s5],
+                twr[o + j.s6], twr[o + j.s7]);
+  *wi = (fxv)(twi[o + j.s0], twi[o + j.s1], twi[o + j.s2], twi[o + j.s3], twi[o + j.s4], twi[o + j.s5],
+                twi[o + j.s6], twi[o + j.s7]);
+  if (conjugate) *wi = -*wi;
+}
+
+/* One stage of span < 8 over the row, n / 16 blocks; span is a literal at each call so the
+ * shuffles fold. Returns the largest |component| the stage wrote. */
+FXP_INLINE ulong fxp_small_stage(__global int* x, int n, int span, bool dit, __global const int* twr,
+                             __global const int* twi, fxv s, fxv* ovf) {
+  fxv wr, wi;
+  fxp_small_twiddles(twr, twi, span, dit, &wr, &wi);
+  fxv next = 0;
+  for (int g = 0; g < n; g += 16) {
+    __global int* p = x + 2 * g;
+    const int16 v0 = vload16(0, p), v1 = vload16(0, p + 16);
+    const int16 re = (int16)(v0.even, v1.even), im = (int16)(v0.odd, v1.odd);
+    fxv ar = fxp_conv(fxp_take_a(re, span)), ai = fxp_conv(fxp_take_a(im, span));
+    fxv br = fxp_conv(fxp_take_b(re, span)), bi = fxp_conv(fxp_take_b(im, span));
+    if (dit) fxp_dit8(&ar, &ai, &br, &bi, wr, wi, s, ovf);
+    else fxp_dif8(&ar, &ai, &br, &bi, wr, wi, s, ovf);
+    next = max(next, max(fxp_abs_max8(ar, ai), fxp_abs_max8(br, bi)));
+    const int16 ore = fxp_put_ab(convert_int8(ar), convert_int8(br), span);
+    const int16 oim = fxp_put_ab(convert_int8(ai), convert_int8(bi), span);
+    int16 o0, o1;
+    o0.even = ore.lo;
+    o0.odd = oim.lo;
+    o1.even = ore.hi;
+    o1.odd = oim.hi;
+    vstore16(o0, 0, p);
+    vstore16(o1, 0, p + 16);
+  }
+  return fxp_lanes_max(next);
+}
+
+/* One stage of span >= 8, 8 consecutive j at a time. */
+FXP_INLINE ulong fxp_wide_stage(__global int* x, int n, int span, bool dit, __global const int* twr,
+                            __global const int* twi, fxv s, fxv* ovf) {
+  fxv next = 0;
+  for (int g = 0; g < n; g += 2 * span)
+    for (int j = 0; j < span; j += 8) {
+      fxv ar, ai, br, bi;
+      __global int* pa = x + 2 * (g + j);
+      __global int* pb = pa + 2 * span;
+      fxp_load8(pa, &ar, &ai);
+      fxp_load8(pb, &br, &bi);
+      const fxv wr = fxp_conv(vload8(0, twr + span - 1 + j));
+      const fxv wi = fxp_conv(vload8(0, twi + span - 1 + j));
+      if (dit) fxp_dit8(&ar, &ai, &br, &bi, wr, -wi, s, ovf);
+      else fxp_dif8(&ar, &ai, &br, &bi, wr, wi, s, ovf);
+      next = max(next, max(fxp_abs_max8(ar, ai), fxp_abs_max8(br, bi)));
+      fxp_store8(pa, ar, ai);
+      fxp_store8(pb, br, bi);
+    }
+  return fxp_lanes_max(next);
+}
+
+FXP_INLINE ulong fxp_stage(__global int* x, int n, int span, bool dit, __global const int* twr, __global const int* twi,
+                       fxv s, fxv* ovf) {
+  if (span >= 8) return fxp_wide_stage(x, n, span, dit, twr, twi, s, ovf);
+  if (span == 4) return fxp_small_stage(x, n, 4, dit, twr, twi, s, ovf);
+  if (span == 2) return fxp_small_stage(x, n, 2, dit, twr, twi, s, ovf);
+  return fxp_small_stage(x, n, 1, dit, twr, twi, s, ovf);
+}
+
+/* The shift of the next stage from the largest |component| m before it. */
+FXP_INLINE fxv fxp_stage_shift(ulong m) { return (fxv)(FXP_BLOCK_FP ? (m >= FXP_QUARTER) : 1); }
+
+__kernel void fxp_range_compress(__global int* cube, __global const int* stage_tw, __global const int* filter,
+                                 __global int* exponent, __global uint* counters, int rows, int log2n, int stage) {
   const int row = (int)get_global_id(0);
   if (row >= rows) return;
-  const fxp_row r = make_row(data, row, inner, inner_stride, outer_stride, stride);
   const int n = 1 << log2n;
-  uint ovf = 0;
+  __global int* x = cube + 2 * (size_t)row * (size_t)n;
+  __global const int* twr = stage_tw;
+  __global const int* twi = stage_tw + (n - 1);
+  fxv ovf = 0;
+  ulong m = 0;
+  if (FXP_BLOCK_FP) {
+    fxv mm = 0;
+    for (int i = 0; i < n; i += 8) {
+      fxv re, im;
+      fxp_load8(x + 2 * i, &re, &im);
+      mm = max(mm, fxp_abs_max8(re, im));
+    }
+    m = fxp_lanes_max(mm);
+  }
   int e = 0;
-  const long quarter = word >= 3 ? (1L << (word - 3)) : 1L;
-  long m = block_fp ? row_max(r, n) : 0;
   for (int st = 0; st < log2n; ++st) {
-    const int span = 1 << st, tstep = n >> (st + 1);
-    const int s = block_fp ? (m >= quarter ? 1 : 0) : 1;
-    long next = 0;
+    const fxv s = fxp_stage_shift(m);
+    e += (int)s.s0;
+    m = fxp_stage(x, n, n >> (st + 1), false, twr, twi, s, &ovf);
+  }
+  fxv mm = 0;
+  for (int k = 0; k < n; k += 8) {
+    fxv re, im, hr, hi, pr, pi;
+    fxp_load8(x + 2 * k, &re, &im);
+    fxp_load8(filter + 2 * k, &hr, &hi);
+    fxp_cmul8(re, im, hr, hi, &pr, &pi);
+    re = fxp_rq8(pr, FXP_FILTER_FRACTION, &ovf);
+    im = fxp_rq8(pi, FXP_FILTER_FRACTION, &ovf);
+    mm = max(mm, fxp_abs_max8(re, im));
+    fxp_store8(x + 2 * k, re, im);
+  }
+  m = fxp_lanes_max(mm);
+  for (int st = 0; st < log2n; ++st) {
+    const fxv s = fxp_stage_shift(m);
+    e += (int)s.s0;
+    m = fxp_stage(x, n, 1 << st, true, twr, twi, s, &ovf);
+  }
+  exponent[row] = e;
+  fxp_count(counters, stage, fxp_lanes_sum(ovf));
+}
+
+__kernel void fxp_doppler_fft(__global int* data, __global const int* twiddle, __global int* exponent,
+                              __global uint* counters, int n_s, int channels, int log2n, int stage) {
+  const int groups = (n_s + 7) / 8, id = (int)get_global_id(0);
+  if (id >= groups * channels) return;
+  const int c = id / groups, m0 = (id % groups) * 8;
+  const size_t stride = (size_t)channels * (size_t)n_s;
+  if (m0 + 8 > n_s) {
+    uint ovf = 0;
+    for (int m = m0; m < n_s; ++m)
+      exponent[c * n_s + m] = fxp_dif_row(data, (size_t)c * n_s + m, stride, log2n, twiddle, &ovf);
+    fxp_count(counters, stage, ovf);
+    return;
+  }
+  __global int* base = data + 2 * ((size_t)c * n_s + m0);
+  const int n = 1 << log2n;
+  fxv ovf = 0, e = 0;
+  fxv m = 0;
+  for (int i = 0; FXP_BLOCK_FP && i < n; ++i) {
+    fxv re, im;
+    fxp_load8(base + 2 * i * stride, &re, &im);
+    m = max(m, fxp_abs_max8(re, im));
+  }
+  for (int st = 0; st < log2n; ++st) {
+    const int span = n >> (st + 1), tstep = 1 << st;
+    const fxv s = FXP_BLOCK_FP ? -(m >= (fxs)FXP_QUARTER) : (fxv)1;  // a true comparison is -1
     e += s;
+    fxv next = 0;
     for (int g = 0; g < n; g += 2 * span)
       for (int j = 0; j < span; ++j) {
-        const long2 a = row_get(r, g + j), b = row_get(r, g + j + span);
-        const long2 w = (long2)(twiddle[2 * j * tstep], -(long)twiddle[2 * j * tstep + 1]);
-        const long2 p = fxp_cmul(b, w);
-        const long2 u = (long2)(fxp_requant(p.x, twiddle_fraction, word, mode, &ovf),
-                                fxp_requant(p.y, twiddle_fraction, word, mode, &ovf));
-        const long2 top = (long2)(fxp_requant(a.x + u.x, s, word, mode, &ovf), fxp_requant(a.y + u.y, s, word, mode, &ovf));
-        const long2 bot = (long2)(fxp_requant(a.x - u.x, s, word, mode, &ovf), fxp_requant(a.y - u.y, s, word, mode, &ovf));
-        row_set(r, g + j, top);
-        row_set(r, g + j + span, bot);
-        next = max(next, max(abs_max(top), abs_max(bot)));
+        fxv ar, ai, br, bi;
+        __global int* pa = base + 2 * (size_t)(g + j) * stride;
+        __global int* pb = base + 2 * (size_t)(g + j + span) * stride;
+        fxp_load8(pa, &ar, &ai);
+        fxp_load8(pb, &br, &bi);
+        const fxv wr = (fxv)(twiddle[2 * j * tstep]), wi = (fxv)(twiddle[2 * j * tstep + 1]);
+        fxp_dif8(&ar, &ai, &br, &bi, wr, wi, s, &ovf);
+        next = max(next, max(fxp_abs_max8(ar, ai), fxp_abs_max8(br, bi)));
+        fxp_store8(pa, ar, ai);
+        fxp_store8(pb, br, bi);
       }
     m = next;
   }
-  exponent[row] = accumulate ? exponent[row] + e : e;
-  fxp_count(counters, stage, ovf);
+  vstore8(convert_int8(e), 0, exponent + c * n_s + m0);
+  fxp_count(counters, stage, fxp_lanes_sum(ovf));
 }

@@ -1,30 +1,17 @@
-/* fixed_point_range.cl: the element-wise steps of integer range compression
- * around the FFTs of fixed_point_fft.cl (host/dsp/fixed_point_processor.cpp
- * runs: forward DIF FFT, fxp_filter_multiply, inverse DIT FFT, fxp_range_output).
+/* fixed_point_range.cl: the step of integer range compression after
+ * fixed_point_fft.cl's fxp_range_compress (forward DIF FFT, the filter
+ * multiply Y[k] = rq(X[k] Hn[k], Fh) in bit-reversed order with Hn =
+ * conj(FFT(w_r h)) / max|.| in the filter format, inverse DIT FFT).
  *
- *   fxp_filter_multiply: Y[k] = rq(X[k] Hn[k], Fh) in the data format; X and Hn both
- *                        in bit-reversed order (Hn = conj(FFT(w_r h)) / max|.|, filter format)
  *   fxp_range_output   : z[m] = rq(Z[m], log2N - e) = the linear correlation
  *                        sum_n x[n + m] conj(w_r h)[n] / max|H| in the data format (Z carries
  *                        2^-e from the scaled FFT stages and the inverse's factor N), m < n_s;
  *                        then d = rq(z w_d[p], Ft) with the Doppler window (twiddle format)
  *                        into the Doppler input [pulse][channel][n_s]
  * Overflows of z count to stage 1 (range), of d to stage 2 (doppler).
- * Grids: filter multiply (N, rows); range output (n_s, rows); rows = n_p * channels.
+ * Grid: (n_s, rows); rows = n_p * channels.
  */
 #include "fixed_point.h"
-
-__kernel void fxp_filter_multiply(__global int* cube, __global const int* filter, __global uint* counters, int n,
-                                  int rows, int word, int filter_fraction, int mode) {
-  const int k = (int)get_global_id(0), row = (int)get_global_id(1);
-  if (k >= n || row >= rows) return;
-  __global int* x = cube + 2 * ((size_t)row * n + k);
-  const long2 p = fxp_cmul((long2)(x[0], x[1]), (long2)(filter[2 * k], filter[2 * k + 1]));
-  uint ovf = 0;
-  x[0] = (int)fxp_requant(p.x, filter_fraction, word, mode, &ovf);
-  x[1] = (int)fxp_requant(p.y, filter_fraction, word, mode, &ovf);
-  fxp_count(counters, 1, ovf);
-}
 
 __kernel void fxp_range_output(__global const int* cube, __global const int* exponent, __global const int* window,
                                __global int* out, __global uint* counters, int n, int log2n, int n_s, int rows,

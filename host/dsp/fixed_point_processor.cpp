@@ -1,6 +1,8 @@
 #include "dsp/fixed_point_processor.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace semta::dsp {
 namespace {
@@ -9,6 +11,46 @@ std::string dims(std::initializer_list<std::size_t> d, const char* what) {
   std::string s;
   for (auto v : d) s += (s.empty() ? "" : " x ") + std::to_string(v);
   return s + " " + what;
+}
+
+// The range twiddles by span for fxp_range_compress (kernels/fixed_point_fft.cl): re at
+// [span - 1 + j], im at [N - 1 + span - 1 + j] = W^(j N / 2span), j < span, spans 1, 2, .. N/2;
+// the same values as tables.range_twiddle, in the order each stage reads them.
+std::vector<std::int32_t> twiddles_by_span(const FixedPointTables& t) {
+  const int n = t.n_range;
+  std::vector<std::int32_t> out(2 * static_cast<std::size_t>(n - 1));
+  for (int span = 1; span < n; span *= 2)
+    for (int j = 0; j < span; ++j) {
+      const std::size_t k = static_cast<std::size_t>(j) * static_cast<std::size_t>(n / (2 * span));
+      out[static_cast<std::size_t>(span - 1 + j)] = t.range_twiddle[2 * k];
+      out[static_cast<std::size_t>(n - 1 + span - 1 + j)] = t.range_twiddle[2 * k + 1];
+    }
+  return out;
+}
+
+// kernels/fixed_point_vec.h's FXP_NARROW condition: every intermediate of the FFTs and the filter
+// multiply fits 32 bits. A product's component |x_re c_re -+ x_im c_im| <= 2^(W-1) (|c_re| + |c_im|)
+// for a W-bit x; a +- b of two W-bit values needs W + 1 <= 32 bits; a shift of 32 would not exist.
+bool fits_32_bits(const FixedPointTables& t) {
+  const auto& c = t.config;
+  if (c.data.word > 31 || c.twiddle.fraction > 31 || c.filter.fraction > 31) return false;
+  const std::int64_t x = std::int64_t{1} << (c.data.word - 1);
+  auto fits = [x](const std::vector<std::int32_t>& table) {
+    std::int64_t m = 0;
+    for (std::size_t k = 0; k + 1 < table.size(); k += 2)
+      m = std::max(m, std::abs(std::int64_t{table[k]}) + std::abs(std::int64_t{table[k + 1]}));
+    return x * m <= std::int64_t{0x7fffffff};
+  };
+  return fits(t.range_twiddle) && fits(t.doppler_twiddle) && fits(t.filter);
+}
+
+// fixed_point_fft.cl's formats are constants of its program (kernels/fixed_point_vec.h).
+std::string fft_options(const FixedPointTables& t) {
+  const auto& c = t.config;
+  return "-DFXP_WORD=" + std::to_string(c.data.word) + " -DFXP_TWIDDLE_FRACTION=" + std::to_string(c.twiddle.fraction) +
+         " -DFXP_FILTER_FRACTION=" + std::to_string(c.filter.fraction) + " -DFXP_MODE=" + std::to_string(c.mode_bits()) +
+         " -DFXP_BLOCK_FP=" + (c.scaling == FftScaling::block_floating_point ? "1" : "0") +
+         " -DFXP_NARROW=" + (fits_32_bits(t) ? "1" : "0");
 }
 
 template <typename T>
@@ -32,6 +74,7 @@ std::vector<FixedPointBufferSpec> FixedPointProcessor::buffers(const FixedPointT
       {kDopplerExponents, "fixed-point doppler fft", dims({ch, n_s}, "int32"), ch * n_s * i32},
       {kTables, "fixed-point range compression", dims({n / 2 + n + n_p / 2}, "int32 complex + n_p int32"),
        (n / 2 + n + n_p / 2) * 2 * i32 + n_p * i32},
+      {kTables, "fixed-point range compression", dims({2, n - 1}, "int32 (twiddles by span)"), 2 * (n - 1) * i32},
       {kPower, "fixed-point power", dims({n_p, n_s}, "uint32"), cells * i32},
       {kCounters, "fixed-point power", dims({kFxpStages}, "uint32"), kFxpStages * i32},
   };
@@ -59,7 +102,7 @@ FixedPointProcessor::FixedPointProcessor(cl::ClContext& ctx, FixedPointTables ta
   doppler_ = cl::DeviceBuffer(ctx, rows * n_s * 2 * i32, kDopplerCube);
   doppler_exp_ = cl::DeviceBuffer(ctx, ch * n_s * i32, kDopplerExponents);
   // The four constant tables are one plan entry; separate buffers keep the kernels' arguments plain.
-  range_tw_ = upload(ctx, t_.range_twiddle, kTables);
+  range_tw_ = upload(ctx, twiddles_by_span(t_), kTables);
   filter_ = upload(ctx, t_.filter, kTables);
   doppler_tw_ = upload(ctx, t_.doppler_twiddle, kTables);
   window_ = upload(ctx, t_.doppler_window, kTables);
@@ -73,9 +116,8 @@ FixedPointProcessor::FixedPointProcessor(cl::ClContext& ctx, FixedPointTables ta
   }
   const std::string opt = precision_option(precision);
   adc_ = ctx.create_kernel("fixed_point_adc.cl", "fxp_adc", opt);
-  dif_ = ctx.create_kernel("fixed_point_fft.cl", "fxp_fft_dif");
-  dit_ = ctx.create_kernel("fixed_point_fft.cl", "fxp_ifft_dit");
-  multiply_ = ctx.create_kernel("fixed_point_range.cl", "fxp_filter_multiply");
+  range_fft_ = ctx.create_kernel("fixed_point_fft.cl", "fxp_range_compress", fft_options(t_));
+  doppler_fft_ = ctx.create_kernel("fixed_point_fft.cl", "fxp_doppler_fft", fft_options(t_));
   range_out_ = ctx.create_kernel("fixed_point_range.cl", "fxp_range_output");
   power_k_ = ctx.create_kernel("fixed_point_power.cl", "fxp_power", opt);
   dequant_ = ctx.create_kernel("fixed_point_power.cl", "fxp_dequantise", opt);
@@ -106,29 +148,13 @@ void FixedPointProcessor::quantise(const cl::DeviceBuffer& channel_cube, cl::Dev
              nullptr, timer);
 }
 
-void FixedPointProcessor::fft(cl::KernelHandle& k, cl::DeviceBuffer& data, const cl::DeviceBuffer& twiddle,
-                              cl::DeviceBuffer& exponent, int rows, int log2n, int inner, long inner_stride,
-                              long outer_stride, long stride, bool accumulate, FxpStage stage,
-                              cl::DeviceTimer* timer) {
-  const auto& c = t_.config;
-  cl::set_args(k.get(), data, twiddle, exponent, counters_, rows, log2n, inner, inner_stride, outer_stride, stride,
-               c.data.word, c.twiddle.fraction, c.mode_bits(), c.scaling == FftScaling::block_floating_point ? 1 : 0,
-               accumulate ? 1 : 0, static_cast<int>(stage));
-  // Rows of one work-group run side by side: PoCL vectorises the work-item loop across rows (every
-  // row has the same control flow), where one row per group would run scalar.
-  const std::array<std::size_t, 3> local = {cl::vector_group_width(ctx_.device().is_cpu()) * 2, 1, 1};
-  cl::launch(ctx_.queue(), k.get(), {static_cast<std::size_t>(rows), 1, 1}, 1, &local, timer);
-}
-
 void FixedPointProcessor::compress_range(cl::DeviceTimer* timer) {
   const auto& c = t_.config;
   const int rows = t_.n_p * t_.channels, n = t_.n_range;
-  const long nl = n;
-  fft(dif_, cube_, range_tw_, range_exp_, rows, t_.log2_range, rows, nl, 0, 1, false, FxpStage::range, timer);
-  cl::set_args(multiply_.get(), cube_, filter_, counters_, n, rows, c.data.word, c.filter.fraction, c.mode_bits());
-  cl::launch(ctx_.queue(), multiply_.get(), {static_cast<std::size_t>(n), static_cast<std::size_t>(rows), 1}, 2,
-             nullptr, timer);
-  fft(dit_, cube_, range_tw_, range_exp_, rows, t_.log2_range, rows, nl, 0, 1, true, FxpStage::range, timer);
+  // One row per work-item (eight lanes inside); one per group lets PoCL's threads share the rows.
+  cl::set_args(range_fft_.get(), cube_, range_tw_, filter_, range_exp_, counters_, rows, t_.log2_range,
+               static_cast<int>(FxpStage::range));
+  cl::launch_looping_1d(ctx_.queue(), range_fft_.get(), static_cast<std::size_t>(rows), ctx_.device().is_cpu(), timer);
   cl::set_args(range_out_.get(), cube_, range_exp_, window_, doppler_, counters_, n, t_.log2_range, t_.n_s, rows,
                t_.channels, c.data.word, c.twiddle.fraction, c.mode_bits());
   cl::launch(ctx_.queue(), range_out_.get(), {static_cast<std::size_t>(t_.n_s), static_cast<std::size_t>(rows), 1},
@@ -136,9 +162,10 @@ void FixedPointProcessor::compress_range(cl::DeviceTimer* timer) {
 }
 
 void FixedPointProcessor::doppler(cl::DeviceTimer* timer) {
-  const long n_s = t_.n_s;
-  fft(dif_, doppler_, doppler_tw_, doppler_exp_, t_.channels * t_.n_s, t_.log2_doppler, t_.n_s, 1, n_s,
-      t_.channels * n_s, false, FxpStage::doppler, timer);
+  const std::size_t items = static_cast<std::size_t>(t_.channels) * static_cast<std::size_t>((t_.n_s + 7) / 8);
+  cl::set_args(doppler_fft_.get(), doppler_, doppler_tw_, doppler_exp_, counters_, t_.n_s, t_.channels,
+               t_.log2_doppler, static_cast<int>(FxpStage::doppler));
+  cl::launch_looping_1d(ctx_.queue(), doppler_fft_.get(), items, ctx_.device().is_cpu(), timer);
 }
 
 void FixedPointProcessor::power(bool accumulate, cl::DeviceTimer* timer) {

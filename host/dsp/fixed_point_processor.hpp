@@ -7,7 +7,7 @@
 // both read are host/dsp/fixed_point_tables.hpp.
 //
 //   quantise        ADC of the float channel cube               -> integer cube [pulse][channel][N]
-//   compress_range  DIF FFT, x Hn, DIT inverse FFT, renormalise and Doppler window
+//   compress_range  DIF FFT, x Hn, DIT inverse FFT (one kernel), renormalise and Doppler window
 //                                                               -> Doppler input [pulse][channel][n_s]
 //   doppler         DIF FFT along pulses (row exponents)
 //   power           |S|^2 and Re(D conj S) into the power cube (or added to it: incoherent frames)
@@ -80,14 +80,10 @@ class FixedPointProcessor {
   cl::DeviceBuffer& cfar_sums() { return sums_; }
 
  private:
-  void fft(cl::KernelHandle& k, cl::DeviceBuffer& data, const cl::DeviceBuffer& twiddle, cl::DeviceBuffer& exponent,
-           int rows, int log2n, int inner, long inner_stride, long outer_stride, long stride, bool accumulate,
-           FxpStage stage, cl::DeviceTimer* timer);
-
   cl::ClContext& ctx_;
   FixedPointTables t_;
   Precision precision_;
-  cl::KernelHandle adc_, dif_, dit_, multiply_, range_out_, power_k_, dequant_, prefix_k_, detect_;
+  cl::KernelHandle adc_, range_fft_, doppler_fft_, range_out_, power_k_, dequant_, prefix_k_, detect_;
   cl::DeviceBuffer cube_, range_exp_, doppler_, doppler_exp_, range_tw_, doppler_tw_, filter_, window_;
   cl::DeviceBuffer power_, cross_, prefix_, scale_1_, scale_k_, cells_, sums_, noise_, counters_;
 };

@@ -53,7 +53,7 @@ FixedPointTables make_fixed_point_tables(const FixedPointConfig& c, const sim::R
   t.n_p = radar.n_p;
   t.channels = radar.channels;
   t.source_row = radar.n_fft;
-  t.n_range = 1;
+  t.n_range = 16;  // at least 16: the range kernel works in blocks of 16 (kernels/fixed_point_fft.cl)
   while (t.n_range < radar.samples_per_pri + radar.pulse_samples - 1) t.n_range *= 2;
   while ((1 << t.log2_range) < t.n_range) ++t.log2_range;
   while ((1 << t.log2_doppler) < t.n_p) ++t.log2_doppler;

@@ -3,7 +3,7 @@
 // and quantised: the same tables feed the OpenCL kernels and the bit-true
 // C++ model (host/dsp/reference/fixed_point_reference.hpp).
 //
-//   range FFT length   N = 2^n >= n_s + L - 1 (radix 2; the float chain's n_fft need not be a power of two)
+//   range FFT length   N = 2^n >= max(16, n_s + L - 1) (radix 2; the float chain's n_fft need not be a power of two)
 //   twiddles           W_N^k = exp(-j 2 pi k / N), k < N/2, twiddle format
 //   matched filter     Hn[k] = conj(FFT_N(w_r h))[k] / max|.|, filter format, stored in bit-reversed order
 //                      (the forward DIF FFT leaves the spectrum there; the inverse DIT FFT takes it from there)
