@@ -81,4 +81,46 @@ inline int fxp_bit_reverse(int v, int bits) {
   for (int b = 0; b < bits; ++b) r |= ((v >> b) & 1) << (bits - 1 - b);
   return r;
 }
+/* fxp_requant on 16 lanes (any shift, runtime format: the ADC), overflows
+ * counted per lane (a true comparison is -1, so the count subtracts it). */
+inline long16 fxp_wrap16(long16 v, int word) {
+  const long k = 64 - word;
+  return as_long16(as_ulong16(v) << (ulong)k) >> k;
+}
+
+inline long16 fxp_requant16(long16 v, int shift_right, int word, int mode, long16* ovf) {
+  const long hi = (1L << (word - 1)) - 1, lo = -(1L << (word - 1));
+  if (shift_right > 0) {
+    const long s = min(shift_right, 63);
+    const long16 q = v >> s;
+    v = (mode & FXP_TRUNCATE) ? q : q + ((v >> (s - 1)) & 1L);
+  } else if (shift_right < 0) {
+    const long k = min(-shift_right, 62);
+    const long16 over = (v > (hi >> k)) | (v < -((-lo) >> k));
+    *ovf -= over;
+    const long16 up = as_long16(as_ulong16(v) << (ulong)k);
+    const long16 bad = (mode & FXP_WRAP) ? fxp_wrap16(up, word) : select((long16)lo, (long16)hi, v > 0);
+    return select(up, bad, over);
+  }
+  *ovf -= (v > hi) | (v < lo);
+  return (mode & FXP_WRAP) ? fxp_wrap16(v, word) : clamp(v, lo, hi);
+}
+
+/* fxp_requant_u on 8 lanes (the CFAR sums). */
+inline ulong8 fxp_requant_u8(ulong8 v, int shift_right, int word, int mode, long8* ovf) {
+  const ulong hi = (1UL << word) - 1;
+  if (shift_right > 0) {
+    const ulong s = min(shift_right, 63);
+    const ulong8 q = v >> s;
+    v = (mode & FXP_TRUNCATE) ? q : q + ((v >> (s - 1)) & 1UL);
+  } else if (shift_right < 0) {
+    const ulong k = min(-shift_right, 62);
+    const long8 over = v > (hi >> k);
+    *ovf -= over;
+    return select(v << k, (mode & FXP_WRAP) ? ((v << k) & hi) : (ulong8)hi, over);
+  }
+  const long8 over = v > hi;
+  *ovf -= over;
+  return select(v, (mode & FXP_WRAP) ? (v & hi) : (ulong8)hi, over);
+}
 #endif

@@ -144,8 +144,7 @@ void FixedPointProcessor::quantise(const cl::DeviceBuffer& channel_cube, cl::Dev
   else
     cl::set_args(adc_.get(), channel_cube, cube_, counters_, status, t_.source_row, t_.n_s, t_.n_range, rows,
                  static_cast<float>(t_.adc_gain), c.adc_bits, c.data.word, c.data.fraction, c.mode_bits());
-  cl::launch(ctx_.queue(), adc_.get(), {static_cast<std::size_t>(t_.n_range), static_cast<std::size_t>(rows), 1}, 2,
-             nullptr, timer);
+  cl::launch_looping_1d(ctx_.queue(), adc_.get(), static_cast<std::size_t>(rows), ctx_.device().is_cpu(), timer);
 }
 
 void FixedPointProcessor::compress_range(cl::DeviceTimer* timer) {
@@ -190,8 +189,8 @@ void FixedPointProcessor::cfar(cl::DeviceBuffer& mask, const MarkParams& mark, b
                counters_, t_.n_s, t_.n_p, w.guard_range, w.train_range, w.guard_doppler, w.train_doppler,
                t_.gate_first, t_.gate_last, c.power.fraction, c.cfar_sum.word, c.cfar_sum.fraction,
                kCfarScaleFraction, c.mode_bits(), noise_scale, mark);
-  cl::launch(ctx_.queue(), detect_.get(), {static_cast<std::size_t>(t_.n_s), static_cast<std::size_t>(t_.n_p), 1}, 2,
-             nullptr, timer);
+  cl::launch_looping_1d(ctx_.queue(), detect_.get(), static_cast<std::size_t>((t_.n_s + 7) / 8),
+                        ctx_.device().is_cpu(), timer);
 }
 
 void FixedPointProcessor::dequantise(cl::DeviceBuffer& power_f, cl::DeviceBuffer* cross_f, cl::DeviceTimer* timer) {
