@@ -73,8 +73,8 @@ FXP_INLINE int fxp_dif_row(__global int* data, size_t base, size_t stride, int l
 
 /* One DIF butterfly on 8 lanes; s per lane in {0, 1}. */
 FXP_INLINE void fxp_dif8(fxv* ar, fxv* ai, fxv* br, fxv* bi, fxv wr, fxv wi, fxv s, fxv* ovf) {
-  const fxv tr = fxp_rq8_01(*ar + *br, s, ovf), ti = fxp_rq8_01(*ai + *bi, s, ovf);
-  const fxv dr = fxp_rq8_01(*ar - *br, s, ovf), di = fxp_rq8_01(*ai - *bi, s, ovf);
+  const fxv tr = fxp_sum01(*ar + *br, s), ti = fxp_sum01(*ai + *bi, s);
+  const fxv dr = fxp_diff01(*ar - *br, s, ovf), di = fxp_diff01(*ai - *bi, s, ovf);
   fxv pr, pi;
   fxp_cmul8(dr, di, wr, wi, &pr, &pi);
   *ar = tr;
@@ -89,10 +89,10 @@ FXP_INLINE void fxp_dit8(fxv* ar, fxv* ai, fxv* br, fxv* bi, fxv wr, fxv wi, fxv
   fxp_cmul8(*br, *bi, wr, wi, &pr, &pi);
   const fxv ur = fxp_rq8(pr, FXP_TWIDDLE_FRACTION, ovf), ui = fxp_rq8(pi, FXP_TWIDDLE_FRACTION, ovf);
   const fxv a_r = *ar, a_i = *ai;
-  *ar = fxp_rq8_01(a_r + ur, s, ovf);
-  *ai = fxp_rq8_01(a_i + ui, s, ovf);
-  *br = fxp_rq8_01(a_r - ur, s, ovf);
-  *bi = fxp_rq8_01(a_i - ui, s, ovf);
+  *ar = fxp_sum01(a_r + ur, s);
+  *ai = fxp_sum01(a_i + ui, s);
+  *br = fxp_diff01(a_r - ur, s, ovf);
+  *bi = fxp_diff01(a_i - ui, s, ovf);
 }
 
 /* A block of 16 values x[0..15] as the 8 butterflies (a, b) of span 4, 2 or

@@ -65,11 +65,13 @@ FXP_INLINE fxv fxp_wrap8(fxv v) {
 /* Saturate or wrap into the data word; counts the lanes outside it. Wrapping
  * a lane inside the word leaves it as it is, so wrap applies to all lanes. */
 FXP_INLINE fxv fxp_limit8(fxv v, fxv* ovf) {
-  *ovf -= (v > FXP_HI) | (v < FXP_LO);
 #if FXP_MODE & FXP_WRAP
+  *ovf -= (v > FXP_HI) | (v < FXP_LO);
   return fxp_wrap8(v);
 #else
-  return clamp(v, (fxs)FXP_LO, (fxs)FXP_HI);
+  const fxv c = clamp(v, (fxs)FXP_LO, (fxs)FXP_HI);
+  *ovf -= c != v;
+  return c;
 #endif
 }
 
@@ -88,13 +90,36 @@ FXP_INLINE fxv fxp_rq8_const(fxv v, int s, fxv* ovf) {
 }
 
 /* Per-lane shift s in {0, 1} (block floating point: one exponent per lane;
- * per-stage scaling: s = 1): rounding adds bit 0 only where s = 1, v & s. */
-FXP_INLINE fxv fxp_rq8_01(fxv v, fxv s, fxv* ovf) {
-  const fxv q = v >> s;
+ * per-stage scaling: s = 1) of a butterfly's sum or difference of two
+ * W-bit values x, y (a +- b, a +- t); rounding adds bit 0 only where s = 1.
+ * Which lanes can overflow is known, so the kernels test only those:
+ *   s = 1: x + y is in [-2^W, 2^W - 2], halved (either rounding) in the word.
+ *          x - y is in [-2^W + 1, 2^W - 1]; only 2^W - 1 (x = hi, y = lo) rounds
+ *          to nearest out of the word, to 2^(W-1): one upper check.
+ *   s = 0: block floating point chose it because every |value| of the row (of
+ *          the lane's column) is below 2^(W-3), and a twiddle product t is at
+ *          most 2 |b| + 1 (|Re w|, |Im w| <= 1): |x +- y| < 3 2^(W-3), in the word.
+ * (W < 3: s = 0 only for a row of zeros.) */
+FXP_INLINE fxv fxp_sum01(fxv v, fxv s) {
 #if FXP_MODE & FXP_TRUNCATE
-  return fxp_limit8(q, ovf);
+  return v >> s;
 #else
-  return fxp_limit8(q + (v & s), ovf);
+  return (v >> s) + (v & s);
+#endif
+}
+
+FXP_INLINE fxv fxp_diff01(fxv v, fxv s, fxv* ovf) {
+#if FXP_MODE & FXP_TRUNCATE
+  return v >> s;
+#else
+  const fxv r = (v >> s) + (v & s);
+  const fxv over = r > FXP_HI;
+  *ovf -= over;
+#if FXP_MODE & FXP_WRAP
+  return select(r, (fxv)FXP_LO, over); /* 2^(W-1) wraps to -2^(W-1) */
+#else
+  return min(r, (fxv)FXP_HI);
+#endif
 #endif
 }
 
