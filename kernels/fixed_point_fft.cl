@@ -16,12 +16,17 @@
  * fxp_range_compress: one range row per work-item, the whole compression in
  *   one pass over a row that stays in cache: DIF FFT, Y[k] = rq(X[k] Hn[k], Fh)
  *   (Hn in bit-reversed order, filter format), DIT inverse;
- *   exponent[row] = both FFTs' exponents. Eight butterflies at a time (long8
+ *   exponent[row] = both FFTs' exponents; then the range output z[m] = rq(Z[m], log2N - e) and the
+ *   Doppler input rq(z w_d[p], Ft), m < n_s (Z carries 2^-e from the scaled stages and the
+ *   inverse's factor N, so z is the linear correlation sum_n x[n + m] conj(w_r h)[n] / max|H|;
+ *   overflows of z count to stage 1, range, of the windowed value to stage 2, Doppler) into
+ *   out [row][n_s] = the Doppler input [pulse][channel][n_s].
+ *   Eight butterflies at a time (long8
  *   lanes, fixed_point_vec.h): spans >= 8 take 8 consecutive j; spans 4, 2, 1
  *   take a block of 16 values apart into its 8 (a, b) pairs and back. Twiddles
  *   by span (stage_tw): re at [span - 1 + j], im at [N - 1 + span - 1 + j] =
  *   W^(j N/2span), j < span, so each stage reads them consecutively.
- *   Rows: cube [row][N]. Grid: rows. N >= 16.
+ *   Rows: cube [row][N], row = pulse * channels + channel. Grid: rows. N >= 16.
  * fxp_doppler_fft: the DIF FFT along pulses, eight neighbouring range bins of
  *   one channel per work-item, one bin per lane (each lane its own block
  *   floating-point shift and exponent); bin m of channel c, pulse p at
@@ -185,7 +190,8 @@ FXP_INLINE ulong fxp_stage(__global int* x, int n, int span, bool dit, __global 
 FXP_INLINE fxv fxp_stage_shift(ulong m) { return (fxv)(FXP_BLOCK_FP ? (m >= FXP_QUARTER) : 1); }
 
 __kernel void fxp_range_compress(__global int* cube, __global const int* stage_tw, __global const int* filter,
-                                 __global int* exponent, __global uint* counters, int rows, int log2n, int stage) {
+                                 __global const int* window, __global int* out, __global int* exponent,
+                                 __global uint* counters, int rows, int log2n, int n_s, int channels) {
   const int row = (int)get_global_id(0);
   if (row >= rows) return;
   const int n = 1 << log2n;
@@ -227,7 +233,27 @@ __kernel void fxp_range_compress(__global int* cube, __global const int* stage_t
     m = fxp_stage(x, n, 1 << st, true, twr, twi, s, &ovf);
   }
   exponent[row] = e;
-  fxp_count(counters, stage, fxp_lanes_sum(ovf));
+  /* The range output and the Doppler window while the row is in cache; the last n_s % 8 one by one. */
+  const int shift = log2n - e;
+  const fxv w = (fxv)(window[row / channels]);
+  __global int* d = out + 2 * (size_t)row * (size_t)n_s;
+  fxv ovf_d = 0;
+  int i = 0;
+  for (; i + 8 <= n_s; i += 8) {
+    fxv re, im;
+    fxp_load8(x + 2 * i, &re, &im);
+    re = fxp_rq8(fxp_rq8_any(re, shift, &ovf) * w, FXP_TWIDDLE_FRACTION, &ovf_d);
+    im = fxp_rq8(fxp_rq8_any(im, shift, &ovf) * w, FXP_TWIDDLE_FRACTION, &ovf_d);
+    fxp_store8(d + 2 * i, re, im);
+  }
+  uint tail_r = 0, tail_d = 0;
+  for (; i < n_s; ++i)
+    for (int part = 0; part < 2; ++part) {
+      const long z = fxp_requant(x[2 * i + part], shift, FXP_WORD, FXP_MODE, &tail_r);
+      d[2 * i + part] = (int)fxp_requant(z * window[row / channels], FXP_TWIDDLE_FRACTION, FXP_WORD, FXP_MODE, &tail_d);
+    }
+  fxp_count(counters, 1, fxp_lanes_sum(ovf) + tail_r);
+  fxp_count(counters, 2, fxp_lanes_sum(ovf_d) + tail_d);
 }
 
 __kernel void fxp_doppler_fft(__global int* data, __global const int* twiddle, __global int* exponent,

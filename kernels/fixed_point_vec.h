@@ -89,6 +89,20 @@ FXP_INLINE fxv fxp_rq8_const(fxv v, int s, fxv* ovf) {
   return fxp_limit8(v, ovf);
 }
 
+/* Uniform shift of either sign (the renormalisation after the inverse FFT). */
+FXP_INLINE fxv fxp_rq8_any(fxv v, int shift_right, fxv* ovf) {
+  if (shift_right >= 0) return fxp_rq8_const(v, shift_right, ovf);
+  const fxs k = min(-shift_right, FXP_BITS - 2);
+  const fxv over = (v > (FXP_HI >> k)) | (v < -((-FXP_LO) >> k));
+  *ovf -= over;
+  const fxv up = FXP_AS_S(FXP_AS_U(v) << (fxsu)k);
+#if FXP_MODE & FXP_WRAP
+  return select(up, fxp_wrap8(up), over);
+#else
+  return select(up, select((fxv)FXP_LO, (fxv)FXP_HI, v > 0), over);
+#endif
+}
+
 /* Per-lane shift s in {0, 1} (block floating point: one exponent per lane;
  * per-stage scaling: s = 1) of a butterfly's sum or difference of two
  * W-bit values x, y (a +- b, a +- t); rounding adds bit 0 only where s = 1.

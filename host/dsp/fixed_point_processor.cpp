@@ -28,8 +28,8 @@ std::vector<std::int32_t> twiddles_by_span(const FixedPointTables& t) {
   return out;
 }
 
-// kernels/fixed_point_vec.h's FXP_NARROW condition: every intermediate of the FFTs and the filter
-// multiply fits 32 bits. A product's component |x_re c_re -+ x_im c_im| <= 2^(W-1) (|c_re| + |c_im|)
+// kernels/fixed_point_vec.h's FXP_NARROW condition: every intermediate of the FFTs, the filter
+// multiply and the Doppler window fits 32 bits. A product's component |x_re c_re -+ x_im c_im| <= 2^(W-1) (|c_re| + |c_im|)
 // for a W-bit x; a +- b of two W-bit values needs W + 1 <= 32 bits; a shift of 32 would not exist.
 bool fits_32_bits(const FixedPointTables& t) {
   const auto& c = t.config;
@@ -41,7 +41,9 @@ bool fits_32_bits(const FixedPointTables& t) {
       m = std::max(m, std::abs(std::int64_t{table[k]}) + std::abs(std::int64_t{table[k + 1]}));
     return x * m <= std::int64_t{0x7fffffff};
   };
-  return fits(t.range_twiddle) && fits(t.doppler_twiddle) && fits(t.filter);
+  std::int64_t window = 0;  // the Doppler window is real: z w_d
+  for (auto v : t.doppler_window) window = std::max(window, std::abs(std::int64_t{v}));
+  return fits(t.range_twiddle) && fits(t.doppler_twiddle) && fits(t.filter) && x * window <= std::int64_t{0x7fffffff};
 }
 
 // fixed_point_fft.cl's formats are constants of its program (kernels/fixed_point_vec.h).
@@ -118,7 +120,6 @@ FixedPointProcessor::FixedPointProcessor(cl::ClContext& ctx, FixedPointTables ta
   adc_ = ctx.create_kernel("fixed_point_adc.cl", "fxp_adc", opt);
   range_fft_ = ctx.create_kernel("fixed_point_fft.cl", "fxp_range_compress", fft_options(t_));
   doppler_fft_ = ctx.create_kernel("fixed_point_fft.cl", "fxp_doppler_fft", fft_options(t_));
-  range_out_ = ctx.create_kernel("fixed_point_range.cl", "fxp_range_output");
   power_k_ = ctx.create_kernel("fixed_point_power.cl", "fxp_power", opt);
   dequant_ = ctx.create_kernel("fixed_point_power.cl", "fxp_dequantise", opt);
   if (cfar) {
@@ -148,16 +149,11 @@ void FixedPointProcessor::quantise(const cl::DeviceBuffer& channel_cube, cl::Dev
 }
 
 void FixedPointProcessor::compress_range(cl::DeviceTimer* timer) {
-  const auto& c = t_.config;
-  const int rows = t_.n_p * t_.channels, n = t_.n_range;
+  const int rows = t_.n_p * t_.channels;
   // One row per work-item (eight lanes inside); one per group lets PoCL's threads share the rows.
-  cl::set_args(range_fft_.get(), cube_, range_tw_, filter_, range_exp_, counters_, rows, t_.log2_range,
-               static_cast<int>(FxpStage::range));
+  cl::set_args(range_fft_.get(), cube_, range_tw_, filter_, window_, doppler_, range_exp_, counters_, rows,
+               t_.log2_range, t_.n_s, t_.channels);
   cl::launch_looping_1d(ctx_.queue(), range_fft_.get(), static_cast<std::size_t>(rows), ctx_.device().is_cpu(), timer);
-  cl::set_args(range_out_.get(), cube_, range_exp_, window_, doppler_, counters_, n, t_.log2_range, t_.n_s, rows,
-               t_.channels, c.data.word, c.twiddle.fraction, c.mode_bits());
-  cl::launch(ctx_.queue(), range_out_.get(), {static_cast<std::size_t>(t_.n_s), static_cast<std::size_t>(rows), 1},
-             2, nullptr, timer);
 }
 
 void FixedPointProcessor::doppler(cl::DeviceTimer* timer) {

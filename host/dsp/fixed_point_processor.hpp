@@ -1,5 +1,5 @@
 #pragma once
-// Host side of the fixed-point chain (kernels/fixed_point_{adc,fft,range,power,cfar}.cl;
+// Host side of the fixed-point chain (kernels/fixed_point_{adc,fft,power,cfar}.cl;
 // simulation.fixed_point): the stages that replace the float chain's range
 // processing, Doppler FFT, power/cross and CFAR, in integer arithmetic, with
 // one overflow counter per stage on the device. The bit-true C++ model of
@@ -7,7 +7,7 @@
 // both read are host/dsp/fixed_point_tables.hpp.
 //
 //   quantise        ADC of the float channel cube               -> integer cube [pulse][channel][N]
-//   compress_range  DIF FFT, x Hn, DIT inverse FFT (one kernel), renormalise and Doppler window
+//   compress_range  DIF FFT, x Hn, DIT inverse FFT, renormalise and Doppler window (one kernel)
 //                                                               -> Doppler input [pulse][channel][n_s]
 //   doppler         DIF FFT along pulses (row exponents)
 //   power           |S|^2 and Re(D conj S) into the power cube (or added to it: incoherent frames)
@@ -83,7 +83,7 @@ class FixedPointProcessor {
   cl::ClContext& ctx_;
   FixedPointTables t_;
   Precision precision_;
-  cl::KernelHandle adc_, range_fft_, doppler_fft_, range_out_, power_k_, dequant_, prefix_k_, detect_;
+  cl::KernelHandle adc_, range_fft_, doppler_fft_, power_k_, dequant_, prefix_k_, detect_;
   cl::DeviceBuffer cube_, range_exp_, doppler_, doppler_exp_, range_tw_, doppler_tw_, filter_, window_;
   cl::DeviceBuffer power_, cross_, prefix_, scale_1_, scale_k_, cells_, sums_, noise_, counters_;
 };
