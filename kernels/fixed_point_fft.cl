@@ -133,7 +133,7 @@ FXP_INLINE ulong fxp_small_stage(__global int* x, int n, int span, bool dit, __g
                              __global const int* twi, fxv s, fxv* ovf) {
   fxv wr, wi;
   fxp_small_twiddles(twr, twi, span, dit, &wr, &wi);
-  fxv next = 0;
+  fxv vmax = 0, vmin = 0;
   for (int g = 0; g < n; g += 16) {
     __global int* p = x + 2 * g;
     const int16 v0 = vload16(0, p), v1 = vload16(0, p + 16);
@@ -142,7 +142,7 @@ FXP_INLINE ulong fxp_small_stage(__global int* x, int n, int span, bool dit, __g
     fxv br = fxp_conv(fxp_take_b(re, span)), bi = fxp_conv(fxp_take_b(im, span));
     if (dit) fxp_dit8(&ar, &ai, &br, &bi, wr, wi, s, ovf);
     else fxp_dif8(&ar, &ai, &br, &bi, wr, wi, s, ovf);
-    next = max(next, max(fxp_abs_max8(ar, ai), fxp_abs_max8(br, bi)));
+    FXP_TRACK(vmax, vmin, ar, ai, br, bi);
     const int16 ore = fxp_put_ab(convert_int8(ar), convert_int8(br), span);
     const int16 oim = fxp_put_ab(convert_int8(ai), convert_int8(bi), span);
     int16 o0, o1;
@@ -153,13 +153,13 @@ FXP_INLINE ulong fxp_small_stage(__global int* x, int n, int span, bool dit, __g
     vstore16(o0, 0, p);
     vstore16(o1, 0, p + 16);
   }
-  return fxp_lanes_max(next);
+  return fxp_magnitude(vmax, vmin);
 }
 
 /* One stage of span >= 8, 8 consecutive j at a time. */
 FXP_INLINE ulong fxp_wide_stage(__global int* x, int n, int span, bool dit, __global const int* twr,
                             __global const int* twi, fxv s, fxv* ovf) {
-  fxv next = 0;
+  fxv vmax = 0, vmin = 0;
   for (int g = 0; g < n; g += 2 * span)
     for (int j = 0; j < span; j += 8) {
       fxv ar, ai, br, bi;
@@ -171,11 +171,11 @@ FXP_INLINE ulong fxp_wide_stage(__global int* x, int n, int span, bool dit, __gl
       const fxv wi = fxp_conv(vload8(0, twi + span - 1 + j));
       if (dit) fxp_dit8(&ar, &ai, &br, &bi, wr, -wi, s, ovf);
       else fxp_dif8(&ar, &ai, &br, &bi, wr, wi, s, ovf);
-      next = max(next, max(fxp_abs_max8(ar, ai), fxp_abs_max8(br, bi)));
+      FXP_TRACK(vmax, vmin, ar, ai, br, bi);
       fxp_store8(pa, ar, ai);
       fxp_store8(pb, br, bi);
     }
-  return fxp_lanes_max(next);
+  return fxp_magnitude(vmax, vmin);
 }
 
 FXP_INLINE ulong fxp_stage(__global int* x, int n, int span, bool dit, __global const int* twr, __global const int* twi,
@@ -215,7 +215,7 @@ __kernel void fxp_range_compress(__global int* cube, __global const int* stage_t
     e += (int)s.s0;
     m = fxp_stage(x, n, n >> (st + 1), false, twr, twi, s, &ovf);
   }
-  fxv mm = 0;
+  fxv vmax = 0, vmin = 0;
   for (int k = 0; k < n; k += 8) {
     fxv re, im, hr, hi, pr, pi;
     fxp_load8(x + 2 * k, &re, &im);
@@ -223,10 +223,10 @@ __kernel void fxp_range_compress(__global int* cube, __global const int* stage_t
     fxp_cmul8(re, im, hr, hi, &pr, &pi);
     re = fxp_rq8(pr, FXP_FILTER_FRACTION, &ovf);
     im = fxp_rq8(pi, FXP_FILTER_FRACTION, &ovf);
-    mm = max(mm, fxp_abs_max8(re, im));
+    FXP_TRACK(vmax, vmin, re, im, re, im);
     fxp_store8(x + 2 * k, re, im);
   }
-  m = fxp_lanes_max(mm);
+  m = fxp_magnitude(vmax, vmin);
   for (int st = 0; st < log2n; ++st) {
     const fxv s = fxp_stage_shift(m);
     e += (int)s.s0;
@@ -282,7 +282,7 @@ __kernel void fxp_doppler_fft(__global int* data, __global const int* twiddle, _
     const int span = n >> (st + 1), tstep = 1 << st;
     const fxv s = FXP_BLOCK_FP ? -(m >= (fxs)FXP_QUARTER) : (fxv)1;  // a true comparison is -1
     e += s;
-    fxv next = 0;
+    fxv vmax = 0, vmin = 0;
     for (int g = 0; g < n; g += 2 * span)
       for (int j = 0; j < span; ++j) {
         fxv ar, ai, br, bi;
@@ -292,11 +292,11 @@ __kernel void fxp_doppler_fft(__global int* data, __global const int* twiddle, _
         fxp_load8(pb, &br, &bi);
         const fxv wr = (fxv)(twiddle[2 * j * tstep]), wi = (fxv)(twiddle[2 * j * tstep + 1]);
         fxp_dif8(&ar, &ai, &br, &bi, wr, wi, s, &ovf);
-        next = max(next, max(fxp_abs_max8(ar, ai), fxp_abs_max8(br, bi)));
+        FXP_TRACK(vmax, vmin, ar, ai, br, bi);
         fxp_store8(pa, ar, ai);
         fxp_store8(pb, br, bi);
       }
-    m = next;
+    m = max(vmax, -vmin);
   }
   vstore8(convert_int8(e), 0, exponent + c * n_s + m0);
   fxp_count(counters, stage, fxp_lanes_sum(ovf));

@@ -168,6 +168,24 @@ FXP_INLINE void fxp_store8(__global int* p, fxv re, fxv im) {
   vstore16(v, 0, p);
 }
 
+/* The largest |component| a stage writes, for block floating point: the
+ * lanes' running max and min (cheaper than |.| per value); with per-stage
+ * scaling nothing is tracked. fxp_magnitude = max(max, -min) over the lanes. */
+#if FXP_BLOCK_FP
+#define FXP_TRACK(hi, lo, a, b, c, d)               \
+  do {                                              \
+    hi = max(max(hi, max(a, b)), max(c, d));        \
+    lo = min(min(lo, min(a, b)), min(c, d));        \
+  } while (0)
+#else
+#define FXP_TRACK(hi, lo, a, b, c, d) do { } while (0)
+#endif
+
+FXP_INLINE ulong fxp_magnitude(fxv hi, fxv lo) {
+  const fxv m = max(hi, -lo);
+  return (ulong)max(max(max(m.s0, m.s1), max(m.s2, m.s3)), max(max(m.s4, m.s5), max(m.s6, m.s7)));
+}
+
 /* max(|re|, |im|) per lane; max(v, -v) rather than abs(), which PoCL splits into 128-bit pieces.
  * Exact: no lane holds -2^31 in the narrow lanes (W <= 31). */
 FXP_INLINE fxv fxp_abs_max8(fxv re, fxv im) { return max(max(re, -re), max(im, -im)); }
