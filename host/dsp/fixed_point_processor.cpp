@@ -168,8 +168,7 @@ void FixedPointProcessor::power(bool accumulate, cl::DeviceTimer* timer) {
   const cl::DeviceBuffer& cross = t_.channels > 1 ? cross_ : power_;  // unused with one channel
   cl::set_args(power_k_.get(), doppler_, doppler_exp_, power_, cross, counters_, t_.n_s, t_.n_p, t_.log2_doppler,
                t_.channels, c.data.fraction, c.power.word, c.power.fraction, c.mode_bits(), accumulate ? 1 : 0);
-  cl::launch(ctx_.queue(), power_k_.get(), {static_cast<std::size_t>(t_.n_s), static_cast<std::size_t>(t_.n_p), 1},
-             2, nullptr, timer);
+  cl::launch_looping_1d(ctx_.queue(), power_k_.get(), static_cast<std::size_t>(t_.n_p), ctx_.device().is_cpu(), timer);
 }
 
 void FixedPointProcessor::cfar(cl::DeviceBuffer& mask, const MarkParams& mark, bool integrated,
