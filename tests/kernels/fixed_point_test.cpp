@@ -179,6 +179,62 @@ std::vector<Case> cases() {
 
 INSTANTIATE_TEST_SUITE_P(Formats, KernelFixedPoint, ::testing::ValuesIn(cases()));
 
+// The kernels work in lanes of 8 and do the last n_s % 8 range bins (ADC, range output, Doppler
+// FFT, CFAR columns) one by one: n_s = 215 reaches those paths, which n_s = 200 does not. Whole
+// chain against the model, the narrow (32-bit lanes) and the wide formats, random and saturating input.
+TEST(KernelFixedPointTails, RangeBinsBeyondTheLastFullLaneMatchTheModel) {
+  auto& ctx = test::device_context();
+  for (const std::vector<std::string>& formats :
+       {std::vector<std::string>{},
+        std::vector<std::string>{"fixed_point.fft_data_word=32", "fixed_point.fft_data_fraction=24",
+                                 "fixed_point.fft_twiddle_word=32", "fixed_point.fft_twiddle_fraction=31",
+                                 "fixed_point.overflow=\"wrap\"", "fixed_point.rounding=\"truncate\""}})
+    for (Input input : {Input::random, Input::saturating}) {
+      std::vector<std::string> overrides = {"radar.t_p=1e-6", "radar.prf=93000.0", "radar.n_p=16",
+                                            "radar.rng_limits=[100.0, 1400.0]"};
+      overrides.insert(overrides.end(), formats.begin(), formats.end());
+      const auto scene = scenario::load_default_scene(overrides);
+      const auto radar = sim::derive_radar(scene);
+      const auto t = dsp::make_fixed_point_tables(dsp::fixed_point_config(scene.fixed_point), radar, scene.radar);
+      ASSERT_NE(t.n_s % 8, 0);
+      const std::string what = ::testing::PrintToString(formats) + ", " + name(input);
+      dsp::FixedPointProcessor proc(ctx, t, dsp::Precision::single, true);
+      const auto x = make_input(t, input, 5);
+      cl::DeviceBuffer cube(ctx, x.size() * sizeof(float), "channel cube"), status(ctx, 4, "chain status");
+      cube.write<float>(ctx.queue(), x);
+      status.fill_zero(ctx.queue());
+      dsp::SaturationCounts model{};
+      proc.quantise(cube, status);
+      proc.compress_range();
+      proc.doppler();
+      proc.power(false);
+      cl::DeviceBuffer mask(ctx, static_cast<std::size_t>(t.n_p) * t.n_s * 4, "hit mask");
+      mask.fill_zero(ctx.queue());
+      dsp::MarkParams mark;
+      mark.compensate = 0;
+      proc.cfar(mask, mark, false);
+
+      auto cube_i = fxp::adc(std::span<const float>(x), t, model);
+      std::vector<int> range_exp, doppler_exp;
+      fxp::range_compress(cube_i, range_exp, t, model);
+      auto out = fxp::range_output(cube_i, range_exp, t, model);
+      fxp::doppler_fft(out.doppler_input, doppler_exp, t, model);
+      std::vector<std::uint32_t> power;
+      std::vector<std::int32_t> cross;
+      fxp::power(out.doppler_input, doppler_exp, t, false, power, cross, model);
+      const auto res = fxp::cfar(power, t, false, model);
+      EXPECT_EQ(read<std::int32_t>(ctx, proc.integer_cube()), cube_i) << what << ": range compression";
+      EXPECT_EQ(read<std::int32_t>(ctx, proc.doppler_cube()), out.doppler_input) << what << ": doppler fft";
+      EXPECT_EQ(read<std::int32_t>(ctx, proc.doppler_exponents()), doppler_exp) << what << ": doppler exponents";
+      EXPECT_EQ(read<std::uint32_t>(ctx, proc.power_cube()), power) << what << ": power";
+      const auto m = read<std::uint32_t>(ctx, mask);
+      std::size_t mismatched = 0;
+      for (std::size_t i = 0; i < m.size(); ++i) mismatched += (m[i] != 0) != (res.detected[i] != 0);
+      EXPECT_EQ(mismatched, 0u) << what << ": cfar detections";
+      expect_counts(proc.take_saturations(), model, what);
+    }
+}
+
 // The edge cases must reach what they are meant to: a saturating input
 // overflows the ADC; the all-zero input gives an all-zero power cube.
 TEST(KernelFixedPointEdges, SaturatingInputIsCountedAndZeroStaysZero) {
