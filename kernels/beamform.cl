@@ -22,6 +22,10 @@
  *     weights [channel][element].
  *   element_cube: materialises x + B g per element (only when the cube is saved).
  * noise_scale = sigma / sqrt(2) per real component (sigma^2 = k T0 f_s F).
+ * cube_channels = 1 (simulation.difference_beam = "sparse"): the cube holds
+ *   the sum beam only and the difference beam goes, unpadded for the FFT, to
+ *   difference_beam[difference_offset + p * n_s_pad + n] (sparse_monopulse.cl
+ *   evaluates it at the declared cells); cube_channels = channels otherwise.
  * The beam kernels make 16 samples per work-item (fastmath.h, philox_v16.h);
  * n_fft is a multiple of 16 (host/sim/radar_parameters.cpp). Grid:
  * (n_fft / 16, n_p); samples n_s .. n_fft-1 are the zero padding.
@@ -41,13 +45,16 @@ inline bool store_padding(__global real* cube, size_t row, int channels, int n_f
 
 __kernel void beamform_factorised(__global const real* signal, __global const real2* gains, __global real* cube,
                                   int n_s, int n_s_pad, int n_fft, int channels, real noise_scale, real sum_norm,
-                                  real diff_norm, uint epoch, uint unit, uint seed, uint trial) {
+                                  real diff_norm, uint epoch, uint unit, uint seed, uint trial,
+                                  __global real* difference_beam, uint difference_offset, int cube_channels) {
   const int n0 = (int)get_global_id(0) * LANES;
   const int p = (int)get_global_id(1);
   if (n0 >= n_fft) return;
-  const size_t row = (size_t)p * (size_t)channels * (size_t)n_fft;
+  const size_t row = (size_t)p * (size_t)cube_channels * (size_t)n_fft;
   const realv zero = (realv)(0);
-  if (store_padding(cube, row, channels, n_fft, n0, n_s)) return;
+  if (store_padding(cube, row, cube_channels, n_fft, n0, n_s)) return;
+  __global real* delta = cube_channels > 1 ? cube + 2 * (row + n_fft + n0)
+                                           : difference_beam + 2 * ((size_t)difference_offset + (size_t)p * n_s_pad + n0);
   const int16 n = n0 + LANE_INDEX;
   const int16 valid = n < n_s;
   realv sr, si;
@@ -68,19 +75,22 @@ __kernel void beamform_factorised(__global const real* signal, __global const re
     const real a1 = diff_norm * noise_scale;
     yr = g1.x * sr - g1.y * si + a1 * gx;
     yi = g1.x * si + g1.y * sr + a1 * gy;
-    store_complex16(cube + 2 * (row + n_fft + n0), select(zero, yr, MASK_OF(valid)), select(zero, yi, MASK_OF(valid)));
+    store_complex16(delta, select(zero, yr, MASK_OF(valid)), select(zero, yi, MASK_OF(valid)));
   }
 }
 
 __kernel void beamform_elements(__global const real* signal, __global const real2* weights, __global real* cube,
                                 int n_s, int n_s_pad, int n_fft, int n_p, int n_ant, int channels, real noise_scale,
-                                real sum_norm, real diff_norm, uint epoch, uint unit, uint seed, uint trial) {
+                                real sum_norm, real diff_norm, uint epoch, uint unit, uint seed, uint trial,
+                                __global real* difference_beam, uint difference_offset, int cube_channels) {
   const int n0 = (int)get_global_id(0) * LANES;
   const int p = (int)get_global_id(1);
   if (n0 >= n_fft) return;
-  const size_t row = (size_t)p * (size_t)channels * (size_t)n_fft;
+  const size_t row = (size_t)p * (size_t)cube_channels * (size_t)n_fft;
   const realv zero = (realv)(0);
-  if (store_padding(cube, row, channels, n_fft, n0, n_s)) return;
+  if (store_padding(cube, row, cube_channels, n_fft, n0, n_s)) return;
+  __global real* delta = cube_channels > 1 ? cube + 2 * (row + n_fft + n0)
+                                           : difference_beam + 2 * ((size_t)difference_offset + (size_t)p * n_s_pad + n0);
   const int16 n = n0 + LANE_INDEX;
   const int16 valid = n < n_s;
   realv y0r = zero, y0i = zero, y1r = zero, y1i = zero;
@@ -107,7 +117,7 @@ __kernel void beamform_elements(__global const real* signal, __global const real
   if (channels > 1) {
     semta_normal_pair_v(r.v2, r.v3, &gx, &gy);
     const real a1 = diff_norm * noise_scale;
-    store_complex16(cube + 2 * (row + n_fft + n0), select(zero, y1r + a1 * gx, MASK_OF(valid)),
+    store_complex16(delta, select(zero, y1r + a1 * gx, MASK_OF(valid)),
                     select(zero, y1i + a1 * gy, MASK_OF(valid)));
   }
 }

@@ -16,6 +16,8 @@
  * accumulate != 0 adds into the arrays instead (incoherent integration over
  * the frame's CPIs); the first CPI of a frame writes. A non-finite power
  * sets SEMTA_STATUS_NONFINITE_POWER (chain_abi.h; the host raises an error).
+ * keep_sum != 0 (sparse monopulse, sparse_monopulse.cl) also stores the sum
+ * beam's complex value in sum_spectra[sum_offset + dd * n_s + r].
  * Grids: spectrum_multiply (n_fft / 16, n_p * channels); power_cross (n_s, n_p).
  */
 #include "chain_abi.h"
@@ -37,7 +39,8 @@ __kernel void spectrum_multiply(__global real* cube, __global const real* filter
 }
 
 __kernel void power_cross(__global const real2* cube, __global real* power, __global real* cross,
-                          __global uint* status, int n_s, int n_fft, int n_p, int channels, int accumulate) {
+                          __global uint* status, int n_s, int n_fft, int n_p, int channels, int accumulate,
+                          __global real2* sum_spectra, uint sum_offset, int keep_sum) {
   const int r = (int)get_global_id(0);
   const int dd = (int)get_global_id(1);
   if (r >= n_s) return;
@@ -47,6 +50,7 @@ __kernel void power_cross(__global const real2* cube, __global real* power, __gl
   const real pw = s.x * s.x + s.y * s.y;
   const size_t out = (size_t)dd * (size_t)n_s + (size_t)r;
   if (!isfinite(pw)) atomic_or(status, SEMTA_STATUS_NONFINITE_POWER);
+  if (keep_sum) sum_spectra[(size_t)sum_offset + out] = s;
   if (accumulate) power[out] += pw;
   else power[out] = pw;
   if (channels > 1) {

@@ -31,8 +31,7 @@ namespace {
 std::string measure_fft(const Campaign& c, const scenario::Scene& scene) {
   cl::ClContext ctx(cl::select_device(c.device));
   const auto plan = engine::make_plan(scene);
-  const auto precision = plan.precision;
-  const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(sim::derive_radar(scene), precision);
+  const auto layouts = engine::chain_fft_layouts(plan, sim::derive_radar(scene), scene);
   return std::string(cl::fft::backend_name(cl::fft::select_fastest_backend(ctx, layouts).backend));
 }
 

@@ -22,11 +22,12 @@ namespace semta::cli {
 int run_tune(const SceneOptions& opts, const std::string& device) {
   const auto scene = load_scene(opts);
   const auto radar = sim::derive_radar(scene);
-  const auto precision = engine::make_plan(scene).precision;
+  const auto plan = engine::make_plan(scene);
+  const auto precision = plan.precision;
   Stopwatch watch;
   cl::ClContext ctx(cl::select_device(device));
   dsp::require_precision(precision, ctx.device());
-  const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(radar, precision);
+  const auto layouts = engine::chain_fft_layouts(plan, radar, scene);
   cl::fft::BackendSelectionOptions options;
   options.remeasure = true;
   if (::isatty(STDERR_FILENO))

@@ -52,6 +52,15 @@ Beamformer::Beamformer(cl::ClContext& ctx, const sim::RadarParameters& radar, bo
   }
 }
 
+void Beamformer::set_difference_args(cl_kernel k, cl_uint first, const cl::DeviceBuffer& cube,
+                                     DifferenceDestination d) const {
+  const cl_mem beam = d.beam ? d.beam->get() : cube.get();  // unused when the cube holds both beams
+  const cl_int cube_channels = d.beam ? 1 : channels_;
+  cl::check(clSetKernelArg(k, first, sizeof(cl_mem), &beam), "clSetKernelArg", "beamform difference_beam");
+  cl::check(clSetKernelArg(k, first + 1, sizeof(cl_uint), &d.offset), "clSetKernelArg", "beamform difference_offset");
+  cl::check(clSetKernelArg(k, first + 2, sizeof(cl_int), &cube_channels), "clSetKernelArg", "beamform cube_channels");
+}
+
 double Beamformer::norm(const std::vector<std::complex<double>>& w) {
   double s = 0;
   for (const auto& x : w) s += std::norm(x);
@@ -60,7 +69,7 @@ double Beamformer::norm(const std::vector<std::complex<double>>& w) {
 
 void Beamformer::form_factorised(const cl::DeviceBuffer& signal, std::span<const std::complex<double>> channel_gains,
                                  const BeamSet& beams, const NoiseCounter& noise, cl::DeviceBuffer& cube,
-                                 cl::DeviceTimer* timer) {
+                                 cl::DeviceTimer* timer, DifferenceDestination difference) {
   const auto bytes = to_device_complex(channel_gains, precision_);
   gains_.write_bytes(ctx_.queue(), bytes.data(), bytes.size(), 0, true);
   const double sum_norm = norm(beams.sum), diff_norm = channels_ > 1 ? norm(beams.difference) : 0.0;
@@ -72,13 +81,14 @@ void Beamformer::form_factorised(const cl::DeviceBuffer& signal, std::span<const
                  static_cast<float>(noise_scale_),
                  static_cast<float>(sum_norm), static_cast<float>(diff_norm), noise.epoch, noise.unit, noise.key.seed,
                  noise.key.trial);
+  set_difference_args(factorised_.get(), 14, cube, difference);
   const std::array<std::size_t, 3> local = {cl::vector_group_width(ctx_.device().is_cpu()), 1, 1};
   cl::launch(ctx_.queue(), factorised_.get(),
              {static_cast<std::size_t>(n_fft_ / 16), static_cast<std::size_t>(n_p_), 1}, 2, &local, timer);
 }
 
 void Beamformer::form_elements(const cl::DeviceBuffer& signal, const BeamSet& beams, const NoiseCounter& noise,
-                               cl::DeviceBuffer& cube, cl::DeviceTimer* timer) {
+                               cl::DeviceBuffer& cube, cl::DeviceTimer* timer, DifferenceDestination difference) {
   std::vector<std::complex<double>> w(beams.sum);
   if (channels_ > 1) w.insert(w.end(), beams.difference.begin(), beams.difference.end());
   const auto bytes = to_device_complex(w, precision_);
@@ -91,6 +101,7 @@ void Beamformer::form_elements(const cl::DeviceBuffer& signal, const BeamSet& be
     cl::set_args(elements_.get(), signal, weights_, cube, n_s_, n_s_pad_, n_fft_, n_p_, n_ant_, channels_,
                  static_cast<float>(noise_scale_), static_cast<float>(sum_norm), static_cast<float>(diff_norm),
                  noise.epoch, noise.unit, noise.key.seed, noise.key.trial);
+  set_difference_args(elements_.get(), 16, cube, difference);
   const std::array<std::size_t, 3> local = {cl::vector_group_width(ctx_.device().is_cpu()), 1, 1};
   cl::launch(ctx_.queue(), elements_.get(), {static_cast<std::size_t>(n_fft_ / 16), static_cast<std::size_t>(n_p_), 1},
              2, &local, timer);

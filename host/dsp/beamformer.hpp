@@ -15,6 +15,13 @@
 
 namespace semta::dsp {
 
+// Where the difference beam goes: null, channel 1 of the channel cube (full
+// path); else, unpadded, into `beam` from element `offset` (sparse monopulse).
+struct DifferenceDestination {
+  cl::DeviceBuffer* beam = nullptr;
+  cl_uint offset = 0;
+};
+
 // Which random numbers a CPI's noise uses (host/core/philox.hpp).
 struct NoiseCounter {
   PhiloxKey key;
@@ -35,10 +42,11 @@ class Beamformer {
   // Factorised path: y_c[p] = gains[p][c] s[p] + noise.
   void form_factorised(const cl::DeviceBuffer& signal, std::span<const std::complex<double>> channel_gains,
                        const BeamSet& beams, const NoiseCounter& noise, cl::DeviceBuffer& channel_cube,
-                       cl::DeviceTimer* timer = nullptr);
+                       cl::DeviceTimer* timer = nullptr, DifferenceDestination difference = {});
   // Per-element path: y_c = w_c^H x + noise.
   void form_elements(const cl::DeviceBuffer& signal, const BeamSet& beams, const NoiseCounter& noise,
-                     cl::DeviceBuffer& channel_cube, cl::DeviceTimer* timer = nullptr);
+                     cl::DeviceBuffer& channel_cube, cl::DeviceTimer* timer = nullptr,
+                     DifferenceDestination difference = {});
   // Element cube [element][pulse][n_s] = x + B g, the same g as the beams.
   // element_gains: factorised [pulse][element]; empty on the per-element path.
   void materialise_elements(const cl::DeviceBuffer& signal, std::span<const std::complex<double>> element_gains,
@@ -53,6 +61,8 @@ class Beamformer {
 
  private:
   static double norm(const std::vector<std::complex<double>>& w);
+  // The kernels' last three arguments, from index `first`.
+  void set_difference_args(cl_kernel k, cl_uint first, const cl::DeviceBuffer& cube, DifferenceDestination d) const;
 
   cl::ClContext& ctx_;
   int n_s_, n_s_pad_, n_p_, n_fft_, n_ant_, channels_;

@@ -30,6 +30,12 @@ inline constexpr const char* kIncoherentPower = "incoherent power";
 inline constexpr const char* kIncoherentCross = "incoherent cross";
 inline constexpr const char* kCompactionCounts = "compaction counts";
 inline constexpr const char* kDetectionList = "detection list";
+inline constexpr const char* kDifferenceBeam = "difference beam";
+inline constexpr const char* kSumSpectra = "sum spectra";
+inline constexpr const char* kMatchedTaps = "matched filter taps";
+inline constexpr const char* kSparseCells = "sparse cells";
+inline constexpr const char* kSparsePartials = "sparse partial sums";
+inline constexpr const char* kSparseCross = "sparse cross";
 }  // namespace buffer_names
 
 // Cells per work-item of the ordered detection compaction (kernels/compact.cl).

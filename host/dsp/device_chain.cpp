@@ -36,7 +36,7 @@ ThresholdConfig threshold_config(const ChainConfig& c) {
 // and cross cubes of the integrations the plan asked for, hit mask, status.
 BufferList own_buffers(const ChainConfig& c) {
   using namespace buffer_names;
-  const auto& r = c.radar;
+  const auto r = DeviceChain::cube_radar(c);
   const auto n_p = static_cast<std::size_t>(r.n_p), n_s = static_cast<std::size_t>(r.samples_per_pri),
              channels = static_cast<std::size_t>(r.channels), n_fft = static_cast<std::size_t>(r.n_fft);
   const std::size_t cells = r.cells(), rb = real_bytes(c.precision);
@@ -59,6 +59,12 @@ BufferList own_buffers(const ChainConfig& c) {
 
 }  // namespace
 
+sim::RadarParameters DeviceChain::cube_radar(const ChainConfig& c) {
+  auto r = c.radar;
+  if (c.sparse_difference) r.channels = 1;
+  return r;
+}
+
 BufferList DeviceChain::buffers(const ChainConfig& c) {
   const auto& r = c.radar;
   BufferList b = EchoSynthesizer::buffers(r, c.tables, c.scatterers, c.precision);
@@ -70,6 +76,7 @@ BufferList DeviceChain::buffers(const ChainConfig& c) {
     for (const auto& f : FixedPointProcessor::buffers(*c.fixed_point, c.precision, c.cfar))
       b.push_back({f.name, f.stage, f.shape, f.bytes});
   append(b, DetectionCompactor::buffers(r.samples_per_pri, r.n_p, c.precision));
+  if (c.sparse_difference) append(b, SparseMonopulse::buffers(r, c.precision));
   append(b, own_buffers(c));
   return b;
 }
@@ -79,23 +86,28 @@ DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c)
       config_(c),
       synth_(ctx, c.radar, c.tables, c.scatterers, c.precision),
       beams_(ctx, c.radar, c.per_element, c.element_cube, c.precision),
-      range_doppler_(ctx, c.radar, c.setup, c.fft, c.precision),
+      range_doppler_(ctx, cube_radar(c), c.setup, c.fft, c.precision),
       compactor_(ctx, c.radar.samples_per_pri, c.radar.n_p, c.radar.range_gate_first, c.radar.range_gate_last,
                  c.precision) {
   using namespace buffer_names;
   const auto& r = c.radar;
   if (c.fixed_point) fixed_ = std::make_unique<FixedPointProcessor>(ctx, *c.fixed_point, c.precision, c.cfar);
+  if (c.sparse_difference) {
+    if (c.fixed_point || r.channels < 2) throw Error("sparse difference beam asked of a chain without a float difference channel");
+    sparse_.emplace(ctx, r, c.setup, c.precision);
+  }
   if (c.cfar && !c.fixed_point) cfar_.emplace(ctx, cfar_config(c), c.precision);
   else if (!c.cfar) threshold_.emplace(ctx, threshold_config(c), c.precision);
   const auto specs = own_buffers(c);
   channel_cube_ = allocate(ctx, specs, kChannelCube);
+  const bool cross_cubes = r.channels > 1 && !c.sparse_difference;
   if (c.binary) {
     power_ = allocate(ctx, specs, kPowerCube);
-    if (r.channels > 1) cross_ = allocate(ctx, specs, kCrossCube);
+    if (cross_cubes) cross_ = allocate(ctx, specs, kCrossCube);
   }
   if (c.incoherent) {
     inc_power_ = allocate(ctx, specs, kIncoherentPower);
-    if (r.channels > 1) inc_cross_ = allocate(ctx, specs, kIncoherentCross);
+    if (cross_cubes) inc_cross_ = allocate(ctx, specs, kIncoherentCross);
   }
   mask_ = allocate(ctx, specs, kHitMask);
   mask_.fill_zero(ctx.queue());
@@ -117,7 +129,7 @@ cl::DeviceBuffer& DeviceChain::power_destination() {
 }
 
 cl::DeviceBuffer* DeviceChain::cross_destination() {
-  if (config_.radar.channels < 2) return nullptr;
+  if (config_.radar.channels < 2 || sparse_) return nullptr;
   return integration_ == FrameIntegration::binary ? &cross_ : &inc_cross_;
 }
 
@@ -134,11 +146,15 @@ void DeviceChain::process_cpi(const sim::CpiEcho& echo, const sim::EchoTable& ta
   const auto& r = config_.radar;
   const bool save = tap && tap->cpi_cubes && cpi == 0;
   auto q = ctx_.queue();
+  if (sparse_ && cpis_done_ >= r.cpi_per_frame)
+    throw Error("more CPIs in a frame than cpi_per_frame: the sparse monopulse keeps one slot per CPI");
+  DifferenceDestination difference;
+  if (sparse_) difference = {&sparse_->difference_beam(), sparse_->difference_offset(cpis_done_)};
   synth_.synthesize(table, &timer_);
-  if (config_.per_element) beams_.form_elements(synth_.signal(), beams, noise, channel_cube_, &timer_);
-  else beams_.form_factorised(synth_.signal(), echo.channel_gains, beams, noise, channel_cube_, &timer_);
+  if (config_.per_element) beams_.form_elements(synth_.signal(), beams, noise, channel_cube_, &timer_, difference);
+  else beams_.form_factorised(synth_.signal(), echo.channel_gains, beams, noise, channel_cube_, &timer_, difference);
   const std::size_t n_p = static_cast<std::size_t>(r.n_p), n_fft = static_cast<std::size_t>(r.n_fft);
-  const std::size_t row = static_cast<std::size_t>(r.channels) * n_fft;
+  const std::size_t row = static_cast<std::size_t>(cube_radar(config_).channels) * n_fft;
   if (save) {
     if (config_.element_cube) {
       beams_.materialise_elements(synth_.signal(), config_.per_element ? std::span<const std::complex<double>>()
@@ -162,7 +178,8 @@ void DeviceChain::process_cpi(const sim::CpiEcho& echo, const sim::EchoTable& ta
   range_doppler_.doppler(channel_cube_);
   const bool incoherent = integration_ == FrameIntegration::incoherent;
   range_doppler_.power_cross(channel_cube_, power_destination(), cross_destination(), status_,
-                             incoherent && cpis_done_ > 0, &timer_);
+                             incoherent && cpis_done_ > 0, &timer_, sparse_ ? &sparse_->sum_spectra() : nullptr,
+                             static_cast<cl_uint>(static_cast<std::size_t>(cpis_done_) * r.cells()));
   if (save) tap->rd_power = read_reals(q, power_destination(), config_.precision);
   if (!incoherent) detect(power_, cpi, r.cpi_per_frame, false);
   ++cpis_done_;
@@ -186,13 +203,18 @@ std::vector<DetectedCell> DeviceChain::end_frame(FrameTap* tap) {
   }
   CompactionInput in;
   in.power = incoherent ? &inc_power_ : &power_;
-  in.cross = r.channels > 1 ? (incoherent ? &inc_cross_ : &cross_) : nullptr;
+  in.cross = cross_destination();
   if (fixed_ && config_.cfar) in.noise = &fixed_->noise_estimate();
   else if (cfar_) in.noise = &cfar_->noise_estimate();
   else in.scalar_noise = &threshold_->histogram();
   in.min_hits = incoherent ? 1 : config_.setup.det_m;
   in.scale = incoherent ? 1.0 / std::max(cpis_done_, 1) : 1.0;
   auto cells = compactor_.compact(mask_, in, &timer_);
+  // Binary frames report the last CPI's power and cross, incoherent frames the sums over the frame.
+  if (sparse_ && !cells.empty() && cpis_done_ > 0) {
+    if (incoherent) sparse_->cross_at(cells, 0, cpis_done_, in.scale, &timer_);
+    else sparse_->cross_at(cells, cpis_done_ - 1, 1, 1.0, &timer_);
+  }
   std::uint32_t status = 0;
   status_.read_bytes(ctx_.queue(), &status, sizeof status, 0);
   if (status != 0) {

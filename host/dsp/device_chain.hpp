@@ -8,6 +8,9 @@
 //     compress_range  matched filter by FFT (r_win), d_win folded in          range_doppler.cl + FFT
 //     doppler         FFT along pulses                                        FFT
 //     power_cross     |sum|^2, Re(delta conj(sum)), fftshifted                range_doppler.cl
+//                     (sparse_difference: the difference beam skips compress_range,
+//                     doppler and the cross cube; end_frame evaluates Re(delta conj(sum))
+//                     at the declared cells only                              sparse_monopulse.cl)
 //     detect          binary frames: CFAR/threshold per CPI into the hit mask with
 //                     range-migration extension (M-of-N)                       cfar.cl / threshold.cl
 //   per frame:
@@ -32,6 +35,7 @@
 #include "dsp/fixed_point_processor.hpp"
 #include "dsp/precision.hpp"
 #include "dsp/range_doppler_processor.hpp"
+#include "dsp/sparse_monopulse.hpp"
 #include "dsp/threshold_detector.hpp"
 #include "scenario/scene.hpp"
 #include "sim/echo_model.hpp"
@@ -57,6 +61,9 @@ struct ChainConfig {
   // simulation.fixed_point: the integer ADC, range, Doppler, power and CFAR kernels replace
   // the float range/Doppler processing, power/cross and CFAR (dsp/fixed_point_processor.hpp).
   std::optional<FixedPointTables> fixed_point;
+  // simulation.difference_beam = "sparse" (float chain with monopulse): the difference beam's
+  // range-Doppler values only at the declared cells (dsp/sparse_monopulse.hpp).
+  bool sparse_difference = false;
 };
 
 // What a saved frame keeps (run.h5): read back from the device only when asked.
@@ -78,6 +85,9 @@ class DeviceChain {
   // Every device buffer the chain allocates, its stages' and its own:
   // engine::Plan lists exactly these.
   static BufferList buffers(const ChainConfig& config);
+  // The radar as the channel cube and its FFTs see it: one channel (the sum
+  // beam) when the difference beam is sparse. FFT layouts come from this.
+  static sim::RadarParameters cube_radar(const ChainConfig& config);
 
   void begin_frame(FrameIntegration integration);
   void process_cpi(const sim::CpiEcho& echo, const sim::EchoTable& table, const BeamSet& beams,
@@ -107,6 +117,7 @@ class DeviceChain {
   std::optional<ThresholdDetector> threshold_;
   DetectionCompactor compactor_;
   std::unique_ptr<FixedPointProcessor> fixed_;
+  std::optional<SparseMonopulse> sparse_;
   SaturationCounts saturations_{};
   cl::DeviceBuffer channel_cube_, power_, cross_, inc_power_, inc_cross_, mask_, status_;
   FrameIntegration integration_ = FrameIntegration::binary;

@@ -63,9 +63,12 @@ void RangeDopplerProcessor::doppler(cl::DeviceBuffer& cube) { doppler_fft_->forw
 
 void RangeDopplerProcessor::power_cross(const cl::DeviceBuffer& cube, cl::DeviceBuffer& power,
                                         cl::DeviceBuffer* cross, cl::DeviceBuffer& status, bool accumulate,
-                                        cl::DeviceTimer* timer) {
+                                        cl::DeviceTimer* timer, cl::DeviceBuffer* keep_sum,
+                                        cl_uint keep_sum_offset) {
   const cl::DeviceBuffer& x = cross ? *cross : power;  // unused without a difference channel
-  cl::set_args(power_.get(), cube, power, x, status, n_s_, n_fft_, n_p_, channels_, accumulate ? 1 : 0);
+  const cl::DeviceBuffer& kept = keep_sum ? *keep_sum : power;  // unused unless keep_sum
+  cl::set_args(power_.get(), cube, power, x, status, n_s_, n_fft_, n_p_, channels_, accumulate ? 1 : 0, kept,
+               keep_sum_offset, keep_sum ? 1 : 0);
   cl::launch(ctx_.queue(), power_.get(), {static_cast<std::size_t>(n_s_), static_cast<std::size_t>(n_p_), 1}, 2,
              nullptr, timer);
 }

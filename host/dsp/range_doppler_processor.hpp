@@ -37,8 +37,10 @@ class RangeDopplerProcessor {
   void inverse_range(cl::DeviceBuffer& cube);
   void doppler(cl::DeviceBuffer& cube);
   // accumulate: add into power/cross (incoherent integration) instead of writing.
+  // keep_sum: also store the complex sum beam, [doppler][range] from element keep_sum_offset (sparse monopulse).
   void power_cross(const cl::DeviceBuffer& cube, cl::DeviceBuffer& power, cl::DeviceBuffer* cross,
-                   cl::DeviceBuffer& status, bool accumulate, cl::DeviceTimer* timer = nullptr);
+                   cl::DeviceBuffer& status, bool accumulate, cl::DeviceTimer* timer = nullptr,
+                   cl::DeviceBuffer* keep_sum = nullptr, cl_uint keep_sum_offset = 0);
 
   cl::fft::FftBackend backend() const { return range_fft_->backend(); }
 

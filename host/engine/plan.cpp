@@ -73,9 +73,17 @@ dsp::ChainConfig chain_config(const Plan& p, const sim::RadarParameters& radar, 
   c.binary = p.binary_integration;
   c.incoherent = p.incoherent_integration;
   c.precision = p.precision;
+  c.sparse_difference = p.monopulse && !scene.simulation.fixed_point &&
+                        scene.simulation.difference_beam == scenario::DifferenceBeam::sparse;
   if (scene.simulation.fixed_point)
     c.fixed_point = dsp::make_fixed_point_tables(dsp::fixed_point_config(scene.fixed_point), radar, scene.radar);
   return c;
+}
+
+std::vector<cl::fft::FftLayout> chain_fft_layouts(const Plan& p, const sim::RadarParameters& radar,
+                                                  const scenario::Scene& scene) {
+  return dsp::RangeDopplerProcessor::fft_layouts(dsp::DeviceChain::cube_radar(chain_config(p, radar, scene)),
+                                                 p.precision);
 }
 
 Plan make_plan(const scenario::Scene& scene) {
@@ -172,7 +180,10 @@ Plan make_plan(const scenario::Scene& scene) {
   stage("doppler processing", true, "d_win = " + quoted(r.d_win) + ", n_p = " + std::to_string(radar.n_p));
   p.monopulse = radar.n_ant >= 2;
   stage("monopulse", p.monopulse,
-        p.monopulse ? "n_ant = " + std::to_string(radar.n_ant) + ": difference channel, mono_coeff = " + fmt(r.mono_coeff)
+        p.monopulse ? "n_ant = " + std::to_string(radar.n_ant) + ": difference channel, mono_coeff = " + fmt(r.mono_coeff) +
+                          (sim_setup.difference_beam == scenario::DifferenceBeam::sparse && !sim_setup.fixed_point
+                               ? ", difference beam sparse (direct transform at the declared cells only)"
+                               : ", difference beam full (whole cube through the FFTs)")
                     : "n_ant = 1: no difference channel, so no measured angle (detections.csv angle_deg = nan; the "
                       "tracker takes the beam angle with a beamwidth-wide variance)");
 

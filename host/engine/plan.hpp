@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cl/fft/fft_plan.hpp"
 #include "scenario/scene.hpp"
 #include "sim/radar_parameters.hpp"
 
@@ -73,6 +74,9 @@ Plan make_plan(const scenario::Scene& scene);
 // backend left at its default; the run sets it). make_plan lists the
 // buffers of this configuration, the run builds its chain from it.
 dsp::ChainConfig chain_config(const Plan& plan, const sim::RadarParameters& radar, const scenario::Scene& scene);
+// The FFT layouts of that chain (one channel when the difference beam is sparse): what backend choice measures.
+std::vector<cl::fft::FftLayout> chain_fft_layouts(const Plan& plan, const sim::RadarParameters& radar,
+                                                  const scenario::Scene& scene);
 
 // The Philox key of a run: (seed, trial). Trial t of a campaign draws the same
 // target and noise at every point (common random numbers), and trial 0 is a

@@ -24,7 +24,7 @@ std::string shape_key(const RunSetup& setup) {
          " element_cube=" + std::to_string(c.element_cube) + " cfar=" + std::to_string(c.cfar) +
          " binary=" + std::to_string(c.binary) + " incoherent=" + std::to_string(c.incoherent) +
          " fp64=" + std::to_string(c.precision == dsp::Precision::fp64) +
-         " migration=" + std::to_string(c.migration_compensation);
+         " migration=" + std::to_string(c.migration_compensation) + " sparse_difference=" + std::to_string(c.sparse_difference);
 }
 
 }  // namespace
@@ -61,7 +61,7 @@ Session::ShapeChain& Session::chain_for(const RunSetup& setup, const RunOptions&
     fft_options.before_measuring = [&] {
       options.progress->setup_step("measuring the FFT backends for this FFT shape, once (--fft fftw skips it)");
     };
-  const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(setup.radar, precision);
+  const auto layouts = chain_fft_layouts(setup.plan, setup.radar, setup.scene);
   const auto choice = cl::fft::choose_backend(ctx_, layouts, fft_request_, fft_options);
   made.backend = choice.backend;
   made.fft_measured = choice.reason == cl::fft::BackendChoiceReason::measured;

@@ -34,6 +34,9 @@ enum class FigureFormat { png, svg, pdf };
 // [simulation] synthesis: per-element echo synthesis when the plan asks
 // for it (automatic) or always (per_element).
 enum class Synthesis { automatic, per_element };
+// [simulation] difference_beam: the monopulse difference beam's range-Doppler
+// values only at the declared cells (sparse) or as a whole cube (full).
+enum class DifferenceBeam { sparse, full };
 // [multi] fusion: track-to-track fusion of the units' tracks.
 enum class FusionMethod { information, diagonal, covariance_intersection };
 // [fixed_point] rounding, overflow, fft_scaling.
@@ -80,6 +83,10 @@ struct Choices<FigureFormat> {
 template <>
 struct Choices<Synthesis> {
   static constexpr std::array<std::string_view, 2> names = {"auto", "per_element"};
+};
+template <>
+struct Choices<DifferenceBeam> {
+  static constexpr std::array<std::string_view, 2> names = {"sparse", "full"};
 };
 template <>
 struct Choices<FusionMethod> {

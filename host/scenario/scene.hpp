@@ -87,6 +87,8 @@ struct SimulationSetup {  // [simulation], SetupSimulation.m
   std::int64_t trial = 0;          // Monte Carlo trial: the second word of the Philox key
   Synthesis synthesis = Synthesis::automatic;  // echo synthesis path: auto (the plan decides) or per_element
   bool fixed_point = false;  // bit-true integer range/Doppler/power/CFAR kernels ([fixed_point])
+  DifferenceBeam difference_beam = DifferenceBeam::sparse;  // monopulse difference beam at the declared cells only
+  bool concurrent_units = true;  // the units' chains run side by side until fusion (one thread and queue each)
 };
 
 struct RcsSetup {  // [target.rcs], SetupTarget.m (scenario.rcs)

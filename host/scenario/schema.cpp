@@ -179,6 +179,14 @@ std::vector<KeySpec> bind_schema(Scene& s) {
         "bit-true integer ADC, range compression, Doppler FFT, power and CFAR kernels with the word lengths of "
         "[fixed_point] (the seed's FullSystem_FixedPoint); n_p must be a power of two",
         &m.fixed_point);
+  added("simulation", "difference_beam", "-",
+        "monopulse difference beam: sparse (its range-Doppler value by a direct transform at the declared cells "
+        "only) or full (the whole cube through the FFTs, as the sum beam); the same numbers within fp32 rounding",
+        choice_field(&m.difference_beam));
+  added("simulation", "concurrent_units", "bool",
+        "process the units of a run side by side (one thread and command queue each) until fusion; the outputs "
+        "are the same as one after another",
+        &m.concurrent_units);
 
   // [target.rcs]: SetupTarget.m, scenario.rcs.
   add("target.rcs", "rcs_model", "-", "RCS: fluctuating scatterer ensemble (model) or constant", choice_field(&c.rcs_model));
