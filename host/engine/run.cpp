@@ -1,11 +1,14 @@
 #include "engine/run.hpp"
 
+#include <algorithm>
+#include <thread>
 #include <utility>
 
 #include "cl/fft/backend_choice.hpp"
 #include "core/constants.hpp"
 #include "engine/run_setup.hpp"
 #include "engine/session.hpp"
+#include "engine/concurrent_units.hpp"
 #include "engine/unit_runner.hpp"
 #include "multi/multistatic_setup.hpp"
 
@@ -23,6 +26,13 @@ std::map<std::string, double> difference(const std::map<std::string, double>& af
 }
 
 }  // namespace
+
+int concurrent_lanes(const RunSetup& setup) {
+  const int units = static_cast<int>(setup.units.size());
+  if (!setup.scene.simulation.concurrent_units || units < 2) return 1;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::min(units, std::max(2, cores));
+}
 
 void add_multistatic(RunReport& report) {
   const auto& r = report.result;
@@ -61,6 +71,8 @@ RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) 
 
   Stopwatch setup_watch;
   auto& shape = chain_for(setup, options);
+  const int lanes = concurrent_lanes(setup);
+  const auto chains = lane_chains(shape, setup, lanes);  // lanes past the first are made on first use
   const double context_s = std::exchange(pending_setup_s_, 0.0);  // the session's own start, charged once
   result.setup_s = setup_watch.seconds() + context_s;
   result.fft_backend = std::string(cl::fft::backend_name(shape.backend));
@@ -71,17 +83,23 @@ RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) 
   result.programs_from_disk = static_cast<int>(ctx_.programs().stats().disk_hits - programs_from_disk_reported_);
   programs_built_reported_ = ctx_.programs().stats().builds;
   programs_from_disk_reported_ = ctx_.programs().stats().disk_hits;
-  dsp::DeviceChain& chain = *shape.chain;
-  for (const auto& unit : setup.units) {
+  auto run_unit = [&](dsp::DeviceChain& chain, const sim::RadarUnit& unit, const RunOptions& opts) {
     const auto before = chain.timer().seconds();
     const auto saturated_before = chain.saturations();
     UnitRunner runner(setup, chain, unit);
     const bool saved_unit = unit.index == scene.simulation.saved_unit && setup.plan.write_h5;
-    auto u = runner.run(options, saved_unit ? &result.saved : nullptr);
+    auto u = runner.run(opts, saved_unit ? &result.saved : nullptr);
     u.device_seconds = difference(chain.timer().seconds(), before);
     for (int i = 0; i < dsp::kFxpStages; ++i) u.saturations[i] = chain.saturations()[i] - saturated_before[i];
-    result.units.push_back(std::move(u));
-    if (options.unit_finished) options.unit_finished(result.units.back());
+    return u;
+  };
+  if (lanes == 1) {
+    for (const auto& unit : setup.units) {
+      result.units.push_back(run_unit(*chains[0], unit, options));
+      if (options.unit_finished) options.unit_finished(result.units.back());
+    }
+  } else {
+    result.units = run_units_concurrently(setup.units, chains, options, run_unit);
   }
 
   if (setup.plan.write_h5 || setup.plan.figures) {

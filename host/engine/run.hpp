@@ -28,6 +28,10 @@ void add_multistatic(RunReport& report);
 // plan says, on the given FFT backend.
 dsp::ChainConfig chain_config(const RunSetup& setup, cl::fft::FftBackend fft);
 
+// How many units of the scene run side by side (simulation.concurrent_units):
+// one lane per core, at least two, at most one per unit; 1 when off.
+int concurrent_lanes(const RunSetup& setup);
+
 // Throws InputError for an unusable device, precision or --fft, Interrupted
 // when options.interrupted is set, NumericalError for a corrupt cube.
 RunReport run_scene(const scenario::Scene& scene, const RunOptions& options);

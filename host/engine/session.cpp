@@ -40,6 +40,18 @@ Session::Session(const std::string& device, const std::optional<std::string>& ff
 
 Session::~Session() = default;
 
+std::vector<dsp::DeviceChain*> Session::lane_chains(ShapeChain& shape, const RunSetup& setup, int lanes) {
+  std::vector<dsp::DeviceChain*> out{shape.chain.get()};
+  while (static_cast<int>(shape.lanes.size()) + 1 < lanes) {
+    ShapeChain::Lane lane;
+    lane.ctx = std::make_unique<cl::ClContext>(ctx_.device(), ctx_.programs().dir());  // programs from the disk cache
+    lane.chain = std::make_unique<dsp::DeviceChain>(*lane.ctx, chain_config(setup, shape.backend));
+    shape.lanes.push_back(std::move(lane));
+  }
+  for (int k = 1; k < lanes; ++k) out.push_back(shape.lanes[static_cast<std::size_t>(k - 1)].chain.get());
+  return out;
+}
+
 Session::ShapeChain& Session::chain_for(const RunSetup& setup, const RunOptions& options) {
   const auto precision = setup.plan.precision;
   dsp::require_precision(precision, ctx_.device());

@@ -42,7 +42,16 @@ class Session {
     std::string fft_choice;   // how the backend was chosen (cl/fft/backend_choice.hpp)
     double fft_choice_s = 0;  // spent choosing it, charged to the run that built the chain
     std::unique_ptr<dsp::DeviceChain> chain;
+    // Concurrent units: lane k > 0 runs a chain of its own on a context (and
+    // so a command queue) of its own; lane 0 is `chain` on the session's.
+    struct Lane {
+      std::unique_ptr<cl::ClContext> ctx;
+      std::unique_ptr<dsp::DeviceChain> chain;
+    };
+    std::vector<Lane> lanes;
   };
+  // The chains of `lanes` lanes for this shape (lane 0 first), made on first use.
+  std::vector<dsp::DeviceChain*> lane_chains(ShapeChain& shape, const RunSetup& setup, int lanes);
   ShapeChain& chain_for(const RunSetup& setup, const RunOptions& options);
 
   Stopwatch started_;  // before ctx_: times the context's creation
