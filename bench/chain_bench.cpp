@@ -3,6 +3,7 @@
 // size against a memcpy of the cube, frame integration against a memcpy of
 // the cubes it reads, and whole default runs (real-time factor per unit).
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <cstring>
 
@@ -233,14 +234,29 @@ BENCHMARK(BM_MemcpyFrameCubes)->Unit(benchmark::kMicrosecond)->UseRealTime();
 // The whole default run (3 units x 10 s simulated): wall time and real-time
 // factor per unit (simulated time / unit wall time), with and without
 // fast_simulation (min_SNR 27 dB skips part of the frames of the outer units).
+// Args: fast_simulation, difference beam sparse (1) or full (0), concurrent
+// units (1) or one after another (0); {0, 0, 0} is the chain before issue 15,
+// the baseline of the same sitting. process_cpu_s (user + system seconds of
+// the whole process) tells work saved from cores filled on a shared machine.
+double process_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 void BM_WholeDefaultRun(benchmark::State& state) {
-  const bool fast = state.range(0) != 0;
+  const bool fast = state.range(0) != 0, sparse = state.range(1) != 0, concurrent = state.range(2) != 0;
   std::vector<std::string> overrides;
   if (fast) overrides = {"simulation.fast_simulation=true", "radar.min_SNR=27.0"};
+  overrides.push_back(std::string("simulation.difference_beam=\"") + (sparse ? "sparse" : "full") + "\"");
+  overrides.push_back(std::string("simulation.concurrent_units=") + (concurrent ? "true" : "false"));
   const auto scene = scenario::load_default_scene(overrides);
-  double rtf_min = 1e300, skipped = 0, rmse = 0;
+  double rtf_min = 1e300, skipped = 0, rmse = 0, cpu_s = 0;
   for (auto _ : state) {
+    const double cpu0 = process_cpu_seconds();
     const auto report = engine::run_scene(scene, {});
+    cpu_s += process_cpu_seconds() - cpu0;
     for (const auto& u : report.result.units) {
       rtf_min = std::min(rtf_min, scene.multi.simulation_time / u.wall_s);
       skipped += u.frames_skipped;
@@ -250,8 +266,20 @@ void BM_WholeDefaultRun(benchmark::State& state) {
   state.counters["real_time_factor_min_unit"] = rtf_min;
   state.counters["frames_skipped"] = skipped / static_cast<double>(state.iterations());
   state.counters["worst_track_rmse_m"] = rmse;
-  state.SetLabel(fast ? "fast_simulation, min_SNR 27 dB" : "every frame simulated");
+  state.counters["process_cpu_s"] = cpu_s / static_cast<double>(state.iterations());
+  state.SetLabel(std::string(fast ? "fast_simulation, min_SNR 27 dB" : "every frame simulated") +
+                 (sparse ? ", sparse difference beam" : ", full difference cube") +
+                 (concurrent ? ", concurrent units" : ", units in turn"));
 }
-BENCHMARK(BM_WholeDefaultRun)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_WholeDefaultRun)
+    ->Args({0, 0, 0})
+    ->Args({0, 1, 0})
+    ->Args({0, 0, 1})
+    ->Args({0, 1, 1})
+    ->Args({1, 0, 0})
+    ->Args({1, 1, 1})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace

@@ -192,6 +192,22 @@ void BM_FftCpiFftwHost(benchmark::State& state) {
   });
 }
 
+// The default run's CPI (n_fft 2240) through FFTW on the host with both
+// beams in the cube (channels 2, difference_beam = "full") or the sum beam
+// alone (channels 1, "sparse"): what the sparse difference beam saves.
+void BM_FftCpiFftwHostChannels(benchmark::State& state) {
+  guarded(state, [&] {
+    const auto channels = static_cast<std::size_t>(state.range(0));
+    const std::size_t n_fft = 2240;
+    const FftLayout range{kPulses * channels, n_fft, FftAxis::contiguous, false};
+    const FftLayout doppler{kPulses, channels * n_fft, FftAxis::strided, false};
+    auto& e = env();
+    auto& r = e.host_plan(range);
+    auto& d = e.host_plan(doppler);
+    run_host(state, {{&r, FftDirection::forward}, {&r, FftDirection::inverse}, {&d, FftDirection::forward}}, range);
+  });
+}
+
 const FftLayout kBatch{256, 4096, FftAxis::contiguous, false};
 
 void BM_FftBatch256x4096(benchmark::State& state, FftBackend backend) {
@@ -254,6 +270,7 @@ SEMTA_FFT_BENCH(BENCHMARK_CAPTURE(BM_FftCpi, clfft, FftBackend::clfft));
 SEMTA_FFT_BENCH(BENCHMARK_CAPTURE(BM_FftCpi, fftw_mapped, FftBackend::fftw));
 SEMTA_FFT_BENCH(BENCHMARK(BM_FftCpiDefault));
 SEMTA_FFT_BENCH(BENCHMARK(BM_FftCpiFftwHost));
+SEMTA_FFT_BENCH(BENCHMARK(BM_FftCpiFftwHostChannels)->Arg(2)->Arg(1));
 
 SEMTA_FFT_BENCH(BENCHMARK_CAPTURE(BM_FftBatch256x4096, vkfft, FftBackend::vkfft));
 SEMTA_FFT_BENCH(BENCHMARK_CAPTURE(BM_FftBatch256x4096, clfft, FftBackend::clfft));

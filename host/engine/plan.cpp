@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <thread>
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
@@ -240,6 +241,16 @@ Plan make_plan(const scenario::Scene& scene) {
   p.bidirectional_multi = p.multistatic && r.bi_multi;
   stage("multistatic bidirectional pass", p.bidirectional_multi,
         !p.multistatic ? "num_receivers = 1" : "bi_multi = " + std::string(r.bi_multi ? "true" : "false"));
+  {  // The units are independent until fusion: one lane per core, at least two, at most one per unit.
+    const int n_units = static_cast<int>(units.size());
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    p.unit_lanes = sim_setup.concurrent_units && n_units > 1 ? std::min(n_units, std::max(2, cores)) : 1;
+    stage("concurrent units", p.unit_lanes > 1,
+          p.unit_lanes > 1 ? std::to_string(n_units) + " units on " + std::to_string(p.unit_lanes) +
+                                 " lanes (a thread, command queue and device chain each: the device memory below "
+                                 "times " + std::to_string(p.unit_lanes) + ")"
+                           : (n_units < 2 ? "one unit" : "concurrent_units = false: the units one after another"));
+  }
   stage("error estimation", true, "truth of the simulated trajectory");
   p.fast_simulation = sim_setup.fast_simulation;
   p.skipped_frames = p.fast_simulation ? below_min_snr : 0;

@@ -39,6 +39,7 @@ struct Plan {
   int scatterers = 0;                  // point scatterers synthesised per pulse (ensemble + specular, or 1)
   bool per_element_synthesis = false;  // else factorised narrowband (one synthesis x steering vector)
   bool monopulse = false;              // difference channel (n_ant >= 2)
+  int unit_lanes = 1;                  // units processed side by side (simulation.concurrent_units)
   bool cfar = false;                   // else fixed threshold
   bool binary_integration = false;     // M-of-N with range-migration compensation (search frames)
   bool incoherent_integration = false; // incoherent sum + CFAR (track frames)

@@ -27,12 +27,7 @@ std::map<std::string, double> difference(const std::map<std::string, double>& af
 
 }  // namespace
 
-int concurrent_lanes(const RunSetup& setup) {
-  const int units = static_cast<int>(setup.units.size());
-  if (!setup.scene.simulation.concurrent_units || units < 2) return 1;
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return std::min(units, std::max(2, cores));
-}
+int concurrent_lanes(const RunSetup& setup) { return setup.plan.unit_lanes; }
 
 void add_multistatic(RunReport& report) {
   const auto& r = report.result;

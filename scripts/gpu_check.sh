@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# The checks to run once on a machine with an OpenCL GPU (issue 15):
+#   1. finds an OpenCL GPU through `semta devices` (the NVIDIA ICD where the
+#      driver ships it: platform "NVIDIA CUDA"; any other GPU otherwise),
+#   2. runs the kernel tests on it (SEMTA_TEST_DEVICE),
+#   3. runs the FFT and chain benchmarks on it with VkFFT (SEMTA_BENCH_DEVICE),
+#   4. prints the real-time factor of the default run (per unit: simulated
+#      time / the unit's wall time, from metrics.json) and of a campaign of
+#      single-unit trials (trials x simulated time / campaign wall time).
+# Usage: scripts/gpu_check.sh [BUILD_DIR]   (default build/release; build it first)
+#   GPU_CHECK_DEVICE=I   use device I of `semta devices` whatever its type (tests the script on PoCL)
+#   GPU_CHECK_TRIALS=N   campaign trials (default 16)
+# Output: a summary on stdout, the logs under $GPU_CHECK_OUT (default a fresh /tmp dir).
+# Exit status: 0 every check passed; 1 a test, benchmark or run failed;
+#              2 the build (semta, semta_tests, semta_bench) is missing;
+#              3 no OpenCL GPU was found (nothing was run: the CPU figures are
+#                bench/README.md's).
+set -uo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build/release}
+for b in semta semta_tests semta_bench; do
+  if [ ! -x "$build/$b" ]; then
+    echo "gpu_check: $build/$b missing: run scripts/build.sh release first" >&2
+    exit 2
+  fi
+done
+out=${GPU_CHECK_OUT:-$(mktemp -d /tmp/semta-gpu-check.XXXXXX)}
+mkdir -p "$out"
+
+# `semta devices` prints "[i] NAME" then indented "platform", "type" lines.
+devices=$("$build/semta" devices 2>&1) || { echo "gpu_check: semta devices failed: $devices" >&2; exit 1; }
+pick=$(awk '
+  /^\[[0-9]+\]/ { idx = substr($1, 2, length($1) - 2); name = $0; sub(/^\[[0-9]+\] /, "", name); sub(/ +\(default\)$/, "", name) }
+  /^ +platform/ { plat = $0; sub(/^ +platform +/, "", plat) }
+  /^ +type/ && $2 == "GPU" {
+    if (plat ~ /NVIDIA/ && nv == "") nv = idx "\t" name "\t" plat
+    if (any == "") any = idx "\t" name "\t" plat
+  }
+  /^ +type/ && forced != "" && idx == forced { chosen = idx "\t" name "\t" plat }
+  END { if (forced != "") print chosen; else if (nv != "") print nv; else if (any != "") print any }' \
+  forced="${GPU_CHECK_DEVICE:-}" <<<"$devices")
+if [ -z "$pick" ]; then
+  echo "gpu_check: no OpenCL GPU found; the OpenCL devices here are:"
+  grep -E '^\[|platform|type' <<<"$devices" | sed 's/^/  /'
+  echo "gpu_check: nothing run (exit 3). On a GPU machine install the vendor's ICD (NVIDIA: the driver's libnvidia-compute + ocl-icd) and rerun."
+  exit 3
+fi
+IFS=$'\t' read -r index name platform <<<"$pick"
+echo "gpu_check: device [$index] $name ($platform); logs in $out"
+export SEMTA_TEST_DEVICE=$index SEMTA_BENCH_DEVICE=$index
+status=0
+
+echo "== kernel tests on the GPU"
+if "$build/semta_tests" --gtest_filter='Kernel*' >"$out/kernel_tests.log" 2>&1; then
+  echo "   passed ($(grep -c '^\[       OK' "$out/kernel_tests.log") tests)"
+else
+  echo "   FAILED: $(grep '^\[  FAILED' "$out/kernel_tests.log" | head -5 | tr '\n' ' ')"
+  status=1
+fi
+
+echo "== benchmarks (FFT per CPI by backend, the chain per CPI)"
+if "$build/semta_bench" --benchmark_filter='BM_FftCpi/|BM_FftCpiDefault|BM_CpiReceiveToDetections' \
+  --benchmark_min_time=0.2 >"$out/bench.log" 2>&1; then
+  grep -E '^BM_' "$out/bench.log" | sed 's/^/   /'
+else
+  echo "   FAILED (see $out/bench.log)"
+  status=1
+fi
+
+# Real-time factor of a run: simulated time / wall time per unit (metrics.json).
+rtf() {
+  python3 - "$1" <<'EOF'
+import json, sys
+m = json.load(open(sys.argv[1]))
+f = [u["real_time_factor"] for u in m["units"]]
+print(f"wall {m['wall_s']:.2f} s, real-time factor per unit " + ", ".join(f"{x:.1f}x" for x in f) +
+      f" (fft {m['fft_backend']})")
+EOF
+}
+echo "== default run on the GPU, VkFFT"
+if "$build/semta" run --device "$index" --fft vkfft --out "$out/run" --set simulation.timestampfile=false \
+  >"$out/run.log" 2>&1; then
+  echo "   $(rtf "$out/run/semta/metrics.json")"
+else
+  echo "   FAILED: $(tail -1 "$out/run.log")"
+  status=1
+fi
+
+trials=${GPU_CHECK_TRIALS:-16}
+echo "== campaign: $trials single-unit trials of 2 s on the GPU, VkFFT"
+cat >"$out/campaign.toml" <<EOF
+[campaign]
+name = "gpu_check"
+scene = "default"
+trials = $trials
+seed = 1
+fft = "vkfft"
+device = "$index"
+set = ["multi.num_receivers=1", "multi.simulation_time=2.0"]
+EOF
+start=$(date +%s.%N)
+if "$build/semta" campaign "$out/campaign.toml" --out "$out/campaign" >"$out/campaign.log" 2>&1; then
+  end=$(date +%s.%N)
+  python3 -c "w = $end - $start; print(f'   wall {w:.2f} s, real-time factor {$trials * 2.0 / w:.1f}x ($trials trials x 2 s simulated / wall)')"
+else
+  echo "   FAILED: $(tail -1 "$out/campaign.log")"
+  status=1
+fi
+echo "gpu_check: exit $status"
+exit $status
