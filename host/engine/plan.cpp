@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <thread>
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
@@ -73,9 +74,17 @@ dsp::ChainConfig chain_config(const Plan& p, const sim::RadarParameters& radar, 
   c.binary = p.binary_integration;
   c.incoherent = p.incoherent_integration;
   c.precision = p.precision;
+  c.sparse_difference = p.monopulse && !scene.simulation.fixed_point &&
+                        scene.simulation.difference_beam == scenario::DifferenceBeam::sparse;
   if (scene.simulation.fixed_point)
     c.fixed_point = dsp::make_fixed_point_tables(dsp::fixed_point_config(scene.fixed_point), radar, scene.radar);
   return c;
+}
+
+std::vector<cl::fft::FftLayout> chain_fft_layouts(const Plan& p, const sim::RadarParameters& radar,
+                                                  const scenario::Scene& scene) {
+  return dsp::RangeDopplerProcessor::fft_layouts(dsp::DeviceChain::cube_radar(chain_config(p, radar, scene)),
+                                                 p.precision);
 }
 
 Plan make_plan(const scenario::Scene& scene) {
@@ -172,7 +181,10 @@ Plan make_plan(const scenario::Scene& scene) {
   stage("doppler processing", true, "d_win = " + quoted(r.d_win) + ", n_p = " + std::to_string(radar.n_p));
   p.monopulse = radar.n_ant >= 2;
   stage("monopulse", p.monopulse,
-        p.monopulse ? "n_ant = " + std::to_string(radar.n_ant) + ": difference channel, mono_coeff = " + fmt(r.mono_coeff)
+        p.monopulse ? "n_ant = " + std::to_string(radar.n_ant) + ": difference channel, mono_coeff = " + fmt(r.mono_coeff) +
+                          (sim_setup.difference_beam == scenario::DifferenceBeam::sparse && !sim_setup.fixed_point
+                               ? ", difference beam sparse (direct transform at the declared cells only)"
+                               : ", difference beam full (whole cube through the FFTs)")
                     : "n_ant = 1: no difference channel, so no measured angle (detections.csv angle_deg = nan; the "
                       "tracker takes the beam angle with a beamwidth-wide variance)");
 
@@ -229,6 +241,16 @@ Plan make_plan(const scenario::Scene& scene) {
   p.bidirectional_multi = p.multistatic && r.bi_multi;
   stage("multistatic bidirectional pass", p.bidirectional_multi,
         !p.multistatic ? "num_receivers = 1" : "bi_multi = " + std::string(r.bi_multi ? "true" : "false"));
+  {  // The units are independent until fusion: one lane per core, at least two, at most one per unit.
+    const int n_units = static_cast<int>(units.size());
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    p.unit_lanes = sim_setup.concurrent_units && n_units > 1 ? std::min(n_units, std::max(2, cores)) : 1;
+    stage("concurrent units", p.unit_lanes > 1,
+          p.unit_lanes > 1 ? std::to_string(n_units) + " units on " + std::to_string(p.unit_lanes) +
+                                 " lanes (a thread, command queue and device chain each: the device memory below "
+                                 "times " + std::to_string(p.unit_lanes) + ")"
+                           : (n_units < 2 ? "one unit" : "concurrent_units = false: the units one after another"));
+  }
   stage("error estimation", true, "truth of the simulated trajectory");
   p.fast_simulation = sim_setup.fast_simulation;
   p.skipped_frames = p.fast_simulation ? below_min_snr : 0;

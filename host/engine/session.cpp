@@ -24,7 +24,7 @@ std::string shape_key(const RunSetup& setup) {
          " element_cube=" + std::to_string(c.element_cube) + " cfar=" + std::to_string(c.cfar) +
          " binary=" + std::to_string(c.binary) + " incoherent=" + std::to_string(c.incoherent) +
          " fp64=" + std::to_string(c.precision == dsp::Precision::fp64) +
-         " migration=" + std::to_string(c.migration_compensation);
+         " migration=" + std::to_string(c.migration_compensation) + " sparse_difference=" + std::to_string(c.sparse_difference);
 }
 
 }  // namespace
@@ -39,6 +39,18 @@ Session::Session(const std::string& device, const std::optional<std::string>& ff
 }
 
 Session::~Session() = default;
+
+std::vector<dsp::DeviceChain*> Session::lane_chains(ShapeChain& shape, const RunSetup& setup, int lanes) {
+  std::vector<dsp::DeviceChain*> out{shape.chain.get()};
+  while (static_cast<int>(shape.lanes.size()) + 1 < lanes) {
+    ShapeChain::Lane lane;
+    lane.ctx = std::make_unique<cl::ClContext>(ctx_.device(), ctx_.programs().dir());  // programs from the disk cache
+    lane.chain = std::make_unique<dsp::DeviceChain>(*lane.ctx, chain_config(setup, shape.backend));
+    shape.lanes.push_back(std::move(lane));
+  }
+  for (int k = 1; k < lanes; ++k) out.push_back(shape.lanes[static_cast<std::size_t>(k - 1)].chain.get());
+  return out;
+}
 
 Session::ShapeChain& Session::chain_for(const RunSetup& setup, const RunOptions& options) {
   const auto precision = setup.plan.precision;
@@ -61,7 +73,7 @@ Session::ShapeChain& Session::chain_for(const RunSetup& setup, const RunOptions&
     fft_options.before_measuring = [&] {
       options.progress->setup_step("measuring the FFT backends for this FFT shape, once (--fft fftw skips it)");
     };
-  const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(setup.radar, precision);
+  const auto layouts = chain_fft_layouts(setup.plan, setup.radar, setup.scene);
   const auto choice = cl::fft::choose_backend(ctx_, layouts, fft_request_, fft_options);
   made.backend = choice.backend;
   made.fft_measured = choice.reason == cl::fft::BackendChoiceReason::measured;
