@@ -27,6 +27,7 @@
 #include "io/run_directory.hpp"
 #include "io/atomic_file.hpp"
 #include "io/run_writer.hpp"
+#include "io/sigmf_writer.hpp"
 #include "scenario/limits_text.hpp"
 #include "scenario/schema.hpp"
 
@@ -135,11 +136,14 @@ int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::
     options.interrupted = &signals.flag();
     options.progress = &progress;
     if (poster) poster->attach(options, scene, dir->path(), std::cerr);
+    std::optional<io::SigmfRecordings> recordings;  // save_sigmf
+    if (scene.simulation.save_sigmf) options.recorder = recordings.emplace(*dir, scene.simulation.filename).factory();
     const auto report = engine::run_scene(scene, options);
     progress.finish();
     if (poster) poster->finish(dir->path(), std::cerr);
     io::throw_if_interrupted("after the last frame");
     io::write_run(*dir, report);
+    if (recordings) recordings->commit();
     if (report.result.plan.figures && make_figures(dir->path(), {}, format_words(scene.simulation.save_format), std::cerr) != 0)
       throw IoError("save_figs: scripts/plot.py failed for " + dir->path().string() +
                     " (the run's other files are complete; it said why above)");

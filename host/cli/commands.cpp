@@ -40,6 +40,19 @@ void Commands::register_all(CLI::App& app) {
     };
   });
 
+  auto* process = app.add_subcommand(
+      "process", "process SigMF recordings (semta run with save_sigmf, or any with the semta: keys) through the chain");
+  process->add_option("recordings", recordings_, "RECORDING.sigmf-meta, one per unit")->required();
+  process->add_option("--set", scene_.overrides, "override a key of the recorded scene: section.key=value (repeatable)")
+      ->allow_extra_args(false);
+  process->add_option("--out", out_dir_, "parent directory of the run directory (default: results)");
+  process->add_option("--device", device_, "OpenCL device: an index from `semta devices`, cpu or gpu");
+  process->add_option("--fft", fft_, "FFT backend: vkfft, clfft, fftw or auto (default: the recording's)")
+      ->check(CLI::IsMember({"vkfft", "clfft", "fftw", "auto"}));
+  process->callback([this] {
+    selected_ = [this] { return run_process(recordings_, scene_.overrides, out_dir_, device_, fft_); };
+  });
+
   auto* tune = app.add_subcommand(
       "tune", "measure the FFT backends for a scene's FFT shapes on a device and cache the fastest for later runs");
   add_scene_options(tune, scene_);

@@ -50,6 +50,7 @@ class Commands {
   CampaignCliOptions campaign_;
   std::string merge_out_;
   std::vector<std::string> merge_dirs_;
+  std::vector<std::string> recordings_;
 };
 
 int run_devices();
@@ -58,6 +59,8 @@ int run_scene(const SceneOptions& opts, bool schema_defaults);
 int run_run(const SceneOptions& opts, const std::string& out_dir, const std::string& device, const std::string& fft,
             const std::string& post_url, const std::string& token_file,
             const std::optional<std::string>& seed);
+int run_process(const std::vector<std::string>& recordings, const std::vector<std::string>& overrides,
+                const std::string& out_dir, const std::string& device, const std::string& fft);
 int run_tune(const SceneOptions& opts, const std::string& device);
 int run_campaign(const CampaignCliOptions& options);
 int run_campaign_merge(const std::string& out, const std::vector<std::string>& dirs);

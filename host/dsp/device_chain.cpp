@@ -4,6 +4,8 @@
 #include "core/errors.hpp"
 #include "dsp/buffer_names.hpp"
 
+#include <cstring>
+
 namespace semta::dsp {
 namespace {
 
@@ -61,8 +63,11 @@ BufferList own_buffers(const ChainConfig& c) {
 
 BufferList DeviceChain::buffers(const ChainConfig& c) {
   const auto& r = c.radar;
-  BufferList b = EchoSynthesizer::buffers(r, c.tables, c.scatterers, c.precision);
-  append(b, Beamformer::buffers(r, c.per_element, c.element_cube, c.precision));
+  BufferList b;
+  if (!c.recorded) {
+    append(b, EchoSynthesizer::buffers(r, c.tables, c.scatterers, c.precision));
+    append(b, Beamformer::buffers(r, c.per_element, c.element_cube, c.precision));
+  }
   append(b, RangeDopplerProcessor::buffers(r, c.precision));
   if (!c.cfar) append(b, ThresholdDetector::buffers());
   else if (!c.fixed_point) append(b, CfarDetector::buffers(cfar_config(c), c.precision));
@@ -77,13 +82,15 @@ BufferList DeviceChain::buffers(const ChainConfig& c) {
 DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c)
     : ctx_(ctx),
       config_(c),
-      synth_(ctx, c.radar, c.tables, c.scatterers, c.precision),
-      beams_(ctx, c.radar, c.per_element, c.element_cube, c.precision),
       range_doppler_(ctx, c.radar, c.setup, c.fft, c.precision),
       compactor_(ctx, c.radar.samples_per_pri, c.radar.n_p, c.radar.range_gate_first, c.radar.range_gate_last,
                  c.precision) {
   using namespace buffer_names;
   const auto& r = c.radar;
+  if (!c.recorded) {
+    synth_.emplace(ctx, c.radar, c.tables, c.scatterers, c.precision);
+    beams_.emplace(ctx, c.radar, c.per_element, c.element_cube, c.precision);
+  }
   if (c.fixed_point) fixed_ = std::make_unique<FixedPointProcessor>(ctx, *c.fixed_point, c.precision, c.cfar);
   if (c.cfar && !c.fixed_point) cfar_.emplace(ctx, cfar_config(c), c.precision);
   else if (!c.cfar) threshold_.emplace(ctx, threshold_config(c), c.precision);
@@ -131,24 +138,67 @@ void DeviceChain::detect(cl::DeviceBuffer& power, int cpi, int cpis, bool integr
 void DeviceChain::process_cpi(const sim::CpiEcho& echo, const sim::EchoTable& table, const BeamSet& beams,
                               const std::vector<std::complex<double>>& noise_basis, const NoiseCounter& noise, int cpi,
                               FrameTap* tap) {
+  form_beams(echo, table, beams, noise_basis, noise, cpi, tap);
+  process_beams(cpi, tap);
+}
+
+void DeviceChain::form_beams(const sim::CpiEcho& echo, const sim::EchoTable& table, const BeamSet& beams,
+                             const std::vector<std::complex<double>>& noise_basis, const NoiseCounter& noise, int cpi,
+                             FrameTap* tap) {
+  if (!synth_) throw Error("echo synthesis asked of a chain built for recorded beams");
   const auto& r = config_.radar;
   const bool save = tap && tap->cpi_cubes && cpi == 0;
   auto q = ctx_.queue();
-  synth_.synthesize(table, &timer_);
-  if (config_.per_element) beams_.form_elements(synth_.signal(), beams, noise, channel_cube_, &timer_);
-  else beams_.form_factorised(synth_.signal(), echo.channel_gains, beams, noise, channel_cube_, &timer_);
+  synth_->synthesize(table, &timer_);
+  if (config_.per_element) beams_->form_elements(synth_->signal(), beams, noise, channel_cube_, &timer_);
+  else beams_->form_factorised(synth_->signal(), echo.channel_gains, beams, noise, channel_cube_, &timer_);
   const std::size_t n_p = static_cast<std::size_t>(r.n_p), n_fft = static_cast<std::size_t>(r.n_fft);
   const std::size_t row = static_cast<std::size_t>(r.channels) * n_fft;
   if (save) {
     if (config_.element_cube) {
-      beams_.materialise_elements(synth_.signal(), config_.per_element ? std::span<const std::complex<double>>()
-                                                                       : std::span(echo.element_gains),
-                                  beams, noise_basis, noise, &timer_);
-      tap->element_cube = read_complex(q, beams_.element_cube(), config_.precision);
+      beams_->materialise_elements(synth_->signal(), config_.per_element ? std::span<const std::complex<double>>()
+                                                                         : std::span(echo.element_gains),
+                                   beams, noise_basis, noise, &timer_);
+      tap->element_cube = read_complex(q, beams_->element_cube(), config_.precision);
     }
     tap->rx_sum = crop_rows(read_complex(q, channel_cube_, config_.precision), n_p, row, 0,
                             static_cast<std::size_t>(r.samples_per_pri));
   }
+}
+
+std::size_t DeviceChain::beam_bytes() const {
+  const auto& r = config_.radar;
+  return static_cast<std::size_t>(r.n_p) * static_cast<std::size_t>(r.channels) *
+         static_cast<std::size_t>(r.samples_per_pri) * complex_bytes(config_.precision);
+}
+
+std::vector<unsigned char> DeviceChain::read_beams() const {
+  const auto& r = config_.radar;
+  const std::size_t cb = complex_bytes(config_.precision), n_s = static_cast<std::size_t>(r.samples_per_pri) * cb,
+                    n_fft = static_cast<std::size_t>(r.n_fft) * cb, rows = static_cast<std::size_t>(r.n_p * r.channels);
+  std::vector<unsigned char> padded(rows * n_fft), out(rows * n_s);
+  channel_cube_.read_bytes(ctx_.queue(), padded.data(), padded.size(), 0);
+  for (std::size_t i = 0; i < rows; ++i) std::memcpy(out.data() + i * n_s, padded.data() + i * n_fft, n_s);
+  return out;
+}
+
+void DeviceChain::upload_beams(std::span<const unsigned char> beams) {
+  const auto& r = config_.radar;
+  if (beams.size() != beam_bytes())
+    throw Error("upload_beams: " + std::to_string(beams.size()) + " bytes for a CPI of " + std::to_string(beam_bytes()));
+  const std::size_t cb = complex_bytes(config_.precision), n_s = static_cast<std::size_t>(r.samples_per_pri) * cb,
+                    n_fft = static_cast<std::size_t>(r.n_fft) * cb, rows = static_cast<std::size_t>(r.n_p * r.channels);
+  std::vector<unsigned char> padded(rows * n_fft, 0);  // +0.0 in either precision, as beamform.cl pads
+  for (std::size_t i = 0; i < rows; ++i) std::memcpy(padded.data() + i * n_fft, beams.data() + i * n_s, n_s);
+  channel_cube_.write_bytes(ctx_.queue(), padded.data(), padded.size(), 0, true);
+}
+
+void DeviceChain::process_beams(int cpi, FrameTap* tap) {
+  const auto& r = config_.radar;
+  const bool save = tap && tap->cpi_cubes && cpi == 0;
+  auto q = ctx_.queue();
+  const std::size_t n_p = static_cast<std::size_t>(r.n_p), n_fft = static_cast<std::size_t>(r.n_fft);
+  const std::size_t row = static_cast<std::size_t>(r.channels) * n_fft;
   if (fixed_) return fixed_point_cpi(cpi, save ? tap : nullptr);
   if (save) {
     range_doppler_.correlate_spectrum(channel_cube_, &timer_);

@@ -57,6 +57,9 @@ struct ChainConfig {
   // simulation.fixed_point: the integer ADC, range, Doppler, power and CFAR kernels replace
   // the float range/Doppler processing, power/cross and CFAR (dsp/fixed_point_processor.hpp).
   std::optional<FixedPointTables> fixed_point;
+  // semta process: the beams come from a recording (upload_beams), so the
+  // echo synthesis and beamforming stages and their buffers are left out.
+  bool recorded = false;
 };
 
 // What a saved frame keeps (run.h5): read back from the device only when asked.
@@ -83,6 +86,21 @@ class DeviceChain {
   void process_cpi(const sim::CpiEcho& echo, const sim::EchoTable& table, const BeamSet& beams,
                    const std::vector<std::complex<double>>& noise_basis, const NoiseCounter& noise, int cpi,
                    FrameTap* tap = nullptr);
+  // process_cpi in its two halves, split at the stage boundary a recording
+  // crosses (io/sigmf_*): the beams of the CPI, then everything after them.
+  void form_beams(const sim::CpiEcho& echo, const sim::EchoTable& table, const BeamSet& beams,
+                  const std::vector<std::complex<double>>& noise_basis, const NoiseCounter& noise, int cpi,
+                  FrameTap* tap = nullptr);
+  void process_beams(int cpi, FrameTap* tap = nullptr);
+  // The beams form_beams left on the device, [pulse][channel][n_s] complex of
+  // the kernels' real type (fp32 or fp64), n_s = samples_per_pri: the receive
+  // signal a recorder writes. Read back only when called.
+  std::vector<unsigned char> read_beams() const;
+  // The reverse: a CPI's beams in that layout into the channel cube (zero
+  // padded to n_fft, as the beamformer leaves it); then process_beams.
+  void upload_beams(std::span<const unsigned char> beams);
+  std::size_t beam_bytes() const;
+
   // Throws NumericalError when a cube of the frame held NaN or inf.
   std::vector<DetectedCell> end_frame(FrameTap* tap = nullptr);
 
@@ -100,8 +118,8 @@ class DeviceChain {
 
   cl::ClContext& ctx_;
   ChainConfig config_;
-  EchoSynthesizer synth_;
-  Beamformer beams_;
+  std::optional<EchoSynthesizer> synth_;  // absent on a recorded chain
+  std::optional<Beamformer> beams_;
   RangeDopplerProcessor range_doppler_;
   std::optional<CfarDetector> cfar_;
   std::optional<ThresholdDetector> threshold_;

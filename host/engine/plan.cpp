@@ -73,6 +73,7 @@ dsp::ChainConfig chain_config(const Plan& p, const sim::RadarParameters& radar, 
   c.binary = p.binary_integration;
   c.incoherent = p.incoherent_integration;
   c.precision = p.precision;
+  c.recorded = p.recorded;
   if (scene.simulation.fixed_point)
     c.fixed_point = dsp::make_fixed_point_tables(dsp::fixed_point_config(scene.fixed_point), radar, scene.radar);
   return c;
@@ -258,6 +259,14 @@ Plan make_plan(const scenario::Scene& scene) {
   stage("tracks_multi.csv", p.tracks_multi_csv,
         !p.multistatic ? "num_receivers = 1: no multistatic track"
                        : "save_track = " + std::string(sim_setup.save_track ? "true" : "false"));
+
+  p.sigmf = sim_setup.save_sigmf;
+  stage("sigmf recording", p.sigmf,
+        p.sigmf ? "save_sigmf = true: the " + std::string(radar.channels > 1 ? "sum and difference beams" : "sum beam") +
+                      " of every CPI read back from the device, " +
+                      fmt(static_cast<double>(recording_bytes(radar, scene, p.frames)) / 1048576.0, 4) +
+                      " MiB per unit (" + std::string(sim_setup.precision == scenario::Precision::fp64 ? "cf64_le" : "cf32_le") + ")"
+                : "save_sigmf = false: the beams stay on the device");
 
   // Device buffers of the stages that run: the chain's classes report what
   // they will allocate for this configuration, and allocate exactly that.

@@ -57,6 +57,8 @@ struct Plan {
   bool multistatic = false;            // num_receivers > 1: fusion and the multistatic tracker
   bool bidirectional_multi = false;    // ... and bi_multi
   bool tracks_multi_csv = false;       // ... and save_track
+  bool sigmf = false;                  // save_sigmf: each unit's beams as a SigMF recording
+  bool recorded = false;               // semta process: the beams come from recordings (no synthesis)
 
   std::vector<PlanStage> stages;
   std::vector<PlanBuffer> buffers;
@@ -80,6 +82,15 @@ dsp::ChainConfig chain_config(const Plan& plan, const sim::RadarParameters& rada
 inline PhiloxKey philox_key(const scenario::SimulationSetup& s) {
   return {static_cast<std::uint32_t>(s.seed), static_cast<std::uint32_t>(s.trial)};
 }
+
+// The plan of `semta process`: the scene's, with the stages before the
+// recorded beams (synthesis, noise, beamforming) and the steering feedback
+// left out, since the steering is what was recorded; `frames` per unit and
+// whether the recordings carry truth come from them.
+Plan make_recorded_plan(const scenario::Scene& scene, int frames, bool truth);
+
+// Bytes of one unit's recording under save_sigmf (the plan prints it).
+std::size_t recording_bytes(const sim::RadarParameters& radar, const scenario::Scene& scene, int frames);
 
 // The text `semta plan` prints.
 std::string describe_plan(const Plan& plan, const scenario::Scene& scene);

@@ -5,6 +5,7 @@
 #include "cl/fft/backend_choice.hpp"
 #include "core/constants.hpp"
 #include "engine/run_setup.hpp"
+#include "engine/recording.hpp"
 #include "engine/session.hpp"
 #include "engine/unit_runner.hpp"
 #include "multi/multistatic_setup.hpp"
@@ -77,7 +78,10 @@ RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) 
     const auto saturated_before = chain.saturations();
     UnitRunner runner(setup, chain, unit);
     const bool saved_unit = unit.index == scene.simulation.saved_unit && setup.plan.write_h5;
-    auto u = runner.run(options, saved_unit ? &result.saved : nullptr);
+    std::unique_ptr<UnitRecorder> recorder;
+    if (options.recorder && setup.plan.sigmf)
+      recorder = options.recorder(unit, {setup.scene, setup.radar, setup.plan, result.fft_backend});
+    auto u = runner.run(options, saved_unit ? &result.saved : nullptr, recorder.get());
     u.device_seconds = difference(chain.timer().seconds(), before);
     for (int i = 0; i < dsp::kFxpStages; ++i) u.saturations[i] = chain.saturations()[i] - saturated_before[i];
     result.units.push_back(std::move(u));

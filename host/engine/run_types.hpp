@@ -5,6 +5,7 @@
 #include <complex>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -115,6 +116,9 @@ class ProgressSink {
   virtual void setup_step(const std::string& /*what*/) {}
 };
 
+class UnitRecorder;      // engine/recording.hpp
+struct RecordingSetup;
+
 struct RunOptions {
   std::string device;                 // --device
   std::optional<std::string> fft;     // --fft: a backend name or "auto" (cl/fft/backend_choice.hpp)
@@ -122,6 +126,8 @@ struct RunOptions {
   ProgressSink* progress = nullptr;
   // Called with each unit's result as soon as the unit has finished (semta run --post sends it).
   std::function<void(const UnitResult&)> unit_finished;
+  // save_sigmf: makes each unit's recorder (engine/recording.hpp; io/sigmf_writer.hpp).
+  std::function<std::unique_ptr<UnitRecorder>(const sim::RadarUnit&, const RecordingSetup&)> recorder;
 };
 
 }  // namespace semta::engine

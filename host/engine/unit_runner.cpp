@@ -4,6 +4,7 @@
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "engine/recording.hpp"
 #include "sim/error_curves.hpp"
 #include "sim/range_offset_curve.hpp"
 #include "sim/variance_model.hpp"
@@ -15,15 +16,6 @@
 
 namespace semta::engine {
 namespace {
-
-std::optional<sim::RangeOffsetCurve> range_offset_curve(const scenario::Scene& scene) {
-  if (!scene.radar.range_off) return std::nullopt;
-  auto curve = sim::RangeOffsetCurve::embedded();
-  if (!curve)
-    throw ConfigError("[radar] range_off = true: this build holds no range offset curve (" +
-                      std::string(sim::RangeOffsetCurve::kEmbeddedName) + ")");
-  return curve;
-}
 
 const measure::Measurement* nearest(const std::vector<measure::Measurement>& ms, std::size_t from, const sim::TruthRow& t) {
   const measure::Measurement* best = nullptr;
@@ -39,6 +31,15 @@ const measure::Measurement* nearest(const std::vector<measure::Measurement>& ms,
 }
 
 }  // namespace
+
+std::optional<sim::RangeOffsetCurve> range_offset_curve(const scenario::Scene& scene) {
+  if (!scene.radar.range_off) return std::nullopt;
+  auto curve = sim::RangeOffsetCurve::embedded();
+  if (!curve)
+    throw ConfigError("[radar] range_off = true: this build holds no range offset curve (" +
+                      std::string(sim::RangeOffsetCurve::kEmbeddedName) + ")");
+  return curve;
+}
 
 UnitRunner::UnitRunner(const RunSetup& setup, dsp::DeviceChain& chain, const sim::RadarUnit& unit)
     : setup_(setup),
@@ -57,7 +58,7 @@ dsp::FrameIntegration UnitRunner::integration_for(bool track_mode) const {
   return track_mode ? dsp::FrameIntegration::incoherent : dsp::FrameIntegration::binary;
 }
 
-UnitResult UnitRunner::run(const RunOptions& options, std::optional<SavedFrame>* saved) {
+UnitResult UnitRunner::run(const RunOptions& options, std::optional<SavedFrame>* saved, UnitRecorder* recorder) {
   Stopwatch wall;
   const auto& scene = setup_.scene;
   const auto& radar = setup_.radar;
@@ -93,6 +94,7 @@ UnitResult UnitRunner::run(const RunOptions& options, std::optional<SavedFrame>*
     rec.time_s = t_meas;
     rec.mode = command.mode;
     rec.steer_angle_rad = steer;
+    RecordedFrame recorded_frame{f, t_meas, command.mode, FrameIntegration::skipped, steer, {}, truth};
     const std::size_t first_measurement = result.measurements.size();
     const bool skip = plan.fast_simulation && truth.snr_db < scene.radar.min_SNR_db;
     if (skip) {
@@ -100,6 +102,7 @@ UnitResult UnitRunner::run(const RunOptions& options, std::optional<SavedFrame>*
       ++result.frames_skipped;
     } else {
       rec.integration = recorded(integration);
+      recorded_frame.integration = rec.integration;
       const bool save_here = saved && f == scene.simulation.saved_frame && plan.write_h5;
       std::optional<SavedFrame> frame_save;
       if (save_here) {
@@ -127,7 +130,14 @@ UnitResult UnitRunner::run(const RunOptions& options, std::optional<SavedFrame>*
         ScopedStage s(result.host_seconds, "device submit (host)");
         const dsp::NoiseCounter noise{setup_.key, static_cast<std::uint32_t>(unit_.index),
                                       static_cast<std::uint32_t>(f * n_cpi + c)};
-        chain_.process_cpi(echo, table, beams, basis, noise, c, tap);
+        if (recorder) {  // the beams leave the device only for the recording
+          chain_.form_beams(echo, table, beams, basis, noise, c, tap);
+          recorded_frame.cpi_start_s.push_back(setup_.clock.cpi_start(unit_.index, f, c));
+          recorder->cpi(recorded_frame, c, chain_.read_beams());
+          chain_.process_beams(c, tap);
+        } else {
+          chain_.process_cpi(echo, table, beams, basis, noise, c, tap);
+        }
         ++result.cpis;
       }
       std::vector<dsp::DetectedCell> cells;
@@ -147,6 +157,7 @@ UnitResult UnitRunner::run(const RunOptions& options, std::optional<SavedFrame>*
       if (frame_save) *saved = std::move(frame_save);
     }
     rec.measurements = static_cast<int>(result.measurements.size() - first_measurement);
+    if (recorder) recorder->frame_done(recorded_frame);
     {
       ScopedStage s(result.host_seconds, "tracking (host)");
       tracker.step(f, t_meas, std::span(result.measurements).subspan(first_measurement));

@@ -10,8 +10,12 @@
 #include "engine/run_setup.hpp"
 #include "engine/run_types.hpp"
 #include "sim/echo_model.hpp"
+#include "sim/range_offset_curve.hpp"
 
 namespace semta::engine {
+
+// The [radar] range_off curve the estimator applies, if the scene asks for it.
+std::optional<sim::RangeOffsetCurve> range_offset_curve(const scenario::Scene& scene);
 
 class UnitRunner {
  public:
@@ -19,7 +23,8 @@ class UnitRunner {
   UnitRunner(const RunSetup& setup, dsp::DeviceChain& chain, const sim::RadarUnit& unit);
 
   // saved: filled with the cubes of (saved_unit, saved_frame) when this is the saved unit.
-  UnitResult run(const RunOptions& options, std::optional<SavedFrame>* saved);
+  // recorder: receives every CPI's beams (save_sigmf), else nullptr.
+  UnitResult run(const RunOptions& options, std::optional<SavedFrame>* saved, UnitRecorder* recorder = nullptr);
 
  private:
   dsp::FrameIntegration integration_for(bool track_mode) const;

@@ -87,6 +87,7 @@ struct SimulationSetup {  // [simulation], SetupSimulation.m
   std::int64_t trial = 0;          // Monte Carlo trial: the second word of the Philox key
   Synthesis synthesis = Synthesis::automatic;  // echo synthesis path: auto (the plan decides) or per_element
   bool fixed_point = false;  // bit-true integer range/Doppler/power/CFAR kernels ([fixed_point])
+  bool save_sigmf = false;   // each unit's receive signal as a SigMF recording (io/sigmf_writer.hpp)
 };
 
 struct RcsSetup {  // [target.rcs], SetupTarget.m (scenario.rcs)

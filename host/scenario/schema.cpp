@@ -179,6 +179,10 @@ std::vector<KeySpec> bind_schema(Scene& s) {
         "bit-true integer ADC, range compression, Doppler FFT, power and CFAR kernels with the word lengths of "
         "[fixed_point] (the seed's FullSystem_FixedPoint); n_p must be a power of two",
         &m.fixed_point);
+  added("simulation", "save_sigmf", "bool",
+        "write each unit's receive signal (the sum and difference beams of every CPI) as a SigMF recording, "
+        "<filename>_unit<N>.sigmf-meta/-data in the run directory, that `semta process` reads back",
+        &m.save_sigmf);
 
   // [target.rcs]: SetupTarget.m, scenario.rcs.
   add("target.rcs", "rcs_model", "-", "RCS: fluctuating scatterer ensemble (model) or constant", choice_field(&c.rcs_model));
