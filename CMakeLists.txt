@@ -21,6 +21,7 @@ endif()
 option(SEMTA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SEMTA_BUILD_TESTS "Build semta_tests" ON)
 option(SEMTA_BUILD_BENCH "Build semta_bench" ON)
+option(SEMTA_FUZZ "Build the libFuzzer targets (clang++; preset fuzz)" OFF)
 
 if(SEMTA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -110,6 +111,7 @@ enable_testing()
 if(SEMTA_BUILD_TESTS)
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE SEMTA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+  list(FILTER SEMTA_TEST_SOURCES EXCLUDE REGEX ".*/tests/fuzz/.*_fuzzer\\.cpp")  # libFuzzer mains (SEMTA_FUZZ)
   add_executable(semta_tests ${SEMTA_TEST_SOURCES})
   target_include_directories(semta_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   # Paths go into one file only, so the other test objects are the same in any checkout.
@@ -128,6 +130,9 @@ if(SEMTA_BUILD_TESTS)
   endforeach()
   add_test(NAME figures COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/system/test_outputs.py $<TARGET_FILE:semta_cli>)
   set_tests_properties(figures PROPERTIES LABELS system TIMEOUT 900)
+  # SigMF both ways with the reference Python package (issue 17); 77: sigmf not installed.
+  add_test(NAME sigmf_interop COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/system/sigmf_interop.py $<TARGET_FILE:semta_cli>)
+  set_tests_properties(sigmf_interop PROPERTIES LABELS system TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
 
 if(SEMTA_BUILD_BENCH)
@@ -136,4 +141,28 @@ if(SEMTA_BUILD_BENCH)
   add_executable(semta_bench ${SEMTA_BENCH_SOURCES})
   target_include_directories(semta_bench PRIVATE ${VKFFT_INCLUDE_DIR} ${CMAKE_SOURCE_DIR})
   target_link_libraries(semta_bench PRIVATE semta benchmark::benchmark)
+endif()
+
+# libFuzzer targets (tests/fuzz/*_fuzzer.cpp) for the scene parser and the
+# SigMF metadata reader, over the few sources they reach, with ASan + UBSan.
+# cmake --preset fuzz && cmake --build --preset fuzz (tests/fuzz/README.md).
+if(SEMTA_FUZZ)
+  file(GLOB SEMTA_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/core/*.cpp ${CMAKE_SOURCE_DIR}/host/scenario/*.cpp)
+  list(APPEND SEMTA_FUZZ_SOURCES ${CMAKE_SOURCE_DIR}/host/sim/radar_parameters.cpp
+    ${CMAKE_SOURCE_DIR}/host/io/sigmf_reader.cpp ${CMAKE_SOURCE_DIR}/host/io/sigmf_scene.cpp
+    ${CMAKE_SOURCE_DIR}/host/io/sigmf_writer.cpp ${CMAKE_SOURCE_DIR}/host/io/atomic_file.cpp
+    ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp)
+  set(SEMTA_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_library(semta_fuzz_core STATIC ${SEMTA_FUZZ_SOURCES})
+  target_include_directories(semta_fuzz_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels ${CMAKE_SOURCE_DIR}/tests)
+  target_include_directories(semta_fuzz_core SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
+  target_compile_definitions(semta_fuzz_core PUBLIC CL_TARGET_OPENCL_VERSION=120)
+  target_compile_options(semta_fuzz_core PUBLIC ${SEMTA_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
+  target_link_libraries(semta_fuzz_core PUBLIC OpenCL::OpenCL Eigen3::Eigen tomlplusplus::tomlplusplus
+    nlohmann_json::nlohmann_json)
+  foreach(target scene sigmf_meta)
+    add_executable(${target}_fuzzer ${CMAKE_SOURCE_DIR}/tests/fuzz/${target}_fuzzer.cpp)
+    target_link_libraries(${target}_fuzzer PRIVATE semta_fuzz_core)
+    target_link_options(${target}_fuzzer PRIVATE ${SEMTA_FUZZ_FLAGS} -fsanitize=fuzzer)
+  endforeach()
 endif()

@@ -30,7 +30,7 @@ std::string fixed(double v, int digits) {
 }  // namespace
 
 int run_process(const std::vector<std::string>& recordings, const std::vector<std::string>& overrides,
-                const std::string& out_dir, const std::string& device, const std::string& fft) {
+                const std::string& out_dir, const std::string& device, const std::string& fft, bool plan_only) {
   SignalGuard signals;
   std::optional<io::RunDirectory> dir;
   try {
@@ -61,6 +61,14 @@ int run_process(const std::vector<std::string>& recordings, const std::vector<st
     scene.source = recordings.front();
     std::vector<engine::RecordedUnit*> sources;
     for (auto& r : opened) sources.push_back(r.get());
+    if (plan_only) {
+      bool truth = true;
+      for (const auto* s : sources)
+        for (const auto& f : s->frames()) truth = truth && f.truth.has_value();
+      std::cout << engine::describe_plan(
+          engine::make_recorded_plan(scene, static_cast<int>(sources.front()->frames().size()), truth), scene);
+      return 0;
+    }
     const auto report = engine::replay(scene, sources, options);
     io::throw_if_interrupted("after the last frame");
 

@@ -49,8 +49,9 @@ void Commands::register_all(CLI::App& app) {
   process->add_option("--device", device_, "OpenCL device: an index from `semta devices`, cpu or gpu");
   process->add_option("--fft", fft_, "FFT backend: vkfft, clfft, fftw or auto (default: the recording's)")
       ->check(CLI::IsMember({"vkfft", "clfft", "fftw", "auto"}));
+  process->add_flag("--plan", process_plan_, "print the plan of processing the recordings, and stop");
   process->callback([this] {
-    selected_ = [this] { return run_process(recordings_, scene_.overrides, out_dir_, device_, fft_); };
+    selected_ = [this] { return run_process(recordings_, scene_.overrides, out_dir_, device_, fft_, process_plan_); };
   });
 
   auto* tune = app.add_subcommand(

@@ -51,6 +51,7 @@ class Commands {
   std::string merge_out_;
   std::vector<std::string> merge_dirs_;
   std::vector<std::string> recordings_;
+  bool process_plan_ = false;
 };
 
 int run_devices();
@@ -60,7 +61,7 @@ int run_run(const SceneOptions& opts, const std::string& out_dir, const std::str
             const std::string& post_url, const std::string& token_file,
             const std::optional<std::string>& seed);
 int run_process(const std::vector<std::string>& recordings, const std::vector<std::string>& overrides,
-                const std::string& out_dir, const std::string& device, const std::string& fft);
+                const std::string& out_dir, const std::string& device, const std::string& fft, bool plan_only);
 int run_tune(const SceneOptions& opts, const std::string& device);
 int run_campaign(const CampaignCliOptions& options);
 int run_campaign_merge(const std::string& out, const std::vector<std::string>& dirs);

@@ -103,6 +103,10 @@ RunReport replay(const scenario::Scene& scene, std::span<RecordedUnit* const> un
   result.scene = scene;
   result.radar = sim::derive_radar(scene);
   result.plan = make_recorded_plan(scene, static_cast<int>(units.front()->frames().size()), truth);
+  // Fusion over the recordings given, whatever the recorded scene's num_receivers.
+  result.plan.multistatic = units.size() > 1;
+  result.plan.bidirectional_multi = result.plan.multistatic && scene.radar.bi_multi;
+  result.plan.tracks_multi_csv = result.plan.multistatic && scene.simulation.save_track;
   const auto tracker_config = track::tracker_config(scene, result.radar);
   result.target_altitude_m = tracker_config.target_altitude_m;
 

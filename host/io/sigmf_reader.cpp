@@ -284,6 +284,16 @@ SigmfMetadata parse_sigmf_meta(std::string_view text_in, const std::string& sour
         c.fail("semta:frame", std::to_string(recorded.back().frame) + " (CPI " + std::to_string(cpi) + " of that frame)",
                &c.raw("semta:frame"));
       }
+      // A frame is steered and integrated once: later CPIs may repeat that, not contradict it.
+      const auto& head = recorded.back();
+      if (c.has("semta:steer_angle_rad") && c.number("semta:steer_angle_rad") != head.steer_angle_rad)
+        c.fail("semta:steer_angle_rad", text(head.steer_angle_rad) + " of the frame's first CPI (one beam per frame)",
+               &c.raw("semta:steer_angle_rad"));
+      if (c.has("semta:integration") && integration_of(c, "semta:integration") != head.integration)
+        c.fail("semta:integration", "that of the frame's first CPI", &c.raw("semta:integration"));
+      if (c.has("semta:time_s") && c.number("semta:time_s") != head.time_s)
+        c.fail("semta:time_s", text(head.time_s) + " of the frame's first CPI (the frame's measurement time)",
+               &c.raw("semta:time_s"));
       recorded.back().cpi_start_s.push_back(c.number_or("semta:cpi_start_s", recorded.back().time_s));
       m.starts.back().push_back(start);
     }
