@@ -4,6 +4,8 @@
 #include "core/errors.hpp"
 #include "dsp/buffer_names.hpp"
 
+#include <cstring>
+
 namespace semta::dsp {
 namespace {
 
@@ -67,8 +69,11 @@ sim::RadarParameters DeviceChain::cube_radar(const ChainConfig& c) {
 
 BufferList DeviceChain::buffers(const ChainConfig& c) {
   const auto& r = c.radar;
-  BufferList b = EchoSynthesizer::buffers(r, c.tables, c.scatterers, c.precision);
-  append(b, Beamformer::buffers(r, c.per_element, c.element_cube, c.precision));
+  BufferList b;
+  if (!c.recorded) {
+    append(b, EchoSynthesizer::buffers(r, c.tables, c.scatterers, c.precision));
+    append(b, Beamformer::buffers(r, c.per_element, c.element_cube, c.precision));
+  }
   append(b, RangeDopplerProcessor::buffers(r, c.precision));
   if (!c.cfar) append(b, ThresholdDetector::buffers());
   else if (!c.fixed_point) append(b, CfarDetector::buffers(cfar_config(c), c.precision));
@@ -84,13 +89,15 @@ BufferList DeviceChain::buffers(const ChainConfig& c) {
 DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c)
     : ctx_(ctx),
       config_(c),
-      synth_(ctx, c.radar, c.tables, c.scatterers, c.precision),
-      beams_(ctx, c.radar, c.per_element, c.element_cube, c.precision),
       range_doppler_(ctx, cube_radar(c), c.setup, c.fft, c.precision),
       compactor_(ctx, c.radar.samples_per_pri, c.radar.n_p, c.radar.range_gate_first, c.radar.range_gate_last,
                  c.precision) {
   using namespace buffer_names;
   const auto& r = c.radar;
+  if (!c.recorded) {
+    synth_.emplace(ctx, c.radar, c.tables, c.scatterers, c.precision);
+    beams_.emplace(ctx, c.radar, c.per_element, c.element_cube, c.precision);
+  }
   if (c.fixed_point) fixed_ = std::make_unique<FixedPointProcessor>(ctx, *c.fixed_point, c.precision, c.cfar);
   if (c.sparse_difference) {
     if (c.fixed_point || r.channels < 2) throw Error("sparse difference beam asked of a chain without a float difference channel");
@@ -143,28 +150,102 @@ void DeviceChain::detect(cl::DeviceBuffer& power, int cpi, int cpis, bool integr
 void DeviceChain::process_cpi(const sim::CpiEcho& echo, const sim::EchoTable& table, const BeamSet& beams,
                               const std::vector<std::complex<double>>& noise_basis, const NoiseCounter& noise, int cpi,
                               FrameTap* tap) {
+  form_beams(echo, table, beams, noise_basis, noise, cpi, tap);
+  process_beams(cpi, tap);
+}
+
+void DeviceChain::form_beams(const sim::CpiEcho& echo, const sim::EchoTable& table, const BeamSet& beams,
+                             const std::vector<std::complex<double>>& noise_basis, const NoiseCounter& noise, int cpi,
+                             FrameTap* tap) {
+  if (!synth_) throw Error("echo synthesis asked of a chain built for recorded beams");
   const auto& r = config_.radar;
   const bool save = tap && tap->cpi_cubes && cpi == 0;
   auto q = ctx_.queue();
-  if (sparse_ && cpis_done_ >= r.cpi_per_frame)
-    throw Error("more CPIs in a frame than cpi_per_frame: the sparse monopulse keeps one slot per CPI");
+  check_sparse_slot();
   DifferenceDestination difference;
   if (sparse_) difference = {&sparse_->difference_beam(), sparse_->difference_offset(cpis_done_)};
-  synth_.synthesize(table, &timer_);
-  if (config_.per_element) beams_.form_elements(synth_.signal(), beams, noise, channel_cube_, &timer_, difference);
-  else beams_.form_factorised(synth_.signal(), echo.channel_gains, beams, noise, channel_cube_, &timer_, difference);
+  synth_->synthesize(table, &timer_);
+  if (config_.per_element) beams_->form_elements(synth_->signal(), beams, noise, channel_cube_, &timer_, difference);
+  else beams_->form_factorised(synth_->signal(), echo.channel_gains, beams, noise, channel_cube_, &timer_, difference);
   const std::size_t n_p = static_cast<std::size_t>(r.n_p), n_fft = static_cast<std::size_t>(r.n_fft);
   const std::size_t row = static_cast<std::size_t>(cube_radar(config_).channels) * n_fft;
   if (save) {
     if (config_.element_cube) {
-      beams_.materialise_elements(synth_.signal(), config_.per_element ? std::span<const std::complex<double>>()
-                                                                       : std::span(echo.element_gains),
-                                  beams, noise_basis, noise, &timer_);
-      tap->element_cube = read_complex(q, beams_.element_cube(), config_.precision);
+      beams_->materialise_elements(synth_->signal(), config_.per_element ? std::span<const std::complex<double>>()
+                                                                         : std::span(echo.element_gains),
+                                   beams, noise_basis, noise, &timer_);
+      tap->element_cube = read_complex(q, beams_->element_cube(), config_.precision);
     }
     tap->rx_sum = crop_rows(read_complex(q, channel_cube_, config_.precision), n_p, row, 0,
                             static_cast<std::size_t>(r.samples_per_pri));
   }
+}
+
+std::size_t DeviceChain::beam_bytes() const {
+  const auto& r = config_.radar;
+  return static_cast<std::size_t>(r.n_p) * static_cast<std::size_t>(r.channels) *
+         static_cast<std::size_t>(r.samples_per_pri) * complex_bytes(config_.precision);
+}
+
+void DeviceChain::check_sparse_slot() const {
+  if (sparse_ && cpis_done_ >= config_.radar.cpi_per_frame)
+    throw Error("more CPIs in a frame than cpi_per_frame: the sparse monopulse keeps one slot per CPI");
+}
+
+// The beams of the current CPI, [pulse][channel][n_s]. The sum beam (and the
+// difference beam of the full path) sit in channel_cube_ with rows padded to
+// n_fft; the sparse path keeps the difference beam in the sparse monopulse's
+// per-CPI slot, rows padded to samples_padded (dsp/sparse_monopulse.hpp).
+std::vector<unsigned char> DeviceChain::read_beams() const {
+  const auto& r = config_.radar;
+  const std::size_t cb = complex_bytes(config_.precision), n_s = static_cast<std::size_t>(r.samples_per_pri) * cb,
+                    n_fft = static_cast<std::size_t>(r.n_fft) * cb, n_p = static_cast<std::size_t>(r.n_p),
+                    channels = static_cast<std::size_t>(r.channels);
+  const std::size_t cube_channels = static_cast<std::size_t>(cube_radar(config_).channels);
+  std::vector<unsigned char> padded(n_p * cube_channels * n_fft), out(n_p * channels * n_s);
+  channel_cube_.read_bytes(ctx_.queue(), padded.data(), padded.size(), 0);
+  for (std::size_t p = 0; p < n_p; ++p)
+    for (std::size_t ch = 0; ch < cube_channels; ++ch)
+      std::memcpy(out.data() + (p * channels + ch) * n_s, padded.data() + (p * cube_channels + ch) * n_fft, n_s);
+  if (sparse_) {
+    const std::size_t pad = static_cast<std::size_t>(r.samples_padded) * cb;
+    std::vector<unsigned char> diff(n_p * pad);
+    sparse_->difference_beam().read_bytes(ctx_.queue(), diff.data(), diff.size(),
+                                          static_cast<std::size_t>(sparse_->difference_offset(cpis_done_)) * cb);
+    for (std::size_t p = 0; p < n_p; ++p) std::memcpy(out.data() + (p * channels + 1) * n_s, diff.data() + p * pad, n_s);
+  }
+  return out;
+}
+
+void DeviceChain::upload_beams(std::span<const unsigned char> beams) {
+  const auto& r = config_.radar;
+  if (beams.size() != beam_bytes())
+    throw Error("upload_beams: " + std::to_string(beams.size()) + " bytes for a CPI of " + std::to_string(beam_bytes()));
+  check_sparse_slot();
+  const std::size_t cb = complex_bytes(config_.precision), n_s = static_cast<std::size_t>(r.samples_per_pri) * cb,
+                    n_fft = static_cast<std::size_t>(r.n_fft) * cb, n_p = static_cast<std::size_t>(r.n_p),
+                    channels = static_cast<std::size_t>(r.channels);
+  const std::size_t cube_channels = static_cast<std::size_t>(cube_radar(config_).channels);
+  std::vector<unsigned char> padded(n_p * cube_channels * n_fft, 0);  // +0.0 in either precision, as beamform.cl pads
+  for (std::size_t p = 0; p < n_p; ++p)
+    for (std::size_t ch = 0; ch < cube_channels; ++ch)
+      std::memcpy(padded.data() + (p * cube_channels + ch) * n_fft, beams.data() + (p * channels + ch) * n_s, n_s);
+  channel_cube_.write_bytes(ctx_.queue(), padded.data(), padded.size(), 0, true);
+  if (sparse_) {
+    const std::size_t pad = static_cast<std::size_t>(r.samples_padded) * cb;
+    std::vector<unsigned char> diff(n_p * pad, 0);
+    for (std::size_t p = 0; p < n_p; ++p) std::memcpy(diff.data() + p * pad, beams.data() + (p * channels + 1) * n_s, n_s);
+    sparse_->difference_beam().write_bytes(ctx_.queue(), diff.data(), diff.size(),
+                                           static_cast<std::size_t>(sparse_->difference_offset(cpis_done_)) * cb, true);
+  }
+}
+
+void DeviceChain::process_beams(int cpi, FrameTap* tap) {
+  const auto& r = config_.radar;
+  const bool save = tap && tap->cpi_cubes && cpi == 0;
+  auto q = ctx_.queue();
+  const std::size_t n_p = static_cast<std::size_t>(r.n_p), n_fft = static_cast<std::size_t>(r.n_fft);
+  const std::size_t row = static_cast<std::size_t>(cube_radar(config_).channels) * n_fft;
   if (fixed_) return fixed_point_cpi(cpi, save ? tap : nullptr);
   if (save) {
     range_doppler_.correlate_spectrum(channel_cube_, &timer_);

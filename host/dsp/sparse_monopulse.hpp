@@ -36,6 +36,7 @@ class SparseMonopulse {
 
   // [cpi][pulse][n_s_pad] difference beam; CPI `cpi` starts at element difference_offset(cpi).
   cl::DeviceBuffer& difference_beam() { return difference_; }
+  const cl::DeviceBuffer& difference_beam() const { return difference_; }
   cl_uint difference_offset(int cpi) const;
   // [cpi][doppler][range] sum beam after the FFTs (fftshifted like the power cube).
   cl::DeviceBuffer& sum_spectra() { return sum_spectra_; }

@@ -89,6 +89,7 @@ struct SimulationSetup {  // [simulation], SetupSimulation.m
   bool fixed_point = false;  // bit-true integer range/Doppler/power/CFAR kernels ([fixed_point])
   DifferenceBeam difference_beam = DifferenceBeam::sparse;  // monopulse difference beam at the declared cells only
   bool concurrent_units = true;  // the units' chains run side by side until fusion (one thread and queue each)
+  bool save_sigmf = false;   // each unit's receive signal as a SigMF recording (io/sigmf_writer.hpp)
 };
 
 struct RcsSetup {  // [target.rcs], SetupTarget.m (scenario.rcs)

@@ -187,6 +187,10 @@ std::vector<KeySpec> bind_schema(Scene& s) {
         "process the units of a run side by side (one thread and command queue each) until fusion; the outputs "
         "are the same as one after another",
         &m.concurrent_units);
+  added("simulation", "save_sigmf", "bool",
+        "write each unit's receive signal (the sum and difference beams of every CPI) as a SigMF recording, "
+        "<filename>_unit<N>.sigmf-meta/-data in the run directory, that `semta process` reads back",
+        &m.save_sigmf);
 
   // [target.rcs]: SetupTarget.m, scenario.rcs.
   add("target.rcs", "rcs_model", "-", "RCS: fluctuating scatterer ensemble (model) or constant", choice_field(&c.rcs_model));
