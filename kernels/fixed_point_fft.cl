@@ -21,6 +21,7 @@
  *   inverse's factor N, so z is the linear correlation sum_n x[n + m] conj(w_r h)[n] / max|H|;
  *   overflows of z count to stage 1, range, of the windowed value to stage 2, Doppler) into
  *   out [row][n_s] = the Doppler input [pulse][channel][n_s].
+ *   The row is worked on as two planes (re | im) in scratch [row][2][N]; the filter is planar too.
  *   Eight butterflies at a time (long8
  *   lanes, fixed_point_vec.h): spans >= 8 take 8 consecutive j; spans 4, 2, 1
  *   take a block of 16 values apart into its 8 (a, b) pairs and back. Twiddles
@@ -127,127 +128,136 @@ FXP_INLINE void fxp_small_twiddles(__global const int* twr, __global const int* 
   if (conjugate) *wi = -*wi;
 }
 
+/* The range row while it is worked on: planes xr = re, xi = im (n values each) in the
+ * scratch, so the lanes load and store without de-interleaving. */
+FXP_INLINE void fxp_load8p(const __global int* xr, const __global int* xi, int i, fxv* re, fxv* im) {
+  *re = fxp_conv(vload8(0, xr + i));
+  *im = fxp_conv(vload8(0, xi + i));
+}
+
+FXP_INLINE void fxp_store8p(__global int* xr, __global int* xi, int i, fxv re, fxv im) {
+  vstore8(convert_int8(re), 0, xr + i);
+  vstore8(convert_int8(im), 0, xi + i);
+}
+
 /* One stage of span < 8 over the row, n / 16 blocks; span is a literal at each call so the
  * shuffles fold. Returns the largest |component| the stage wrote. */
-FXP_INLINE ulong fxp_small_stage(__global int* x, int n, int span, bool dit, __global const int* twr,
-                             __global const int* twi, fxv s, fxv* ovf) {
+FXP_INLINE ulong fxp_small_stage(__global int* xr, __global int* xi, int n, int span, bool dit,
+                                 __global const int* twr, __global const int* twi, fxv s, fxv* ovf) {
   fxv wr, wi;
   fxp_small_twiddles(twr, twi, span, dit, &wr, &wi);
   fxv vmax = 0, vmin = 0;
   for (int g = 0; g < n; g += 16) {
-    __global int* p = x + 2 * g;
-    const int16 v0 = vload16(0, p), v1 = vload16(0, p + 16);
-    const int16 re = (int16)(v0.even, v1.even), im = (int16)(v0.odd, v1.odd);
+    const int16 re = vload16(0, xr + g), im = vload16(0, xi + g);
     fxv ar = fxp_conv(fxp_take_a(re, span)), ai = fxp_conv(fxp_take_a(im, span));
     fxv br = fxp_conv(fxp_take_b(re, span)), bi = fxp_conv(fxp_take_b(im, span));
     if (dit) fxp_dit8(&ar, &ai, &br, &bi, wr, wi, s, ovf);
     else fxp_dif8(&ar, &ai, &br, &bi, wr, wi, s, ovf);
     FXP_TRACK(vmax, vmin, ar, ai, br, bi);
-    const int16 ore = fxp_put_ab(convert_int8(ar), convert_int8(br), span);
-    const int16 oim = fxp_put_ab(convert_int8(ai), convert_int8(bi), span);
-    int16 o0, o1;
-    o0.even = ore.lo;
-    o0.odd = oim.lo;
-    o1.even = ore.hi;
-    o1.odd = oim.hi;
-    vstore16(o0, 0, p);
-    vstore16(o1, 0, p + 16);
+    vstore16(fxp_put_ab(convert_int8(ar), convert_int8(br), span), 0, xr + g);
+    vstore16(fxp_put_ab(convert_int8(ai), convert_int8(bi), span), 0, xi + g);
   }
   return fxp_magnitude(vmax, vmin);
 }
 
 /* One stage of span >= 8, 8 consecutive j at a time. */
-FXP_INLINE ulong fxp_wide_stage(__global int* x, int n, int span, bool dit, __global const int* twr,
-                            __global const int* twi, fxv s, fxv* ovf) {
+FXP_INLINE ulong fxp_wide_stage(__global int* xr, __global int* xi, int n, int span, bool dit,
+                                __global const int* twr, __global const int* twi, fxv s, fxv* ovf) {
   fxv vmax = 0, vmin = 0;
   for (int g = 0; g < n; g += 2 * span)
     for (int j = 0; j < span; j += 8) {
       fxv ar, ai, br, bi;
-      __global int* pa = x + 2 * (g + j);
-      __global int* pb = pa + 2 * span;
-      fxp_load8(pa, &ar, &ai);
-      fxp_load8(pb, &br, &bi);
+      const int a = g + j, b = g + j + span;
+      fxp_load8p(xr, xi, a, &ar, &ai);
+      fxp_load8p(xr, xi, b, &br, &bi);
       const fxv wr = fxp_conv(vload8(0, twr + span - 1 + j));
       const fxv wi = fxp_conv(vload8(0, twi + span - 1 + j));
       if (dit) fxp_dit8(&ar, &ai, &br, &bi, wr, -wi, s, ovf);
       else fxp_dif8(&ar, &ai, &br, &bi, wr, wi, s, ovf);
       FXP_TRACK(vmax, vmin, ar, ai, br, bi);
-      fxp_store8(pa, ar, ai);
-      fxp_store8(pb, br, bi);
+      fxp_store8p(xr, xi, a, ar, ai);
+      fxp_store8p(xr, xi, b, br, bi);
     }
   return fxp_magnitude(vmax, vmin);
 }
 
-FXP_INLINE ulong fxp_stage(__global int* x, int n, int span, bool dit, __global const int* twr, __global const int* twi,
-                       fxv s, fxv* ovf) {
-  if (span >= 8) return fxp_wide_stage(x, n, span, dit, twr, twi, s, ovf);
-  if (span == 4) return fxp_small_stage(x, n, 4, dit, twr, twi, s, ovf);
-  if (span == 2) return fxp_small_stage(x, n, 2, dit, twr, twi, s, ovf);
-  return fxp_small_stage(x, n, 1, dit, twr, twi, s, ovf);
+FXP_INLINE ulong fxp_stage(__global int* xr, __global int* xi, int n, int span, bool dit, __global const int* twr,
+                           __global const int* twi, fxv s, fxv* ovf) {
+  if (span >= 8) return fxp_wide_stage(xr, xi, n, span, dit, twr, twi, s, ovf);
+  if (span == 4) return fxp_small_stage(xr, xi, n, 4, dit, twr, twi, s, ovf);
+  if (span == 2) return fxp_small_stage(xr, xi, n, 2, dit, twr, twi, s, ovf);
+  return fxp_small_stage(xr, xi, n, 1, dit, twr, twi, s, ovf);
 }
 
 /* The shift of the next stage from the largest |component| m before it. */
 FXP_INLINE fxv fxp_stage_shift(ulong m) { return (fxv)(FXP_BLOCK_FP ? (m >= FXP_QUARTER) : 1); }
 
-__kernel void fxp_range_compress(__global int* cube, __global const int* stage_tw, __global const int* filter,
-                                 __global const int* window, __global int* out, __global int* exponent,
-                                 __global uint* counters, int rows, int log2n, int n_s, int channels) {
+__kernel void fxp_range_compress(__global int* cube, __global int* scratch, __global const int* stage_tw,
+                                 __global const int* filter, __global const int* window, __global int* out,
+                                 __global int* exponent, __global uint* counters, int rows, int log2n, int n_s,
+                                 int channels) {
   const int row = (int)get_global_id(0);
   if (row >= rows) return;
   const int n = 1 << log2n;
   __global int* x = cube + 2 * (size_t)row * (size_t)n;
+  __global int* xr = scratch + 2 * (size_t)row * (size_t)n;
+  __global int* xi = xr + n;
   __global const int* twr = stage_tw;
   __global const int* twi = stage_tw + (n - 1);
+  __global const int* hr = filter;
+  __global const int* hi = filter + n;
   fxv ovf = 0;
-  ulong m = 0;
-  if (FXP_BLOCK_FP) {
-    fxv mm = 0;
-    for (int i = 0; i < n; i += 8) {
-      fxv re, im;
-      fxp_load8(x + 2 * i, &re, &im);
-      mm = max(mm, fxp_abs_max8(re, im));
-    }
-    m = fxp_lanes_max(mm);
+  fxv vmax = 0, vmin = 0;
+  for (int i = 0; i < n; i += 8) {
+    fxv re, im;
+    fxp_load8(x + 2 * i, &re, &im);
+    FXP_TRACK(vmax, vmin, re, im, re, im);
+    fxp_store8p(xr, xi, i, re, im);
   }
+  ulong m = fxp_magnitude(vmax, vmin);
   int e = 0;
   for (int st = 0; st < log2n; ++st) {
     const fxv s = fxp_stage_shift(m);
     e += (int)s.s0;
-    m = fxp_stage(x, n, n >> (st + 1), false, twr, twi, s, &ovf);
+    m = fxp_stage(xr, xi, n, n >> (st + 1), false, twr, twi, s, &ovf);
   }
-  fxv vmax = 0, vmin = 0;
+  vmax = 0;
+  vmin = 0;
   for (int k = 0; k < n; k += 8) {
-    fxv re, im, hr, hi, pr, pi;
-    fxp_load8(x + 2 * k, &re, &im);
-    fxp_load8(filter + 2 * k, &hr, &hi);
-    fxp_cmul8(re, im, hr, hi, &pr, &pi);
+    fxv re, im, h_r, h_i, pr, pi;
+    fxp_load8p(xr, xi, k, &re, &im);
+    fxp_load8p(hr, hi, k, &h_r, &h_i);
+    fxp_cmul8(re, im, h_r, h_i, &pr, &pi);
     re = fxp_rq8(pr, FXP_FILTER_FRACTION, &ovf);
     im = fxp_rq8(pi, FXP_FILTER_FRACTION, &ovf);
     FXP_TRACK(vmax, vmin, re, im, re, im);
-    fxp_store8(x + 2 * k, re, im);
+    fxp_store8p(xr, xi, k, re, im);
   }
   m = fxp_magnitude(vmax, vmin);
   for (int st = 0; st < log2n; ++st) {
     const fxv s = fxp_stage_shift(m);
     e += (int)s.s0;
-    m = fxp_stage(x, n, 1 << st, true, twr, twi, s, &ovf);
+    m = fxp_stage(xr, xi, n, 1 << st, true, twr, twi, s, &ovf);
   }
   exponent[row] = e;
-  /* The range output and the Doppler window while the row is in cache; the last n_s % 8 one by one. */
+  /* Back into the cube, interleaved; the range output and the Doppler window while the row is
+   * in cache; the last n_s % 8 one by one. */
   const int shift = log2n - e;
   const fxv w = (fxv)(window[row / channels]);
   __global int* d = out + 2 * (size_t)row * (size_t)n_s;
   fxv ovf_d = 0;
-  int i = 0;
-  for (; i + 8 <= n_s; i += 8) {
+  for (int i = 0; i < n; i += 8) {
     fxv re, im;
-    fxp_load8(x + 2 * i, &re, &im);
-    re = fxp_rq8(fxp_rq8_any(re, shift, &ovf) * w, FXP_TWIDDLE_FRACTION, &ovf_d);
-    im = fxp_rq8(fxp_rq8_any(im, shift, &ovf) * w, FXP_TWIDDLE_FRACTION, &ovf_d);
-    fxp_store8(d + 2 * i, re, im);
+    fxp_load8p(xr, xi, i, &re, &im);
+    fxp_store8(x + 2 * i, re, im);
+    if (i + 8 <= n_s) {
+      re = fxp_rq8(fxp_rq8_any(re, shift, &ovf) * w, FXP_TWIDDLE_FRACTION, &ovf_d);
+      im = fxp_rq8(fxp_rq8_any(im, shift, &ovf) * w, FXP_TWIDDLE_FRACTION, &ovf_d);
+      fxp_store8(d + 2 * i, re, im);
+    }
   }
   uint tail_r = 0, tail_d = 0;
-  for (; i < n_s; ++i)
+  for (int i = n_s / 8 * 8; i < n_s; ++i)
     for (int part = 0; part < 2; ++part) {
       const long z = fxp_requant(x[2 * i + part], shift, FXP_WORD, FXP_MODE, &tail_r);
       d[2 * i + part] = (int)fxp_requant(z * window[row / channels], FXP_TWIDDLE_FRACTION, FXP_WORD, FXP_MODE, &tail_d);

@@ -55,6 +55,17 @@ std::string fft_options(const FixedPointTables& t) {
          " -DFXP_NARROW=" + (fits_32_bits(t) ? "1" : "0");
 }
 
+// [k][re, im] as two planes [re..., im...] (fxp_range_compress reads the filter so).
+std::vector<std::int32_t> planar(const std::vector<std::int32_t>& interleaved) {
+  const std::size_t n = interleaved.size() / 2;
+  std::vector<std::int32_t> out(interleaved.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    out[k] = interleaved[2 * k];
+    out[n + k] = interleaved[2 * k + 1];
+  }
+  return out;
+}
+
 template <typename T>
 cl::DeviceBuffer upload(cl::ClContext& ctx, const std::vector<T>& v, const char* name) {
   cl::DeviceBuffer b(ctx, v.size() * sizeof(T), name, CL_MEM_READ_ONLY);
@@ -72,6 +83,8 @@ std::vector<FixedPointBufferSpec> FixedPointProcessor::buffers(const FixedPointT
   std::vector<FixedPointBufferSpec> b = {
       {kIntegerCube, "fixed-point range compression", dims({ch, n_p, n}, "int32 complex"), rows * n * 2 * i32},
       {kRangeExponents, "fixed-point range compression", dims({rows}, "int32"), rows * i32},
+      {kRangeScratch, "fixed-point range compression", dims({ch, n_p, 2, n}, "int32 (re | im planes)"),
+       rows * n * 2 * i32},
       {kDopplerCube, "fixed-point doppler fft", dims({ch, n_p, n_s}, "int32 complex"), rows * n_s * 2 * i32},
       {kDopplerExponents, "fixed-point doppler fft", dims({ch, n_s}, "int32"), ch * n_s * i32},
       {kTables, "fixed-point range compression", dims({n + n_p / 2}, "int32 complex + n_p int32"),
@@ -101,11 +114,12 @@ FixedPointProcessor::FixedPointProcessor(cl::ClContext& ctx, FixedPointTables ta
   const std::size_t rows = n_p * ch, cells = n_p * n_s, i32 = sizeof(std::int32_t);
   cube_ = cl::DeviceBuffer(ctx, rows * n * 2 * i32, kIntegerCube);
   range_exp_ = cl::DeviceBuffer(ctx, rows * i32, kRangeExponents);
+  scratch_ = cl::DeviceBuffer(ctx, rows * n * 2 * i32, kRangeScratch);
   doppler_ = cl::DeviceBuffer(ctx, rows * n_s * 2 * i32, kDopplerCube);
   doppler_exp_ = cl::DeviceBuffer(ctx, ch * n_s * i32, kDopplerExponents);
   // The four constant tables are one plan entry; separate buffers keep the kernels' arguments plain.
   range_tw_ = upload(ctx, twiddles_by_span(t_), kTables);
-  filter_ = upload(ctx, t_.filter, kTables);
+  filter_ = upload(ctx, planar(t_.filter), kTables);
   doppler_tw_ = upload(ctx, t_.doppler_twiddle, kTables);
   window_ = upload(ctx, t_.doppler_window, kTables);
   power_ = cl::DeviceBuffer(ctx, cells * i32, kPower);
@@ -151,7 +165,7 @@ void FixedPointProcessor::quantise(const cl::DeviceBuffer& channel_cube, cl::Dev
 void FixedPointProcessor::compress_range(cl::DeviceTimer* timer) {
   const int rows = t_.n_p * t_.channels;
   // One row per work-item (eight lanes inside); one per group lets PoCL's threads share the rows.
-  cl::set_args(range_fft_.get(), cube_, range_tw_, filter_, window_, doppler_, range_exp_, counters_, rows,
+  cl::set_args(range_fft_.get(), cube_, scratch_, range_tw_, filter_, window_, doppler_, range_exp_, counters_, rows,
                t_.log2_range, t_.n_s, t_.channels);
   cl::launch_looping_1d(ctx_.queue(), range_fft_.get(), static_cast<std::size_t>(rows), ctx_.device().is_cpu(), timer);
 }

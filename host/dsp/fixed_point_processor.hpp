@@ -31,6 +31,7 @@ namespace semta::dsp {
 namespace fixed_point_buffers {
 inline constexpr const char* kIntegerCube = "fixed-point range cube";
 inline constexpr const char* kRangeExponents = "fixed-point range exponents";
+inline constexpr const char* kRangeScratch = "fixed-point range scratch";
 inline constexpr const char* kDopplerCube = "fixed-point doppler cube";
 inline constexpr const char* kDopplerExponents = "fixed-point doppler exponents";
 inline constexpr const char* kTables = "fixed-point tables";
@@ -84,7 +85,7 @@ class FixedPointProcessor {
   FixedPointTables t_;
   Precision precision_;
   cl::KernelHandle adc_, range_fft_, doppler_fft_, power_k_, dequant_, prefix_k_, detect_;
-  cl::DeviceBuffer cube_, range_exp_, doppler_, doppler_exp_, range_tw_, doppler_tw_, filter_, window_;
+  cl::DeviceBuffer cube_, scratch_, range_exp_, doppler_, doppler_exp_, range_tw_, doppler_tw_, filter_, window_;
   cl::DeviceBuffer power_, cross_, prefix_, scale_1_, scale_k_, cells_, sums_, noise_, counters_;
 };
 
