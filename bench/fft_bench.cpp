@@ -208,6 +208,17 @@ void BM_FftCpiFftwHostChannels(benchmark::State& state) {
   });
 }
 
+// The Doppler FFT over every column of the range-compressed sum beam
+// (n_fft = 2240) or only over the n_s = 2000 range bins that power_cross
+// reads: what transforming the padding columns costs.
+void BM_FftDopplerColumnsFftwHost(benchmark::State& state) {
+  guarded(state, [&] {
+    const FftLayout doppler{kPulses, static_cast<std::size_t>(state.range(0)), FftAxis::strided, false};
+    auto& d = env().host_plan(doppler);
+    run_host(state, {{&d, FftDirection::forward}}, doppler);
+  });
+}
+
 const FftLayout kBatch{256, 4096, FftAxis::contiguous, false};
 
 void BM_FftBatch256x4096(benchmark::State& state, FftBackend backend) {
@@ -271,6 +282,7 @@ SEMTA_FFT_BENCH(BENCHMARK_CAPTURE(BM_FftCpi, fftw_mapped, FftBackend::fftw));
 SEMTA_FFT_BENCH(BENCHMARK(BM_FftCpiDefault));
 SEMTA_FFT_BENCH(BENCHMARK(BM_FftCpiFftwHost));
 SEMTA_FFT_BENCH(BENCHMARK(BM_FftCpiFftwHostChannels)->Arg(2)->Arg(1));
+SEMTA_FFT_BENCH(BENCHMARK(BM_FftDopplerColumnsFftwHost)->Arg(2240)->Arg(2000));
 
 SEMTA_FFT_BENCH(BENCHMARK_CAPTURE(BM_FftBatch256x4096, vkfft, FftBackend::vkfft));
 SEMTA_FFT_BENCH(BENCHMARK_CAPTURE(BM_FftBatch256x4096, clfft, FftBackend::clfft));
