@@ -2,6 +2,7 @@
 
 #include "core/constants.hpp"
 
+#include <algorithm>
 #include <climits>
 #include <cmath>
 #include <limits>
@@ -27,7 +28,7 @@ double finite_db(double power) {
 
 CentroidEstimator::CentroidEstimator(const sim::RadarParameters& radar, sim::VarianceModel variance,
                                      std::optional<sim::RangeOffsetCurve> range_offset)
-    : radar_(radar), variance_(std::move(variance)), range_offset_(std::move(range_offset)) {
+    : radar_(radar), array_(radar), variance_(std::move(variance)), range_offset_(std::move(range_offset)) {
   if (radar_.n_p < 1 || radar_.samples_per_pri < 1)
     throw Error("CentroidEstimator: the radar needs n_p >= 1 Doppler and samples_per_pri >= 1 range bins");
 }
@@ -132,7 +133,7 @@ Measurement CentroidEstimator::measure(const ClusterSums& s, std::span<const dsp
   m.angle_valid = false;
   if (monopulse && s.monopulse_power > 0) {
     const double ratio = s.monopulse_cross / s.monopulse_power;
-    const double angle = monopulse_angle(beam.steer_angle_rad, radar_.mono_coeff, ratio);
+    const double angle = monopulse_angle_about(array_.monopulse_axis_sin(beam.steer_angle_rad), radar_.mono_coeff, ratio);
     if (std::isfinite(angle)) {
       m.angle_rad = angle;
       m.angle_valid = true;
@@ -143,6 +144,7 @@ Measurement CentroidEstimator::measure(const ClusterSums& s, std::span<const dsp
   m.snr_db = m.power_db - finite_db(cells[s.peak_entry].noise);
 
   m.range_var_m2 = variance_.range_var(m.snr_db);
+  m.range_glint_var_m2 = std::min(variance_.range_glint_var(), m.range_var_m2);
   m.radial_velocity_var = variance_.velocity_var(m.snr_db);
   m.angle_var_rad2 =
       m.angle_valid ? variance_.angle_var(m.snr_db, beam.steer_angle_rad) : variance_.angle_var_without_monopulse();

@@ -13,7 +13,8 @@
 //   range_m        r * range_bin_m, less the LFM range-Doppler coupling c v / (lambda k) of the
 //                  measured velocity, minus the range offset curve's offset there when one is given
 //   velocity       RadarParameters::velocity_of_bin(d)
-//   angle          amplitude monopulse (monopulse.hpp) over the cells where it is defined;
+//   angle          amplitude monopulse (monopulse.hpp) over the cells where it is defined, about
+//                  the quantised beams' electrical axis (UniformLinearArray::monopulse_axis_sin);
 //                  none defined, or no monopulse this frame: angle = steer, angle_valid = false
 //   power_db       10 log10(peak power); snr_db = 10 log10(peak power / noise at the peak cell)
 //   variances      VarianceModel at snr_db (angle: the beam-uniform variance when not valid)
@@ -34,6 +35,7 @@
 #include "sim/range_offset_curve.hpp"
 #include "sim/variance_model.hpp"
 #include "dsp/detected_cell.hpp"
+#include "sim/array.hpp"
 #include "sim/radar_parameters.hpp"
 
 namespace semta::measure {
@@ -84,6 +86,7 @@ class CentroidEstimator {
                       bool monopulse, const FrameStamp& stamp) const;
 
   sim::RadarParameters radar_;
+  sim::UniformLinearArray array_;  // the monopulse axis of the quantised beams (monopulse_axis_sin)
   sim::VarianceModel variance_;
   std::optional<sim::RangeOffsetCurve> range_offset_;
   std::vector<ClusterSums> sums_;  // scratch, reused frame to frame

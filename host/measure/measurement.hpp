@@ -16,6 +16,10 @@ struct Measurement {
   int cells = 0;                   // detected cells in the cluster
   // Error variances from the measurement-error curves (CalculateVariance).
   double range_var_m2 = 0;
+  // The part of range_var_m2 that does not depend on SNR: at the table's top
+  // the measured curves are the target's range glint, correlated from frame
+  // to frame (track/glint_correlation.hpp); the rest is white receiver noise.
+  double range_glint_var_m2 = 0;
   double radial_velocity_var = 0;  // (m/s)^2
   double angle_var_rad2 = 0;
 };

@@ -120,7 +120,7 @@ struct MultiSetup {  // [multi], SetupMulti.m
   double spacing_offset = 0.0;
   double simulation_time = 10.0;
   double timing_jitter = 1e-5;
-  FusionMethod fusion = FusionMethod::covariance_intersection;
+  FusionMethod fusion = FusionMethod::information;
 };
 
 struct FixedPointSetup {  // [fixed_point], the seed's SignalProcessing_FixedPoint / Detection_FixedPoint

@@ -1,6 +1,7 @@
 #include "sim/array.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
@@ -41,6 +42,28 @@ std::vector<cdouble> UniformLinearArray::difference_weights(const std::vector<cd
     d[e] = cdouble(0, s) * sum[e];
   }
   return d;
+}
+
+double UniformLinearArray::monopulse_axis_sin(double steer_rad) const {
+  const double u_s = std::sin(steer_rad);
+  if (phase_bits_ <= 0 || positions_.size() < 2 || !std::isfinite(u_s)) return u_s;
+  const std::vector<cdouble> w = sum_weights(steer_rad);
+  const std::vector<cdouble> d = difference_weights(w);
+  auto ratio = [&](double u) {
+    const std::vector<cdouble> a = steering_vector(u);
+    const cdouble sum = beam_response(w, a);
+    return std::norm(sum) > 0 ? std::real(beam_response(d, a) / sum) : std::numeric_limits<double>::quiet_NaN();
+  };
+  double u0 = u_s, u1 = u_s + 1e-3;
+  double r0 = ratio(u0), r1 = ratio(u1);
+  for (int i = 0; i < 20 && std::isfinite(r0) && std::isfinite(r1); ++i) {
+    if (r1 == r0) break;
+    const double u2 = u1 - r1 * (u1 - u0) / (r1 - r0);
+    u0 = u1, r0 = r1;
+    u1 = u2, r1 = ratio(u1);
+    if (std::abs(u1 - u0) < 1e-12) return std::abs(u1 - u_s) < 0.1 ? u1 : u_s;
+  }
+  return u_s;
 }
 
 double UniformLinearArray::element_power_pattern(double angle_rad) {

@@ -37,6 +37,16 @@ class UniformLinearArray {
   // Difference-beam weights j s_e w_e from the sum weights.
   std::vector<cdouble> difference_weights(const std::vector<cdouble>& sum) const;
 
+  // The electrical boresight of the monopulse for a beam steered to
+  // steer_rad: the sine u_0 near sin(steer) where Re(delta / sum) of the
+  // phase-quantised weights vanishes. With ideal phases u_0 = sin(steer);
+  // phase_bits rounding moves both beams by a deterministic amount that
+  // depends on the steering (6 bits, 8 elements: up to a few mrad), which an
+  // angle read as sin(steer) + mono_coeff Re(delta/sum) would carry as a bias
+  // that no filter averages away. Secant iterations on the ratio, which is
+  // linear in u near the axis; returns sin(steer) if they do not converge.
+  double monopulse_axis_sin(double steer_rad) const;
+
   // Element power pattern cos(theta), zero behind the array. The two-way
   // element amplitude factor (transmit and receive) is therefore cos(theta).
   static double element_power_pattern(double angle_rad);

@@ -50,6 +50,7 @@ ErrorCurves ErrorCurves::best_available() {
 }
 
 double ErrorCurves::range_std_res(double snr_db) const { return std::exp(log_range_(snr_db)); }
+double ErrorCurves::range_floor_std_res() const { return std::exp(log_range_.y().back()); }
 double ErrorCurves::doppler_std_res(double snr_db) const { return std::exp(log_doppler_(snr_db)); }
 double ErrorCurves::angle_std_res(double snr_db) const { return std::exp(log_angle_(snr_db)); }
 

@@ -41,6 +41,11 @@ class ErrorCurves {
   double range_std_res(double snr_db) const;    // std(range) / (c / (2 bw))
   double doppler_std_res(double snr_db) const;  // std(f_D) / (1 / cpi_s), long-train form
   double angle_std_res(double snr_db) const;    // std(sin angle) / (lambda / (n_ant d)), long-array form
+  // The range deviation as SNR -> infinity: the table's value at its highest
+  // SNR, which holds beyond it. What is left there is not receiver noise but
+  // the centroid's own error on the target the curves were measured with
+  // (range glint of the scatterer ensemble; 0.01 resolution for the bounds).
+  double range_floor_std_res() const;
 
  private:
   ErrorCurves(PiecewiseLinear log_range, PiecewiseLinear log_doppler, PiecewiseLinear log_angle);

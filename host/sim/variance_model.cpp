@@ -43,6 +43,11 @@ double VarianceModel::range_var(double snr_db) const {
   return s * s;
 }
 
+double VarianceModel::range_glint_var() const {
+  const double s = curves_.range_floor_std_res() * range_resolution_m_;
+  return s * s;
+}
+
 double VarianceModel::velocity_var(double snr_db) const {
   if (train_factor_ == 0) return unambiguous_velocity_var_;
   const double s = curves_.doppler_std_res(snr_db) * velocity_resolution_mps_;

@@ -35,6 +35,13 @@ class VarianceModel {
   VarianceModel(const sim::RadarParameters& radar, ErrorCurves curves);
 
   double range_var(double snr_db) const;                          // m^2
+  // The SNR-independent part of range_var (<= range_var at every SNR):
+  // (s_R(inf) c / (2 bw))^2, the floor of the curves. On the measured curves
+  // it is the range glint of the calibration's extended target (2.35 m for
+  // the default 10 m target, whose scatterers spread dim / sqrt(12) = 2.9 m
+  // along any line of sight), which is correlated from frame to frame
+  // (track/glint_correlation.hpp) and does not average away like the rest.
+  double range_glint_var() const;                                 // m^2
   double velocity_var(double snr_db) const;                       // (m/s)^2
   double angle_var(double snr_db, double steer_angle_rad) const;  // rad^2
   double angle_var_without_monopulse() const;                     // rad^2

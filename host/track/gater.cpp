@@ -1,16 +1,18 @@
 #include "track/gater.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace semta::track {
 
 bool CoarseRangeGate::admits(const ConvertedMeasurementModel& model, const GaussianState& track_state,
-                             const ConvertedMeasurement& measurement) const {
+                             const ConvertedMeasurement& measurement, double glint_factor) const {
   const Eigen::Vector2d xy = track_state.mean.head<2>();
   const double track_range = model.range_to(xy);
   const Eigen::RowVector2d g = model.range_gradient(xy);
   const double track_range_var = g * track_state.covariance.topLeftCorner<2, 2>() * g.transpose();
-  const double sigma = std::sqrt(measurement.range_var_m2 + std::max(track_range_var, 0.0));
+  const double range_var = measurement.range_var_m2 + std::max(glint_factor - 1.0, 0.0) * measurement.range_glint_var_m2;
+  const double sigma = std::sqrt(range_var + std::max(track_range_var, 0.0));
   const double dt = std::abs(measurement.position.time_s - track_state.time_s);
   return std::abs(measurement.range_m - track_range) <= max_vel_mps_ * dt + n_sigmas_ * sigma;
 }
@@ -20,14 +22,14 @@ Gater::Gater(const GateParameters& p, const KalmanUpdater& updater)
 
 void Gater::gate(std::size_t track, const GaussianState& last_state, const Prediction& prediction,
                  const ConvertedMeasurementModel& model, std::span<const ConvertedMeasurement> measurements,
-                 std::vector<Hypothesis>& out) const {
+                 std::vector<Hypothesis>& out, double glint_factor) const {
   for (std::size_t i = 0; i < measurements.size(); ++i) {
     const ConvertedMeasurement& m = measurements[i];
-    if (!coarse_.admits(model, last_state, m)) continue;
+    if (!coarse_.admits(model, last_state, m, glint_factor)) continue;
     Hypothesis h;
     h.track = track;
     h.measurement = static_cast<int>(i);
-    h.measurement_prediction = updater_.predict_measurement(prediction, m.position.covariance);
+    h.measurement_prediction = updater_.predict_measurement(prediction, with_glint_factor(m, glint_factor).covariance);
     h.distance = mahalanobis_distance<kMeasurementSize>(m.position.value - h.measurement_prediction.mean,
                                                         h.measurement_prediction.innovation_cholesky);
     if (fine_.admits(h.distance)) out.push_back(std::move(h));

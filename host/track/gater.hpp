@@ -37,7 +37,7 @@ class CoarseRangeGate {
 
   // track_state: the track's last state (its time is the start of dt).
   bool admits(const ConvertedMeasurementModel& model, const GaussianState& track_state,
-              const ConvertedMeasurement& measurement) const;
+              const ConvertedMeasurement& measurement, double glint_factor = 1.0) const;
 
  private:
   double max_vel_mps_;
@@ -59,10 +59,12 @@ class Gater {
 
   // Appends to `out` one hypothesis per measurement that passes both gates
   // for this track, in measurement order. last_state: the track's state
-  // before prediction (coarse gate); prediction: at the frame's time (fine gate).
+  // before prediction (coarse gate); prediction: at the frame's time (fine
+  // gate). glint_factor: the track's weight of the measurements' correlated
+  // range glint (with_glint_factor; 1 weighs it as white noise).
   void gate(std::size_t track, const GaussianState& last_state, const Prediction& prediction,
             const ConvertedMeasurementModel& model, std::span<const ConvertedMeasurement> measurements,
-            std::vector<Hypothesis>& out) const;
+            std::vector<Hypothesis>& out, double glint_factor = 1.0) const;
 
  private:
   CoarseRangeGate coarse_;

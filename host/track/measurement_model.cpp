@@ -73,7 +73,18 @@ ConvertedMeasurement ConvertedMeasurementModel::convert(const measure::Measureme
   const Eigen::Vector2d variances(m.range_var_m2, m.angle_var_rad2);
   c.position.covariance.noalias() = j * variances.asDiagonal() * j.transpose();
   c.position.covariance = 0.5 * (c.position.covariance + c.position.covariance.transpose()).eval();
+  if (std::isfinite(m.range_glint_var_m2) && m.range_glint_var_m2 > 0) {
+    c.range_glint_var_m2 = std::min(m.range_glint_var_m2, m.range_var_m2);
+    const Eigen::Vector2d j_range = j.col(0);
+    c.glint_covariance.noalias() = c.range_glint_var_m2 * j_range * j_range.transpose();
+  }
   return c;
+}
+
+PositionMeasurement with_glint_factor(const ConvertedMeasurement& m, double glint_factor) {
+  PositionMeasurement p = m.position;
+  if (glint_factor > 1.0) p.covariance += (glint_factor - 1.0) * m.glint_covariance;
+  return p;
 }
 
 Eigen::Matrix<double, kMeasurementSize, kStateSize> ConvertedMeasurementModel::measurement_matrix() {

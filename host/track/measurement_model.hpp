@@ -40,8 +40,18 @@ struct ConvertedMeasurement {
   PositionMeasurement position;  // (x, y) global, m; covariance m^2; time_s
   double range_m = 0;            // as measured, for the coarse gate
   double range_var_m2 = 0;
+  // The frame-to-frame correlated part of position.covariance, the range
+  // glint var_g mapped along the line of sight: var_g j_R j_R^T, j_R the
+  // range column of the Jacobian. A track weighs it by its glint factor
+  // (track/glint_correlation.hpp; with_glint_factor).
+  Eigen::Matrix2d glint_covariance = Eigen::Matrix2d::Zero();
+  double range_glint_var_m2 = 0;
   int index = -1;                // index in the frame's measurement list
 };
+
+// The measurement as a track with glint factor g >= 1 weighs it: covariance
+// R + (g - 1) R_glint, the white part once and the correlated part g times.
+PositionMeasurement with_glint_factor(const ConvertedMeasurement& m, double glint_factor);
 
 class ConvertedMeasurementModel {
  public:

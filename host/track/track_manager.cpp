@@ -23,7 +23,24 @@ TrackManager::TrackManager(const sim::RadarUnit& unit, const TrackerConfig& conf
       radial_updater_(unit, config.target_altitude_m, config.unambiguous_velocity_mps, config.updater),
       gater_(GateParameters{config.max_vel_mps, config.dist_thresh, config.coarse_gate_sigmas}, updater_),
       initiator_(config.max_vel_mps),
-      confirmer_(config.confirm_hits) {}
+      confirmer_(config.confirm_hits),
+      glint_(config.target_extent_m, config.wavelength_m) {}
+
+double TrackManager::glint_factor(const Track& track, const Prediction& prediction, double time_s) const {
+  if (!glint_.enabled()) return 1.0;
+  // omega = |v_perp| / R: the rate at which the line of sight turns across
+  // the target, from the predicted ground position and velocity.
+  const Eigen::Vector3d r(prediction.mean[0] - model_.unit().position.x(),
+                          prediction.mean[1] - model_.unit().position.y(),
+                          model_.target_altitude_m() - model_.unit().position.z());
+  const double range = r.norm();
+  if (!(range > 0)) return 1.0;
+  const Eigen::Vector3d v(prediction.mean[2], prediction.mean[3], 0.0);
+  const Eigen::Vector3d los = r / range;
+  const double aspect_rate = (v - v.dot(los) * los).norm() / range;
+  const double rho = glint_.frame_correlation(aspect_rate, time_s - track.state.time_s);
+  return GlintCorrelation::white_equivalent_factor(rho, track.updates + 2);
+}
 
 void TrackManager::step(int frame, double time_s, std::span<const measure::Measurement> measurements) {
   if (!std::isfinite(time_s)) throw InputError("track: frame " + std::to_string(frame) + " has a non-finite time");
@@ -42,10 +59,12 @@ void TrackManager::step(int frame, double time_s, std::span<const measure::Measu
 
   // Predict and gate.
   predictions_.resize(tracks_.size());
+  glint_factors_.resize(tracks_.size());
   hypotheses_.clear();
   for (std::size_t k = 0; k < tracks_.size(); ++k) {
     predictions_[k] = predictor_.predict(tracks_[k].state, time_s);
-    gater_.gate(k, tracks_[k].state, predictions_[k], model_, converted_, hypotheses_);
+    glint_factors_[k] = glint_factor(tracks_[k], predictions_[k], time_s);
+    gater_.gate(k, tracks_[k].state, predictions_[k], model_, converted_, hypotheses_, glint_factors_[k]);
   }
 
   // Associate. claimed_: 0 free, 1 inside some gate, 2 used by an update.
@@ -60,7 +79,9 @@ void TrackManager::step(int frame, double time_s, std::span<const measure::Measu
     if (chosen[k] >= 0) {
       const Hypothesis& h = hypotheses_[chosen[k]];
       const ConvertedMeasurement& m = converted_[h.measurement];
-      t.state = updater_.update(predictions_[k], h.measurement_prediction, m.position);
+      // As the gate weighed it; recorded so, the backward pass refilters it the same way.
+      const PositionMeasurement weighed = with_glint_factor(m, glint_factors_[k]);
+      t.state = updater_.update(predictions_[k], h.measurement_prediction, weighed);
       const auto& raw = measurements[static_cast<std::size_t>(m.index)];
       if (config_.use_radial_velocity && raw.radial_velocity_var > 0 && std::isfinite(raw.radial_velocity_mps))
         t.state = radial_updater_.update(Update(t.state), raw.radial_velocity_mps, raw.radial_velocity_var);
@@ -69,7 +90,7 @@ void TrackManager::step(int frame, double time_s, std::span<const measure::Measu
       t.associated_this_frame = true;
       claimed_[h.measurement] = 2;
       confirmer_.confirm(t);
-      record(t, frame, true, m.index, h.distance, &m.position);
+      record(t, frame, true, m.index, h.distance, &weighed);
     } else {
       t.state = predictions_[k];
       ++t.consecutive_misses;

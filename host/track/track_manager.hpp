@@ -6,6 +6,7 @@
 //   predict    every active track to the frame's time        ConstantVelocityPredictor
 //   gate       coarse (range rate) then fine (Mahalanobis)   Gater
 //   associate  nearest neighbour, one-to-one                 NearestNeighbourAssociator
+//              the range glint weighed by its correlation   GlintCorrelation
 //   update     Joseph-form Kalman update                     KalmanUpdater
 //              then the measured radial velocity             RadialVelocityUpdater (use_radial_velocity)
 //   confirm    tentative -> confirmed after confirm_hits     HitCountConfirmer
@@ -21,6 +22,7 @@
 #include "track/associator.hpp"
 #include "track/deleter.hpp"
 #include "track/gater.hpp"
+#include "track/glint_correlation.hpp"
 #include "track/initiator.hpp"
 #include "track/measurement_model.hpp"
 #include "track/predictor.hpp"
@@ -80,6 +82,10 @@ class TrackManager {
 
  private:
   static int validated_miss_max(const TrackerConfig& config);
+  // The track's weight g_N of a measurement's range glint at time_s
+  // (glint_correlation.hpp (1)-(2)): the aspect rate from its prediction, N
+  // the measurements it has taken, this one included.
+  double glint_factor(const Track& track, const Prediction& prediction, double time_s) const;
   void record(const Track& track, int frame, bool associated, int measurement_index, double distance,
               const PositionMeasurement* measurement);
 
@@ -94,6 +100,7 @@ class TrackManager {
   NearestNeighbourAssociator associator_;
   TentativeTrackInitiator initiator_;
   HitCountConfirmer confirmer_;
+  GlintCorrelation glint_;
 
   std::vector<Track> tracks_;
   std::vector<TrackRecord> history_;
@@ -104,6 +111,7 @@ class TrackManager {
   // Per-frame scratch, kept to reuse its storage.
   std::vector<ConvertedMeasurement> converted_;
   std::vector<Prediction> predictions_;
+  std::vector<double> glint_factors_;
   std::vector<Hypothesis> hypotheses_;
   std::vector<char> claimed_;
 };

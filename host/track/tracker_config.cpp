@@ -21,6 +21,8 @@ TrackerConfig tracker_config(const scenario::Scene& scene, const sim::RadarParam
   c.miss_max = scene.radar.miss_max;
   c.confirm_hits = scene.radar.confirm_hits;
   c.unambiguous_velocity_mps = radar.unambiguous_velocity_mps;
+  c.target_extent_m = scene.rcs.rcs_model == scenario::RcsModelType::model ? scene.rcs.dim : 0.0;
+  c.wavelength_m = radar.lambda;
   return c;
 }
 
@@ -32,6 +34,8 @@ void validate(const TrackerConfig& c) {
   if (!std::isfinite(c.dist_thresh) || c.dist_thresh <= 0) fail("radar.dist_thresh must be finite and > 0");
   if (c.miss_max < 1) fail("radar.miss_max must be >= 1");
   if (c.confirm_hits < 0) fail("radar.confirm_hits must be >= 0");
+  if (!std::isfinite(c.target_extent_m) || c.target_extent_m < 0) fail("target.rcs.dim must be finite and >= 0");
+  if (c.target_extent_m > 0 && !(c.wavelength_m > 0)) fail("the glint model needs a wavelength > 0");
   if (!std::isfinite(c.coarse_gate_sigmas) || c.coarse_gate_sigmas < 0) fail("coarse gate sigmas must be >= 0");
 }
 

@@ -26,6 +26,11 @@ struct TrackerConfig {
   // (RadialVelocityUpdater); its Doppler axis is unambiguous to +-lambda prf / 4.
   bool use_radial_velocity = true;
   double unambiguous_velocity_mps = 0;  // sim::RadarParameters::unambiguous_velocity_mps
+  // Range glint correlation (track/glint_correlation.hpp): the target's
+  // cross-range extent L (target.rcs.dim for the scatterer-ensemble model,
+  // 0 for a constant-RCS point target) and the wavelength.
+  double target_extent_m = 0;
+  double wavelength_m = 0;
   KalmanUpdaterOptions updater;
 };
 

@@ -129,16 +129,21 @@ double chi_square_quantile(double k, double z) {
 // Consistency: 20 seeds of a 1.5 s scene. The NEES of the fused track
 // averaged over every sample of the 20 runs; with a consistent covariance
 // the per-frame average of M = 20 runs is chi-square(4 M) / M, whose
-// two-sided 95% bounds are printed (the time average is tighter still). The
-// same figure for each unit's primary track and every fusion method is
-// printed too (the report of issue 12 quotes them).
+// two-sided 95% bounds [2.86, 5.33] are asserted (the time average is
+// tighter still, so this is the lenient reading). The same figure for each
+// unit's primary track and every fusion method is printed (the report of
+// issue 12 quotes them).
 //
-// The units' tracks are overconfident (mean state NEES 16-26 against 4 on
-// this scene: their converted-position R understates the angle errors), so
-// no fusion of them can be consistent; what the fusion owes is not to add
-// overconfidence of its own. Asserted: the default fusion's mean NEES is
-// below every unit's. The chi-square bounds hold for consistent unit
-// tracks (UnitMultiTracker.FusedPointsAreConsistentWhenTheUnitsAre).
+// The units' tracks were overconfident 4-6x (mean state NEES 16-26) until
+// the tracker weighed the range glint by its frame-to-frame correlation
+// (track/glint_correlation.hpp) and the monopulse read angles about the
+// quantised beams' axis (sim::UniformLinearArray::monopulse_axis_sin); they
+// are now 4.1-6.0, and what is left is asserted with its margin: each unit
+// within 1.2x the upper bound (measured: units 0 and 2 at 5.75 and 5.99,
+// 8-12% above it: the glint floor of the curves, 2.35 m, is below the 2.6 m
+// measured on this target, and young tracks' transients). The default
+// fusion, information, is consistent; covariance intersection is
+// conservative by design (NEES about 1.6, printed).
 TEST(SystemMultistatic, MeanNeesOfTheFusedTrackOver20Seeds) {
   constexpr int kSeeds = 20;
   constexpr int kDim = 4;
@@ -165,15 +170,19 @@ TEST(SystemMultistatic, MeanNeesOfTheFusedTrackOver20Seeds) {
   }
   std::cout << "mean state NEES over " << kSeeds << " seeds (consistent: " << kDim << ", 95% bounds [" << lo << ", "
             << hi << "])\n";
-  double best_unit = std::numeric_limits<double>::infinity();
-  for (const auto& [k, s] : sum) {
+  for (const auto& [k, s] : sum)
     std::cout << "  " << k << ": " << s / n[k] << " over " << n[k] << " samples (" << s / n[k] / kDim
               << "x the dimension)\n";
-    if (k.rfind("unit ", 0) == 0) best_unit = std::min(best_unit, s / n[k]);
-  }
   const std::string fusion(scenario::to_string(scenario::load_default_scene().multi.fusion));
   ASSERT_GT(n[fusion], 500);
-  EXPECT_LT(sum[fusion] / n[fusion], best_unit) << fusion;
+  EXPECT_GE(sum[fusion] / n[fusion], lo) << fusion;
+  EXPECT_LE(sum[fusion] / n[fusion], hi) << fusion;
+  for (int unit = 0; unit < 3; ++unit) {
+    const std::string k = "unit " + std::to_string(unit);
+    ASSERT_GT(n[k], 500) << k;
+    EXPECT_GE(sum[k] / n[k], lo) << k;
+    EXPECT_LE(sum[k] / n[k], 1.2 * hi) << k;
+  }
 }
 
 }  // namespace

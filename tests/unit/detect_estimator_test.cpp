@@ -3,6 +3,8 @@
 // offset application, output order and fields.
 #include <gtest/gtest.h>
 
+#include "sim/array.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -121,7 +123,9 @@ TEST(UnitDetectEstimator, MonopulseRatioRecovered) {
       const auto out = f.run(estimator, gaussian_blob(f.radar, 30.2, 640.7, ratio), {steer, true});
       ASSERT_EQ(out.size(), 1u);
       EXPECT_TRUE(out[0].angle_valid);
-      EXPECT_NEAR(out[0].angle_rad, std::asin(std::sin(steer) + f.radar.mono_coeff * ratio), 1e-12);
+      // About the quantised beams' axis (phase_bits = 6), not sin(steer).
+      const double axis = semta::sim::UniformLinearArray(f.radar).monopulse_axis_sin(steer);
+      EXPECT_NEAR(out[0].angle_rad, std::asin(axis + f.radar.mono_coeff * ratio), 1e-12);
     }
 }
 
@@ -136,7 +140,8 @@ TEST(UnitDetectEstimator, MonopulseIsPowerWeightedOverDefinedCells) {
   const auto out = f.run(estimator, cells, {0.1, true});
   ASSERT_EQ(out.size(), 1u);
   EXPECT_TRUE(out[0].angle_valid);
-  EXPECT_NEAR(out[0].angle_rad, std::asin(std::sin(0.1) + f.radar.mono_coeff * 0.32), 1e-12);
+  const double axis = semta::sim::UniformLinearArray(f.radar).monopulse_axis_sin(0.1);
+  EXPECT_NEAR(out[0].angle_rad, std::asin(axis + f.radar.mono_coeff * 0.32), 1e-12);
   // Large ratios clamp the sine rather than leaving the real line.
   const std::vector<DetectedCell> saturated = {{5 * n_s + 100, 1.0, 100.0, 0.1}};
   const auto s = f.run(estimator, saturated, {0.0, true});

@@ -45,7 +45,7 @@ TEST(UnitPlan, MultistaticFusionNeedsMoreThanOneUnit) {
   EXPECT_TRUE(def.includes("multistatic fusion"));
   const auto& why = def.stage("multistatic fusion")->reason;
   EXPECT_NE(why.find("num_receivers = 3"), std::string::npos) << why;
-  EXPECT_NE(why.find("fusion = \"covariance_intersection\""), std::string::npos) << why;
+  EXPECT_NE(why.find("fusion = \"information\""), std::string::npos) << why;
   EXPECT_NE(why.find("timing_jitter"), std::string::npos) << why;
   EXPECT_TRUE(def.includes("multistatic bidirectional pass"));
   EXPECT_TRUE(def.includes("tracks_multi.csv"));
