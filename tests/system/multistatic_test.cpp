@@ -36,16 +36,17 @@ const engine::RunReport& default_scene_with_jitter(double jitter_s) {
 }
 
 // Time alignment. On the default scene, timing_jitter 0 and 10 ms give
-// fused RMSEs 1.16 and 0.90 m: the jitter changes the random realisation
-// (the frames see the target at other times and aspects, the units' slowly
-// varying angle errors differ), so the two physics runs are not within the
-// issue's 10% of each other, and both are asserted against the acceptance
-// bound instead (0.3x the best unit of the same run). That the alignment
-// works is shown on one realisation: each unit's record of the jitter-free
-// run moved by its own +-10 ms (time shifted, mean predicted along its own
-// constant velocity: what the unit would have reported then) fuses to
-// within 10% of the same run unshifted. Without the alignment the shifts
-// alone (30 m/s x 10 ms) would add up to 0.3 m to a fused error under 1.2 m.
+// fused RMSEs 0.92 and 0.86 m (issue 12's 10%: asserted). Before the unit
+// tracks were made consistent they were 1.16 and 0.90 m: the jitter changes
+// the random realisation (the frames see the target at other times and
+// aspects), and overconfident unit tracks made the fused track follow each
+// realisation's slowly varying errors. Both are also asserted against the
+// acceptance bound (0.3x the best unit of the same run). That the alignment
+// itself works is shown on one realisation: each unit's record of the
+// jitter-free run moved by its own +-10 ms (time shifted, mean predicted
+// along its own constant velocity: what the unit would have reported then)
+// fuses to within 10% of the same run unshifted. Without the alignment the
+// shifts alone (30 m/s x 10 ms) would add up to 0.3 m to a fused error under 1 m.
 TEST(SystemMultistatic, TimingJitterIsAlignedAway) {
   const auto& a = default_scene_with_jitter(0.0);
   const auto& b = default_scene_with_jitter(0.010);
@@ -56,6 +57,7 @@ TEST(SystemMultistatic, TimingJitterIsAlignedAway) {
   EXPECT_GT(b.multistatic_errors->track.samples, 350);
   EXPECT_LE(ra, 0.3 * best_unit_rmse(a));
   EXPECT_LE(rb, 0.3 * best_unit_rmse(b));
+  EXPECT_LE(std::abs(rb - ra), 0.10 * ra);
 
   engine::RunReport shifted = a;
   for (auto& u : shifted.result.units) {
