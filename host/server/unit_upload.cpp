@@ -21,7 +21,8 @@ const std::vector<std::string> kTruthColumns = {"unit",   "frame", "time_s", "x_
 const std::vector<std::string> kFramesColumns = {"unit", "frame", "time_s", "simulated"};
 const std::vector<std::string> kMeasurementColumns = {
     "unit",   "frame",  "time_s", "range_m",      "radial_velocity_mps", "angle_rad",     "angle_valid",
-    "power_db", "snr_db", "cells", "range_var_m2", "radial_velocity_var", "angle_var_rad2"};
+    "power_db", "snr_db", "cells", "range_var_m2", "radial_velocity_var", "angle_var_rad2",
+    "range_glint_var_m2"};
 const std::vector<std::string> kTrackColumns = {"unit", "track", "frame", "time_s", "x_m",   "y_m",
                                                 "vx_mps", "vy_mps", "var_x", "var_y", "status_code"};
 
@@ -95,7 +96,7 @@ UploadFiles make_upload_files(const scenario::Scene& scene, const engine::UnitRe
   for (const auto& m : u.measurements)
     ms.row().add(m.unit).add(m.frame).add(m.time_s).add(m.range_m).add(m.radial_velocity_mps)
         .add(m.angle_valid ? m.angle_rad : 0.0).add(m.angle_valid ? 1 : 0).add(m.power_db).add(m.snr_db).add(m.cells)
-        .add(m.range_var_m2).add(m.radial_velocity_var).add(m.angle_var_rad2);
+        .add(m.range_var_m2).add(m.radial_velocity_var).add(m.angle_var_rad2).add(m.range_glint_var_m2);
   files["measurements.csv"] = ms.text();
 
   io::NumericCsv tracks(kTrackColumns);
@@ -233,7 +234,9 @@ UnitData parse_upload(const UploadFiles& files, int unit) {
     m.range_var_m2 = ms.column("range_var_m2")[r];
     m.radial_velocity_var = ms.column("radial_velocity_var")[r];
     m.angle_var_rad2 = ms.column("angle_var_rad2")[r];
-    if (m.range_var_m2 < 0 || m.radial_velocity_var < 0 || m.angle_var_rad2 < 0)
+    // The correlated part of range_var_m2: the server's tracker weighs it as the unit's did.
+    m.range_glint_var_m2 = ms.column("range_glint_var_m2")[r];
+    if (m.range_var_m2 < 0 || m.radial_velocity_var < 0 || m.angle_var_rad2 < 0 || m.range_glint_var_m2 < 0)
       throw InputError("measurements.csv: row " + std::to_string(r + 1) + ": a variance is negative");
     d.measurements.push_back(m);
   }

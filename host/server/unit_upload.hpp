@@ -12,7 +12,7 @@
 //   truth.csv         the unit's rows of truth.csv, angle_rad in place of angle_deg
 //   frames.csv        unit,frame,time_s,simulated (1, or 0 when fast_simulation skipped the frame)
 //   measurements.csv  unit,frame,time_s,range_m,radial_velocity_mps,angle_rad,angle_valid,power_db,
-//                     snr_db,cells,range_var_m2,radial_velocity_var,angle_var_rad2
+//                     snr_db,cells,range_var_m2,radial_velocity_var,angle_var_rad2,range_glint_var_m2
 //                     (detections.csv plus the error variances the tracker uses; the
 //                     angle in radians, 0 where angle_valid is 0)
 //   tracks.csv        unit,track,frame,time_s,x_m,y_m,vx_mps,vy_mps,var_x,var_y,status_code

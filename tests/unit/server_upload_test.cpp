@@ -47,6 +47,7 @@ engine::UnitResult small_unit(int index) {
     m.angle_rad = 0.1 / 3.0 * f + 1e-5;
     m.angle_valid = f != 3;
     m.range_var_m2 = 0.7;
+    m.range_glint_var_m2 = 0.3;
     m.radial_velocity_var = 0.01;
     m.angle_var_rad2 = 1e-6;
     m.cells = 3;
@@ -74,6 +75,7 @@ TEST(UnitServerUpload, RoundTripsEveryNumberExactly) {
     EXPECT_EQ(d.measurements[i].angle_valid, u.measurements[i].angle_valid);
     if (u.measurements[i].angle_valid) EXPECT_EQ(d.measurements[i].angle_rad, u.measurements[i].angle_rad);
     EXPECT_EQ(d.measurements[i].range_var_m2, 0.7);
+    EXPECT_EQ(d.measurements[i].range_glint_var_m2, 0.3);
   }
   for (std::size_t f = 0; f < 4; ++f) {
     EXPECT_EQ(d.truth[f].angle_rad, u.truth[f].angle_rad);
