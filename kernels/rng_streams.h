@@ -8,4 +8,5 @@
 #define SEMTA_STREAM_TIMING_JITTER 2u        /* per-unit, per-frame timing offsets (host) */
 #define SEMTA_STREAM_SCATTERER_LAYOUT 3u     /* positions of the RCS ensemble scatterers (host) */
 #define SEMTA_STREAM_ELEMENT_NOISE_BASIS 4u  /* noise components orthogonal to the beams; | (j << 8) for draw j */
+#define SEMTA_STREAM_DETECTION_DRAWS 5u      /* no_simulation: detections, errors and false measurements (host) */
 #endif

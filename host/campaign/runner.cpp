@@ -37,7 +37,8 @@ std::string measure_fft(const Campaign& c, const scenario::Scene& scene) {
 }
 
 // The trials of `tasks` in order, on one session; `notify` after each record.
-long long run_serial(const Campaign& c, const std::vector<Point>& points, const TrialStore& store,
+long long run_serial(const Campaign& c, const std::vector<Point>& points,
+                     const std::function<void(long long, const Point&, int, const engine::RunReport&)>& record,
                      const std::vector<long long>& tasks, const std::atomic<bool>* interrupted,
                      const std::function<void(long long)>& notify) {
   engine::Session session(c.device, c.fft == "auto" ? std::nullopt : std::optional<std::string>(c.fft));
@@ -51,11 +52,19 @@ long long run_serial(const Campaign& c, const std::vector<Point>& points, const 
     const int trial = static_cast<int>(task % c.trials);
     const auto report = session.run(trial_scene(c, point, trial), run_options);
     if (interrupted && interrupted->load()) break;  // the trial stopped early: not a result
-    store.write(task, trial_fields(c, point, trial, report));
+    record(task, point, trial, report);
     --left;
     notify(task);
   }
   return left;
+}
+
+// The campaign's record of a trial: its trials.csv fields in the store.
+std::function<void(long long, const Point&, int, const engine::RunReport&)> store_record(const Campaign& c,
+                                                                                          const TrialStore& store) {
+  return [&c, &store](long long task, const Point& point, int trial, const engine::RunReport& report) {
+    store.write(task, trial_fields(c, point, trial, report));
+  };
 }
 
 // One finished task on the progress pipe (8 bytes: below PIPE_BUF, so workers' writes never interleave).
@@ -153,7 +162,7 @@ long long run_campaign_tasks(const Campaign& c, const std::vector<Point>& points
   const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(pending.size())));
   if (jobs == 1) {
     if (options.pocl_threads > 0) ::setenv("POCL_MAX_PTHREAD_COUNT", std::to_string(options.pocl_threads).c_str(), 1);
-    return run_serial(c, points, store, pending, options.interrupted, tick);
+    return run_serial(c, points, store_record(c, store), pending, options.interrupted, tick);
   }
 
   // J workers, each its own process and device session; each finished trial
@@ -178,7 +187,7 @@ long long run_campaign_tasks(const Campaign& c, const std::vector<Point>& points
         ::setenv("POCL_MAX_PTHREAD_COUNT", std::to_string(options.pocl_threads).c_str(), 1);
       int rc = 0;
       try {
-        const auto left = run_serial(c, points, store, mine, options.interrupted, [&](long long t) { write_task(fds[1], t); });
+        const auto left = run_serial(c, points, store_record(c, store), mine, options.interrupted, [&](long long t) { write_task(fds[1], t); });
         rc = left == 0 ? 0 : 130;
       } catch (const Error& e) {
         std::cerr << "semta: " << e.what() << "\n";
@@ -228,6 +237,27 @@ long long run_campaign_tasks(const Campaign& c, const std::vector<Point>& points
   if (worst == 2) throw InputError("campaign " + c.name + ": a worker stopped on bad input (see above)");
   if (worst != 0) throw Error("campaign " + c.name + ": a worker failed (see above); --resume runs what is missing");
   return left;
+}
+
+void visit_campaign_trials(const Campaign& c, const std::vector<Point>& points, const TrialVisitor& visit,
+                           const std::atomic<bool>* interrupted,
+                           const std::function<void(const RunProgress&)>& progress) {
+  std::vector<long long> tasks;
+  for (long long t = 0; t < task_count(c, points.size()); ++t) tasks.push_back(t);
+  RunProgress p;
+  p.total = static_cast<long long>(tasks.size());
+  Stopwatch watch;
+  const auto left = run_serial(
+      c, points, [&](long long, const Point& point, int trial, const engine::RunReport& r) { visit(point, trial, r); },
+      tasks, interrupted, [&](long long task) {
+        ++p.done;
+        ++p.ran;
+        p.task = task;
+        p.elapsed_s = watch.seconds();
+        if (progress) progress(p);
+      });
+  if (left > 0) throw Interrupted("campaign " + c.name + ": interrupted after " + std::to_string(p.done) + " of " +
+                                  std::to_string(p.total) + " trials");
 }
 
 }  // namespace semta::campaign

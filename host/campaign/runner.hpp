@@ -18,6 +18,7 @@
 
 #include "campaign/campaign_file.hpp"
 #include "campaign/trial_store.hpp"
+#include "engine/run.hpp"
 
 namespace semta::campaign {
 
@@ -51,5 +52,13 @@ std::string resolve_fft(const Campaign& c, const scenario::Scene& point0, bool i
 // missing (0 unless interrupted). Throws what a trial throws.
 long long run_campaign_tasks(const Campaign& c, const std::vector<Point>& points, const TrialStore& store,
                              const RunnerOptions& options);
+
+// Runs every task of the campaign in this process on one device session,
+// in task order, handing each trial's report to `visit` instead of a trial
+// store (semta calibrate reads the per-frame data). Throws what a trial throws.
+using TrialVisitor = std::function<void(const Point& point, int trial, const engine::RunReport& report)>;
+void visit_campaign_trials(const Campaign& c, const std::vector<Point>& points, const TrialVisitor& visit,
+                           const std::atomic<bool>* interrupted = nullptr,
+                           const std::function<void(const RunProgress&)>& progress = {});
 
 }  // namespace semta::campaign

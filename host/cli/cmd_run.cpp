@@ -24,6 +24,7 @@
 #include "core/errors.hpp"
 #include "engine/plan.hpp"
 #include "engine/run.hpp"
+#include "engine/no_simulation_run.hpp"
 #include "io/run_directory.hpp"
 #include "io/atomic_file.hpp"
 #include "io/run_writer.hpp"
@@ -119,7 +120,8 @@ int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::
 
     // Bad flags, and anything the scene makes impossible (the plan's
     // closest approach), fail before anything is written.
-    (void)cl::select_device(device);
+    if (scene.simulation.no_simulation) (void)engine::no_simulation_curves(scene);  // no device: the curves instead
+    else (void)cl::select_device(device);
     if (!fft.empty() && fft != "auto") (void)cl::fft::parse_backend(fft);
     (void)engine::make_plan(scene);
     io::throw_if_interrupted("before the run started");

@@ -81,6 +81,16 @@ void Commands::register_all(CLI::App& app) {
     if (campaign->got_subcommand("merge")) return;
     selected_ = [this] { return run_campaign(campaign_); };
   });
+  auto* calibrate = app.add_subcommand(
+      "calibrate", "measure the no_simulation curves and the measured variances of a scene's radar (waveform-level campaign)");
+  add_scene_options(calibrate, calibrate_.scene);
+  calibrate->add_option("--out", calibrate_.out, "directory of the curve files (simulation.curves reads it)")->required();
+  calibrate->add_option("--trials", calibrate_.trials, "trials per point")->capture_default_str();
+  calibrate->add_option("--seed", calibrate_.seed, "campaign seed")->capture_default_str();
+  calibrate->add_option("--seconds", calibrate_.seconds, "simulation_time of each trial")->capture_default_str();
+  calibrate->add_option("--ranges", calibrate_.ranges_m, "unit distances from the track, m (default 2000 ... 13000)");
+  calibrate->callback([this] { selected_ = [this] { return run_calibrate(calibrate_, command_line_); }; });
+
   auto* merge = campaign->add_subcommand("merge", "join shard directories into one campaign directory");
   merge->add_option("out", merge_out_, "the merged campaign directory (new)")->required();
   merge->add_option("dirs", merge_dirs_, "shard directories")->required();

@@ -1,6 +1,7 @@
 #pragma once
 // The subcommands of `semta` and their options.
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -20,6 +21,15 @@ struct CampaignCliOptions {
   int pocl_threads = 0;
   std::string shard;
   std::string resume;
+};
+
+struct CalibrateCliOptions {
+  SceneOptions scene;
+  std::string out;
+  int trials = 1;
+  std::uint32_t seed = 11;
+  double seconds = 6.0;
+  std::vector<double> ranges_m;  // empty: CalibrationRequest's
 };
 
 class Commands {
@@ -50,6 +60,11 @@ class Commands {
   CampaignCliOptions campaign_;
   std::string merge_out_;
   std::vector<std::string> merge_dirs_;
+  CalibrateCliOptions calibrate_;
+  std::string command_line_;
+
+ public:
+  void set_command_line(std::string s) { command_line_ = std::move(s); }
 };
 
 int run_devices();
@@ -60,6 +75,7 @@ int run_run(const SceneOptions& opts, const std::string& out_dir, const std::str
             const std::optional<std::string>& seed);
 int run_tune(const SceneOptions& opts, const std::string& device);
 int run_campaign(const CampaignCliOptions& options);
+int run_calibrate(const CalibrateCliOptions& options, const std::string& command_line);
 int run_campaign_merge(const std::string& out, const std::vector<std::string>& dirs);
 int run_serve(const std::string& listen, const std::string& data_dir, const std::string& token_file,
               double max_body_mb);

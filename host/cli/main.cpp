@@ -14,6 +14,11 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "semta 0.1.0");
   semta::cli::Commands commands;
   commands.register_all(app);
+  {
+    std::string line = "semta";  // the command as typed, for provenance lines (semta calibrate)
+    for (int i = 1; i < argc; ++i) line += std::string(" ") + argv[i];
+    commands.set_command_line(line);
+  }
   // `semta frob`: CLI11 would answer "A subcommand is required"; name it.
   if (argc > 1 && argv[1][0] != '-') {
     const std::string first = argv[1];

@@ -49,6 +49,7 @@ NumericCsv NumericCsv::parse(std::string_view text, std::string_view source) {
         table.columns_.emplace_back(f);
       }
       table.values_.resize(fields.size());
+      table.header_line_ = line_number;
       continue;
     }
     if (fields.size() != table.columns_.size())
@@ -66,6 +67,7 @@ NumericCsv NumericCsv::parse(std::string_view text, std::string_view source) {
       table.values_[c].push_back(value);
     }
     ++table.rows_;
+    table.row_lines_.push_back(line_number);
   }
   if (table.columns_.empty()) fail(source, line_number, "no header line naming the columns");
   return table;
@@ -76,7 +78,7 @@ const std::vector<double>& NumericCsv::column(std::string_view name) const {
     if (columns_[c] == name) return values_[c];
   std::string have;
   for (const auto& c : columns_) have += (have.empty() ? "" : ",") + c;
-  throw InputError(source_ + ": expected a column '" + std::string(name) + "', the header has " + have);
+  throw InputError(source_ + ":" + std::to_string(header_line_) + ": expected a column '" + std::string(name) + "', the header has " + have);
 }
 
 }  // namespace semta

@@ -20,12 +20,18 @@ class NumericCsv {
   // the columns it has when the column is missing.
   const std::vector<double>& column(std::string_view name) const;
   const std::string& source() const { return source_; }
+  // Line numbers (1-based) of the header and of each row, for errors that
+  // name where a value came from.
+  std::size_t header_line() const { return header_line_; }
+  std::size_t line(std::size_t row) const { return row_lines_.at(row); }
 
  private:
   std::string source_;
   std::vector<std::string> columns_;
   std::vector<std::vector<double>> values_;  // values_[column][row]
   std::size_t rows_ = 0;
+  std::size_t header_line_ = 0;
+  std::vector<std::size_t> row_lines_;
 };
 
 }  // namespace semta

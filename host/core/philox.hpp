@@ -26,6 +26,7 @@ enum class RngStream : std::uint32_t {
   kTimingJitter = SEMTA_STREAM_TIMING_JITTER,
   kScattererLayout = SEMTA_STREAM_SCATTERER_LAYOUT,
   kElementNoiseBasis = SEMTA_STREAM_ELEMENT_NOISE_BASIS,
+  kDetectionDraws = SEMTA_STREAM_DETECTION_DRAWS,
 };
 
 using PhiloxBlock = std::array<std::uint32_t, 4>;

@@ -1,5 +1,6 @@
 #include "engine/plan.hpp"
 #include "engine/plan_fixed_point.hpp"
+#include "engine/plan_no_simulation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -265,6 +266,7 @@ Plan make_plan(const scenario::Scene& scene) {
   for (auto& b : dsp::DeviceChain::buffers(chain_config(p, radar, scene)))
     p.buffers.push_back({std::move(b.name), std::move(b.stage), std::move(b.shape), b.bytes});
   add_fixed_point_stages(p, scene, radar);
+  apply_no_simulation(p, scene, radar);
   return p;
 }
 

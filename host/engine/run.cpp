@@ -5,6 +5,7 @@
 #include "cl/fft/backend_choice.hpp"
 #include "core/constants.hpp"
 #include "engine/run_setup.hpp"
+#include "engine/no_simulation_run.hpp"
 #include "engine/session.hpp"
 #include "engine/unit_runner.hpp"
 #include "multi/multistatic_setup.hpp"
@@ -44,11 +45,14 @@ dsp::ChainConfig chain_config(const RunSetup& s, cl::fft::FftBackend fft) {
 }
 
 RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
+  if (scene.simulation.no_simulation) return run_no_simulation(scene, options);  // no device session
   Session session(options.device, options.fft);
   return session.run(scene, options);
 }
 
 RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) {
+  if (scene.simulation.no_simulation) return run_no_simulation(scene, options);  // never touches the device
+  auto& ctx = context();  // before the wall clock: its creation is charged below, once
   Stopwatch wall;
   const RunSetup setup(scene);
   RunReport report;
@@ -56,7 +60,7 @@ RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) 
   result.scene = scene;
   result.plan = setup.plan;
   result.radar = setup.radar;
-  result.device = ctx_.device().name + " (" + ctx_.device().platform_name + ")";
+  result.device = ctx.device().name + " (" + ctx.device().platform_name + ")";
   result.target_altitude_m = setup.tracker.target_altitude_m;
 
   Stopwatch setup_watch;
@@ -67,10 +71,10 @@ RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) 
   result.fft_measured = std::exchange(shape.fft_measured, false);
   result.fft_choice = shape.fft_choice;
   result.setup_fft_choice_s = std::exchange(shape.fft_choice_s, 0.0);
-  result.programs_built = static_cast<int>(ctx_.programs().stats().builds - programs_built_reported_);
-  result.programs_from_disk = static_cast<int>(ctx_.programs().stats().disk_hits - programs_from_disk_reported_);
-  programs_built_reported_ = ctx_.programs().stats().builds;
-  programs_from_disk_reported_ = ctx_.programs().stats().disk_hits;
+  result.programs_built = static_cast<int>(ctx.programs().stats().builds - programs_built_reported_);
+  result.programs_from_disk = static_cast<int>(ctx.programs().stats().disk_hits - programs_from_disk_reported_);
+  programs_built_reported_ = ctx.programs().stats().builds;
+  programs_from_disk_reported_ = ctx.programs().stats().disk_hits;
   dsp::DeviceChain& chain = *shape.chain;
   for (const auto& unit : setup.units) {
     const auto before = chain.timer().seconds();

@@ -29,20 +29,28 @@ std::string shape_key(const RunSetup& setup) {
 
 }  // namespace
 
-Session::Session(const std::string& device, const std::optional<std::string>& fft)
-    : ctx_(cl::select_device(device)) {
+Session::Session(const std::string& device, const std::optional<std::string>& fft) : device_(device) {
   if (fft) {
     if (!cl::fft::is_backend_request(*fft)) (void)cl::fft::parse_backend(*fft);  // InputError naming it
     fft_request_ = *fft;
   }
-  pending_setup_s_ = started_.seconds();  // programs are compiled in chain_for, per shape
+}
+
+cl::ClContext& Session::context() {
+  if (!ctx_) {
+    Stopwatch started;
+    ctx_.emplace(cl::select_device(device_));
+    pending_setup_s_ += started.seconds();  // charged to the run that needed it; programs are compiled per shape
+  }
+  return *ctx_;
 }
 
 Session::~Session() = default;
 
 Session::ShapeChain& Session::chain_for(const RunSetup& setup, const RunOptions& options) {
+  auto& ctx = context();
   const auto precision = setup.plan.precision;
-  dsp::require_precision(precision, ctx_.device());
+  dsp::require_precision(precision, ctx.device());
   const std::string key = shape_key(setup);
   auto it = std::find_if(chains_.begin(), chains_.end(), [&](const ShapeChain& c) { return c.shape == key; });
   if (it != chains_.end()) {
@@ -53,7 +61,7 @@ Session::ShapeChain& Session::chain_for(const RunSetup& setup, const RunOptions&
   ShapeChain made;
   made.shape = key;
   if (options.progress)
-    ctx_.programs().set_build_notice(
+    ctx.programs().set_build_notice(
         [&](std::string_view) { options.progress->setup_step("compiling kernels for this device, once"); });
   Stopwatch fft_watch;
   cl::fft::BackendSelectionOptions fft_options;
@@ -62,13 +70,13 @@ Session::ShapeChain& Session::chain_for(const RunSetup& setup, const RunOptions&
       options.progress->setup_step("measuring the FFT backends for this FFT shape, once (--fft fftw skips it)");
     };
   const auto layouts = dsp::RangeDopplerProcessor::fft_layouts(setup.radar, precision);
-  const auto choice = cl::fft::choose_backend(ctx_, layouts, fft_request_, fft_options);
+  const auto choice = cl::fft::choose_backend(ctx, layouts, fft_request_, fft_options);
   made.backend = choice.backend;
   made.fft_measured = choice.reason == cl::fft::BackendChoiceReason::measured;
   made.fft_choice = std::string(cl::fft::describe(choice.reason));
   made.fft_choice_s = fft_watch.seconds();
-  made.chain = std::make_unique<dsp::DeviceChain>(ctx_, chain_config(setup, made.backend));
-  ctx_.programs().set_build_notice({});  // the notice captured this run's options
+  made.chain = std::make_unique<dsp::DeviceChain>(ctx, chain_config(setup, made.backend));
+  ctx.programs().set_build_notice({});  // the notice captured this run's options
   ++chains_built_;
   chains_.push_back(std::move(made));
   return chains_.back();

@@ -18,7 +18,8 @@ namespace semta::engine {
 
 class Session {
  public:
-  // Selects the device (InputError when unusable) and parses --fft.
+  // Parses --fft; the device (InputError when unusable) is selected by the
+  // first run that needs one.
   Session(const std::string& device, const std::optional<std::string>& fft);
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
@@ -45,8 +46,11 @@ class Session {
   };
   ShapeChain& chain_for(const RunSetup& setup, const RunOptions& options);
 
-  Stopwatch started_;  // before ctx_: times the context's creation
-  cl::ClContext ctx_;
+  // The OpenCL context, created by the first run that needs a device (a
+  // no_simulation run never does): context() makes it.
+  cl::ClContext& context();
+  std::string device_;
+  std::optional<cl::ClContext> ctx_;
   std::string fft_request_;  // --fft: "", "auto" or a backend name
   std::vector<ShapeChain> chains_;  // most recently used last
   std::size_t chains_built_ = 0;

@@ -87,6 +87,8 @@ struct SimulationSetup {  // [simulation], SetupSimulation.m
   std::int64_t trial = 0;          // Monte Carlo trial: the second word of the Philox key
   Synthesis synthesis = Synthesis::automatic;  // echo synthesis path: auto (the plan decides) or per_element
   bool fixed_point = false;  // bit-true integer range/Doppler/power/CFAR kernels ([fixed_point])
+  bool no_simulation = false;  // detections drawn from the calibrated curves (FullSystem_NoSimulation)
+  std::string curves;          // directory of the curve files; empty: the built-in scenarios/curves
 };
 
 struct RcsSetup {  // [target.rcs], SetupTarget.m (scenario.rcs)

@@ -179,6 +179,15 @@ std::vector<KeySpec> bind_schema(Scene& s) {
         "bit-true integer ADC, range compression, Doppler FFT, power and CFAR kernels with the word lengths of "
         "[fixed_point] (the seed's FullSystem_FixedPoint); n_p must be a power of two",
         &m.fixed_point);
+  added("simulation", "no_simulation", "bool",
+        "skip the signal level: per frame and unit, detections and their errors are drawn from the curves that "
+        "`semta calibrate` measured for this radar (the seed's FullSystem_NoSimulation); tracking, fusion and "
+        "errors run as usual",
+        &m.no_simulation);
+  added("simulation", "curves", "-",
+        "directory of the curve files no_simulation reads (detection.csv, measured_snr.csv, "
+        "false_measurements.csv, angle_offset.csv, measured_variance.csv, range_offset.csv); empty: the built-in scenarios/curves",
+        &m.curves);
 
   // [target.rcs]: SetupTarget.m, scenario.rcs.
   add("target.rcs", "rcs_model", "-", "RCS: fluctuating scatterer ensemble (model) or constant", choice_field(&c.rcs_model));

@@ -1,0 +1,342 @@
+#include "campaign/calibration.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <sstream>
+
+#include "core/constants.hpp"
+#include "core/errors.hpp"
+#include "core/hash.hpp"
+#include "engine/plan.hpp"
+#include "metrics/unit_errors.hpp"
+#include "scenario/writer.hpp"
+#include "sim/detection_curves.hpp"
+#include "sim/detection_simulator.hpp"
+#include "sim/rcs_model.hpp"
+#include "sim/trajectory.hpp"
+
+namespace semta::campaign {
+namespace {
+
+constexpr int kMinFramesPerBin = 8;        // detection.csv rows
+constexpr int kMinDetectionsPerBin = 5;    // measured_snr.csv rows
+constexpr int kMinVarianceSamples = 30;    // measured_variance.csv bins (as scripts/calibrate_curves.py had)
+constexpr int kMinOffsetSamples = 30;      // range_offset.csv and angle_offset.csv bins
+constexpr double kAngleOffsetBin = 0.05;   // beamwidths
+
+std::string num(double v, int digits = 6) {
+  std::ostringstream os;
+  os.precision(digits);
+  os << v;
+  return os.str();
+}
+
+// 95% Wilson score interval half-width of k successes in n (Wilson 1927).
+double wilson_half_width(int k, int n) {
+  if (n <= 0) return 0.5;
+  const double z = 1.959963984540054, p = static_cast<double>(k) / n, z2 = z * z;
+  return z / (1 + z2 / n) * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n));
+}
+
+double crb_std_res(double snr_db) { return std::sqrt(12.0 / (8.0 * kPi * kPi * std::pow(10.0, snr_db / 10.0))); }
+
+struct Moments {
+  int n = 0;
+  double sum = 0, sum2 = 0;
+  void add(double x) { ++n, sum += x, sum2 += x * x; }
+  double mean() const { return n ? sum / n : 0; }
+  double var() const { return n > 1 ? std::max(0.0, (sum2 - sum * sum / n) / (n - 1)) : 0; }
+};
+
+struct DetectionBin {
+  int frames = 0, detected = 0;
+  Moments gain, cells;
+};
+
+struct Samples {
+  std::map<int, DetectionBin> detection[2];  // key: floor(effective SNR dB)
+  int frames[2] = {0, 0}, false_count[2] = {0, 0};
+  Moments false_snr[2], noise_db[2];
+  std::map<int, Moments> range_res, doppler_res, sine_res;  // key: 2 dB bin of the measured SNR (beam on target)
+  std::map<int, Moments> range_offset;                       // key: 500 m bin of the true range (beam on target)
+  std::map<int, Moments> angle_ratio;                        // key: steering offset bin; du^2 / predicted var
+  std::size_t on_target = 0;
+};
+
+double wrap(double dv, double span) {
+  double w = std::fmod(dv + 0.5 * span, span);
+  if (w < 0) w += span;
+  return w - 0.5 * span;
+}
+
+void add_trial(Samples& s, const Point& point, const engine::RunReport& report) {
+  const auto& res = report.result;
+  const auto& scene = res.scene;
+  const auto& radar = res.radar;
+  const sim::Trajectory trajectory(scene.trajectory);
+  const sim::TargetRcsModel rcs(scene.rcs, engine::philox_key(scene.simulation));
+  const sim::EffectiveSnr effective(radar, trajectory, rcs, db_to_power(scene.rcs.ave_rcs_dbsm));
+  const sim::VarianceModel predicted(radar, sim::ErrorCurves::crb());  // the angle-offset ratio's reference
+  const bool beam_on_target = point.fidelity == "beam_on_target";
+  const double v_span = radar.n_p * radar.velocity_bin_mps;
+  const double velocity_res = radar.lambda / (2 * radar.cpi_s);
+  const double range_res = kSpeedOfLight / (2 * radar.bw);
+  const double sine_res = radar.n_ant >= 2 ? radar.lambda / (radar.n_ant * radar.element_spacing) : 0;
+  for (const auto& u : res.units) {
+    std::size_t m = 0;
+    for (std::size_t f = 0; f < u.frames.size(); ++f) {
+      const auto& rec = u.frames[f];
+      const auto& truth = u.truth[f];
+      std::size_t first = m;
+      while (m < u.measurements.size() && u.measurements[m].frame == static_cast<int>(f)) ++m;
+      if (rec.integration == engine::FrameIntegration::skipped) continue;
+      const int i = rec.integration == engine::FrameIntegration::incoherent ? 1 : 0;
+      const double s_e = effective(u.unit, truth, rec.steer_angle_rad);
+      const measure::Measurement* best = nullptr;
+      double best_d = 0;
+      int off = 0;
+      for (std::size_t k = first; k < m; ++k) {
+        const auto& x = u.measurements[k];
+        const double dr = x.range_m - truth.range_m;
+        const double dv = wrap(x.radial_velocity_mps - truth.radial_velocity_mps, v_span);
+        const bool on = std::abs(dr) <= metrics::kMeasurementRangeBins * radar.range_bin_m &&
+                        std::abs(dv) <= metrics::kMeasurementDopplerBins * radar.velocity_bin_mps;
+        s.noise_db[i].add(x.power_db - x.snr_db);
+        if (!on) {
+          ++off;
+          s.false_snr[i].add(x.snr_db);
+          continue;
+        }
+        const double d = std::abs(dr) / radar.range_bin_m + std::abs(dv) / radar.velocity_bin_mps;
+        if (!best || d < best_d) best = &x, best_d = d;
+      }
+      // A second on-target measurement of the same frame (a split cluster)
+      // counts as neither: no_simulation draws one per detection.
+      ++s.frames[i];
+      s.false_count[i] += off;
+      auto& bin = s.detection[i][static_cast<int>(std::floor(s_e))];
+      ++bin.frames;
+      if (!best) continue;
+      ++bin.detected;
+      ++s.on_target;
+      bin.gain.add(best->snr_db - s_e);
+      bin.cells.add(best->cells);
+      const double dr = best->range_m - truth.range_m;
+      const double dv = wrap(best->radial_velocity_mps - truth.radial_velocity_mps, v_span);
+      if (beam_on_target && best->angle_valid) {
+        const int b = static_cast<int>(std::floor(best->snr_db / 2)) * 2 + 1;
+        s.range_res[b].add(dr / range_res);
+        s.doppler_res[b].add(dv / velocity_res);
+        s.sine_res[b].add((std::sin(best->angle_rad) - std::sin(truth.angle_rad)) / sine_res);
+        s.range_offset[static_cast<int>(std::floor(truth.range_m / 500)) * 500 + 250].add(dr);
+      }
+      if (best->angle_valid && radar.beamwidth_rad > 0) {
+        const double offset = std::abs(truth.angle_rad - rec.steer_angle_rad) / radar.beamwidth_rad;
+        const double da = best->angle_rad - truth.angle_rad;
+        const double var = predicted.angle_var(best->snr_db, rec.steer_angle_rad);
+        s.angle_ratio[static_cast<int>(std::floor(offset / kAngleOffsetBin))].add(da * da / var);
+      }
+    }
+  }
+}
+
+// Least squares of var = a^2 crb^2 + floor^2 over the bins (weights n / var^2), as
+// scripts/calibrate_curves.py did: a from 0.2 to sqrt(20), floor^2 >= 0.
+std::pair<double, double> fit(const std::vector<std::tuple<double, double, int>>& bins) {
+  double best_cost = -1, best_a2 = 1, best_f2 = 0;
+  for (int k = 4; k <= 2000; ++k) {
+    const double a2 = k * 0.01;
+    double num_ = 0, den = 0;
+    for (const auto& [snr, var, n] : bins) {
+      const double w = n / (var * var);
+      num_ += w * (var - a2 * crb_std_res(snr) * crb_std_res(snr));
+      den += w;
+    }
+    const double f2 = std::max(num_ / den, 0.0);
+    double cost = 0;
+    for (const auto& [snr, var, n] : bins) {
+      const double r = var - a2 * crb_std_res(snr) * crb_std_res(snr) - f2;
+      cost += n / (var * var) * r * r;
+    }
+    if (best_cost < 0 || cost < best_cost) best_cost = cost, best_a2 = a2, best_f2 = f2;
+  }
+  return {std::sqrt(best_a2), std::sqrt(best_f2)};
+}
+
+std::string today() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d", &tm);
+  return buf;
+}
+
+}  // namespace
+
+Campaign calibration_campaign(const CalibrationRequest& r) {
+  Campaign c;
+  c.name = "calibrate";
+  c.scene = r.scene;
+  c.overrides = r.overrides;
+  for (const char* o : {"multi.num_receivers=1", "radar.range_off=false", "simulation.no_simulation=false",
+                        "simulation.fast_simulation=false", "simulation.save_mat=false", "simulation.save_figs=false"})
+    c.overrides.emplace_back(o);
+  c.overrides.push_back("multi.simulation_time=" + num(r.seconds, 17));
+  SweepAxis ranges{"multi.dist_from_center", {}};
+  for (double d : r.ranges_m) ranges.values.push_back(num(d, 17));
+  c.sweep.push_back(ranges);
+  c.sweep.push_back({"radar.int_type", {"\"binary\"", "\"incoherent\""}});
+  c.fidelity = {{"beam_on_target", {"simulation.steering=truth"}},
+                {"beam_fixed", {"simulation.steering=fixed", "simulation.steer_angle=0.0"}},
+                {"beam_tracker", {"simulation.steering=tracker"}}};
+  c.trials = r.trials;
+  c.seed = r.seed;
+  c.fft = "fftw";  // a CPU device's choice (cl/fft/backend_choice.hpp); the curves do not depend on it
+  return c;
+}
+
+std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const std::atomic<bool>* interrupted,
+                                             const std::function<void(const RunProgress&)>& progress) {
+  const Campaign c = calibration_campaign(r);
+  const auto points = campaign_points(c);
+  const auto scenes = validate_points(c, points);
+  const auto identity = sim::RadarIdentity::of(scenes.front());
+  Samples s;
+  visit_campaign_trials(
+      c, points, [&](const Point& p, int, const engine::RunReport& report) { add_trial(s, p, report); }, interrupted,
+      progress);
+
+  // Provenance, shared by every file.
+  std::string ranges;
+  for (double d : r.ranges_m) ranges += (ranges.empty() ? "" : ", ") + num(d);
+  const std::string scene_text = scenario::write_scene_toml(scenes.front(), "");
+  std::string prov = "# Made by: " + r.command + "  (" + today() + ")\n" +
+                     "# Campaign (semta calibrate, through the campaign runner): scene " + scenes.front().source +
+                     " (scene_hash " + hex64(fnv1a64(scene_text)) + "), one unit at dist_from_center in " + ranges +
+                     " m, int_type binary and incoherent, steering truth / fixed at 0 deg / tracker; " +
+                     std::to_string(r.trials) + " trial(s) per point, seed " + std::to_string(r.seed) + ", " +
+                     num(r.seconds) + " s each; " + std::to_string(s.frames[0] + s.frames[1]) + " frames, " +
+                     std::to_string(s.on_target) + " on-target measurements.\n" + identity.header();
+  std::map<std::string, std::string> files;
+
+  {
+    std::string t = "# Detection probability against the effective SNR (sim/detection_simulator.hpp), per frame:\n"
+                    "# integration 0 = search (binary M-of-N), 1 = track (incoherent); 1 dB bins (snr_db: centre) with >= " +
+                    std::to_string(kMinFramesPerBin) + " frames; pd_ci95: 95% Wilson half-width.\n" + prov +
+                    "integration,snr_db,pd,pd_ci95,frames\n";
+    for (int i = 0; i < 2; ++i) {
+      int rows = 0;
+      for (const auto& [k, b] : s.detection[i])
+        if (b.frames >= kMinFramesPerBin) {
+          t += std::to_string(i) + "," + num(k + 0.5) + "," + num(static_cast<double>(b.detected) / b.frames) + "," +
+               num(wilson_half_width(b.detected, b.frames), 4) + "," + std::to_string(b.frames) + "\n";
+          ++rows;
+        }
+      if (rows == 0) throw InputError("semta calibrate: no SNR bin of integration " + std::to_string(i) + " has " +
+                                      std::to_string(kMinFramesPerBin) + " frames; run longer (--seconds, --trials)");
+    }
+    files["detection.csv"] = t;
+  }
+  {
+    std::string t = "# SNR of the detected measurement minus the effective SNR (gain_db: mean, spread_db: std), and the\n"
+                    "# mean cells of its cluster, per 1 dB bin of effective SNR with >= " +
+                    std::to_string(kMinDetectionsPerBin) +
+                    " detections; confidence of gain_db: spread_db / sqrt(detections).\n" + prov +
+                    "integration,snr_db,gain_db,spread_db,cells,detections\n";
+    for (int i = 0; i < 2; ++i) {
+      int rows = 0;
+      for (const auto& [k, b] : s.detection[i])
+        if (b.gain.n >= kMinDetectionsPerBin) {
+          t += std::to_string(i) + "," + num(k + 0.5) + "," + num(b.gain.mean()) + "," + num(std::sqrt(b.gain.var())) +
+               "," + num(std::max(1.0, b.cells.mean())) + "," + std::to_string(b.gain.n) + "\n";
+          ++rows;
+        }
+      if (rows == 0) throw InputError("semta calibrate: integration " + std::to_string(i) +
+                                      " detected nothing; run longer or closer (--seconds, --ranges)");
+    }
+    files["measured_snr.csv"] = t;
+  }
+  {
+    std::string t = "# Off-target measurements per frame (per_frame_ci95: 1.96 sqrt(count) / frames, Poisson), their mean\n"
+                    "# SNR, and the power cube's noise level (mean power_db - snr_db of every measurement).\n" + prov +
+                    "integration,per_frame,per_frame_ci95,frames,snr_db,noise_db\n";
+    for (int i = 0; i < 2; ++i) {
+      const double n = std::max(1, s.frames[i]);
+      t += std::to_string(i) + "," + num(s.false_count[i] / n) + "," + num(1.96 * std::sqrt(s.false_count[i]) / n, 4) +
+           "," + std::to_string(s.frames[i]) + "," + num(s.false_snr[i].n ? s.false_snr[i].mean() : 0.0) + "," +
+           num(s.noise_db[i].mean()) + "\n";
+    }
+    files["false_measurements.csv"] = t;
+  }
+  {
+    std::string t = "# Angle error against the steering offset |angle - steer| / beamwidth: std_ratio = rms(angle error) /\n"
+                    "# the variance model's std (Cramer-Rao curves at the measurement's SNR), bins of " +
+                    num(kAngleOffsetBin) + " beamwidth with >= " + std::to_string(kMinOffsetSamples) +
+                    " samples; std_ratio_ci95 ~ 1.96 std_ratio / sqrt(2 samples).\n" + prov +
+                    "offset_beamwidths,std_ratio,std_ratio_ci95,samples\n";
+    for (const auto& [k, m] : s.angle_ratio)
+      if (m.n >= kMinOffsetSamples) {
+        const double ratio = std::sqrt(m.mean());
+        t += num((k + 0.5) * kAngleOffsetBin) + "," + num(ratio) + "," + num(1.96 * ratio / std::sqrt(2.0 * m.n), 4) +
+             "," + std::to_string(m.n) + "\n";
+      }
+    files["angle_offset.csv"] = t;
+  }
+  {
+    std::string t = "# Measured measurement-error curves: input of semta::sim::ErrorCurves (preferred over crb_variance.csv).\n"
+                    "# Columns as crb_variance.csv: std / resolution (range c/2B, Doppler 1/CPI, angle lambda/(N d)) vs snr_db\n"
+                    "# (the measurement's peak-cell SNR), from the beam-on-target frames.\n" + prov +
+                    "# Fitted per coordinate: std^2 = (a std_crb)^2 + floor^2, std_crb = sqrt(12 / (8 pi^2 SNR)):\n";
+    std::vector<std::pair<double, double>> fits;
+    std::string bins_text;
+    const std::pair<const char*, const std::map<int, Moments>*> columns[] = {
+        {"range", &s.range_res}, {"doppler", &s.doppler_res}, {"angle", &s.sine_res}};
+    for (const auto& [name, table] : columns) {
+      std::vector<std::tuple<double, double, int>> bins;
+      std::string line = "#   " + std::string(name) + ":";
+      for (const auto& [k, m] : *table)
+        if (m.n >= kMinVarianceSamples && m.var() > 0) {
+          bins.emplace_back(k, m.var(), m.n);
+          // 95% interval of a std from n samples: std (1 +- 1.96 / sqrt(2 (n - 1))).
+          line += " " + std::to_string(k) + ": " + num(std::sqrt(m.var()), 4) + " +- " +
+                  num(1.96 * std::sqrt(m.var()) / std::sqrt(2.0 * (m.n - 1)), 2) + " (" + std::to_string(m.n) + ");";
+        }
+      if (bins.size() < 2)
+        throw InputError(std::string("semta calibrate: fewer than two SNR bins of ") + name +
+                         " errors with enough samples; run longer (--seconds, --trials)");
+      fits.push_back(fit(bins));
+      t += "#   " + std::string(name) + ": a = " + num(fits.back().first, 4) + ", floor = " +
+           num(fits.back().second, 4) + " resolution\n";
+      bins_text += line + "\n";
+    }
+    t += "# Measured 2 dB bins (centre dB: std/resolution +- 95% half-width (samples)):\n" + bins_text +
+         "snr_db,range_std_res,doppler_std_res,angle_std_res\n";
+    for (int snr = -20; snr <= 60; ++snr) {
+      t += std::to_string(snr);
+      for (const auto& [a, floor] : fits) t += "," + num(std::hypot(a * crb_std_res(snr), floor));
+      t += "\n";
+    }
+    files["measured_variance.csv"] = t;
+  }
+  {
+    std::string t = "# Range offset curve: mean centroid range error (m) vs true range, applied when radar.range_off = true\n"
+                    "# (and added to no_simulation's drawn ranges, as the raw bias). 500 m bins with >= " +
+                    std::to_string(kMinOffsetSamples) + " beam-on-target measurements; 95% half-width in the comments.\n" +
+                    prov;
+    std::string rows;
+    for (const auto& [k, m] : s.range_offset)
+      if (m.n >= kMinOffsetSamples) {
+        t += "#   " + std::to_string(k) + " m: " + num(m.mean(), 4) + " +- " + num(1.96 * std::sqrt(m.var() / m.n), 3) +
+             " m (" + std::to_string(m.n) + ")\n";
+        rows += std::to_string(k) + "," + num(m.mean(), 5) + "\n";
+      }
+    if (rows.empty()) throw InputError("semta calibrate: no range bin has enough measurements for range_offset.csv");
+    files["range_offset.csv"] = t + "range_m,offset_m\n" + rows;
+  }
+  return files;
+}
+
+}  // namespace semta::campaign

@@ -1,0 +1,51 @@
+#pragma once
+// `semta calibrate`: the curves of no-simulation mode and the tracker's
+// measured variances, from a waveform-level campaign of the scene's radar
+// run through the campaign runner (visit_campaign_trials).
+//
+// Campaign: the scene with one unit, range offset off, the unit moved over
+// `ranges_m` (so the SNR spans the chain's), both frame integrations
+// (radar.int_type = binary: search M-of-N; incoherent: track), and three
+// beam controls: steering = truth (beam on the target), fixed at boresight
+// (the target drifts through the beam: steering offsets) and tracker (the
+// seed's loop, with search scans). Trial t runs with the Philox key (seed, t).
+//
+// Per frame: the effective SNR (sim::EffectiveSnr), whether an on-target
+// measurement came (metrics' criterion: 3 range bins, 2 Doppler bins), its
+// SNR, cells and errors; the other measurements are false. Written:
+//   detection.csv, measured_snr.csv, false_measurements.csv (sim/detection_curves.hpp),
+//   angle_offset.csv   angle std against steering offset, relative to the variance model
+//   measured_variance.csv, range_offset.csv   (formats of sim/error_curves.hpp and
+//                      sim/range_offset_curve.hpp; beam-on-target frames only, as before)
+// each with its provenance (command, scene, radar hash and keys, trials,
+// seed) and the confidence of every point.
+#include <atomic>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "campaign/runner.hpp"
+
+namespace semta::campaign {
+
+struct CalibrationRequest {
+  std::string scene = "default";       // "default" or an absolute path (Campaign::scene)
+  std::vector<std::string> overrides;  // --set of the scene
+  std::vector<double> ranges_m = {2000, 3000, 4000, 5500, 7000, 9000, 11000, 13000};
+  int trials = 1;
+  std::uint32_t seed = 11;
+  double seconds = 6.0;  // simulation_time of each trial
+  std::string command;   // as typed, for the provenance lines
+};
+
+// The campaign of the request (a Campaign like any other: trials.csv-free).
+Campaign calibration_campaign(const CalibrationRequest& request);
+
+// File name -> text, for every curve file. Throws InputError when the
+// campaign produced too few samples for a curve, what a trial throws.
+std::map<std::string, std::string> calibrate(const CalibrationRequest& request,
+                                             const std::atomic<bool>* interrupted = nullptr,
+                                             const std::function<void(const RunProgress&)>& progress = {});
+
+}  // namespace semta::campaign
