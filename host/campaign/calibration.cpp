@@ -22,7 +22,7 @@ namespace {
 
 constexpr int kMinFramesPerBin = 8;        // detection.csv rows
 constexpr int kMinDetectionsPerBin = 5;    // measured_snr.csv rows
-constexpr int kMinVarianceSamples = 30;    // measured_variance.csv bins (as scripts/calibrate_curves.py had)
+constexpr int kMinVarianceSamples = 30;    // measured_variance.csv bins (as the former scripts/calibrate_curves.py had)
 constexpr int kMinOffsetSamples = 30;      // range_offset.csv and angle_offset.csv bins
 constexpr double kAngleOffsetBin = 0.05;   // beamwidths
 
@@ -143,7 +143,7 @@ void add_trial(Samples& s, const Point& point, const engine::RunReport& report) 
 }
 
 // Least squares of var = a^2 crb^2 + floor^2 over the bins (weights n / var^2), as
-// scripts/calibrate_curves.py did: a from 0.2 to sqrt(20), floor^2 >= 0.
+// the former scripts/calibrate_curves.py did: a from 0.2 to sqrt(20), floor^2 >= 0.
 std::pair<double, double> fit(const std::vector<std::tuple<double, double, int>>& bins) {
   double best_cost = -1, best_a2 = 1, best_f2 = 0;
   for (int k = 4; k <= 2000; ++k) {

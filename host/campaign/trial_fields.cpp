@@ -185,6 +185,22 @@ Fields trial_fields(const Campaign& c, const Point& p, int trial, const engine::
     row.count(u + "measurements", static_cast<long long>(res.units[i].measurements.size()));
     row.count(u + "frames_skipped", res.units[i].frames_skipped);
   }
+
+  // Multistatic (the column family the header names).
+  if (report.multistatic_errors) {
+    const auto& m = *report.multistatic_errors;
+    row.count("multi_track_samples", m.track.samples);
+    if (m.track.samples > 0) {
+      row.num("multi_track_rmse_position_m", m.track.rmse_position_m);
+      row.num("multi_track_rmse_velocity_mps", m.track.rmse_velocity_mps);
+    } else {
+      row.none("multi_track_rmse_position_m");
+      row.none("multi_track_rmse_velocity_mps");
+    }
+    row.num("multi_continuity", m.frames > 0 ? m.continuity : NAN);
+    if (m.first_track_on_target_s) row.num("multi_first_track_sim_s", *m.first_track_on_target_s);
+    else row.none("multi_first_track_sim_s");
+  }
   return f;
 }
 

@@ -10,7 +10,7 @@
 // increasing, every deviation > 0. Built in: scenarios/curves/crb_variance.csv,
 // the Cramer-Rao bounds made by scripts/make_crb_curves.py (its header has the
 // formulas), and scenarios/curves/measured_variance.csv, measured by the
-// calibration campaign scripts/calibrate_curves.py (the seed's "empirical
+// calibration campaign `semta calibrate` (host/campaign/calibration.hpp; the seed's "empirical
 // curves from Monte Carlo tests"), which CalculateVariance prefers.
 //
 // Between samples the logarithm of the deviation is linear in SNR dB, which
@@ -31,7 +31,7 @@ class ErrorCurves {
   static ErrorCurves parse(std::string_view csv_text, std::string_view source);
   // The Cramer-Rao curves embedded in the binary.
   static ErrorCurves crb();
-  // The curves measured by the calibration campaign (scripts/calibrate_curves.py),
+  // The curves measured by the calibration campaign (semta calibrate),
   // scenarios/curves/measured_variance.csv, when the build embeds them.
   static constexpr std::string_view kMeasuredName = "scenarios/curves/measured_variance.csv";
   static std::optional<ErrorCurves> measured();
