@@ -90,7 +90,7 @@ std::string replace_first(std::string s, const std::string& what, const std::str
 TEST(SystemNoSimulation, BadOrStaleCurveFilesExit2NamingFileAndLine) {
   const std::vector<CurveCase> cases = {
       {"missing column", "detection.csv",
-       [](const std::string& t) { return replace_first(t, "integration,snr_db,pd,pd_ci95,frames", "integration,snr_db,pd_ci95,frames"); },
+       [](const std::string& t) { return replace_first(t, "integration,snr_db,pd,pd_ci95,frames", "integration,snr_db,p_d,pd_ci95,frames"); },
        [](const std::string& t) {
          return std::vector<std::string>{"detection.csv:" + std::to_string(line_of(t, "integration,")), "'pd'"};
        }},
