@@ -11,6 +11,7 @@
 #include "dsp/device_chain.hpp"
 #include "sim/frame_clock.hpp"
 #include "sim/geometry.hpp"
+#include "sim/monopulse_slope.hpp"
 #include "sim/radar_equation.hpp"
 #include "sim/trajectory.hpp"
 
@@ -173,9 +174,22 @@ Plan make_plan(const scenario::Scene& scene) {
   stage("doppler processing", true, "d_win = " + quoted(r.d_win) + ", n_p = " + std::to_string(radar.n_p));
   p.monopulse = radar.n_ant >= 2;
   stage("monopulse", p.monopulse,
-        p.monopulse ? "n_ant = " + std::to_string(radar.n_ant) + ": difference channel, mono_coeff = " + fmt(r.mono_coeff)
+        p.monopulse ? "n_ant = " + std::to_string(radar.n_ant) + ": difference channel, mono_coeff = " + fmt(radar.mono_coeff) +
+                          (r.mono_coeff ? std::string() : " (auto: the array's sum/difference slope)")
                     : "n_ant = 1: no difference channel, so no measured angle (detections.csv angle_deg = nan; the "
                       "tracker takes the beam angle with a beamwidth-wide variance)");
+
+  // A given mono_coeff far from the array's own slope measures angles off
+  // (issue 14: n_ant = 32 with the 8-element 0.159 never forms a track).
+  if (p.monopulse && r.mono_coeff) {
+    const double own = sim::array_mono_coeff(radar, deg_to_rad(r.search_sector_deg[0]), deg_to_rad(r.search_sector_deg[1]));
+    if (std::abs(*r.mono_coeff - own) > 0.2 * own)
+      p.warnings.push_back("[radar] mono_coeff = " + fmt(*r.mono_coeff) + " is " +
+                           std::to_string(std::lround(100 * std::abs(*r.mono_coeff - own) / own)) + "% from the array's own slope " +
+                           fmt(own) + " (n_ant = " + std::to_string(radar.n_ant) + ", element_spacing = " +
+                           fmt(radar.element_spacing) + " m, phase_bits = " + std::to_string(r.phase_bits) +
+                           "): angles will be measured off; mono_coeff = \"auto\" uses the array's");
+  }
 
   // Detection.
   p.cfar = r.detect_type == scenario::Detector::cfar;
@@ -280,6 +294,7 @@ std::string describe_plan(const Plan& p, const scenario::Scene& scene) {
     os << "  " << s.name << std::string(width + 2 - s.name.size(), ' ') << (s.included ? "run       " : "left out  ")
        << s.reason << "\n";
   }
+  for (const auto& w : p.warnings) os << "\nwarning: " << w << "\n";
   os << "\ndevice buffers (" << scenario::to_string(p.precision) << " precision)\n";
   std::size_t bw = 0, sw = 0;
   for (const auto& b : p.buffers) {

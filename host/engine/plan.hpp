@@ -59,6 +59,7 @@ struct Plan {
   bool tracks_multi_csv = false;       // ... and save_track
 
   std::vector<PlanStage> stages;
+  std::vector<std::string> warnings;  // settings that run but are probably wrong (semta plan prints them)
   std::vector<PlanBuffer> buffers;
 
   std::size_t device_bytes() const;

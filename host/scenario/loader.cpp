@@ -72,6 +72,16 @@ class Assigner {
       : spec_(spec), node_(node), where_(std::move(where)) {}
 
   void operator()(double* f) { *f = number(node_, "a number"); }
+  void operator()(std::optional<double>* f) {
+    if (auto s = node_.as_string()) {
+      std::string word = s->get();
+      for (auto& ch : word) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      if (word != "auto") fail(expectation(spec_, "a number or \"auto\""), describe_node(node_));
+      f->reset();
+      return;
+    }
+    *f = number(node_, "a number or \"auto\"");
+  }
   void operator()(int* f) { *f = static_cast<int>(integer(node_, "an integer", INT_MAX)); }
   void operator()(std::int64_t* f) { *f = integer(node_, "an integer"); }
   void operator()(bool* f) {

@@ -9,6 +9,7 @@
 // Documentation of each key (meaning, unit, limits) lives in schema.cpp;
 // keys with a fixed set of words are enums (scenario/choices.hpp).
 #include <array>
+#include <optional>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -32,7 +33,7 @@ struct RadarSetup {  // [radar], SetupRadarScenario.m
   double rx_nf_db = 5.0;
   bool range_off = false;
   double beamwidth_deg = 12.8;
-  double mono_coeff = 0.159;
+  std::optional<double> mono_coeff;  // nullopt: "auto", the slope of the array's patterns (sim::array_mono_coeff)
   int phase_bits = 6;
   Window r_win = Window::hamming;
   Window d_win = Window::hamming;

@@ -74,7 +74,8 @@ std::vector<KeySpec> bind_schema(Scene& s) {
       "3-dB beamwidth of the sum beam at broadside; must agree within 25% with n_ant and element_spacing",
       &r.beamwidth_deg, open_between(0, 180));
   add("radar", "mono_coeff", "-",
-      "monopulse coefficient: sine-space angle offset from the beam per unit of the ratio Re(delta/sum)",
+      "monopulse coefficient: sine-space angle offset from the beam per unit of the ratio Re(delta/sum); \"auto\": "
+      "the inverse slope of the array's sum/difference patterns (2 lambda / (pi n_ant d) without phase quantisation)",
       &r.mono_coeff, {0.0, 100.0, true, false});
   add("radar", "phase_bits", "#", "phase-shifter resolution; 0 means ideal (unquantised) steering phases",
       &r.phase_bits, between(0, 24));

@@ -69,7 +69,8 @@ ChoiceListRef choice_list_field(std::vector<E>* v) {
           }};
 }
 
-using FieldRef = std::variant<double*, int*, std::int64_t*, bool*, std::string*, std::span<double>, std::span<int>,
+// std::optional<double>*: a number, or the word "auto" (nullopt) for a value derived from other keys.
+using FieldRef = std::variant<double*, std::optional<double>*, int*, std::int64_t*, bool*, std::string*, std::span<double>, std::span<int>,
                               ChoiceRef, ChoiceListRef>;
 
 struct KeySpec {

@@ -28,6 +28,7 @@ std::string quoted(const std::string& v) {
 
 struct ValueText {
   std::string operator()(double* f) const { return real(*f); }
+  std::string operator()(std::optional<double>* f) const { return *f ? real(**f) : quoted("auto"); }
   std::string operator()(int* f) const { return std::to_string(*f); }
   std::string operator()(std::int64_t* f) const { return std::to_string(*f); }
   std::string operator()(bool* f) const { return *f ? "true" : "false"; }

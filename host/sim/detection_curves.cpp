@@ -10,6 +10,7 @@
 #include "core/hash.hpp"
 #include "core/numeric_csv.hpp"
 #include "scenario/writer.hpp"
+#include "sim/radar_parameters.hpp"
 
 namespace semta::sim {
 namespace {
@@ -127,6 +128,11 @@ RadarIdentity RadarIdentity::of(const scenario::Scene& scene) {
     const auto key = trim(line.substr(0, eq));
     if (is_identity_key(key)) id.keys["radar." + std::string(key)] = std::string(trim(line.substr(eq + 1)));
   }
+  // mono_coeff as the radar uses it: "auto" and the same number given are one radar.
+  std::ostringstream mono;
+  mono.precision(6);
+  mono << derive_radar(scene).mono_coeff;
+  id.keys["radar.mono_coeff"] = mono.str();
   return id;
 }
 

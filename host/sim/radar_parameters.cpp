@@ -4,6 +4,7 @@
 
 #include "core/constants.hpp"
 #include "scenario/radar_grid.hpp"
+#include "sim/monopulse_slope.hpp"
 
 namespace semta::sim {
 
@@ -37,8 +38,9 @@ RadarParameters derive_radar(const scenario::Scene& scene) {
   p.n_ant = r.n_ant;
   p.element_spacing = grid.element_spacing_m;
   p.beamwidth_rad = deg_to_rad(r.beamwidth_deg);
-  p.mono_coeff = r.mono_coeff;
   p.phase_bits = r.phase_bits;
+  p.mono_coeff = r.mono_coeff ? *r.mono_coeff
+                             : array_mono_coeff(p, deg_to_rad(r.search_sector_deg[0]), deg_to_rad(r.search_sector_deg[1]));
   p.channels = r.n_ant >= 2 ? 2 : 1;
 
   p.tx_power_w = r.n_ant * r.tx_pow;
