@@ -51,7 +51,7 @@ struct Moments {
 };
 
 struct DetectionBin {
-  int frames = 0, detected = 0;
+  int frames = 0, detected = 0, false_count = 0;
   Moments gain, cells;
 };
 
@@ -118,6 +118,7 @@ void add_trial(Samples& s, const Point& point, const engine::RunReport& report) 
       s.false_count[i] += off;
       auto& bin = s.detection[i][static_cast<int>(std::floor(s_e))];
       ++bin.frames;
+      bin.false_count += off;
       if (!best) continue;
       ++bin.detected;
       ++s.on_target;
@@ -225,14 +226,18 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
   {
     std::string t = "# Detection probability against the effective SNR (sim/detection_simulator.hpp), per frame:\n"
                     "# integration 0 = search (binary M-of-N), 1 = track (incoherent); 1 dB bins (snr_db: centre) with >= " +
-                    std::to_string(kMinFramesPerBin) + " frames; pd_ci95: 95% Wilson half-width.\n" + prov +
-                    "integration,snr_db,pd,pd_ci95,frames\n";
+                    std::to_string(kMinFramesPerBin) + " frames; pd_ci95: 95% Wilson half-width;\n"
+                    "# false_per_frame: off-target measurements per frame at that SNR (noise alarms and the target's own\n"
+                    "# sidelobes and split clusters beyond the on-target window), its 95% half-width 1.96 sqrt(count) / frames.\n" +
+                    prov + "integration,snr_db,pd,pd_ci95,frames,false_per_frame,false_per_frame_ci95\n";
     for (int i = 0; i < 2; ++i) {
       int rows = 0;
       for (const auto& [k, b] : s.detection[i])
         if (b.frames >= kMinFramesPerBin) {
           t += std::to_string(i) + "," + num(k + 0.5) + "," + num(static_cast<double>(b.detected) / b.frames) + "," +
-               num(wilson_half_width(b.detected, b.frames), 4) + "," + std::to_string(b.frames) + "\n";
+               num(wilson_half_width(b.detected, b.frames), 4) + "," + std::to_string(b.frames) + "," +
+               num(static_cast<double>(b.false_count) / b.frames) + "," +
+               num(1.96 * std::sqrt(static_cast<double>(b.false_count)) / b.frames, 4) + "\n";
           ++rows;
         }
       if (rows == 0) throw InputError("semta calibrate: no SNR bin of integration " + std::to_string(i) + " has " +

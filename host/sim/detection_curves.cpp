@@ -1,5 +1,6 @@
 #include "sim/detection_curves.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -204,6 +205,10 @@ DetectionCurves DetectionCurves::parse(const std::map<std::string, std::string>&
     for (auto col : {"integration", "snr_db", "pd", "pd_ci95", "frames"}) (void)t.column(col);
     for (auto i : {CurveIntegration::search, CurveIntegration::track})
       c.curves_[static_cast<int>(i)].pd = group_curve(t, i, "pd", 0.0, 1.0);
+    // Older files have one false rate per integration only (false_measurements.csv).
+    const bool per_snr = std::find(t.columns().begin(), t.columns().end(), "false_per_frame") != t.columns().end();
+    for (auto i : {CurveIntegration::search, CurveIntegration::track})
+      if (per_snr) c.curves_[static_cast<int>(i)].false_rate = group_curve(t, i, "false_per_frame", 0.0, 1e6);
   }
   {
     const auto& text = text_of(kMeasuredSnr);
@@ -270,6 +275,11 @@ DetectionCurves DetectionCurves::parse(const std::map<std::string, std::string>&
 }
 
 double DetectionCurves::angle_std_factor(double offset) const { return (*angle_factor_)(offset); }
+
+double DetectionCurves::false_per_frame(CurveIntegration i, double snr) const {
+  const auto& curve = curves_[static_cast<int>(i)].false_rate;
+  return curve ? (*curve)(snr) : false_[static_cast<int>(i)].per_frame;
+}
 
 double DetectionCurves::pd(CurveIntegration i, double snr) const { return (*curves_[static_cast<int>(i)].pd)(snr); }
 double DetectionCurves::snr_gain_db(CurveIntegration i, double snr) const {

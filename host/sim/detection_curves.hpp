@@ -3,13 +3,15 @@
 // "empirical results from simulation tests" that SimulateDetections draws
 // from), measured by `semta calibrate` on waveform-level runs of one radar:
 //
-//   detection.csv          integration,snr_db,pd,pd_ci95,frames
+//   detection.csv          integration,snr_db,pd,pd_ci95,frames[,false_per_frame,false_per_frame_ci95]
 //       probability that a frame has an on-target measurement against the
 //       frame's effective SNR (DetectionSimulator::effective_snr_db: radar
 //       equation with the RCS at the frame's aspect and frequency and the
 //       two-way beam loss at the steering offset); integration 0 = search
 //       frames (binary M-of-N), 1 = track frames (incoherent); pd_ci95 is the
-//       95% Wilson half-width of the bin.
+//       95% Wilson half-width of the bin; false_per_frame the off-target
+//       measurements per frame at that SNR (the target's sidelobes add to the
+//       noise alarms near it).
 //   measured_snr.csv       integration,snr_db,gain_db,spread_db,cells,detections
 //       the detected measurement's SNR (what the variance curves are read
 //       at) minus the effective SNR: mean and standard deviation, and the
@@ -77,6 +79,9 @@ class DetectionCurves {
   double cells(CurveIntegration i, double effective_snr_db) const;
   // Factor on the angle std at a steering offset |angle - steer| / beamwidth (1 at the first row).
   double angle_std_factor(double offset_beamwidths) const;
+  // Off-target measurements per frame at the frame's effective SNR
+  // (detection.csv false_per_frame; without that column the rate of false_measurements.csv).
+  double false_per_frame(CurveIntegration i, double effective_snr_db) const;
   const FalseMeasurementRate& false_rate(CurveIntegration i) const { return false_[static_cast<int>(i)]; }
   const std::string& source() const { return source_; }
 
@@ -87,7 +92,7 @@ class DetectionCurves {
 
  private:
   struct PerIntegration {
-    std::optional<PiecewiseLinear> pd, gain, spread, cells;
+    std::optional<PiecewiseLinear> pd, gain, spread, cells, false_rate;
   };
   PerIntegration curves_[2];
   FalseMeasurementRate false_[2];

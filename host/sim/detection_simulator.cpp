@@ -121,7 +121,7 @@ std::vector<measure::Measurement> DetectionSimulator::frame(const RadarUnit& uni
 
   // False measurements.
   const auto& fr = curves_.false_rate(i);
-  const int n_false = poisson(fr.per_frame, uniform_open01(b0[1]));
+  const int n_false = poisson(curves_.false_per_frame(i, s_e), uniform_open01(b0[1]));
   const int first_bin = radar_.range_gate_first, bins = radar_.range_gate_last - radar_.range_gate_first + 1;
   for (int k = 0; k < n_false; ++k) {
     const auto b = block(2 + static_cast<std::uint32_t>(k));
