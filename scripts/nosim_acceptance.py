@@ -6,7 +6,9 @@ sample-weighted mean square), continuity (mean over trials, percent) and false
 measurements per 100 frames (mean over trials), with the bounds
 RMSE within 15%, continuity within 3 points, false rate within a factor 2.
 
-Usage: python3 scripts/nosim_acceptance.py CAMPAIGN_DIR
+Usage: python3 scripts/nosim_acceptance.py CAMPAIGN_DIR [NOSIM_DIR]
+(NOSIM_DIR: the no_simulation rows from another campaign with the same seed
+and trials, e.g. after new curves; the waveform rows stay from CAMPAIGN_DIR.)
 """
 import csv
 import math
@@ -19,6 +21,8 @@ def main():
     for r in rows:
         by.setdefault(r["fidelity"], []).append(r)
     w, n = by["waveform"], by["no_simulation"]
+    if len(sys.argv) > 2:
+        n = [r for r in csv.DictReader(open(sys.argv[2] + "/trials.csv")) if r["fidelity"] == "no_simulation"]
     units = sorted({c.split("_")[0] for c in rows[0] if c.startswith("u") and c.endswith("_continuity")})
 
     def pooled(rs, prefix):
