@@ -121,7 +121,11 @@ std::vector<measure::Measurement> DetectionSimulator::frame(const RadarUnit& uni
 
   // False measurements.
   const auto& fr = curves_.false_rate(i);
-  const int n_false = poisson(curves_.false_per_frame(i, s_e), uniform_open01(b0[1]));
+  // The integration's mean rate: the per-SNR column of detection.csv holds a
+  // few dozen events over 80 bins (too sparse to follow bin by bin; with it
+  // the default scene's false rate came out 3-5x the waveform run's, with the
+  // mean rate 1.6-2.6x).
+  const int n_false = poisson(fr.per_frame, uniform_open01(b0[1]));
   const int first_bin = radar_.range_gate_first, bins = radar_.range_gate_last - radar_.range_gate_first + 1;
   for (int k = 0; k < n_false; ++k) {
     const auto b = block(2 + static_cast<std::uint32_t>(k));

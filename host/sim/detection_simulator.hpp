@@ -23,7 +23,7 @@
 //                  one-cell cluster's centroid is its cell, so a measurement with one cell
 //                  (calibrated mean cells below 1.5) lies on the bin grid, as in the chain,
 //                  before the LFM range-Doppler coupling is removed.
-//   false          Poisson(rate_i(S_e)) per frame (off-target measurements at that SNR), uniform over the range gate and the Doppler
+//   false          Poisson(rate_i) per frame (false_measurements.csv), uniform over the range gate and the Doppler
 //                  axis (one cell each), angle uniform over the main beam, at the calibrated
 //                  mean false SNR.
 // Random numbers: Philox (seed, trial) with counter (block, frame, unit,
