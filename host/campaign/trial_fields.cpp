@@ -209,6 +209,7 @@ Fields trial_fields(const Campaign& c, const Point& p, int trial, const engine::
     row.count(u + "measurements", static_cast<long long>(res.units[i].measurements.size()));
     row.count(u + "frames_skipped", res.units[i].frames_skipped);
   }
+
   return f;
 }
 

@@ -63,6 +63,7 @@ struct Plan {
   bool recorded = false;               // semta process: the beams come from recordings (no synthesis)
 
   std::vector<PlanStage> stages;
+  std::vector<std::string> warnings;  // settings that run but are probably wrong (semta plan prints them)
   std::vector<PlanBuffer> buffers;
 
   std::size_t device_bytes() const;

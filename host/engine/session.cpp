@@ -29,13 +29,20 @@ std::string shape_key(const RunSetup& setup) {
 
 }  // namespace
 
-Session::Session(const std::string& device, const std::optional<std::string>& fft)
-    : ctx_(cl::select_device(device)) {
+Session::Session(const std::string& device, const std::optional<std::string>& fft) : device_(device) {
   if (fft) {
     if (!cl::fft::is_backend_request(*fft)) (void)cl::fft::parse_backend(*fft);  // InputError naming it
     fft_request_ = *fft;
   }
-  pending_setup_s_ = started_.seconds();  // programs are compiled in chain_for, per shape
+}
+
+cl::ClContext& Session::context() {
+  if (!ctx_) {
+    Stopwatch started;
+    ctx_.emplace(cl::select_device(device_));
+    pending_setup_s_ += started.seconds();  // charged to the run that needed it; programs are compiled per shape
+  }
+  return *ctx_;
 }
 
 Session::~Session() = default;
@@ -44,7 +51,7 @@ std::vector<dsp::DeviceChain*> Session::lane_chains(ShapeChain& shape, const Run
   std::vector<dsp::DeviceChain*> out{shape.chain.get()};
   while (static_cast<int>(shape.lanes.size()) + 1 < lanes) {
     ShapeChain::Lane lane;
-    lane.ctx = std::make_unique<cl::ClContext>(ctx_.device(), ctx_.programs().dir());  // programs from the disk cache
+    lane.ctx = std::make_unique<cl::ClContext>(ctx_->device(), ctx_->programs().dir());  // programs from the disk cache
     lane.chain = std::make_unique<dsp::DeviceChain>(*lane.ctx, chain_config(setup, shape.backend));
     shape.lanes.push_back(std::move(lane));
   }
@@ -53,8 +60,9 @@ std::vector<dsp::DeviceChain*> Session::lane_chains(ShapeChain& shape, const Run
 }
 
 Session::ShapeChain& Session::chain_for(const RunSetup& setup, const RunOptions& options) {
+  auto& ctx = context();
   const auto precision = setup.plan.precision;
-  dsp::require_precision(precision, ctx_.device());
+  dsp::require_precision(precision, ctx.device());
   const std::string key = shape_key(setup);
   auto it = std::find_if(chains_.begin(), chains_.end(), [&](const ShapeChain& c) { return c.shape == key; });
   if (it != chains_.end()) {
@@ -65,7 +73,7 @@ Session::ShapeChain& Session::chain_for(const RunSetup& setup, const RunOptions&
   ShapeChain made;
   made.shape = key;
   if (options.progress)
-    ctx_.programs().set_build_notice(
+    ctx.programs().set_build_notice(
         [&](std::string_view) { options.progress->setup_step("compiling kernels for this device, once"); });
   Stopwatch fft_watch;
   cl::fft::BackendSelectionOptions fft_options;
@@ -74,13 +82,13 @@ Session::ShapeChain& Session::chain_for(const RunSetup& setup, const RunOptions&
       options.progress->setup_step("measuring the FFT backends for this FFT shape, once (--fft fftw skips it)");
     };
   const auto layouts = chain_fft_layouts(setup.plan, setup.radar, setup.scene);
-  const auto choice = cl::fft::choose_backend(ctx_, layouts, fft_request_, fft_options);
+  const auto choice = cl::fft::choose_backend(ctx, layouts, fft_request_, fft_options);
   made.backend = choice.backend;
   made.fft_measured = choice.reason == cl::fft::BackendChoiceReason::measured;
   made.fft_choice = std::string(cl::fft::describe(choice.reason));
   made.fft_choice_s = fft_watch.seconds();
-  made.chain = std::make_unique<dsp::DeviceChain>(ctx_, chain_config(setup, made.backend));
-  ctx_.programs().set_build_notice({});  // the notice captured this run's options
+  made.chain = std::make_unique<dsp::DeviceChain>(ctx, chain_config(setup, made.backend));
+  ctx.programs().set_build_notice({});  // the notice captured this run's options
   ++chains_built_;
   chains_.push_back(std::move(made));
   return chains_.back();

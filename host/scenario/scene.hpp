@@ -9,6 +9,7 @@
 // Documentation of each key (meaning, unit, limits) lives in schema.cpp;
 // keys with a fixed set of words are enums (scenario/choices.hpp).
 #include <array>
+#include <optional>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -32,7 +33,7 @@ struct RadarSetup {  // [radar], SetupRadarScenario.m
   double rx_nf_db = 5.0;
   bool range_off = false;
   double beamwidth_deg = 12.8;
-  double mono_coeff = 0.159;
+  std::optional<double> mono_coeff;  // nullopt: "auto", the slope of the array's patterns (sim::array_mono_coeff)
   int phase_bits = 6;
   Window r_win = Window::hamming;
   Window d_win = Window::hamming;
@@ -90,6 +91,8 @@ struct SimulationSetup {  // [simulation], SetupSimulation.m
   DifferenceBeam difference_beam = DifferenceBeam::sparse;  // monopulse difference beam at the declared cells only
   bool concurrent_units = true;  // the units' chains run side by side until fusion (one thread and queue each)
   bool save_sigmf = false;   // each unit's receive signal as a SigMF recording (io/sigmf_writer.hpp)
+  bool no_simulation = false;  // detections drawn from the calibrated curves (FullSystem_NoSimulation)
+  std::string curves;          // directory of the curve files; empty: the built-in scenarios/curves
 };
 
 struct RcsSetup {  // [target.rcs], SetupTarget.m (scenario.rcs)

@@ -74,7 +74,8 @@ std::vector<KeySpec> bind_schema(Scene& s) {
       "3-dB beamwidth of the sum beam at broadside; must agree within 25% with n_ant and element_spacing",
       &r.beamwidth_deg, open_between(0, 180));
   add("radar", "mono_coeff", "-",
-      "monopulse coefficient: sine-space angle offset from the beam per unit of the ratio Re(delta/sum)",
+      "monopulse coefficient: sine-space angle offset from the beam per unit of the ratio Re(delta/sum); \"auto\": "
+      "the inverse slope of the array's sum/difference patterns (2 lambda / (pi n_ant d) without phase quantisation)",
       &r.mono_coeff, {0.0, 100.0, true, false});
   add("radar", "phase_bits", "#", "phase-shifter resolution; 0 means ideal (unquantised) steering phases",
       &r.phase_bits, between(0, 24));
@@ -191,6 +192,15 @@ std::vector<KeySpec> bind_schema(Scene& s) {
         "write each unit's receive signal (the sum and difference beams of every CPI) as a SigMF recording, "
         "<filename>_unit<N>.sigmf-meta/-data in the run directory, that `semta process` reads back",
         &m.save_sigmf);
+  added("simulation", "no_simulation", "bool",
+        "skip the signal level: per frame and unit, detections and their errors are drawn from the curves that "
+        "`semta calibrate` measured for this radar (the seed's FullSystem_NoSimulation); tracking, fusion and "
+        "errors run as usual",
+        &m.no_simulation);
+  added("simulation", "curves", "-",
+        "directory of the curve files no_simulation reads (detection.csv, measured_snr.csv, "
+        "false_measurements.csv, angle_offset.csv, measured_variance.csv, range_offset.csv); empty: the built-in scenarios/curves",
+        &m.curves);
 
   // [target.rcs]: SetupTarget.m, scenario.rcs.
   add("target.rcs", "rcs_model", "-", "RCS: fluctuating scatterer ensemble (model) or constant", choice_field(&c.rcs_model));
