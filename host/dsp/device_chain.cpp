@@ -1,6 +1,7 @@
 #include "dsp/device_chain.hpp"
 
 #include "chain_abi.h"
+#include "cl/cl_error.hpp"
 #include "core/errors.hpp"
 #include "dsp/buffer_names.hpp"
 
@@ -110,6 +111,8 @@ DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c)
   status_.fill_zero(ctx.queue());
 }
 
+DeviceChain::~DeviceChain() { (void)clFinish(ctx_.queue()); }
+
 void DeviceChain::begin_frame(FrameIntegration integration) {
   if (integration == FrameIntegration::binary && !config_.binary)
     throw Error("a binary (M-of-N) frame was asked of a chain the plan built without it");
@@ -188,9 +191,20 @@ void DeviceChain::upload_beams(std::span<const unsigned char> beams) {
     throw Error("upload_beams: " + std::to_string(beams.size()) + " bytes for a CPI of " + std::to_string(beam_bytes()));
   const std::size_t cb = complex_bytes(config_.precision), n_s = static_cast<std::size_t>(r.samples_per_pri) * cb,
                     n_fft = static_cast<std::size_t>(r.n_fft) * cb, rows = static_cast<std::size_t>(r.n_p * r.channels);
-  std::vector<unsigned char> padded(rows * n_fft, 0);  // +0.0 in either precision, as beamform.cl pads
-  for (std::size_t i = 0; i < rows; ++i) std::memcpy(padded.data() + i * n_fft, beams.data() + i * n_s, n_s);
-  channel_cube_.write_bytes(ctx_.queue(), padded.data(), padded.size(), 0, true);
+  auto& slot = staging_[static_cast<std::size_t>(staging_next_)];
+  staging_next_ ^= 1;
+  if (slot.written) {  // the write from this copy two CPIs ago must be done before it is refilled
+    const cl_event e = slot.written.get();
+    cl::check(clWaitForEvents(1, &e), "clWaitForEvents");
+  }
+  if (slot.host.empty()) slot.host.assign(rows * n_fft, 0);  // the padding stays +0.0, as beamform.cl leaves it
+  for (std::size_t i = 0; i < rows; ++i) std::memcpy(slot.host.data() + i * n_fft, beams.data() + i * n_s, n_s);
+  cl_event written = nullptr;
+  cl::check(clEnqueueWriteBuffer(ctx_.queue(), channel_cube_.get(), CL_FALSE, 0, slot.host.size(), slot.host.data(), 0,
+                                 nullptr, &written),
+            "clEnqueueWriteBuffer");
+  slot.written = cl::EventHandle(written);
+  cl::check(clFlush(ctx_.queue()), "clFlush");
 }
 
 void DeviceChain::process_beams(int cpi, FrameTap* tap) {

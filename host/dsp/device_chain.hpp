@@ -15,6 +15,7 @@
 //     compact         cells with >= M hits (M = det_m, or 1 incoherent) -> sorted list   compact.cl
 // Buffers: each stage's class reports what it allocates (buffers()), the
 // chain adds its own, and engine::Plan lists that same list.
+#include <array>
 #include <complex>
 #include <memory>
 #include <optional>
@@ -77,6 +78,9 @@ struct FrameTap {
 class DeviceChain {
  public:
   DeviceChain(cl::ClContext& ctx, const ChainConfig& config);
+  ~DeviceChain();  // waits for uploads still reading host memory
+  DeviceChain(const DeviceChain&) = delete;
+  DeviceChain& operator=(const DeviceChain&) = delete;
 
   // Every device buffer the chain allocates, its stages' and its own:
   // engine::Plan lists exactly these.
@@ -127,6 +131,14 @@ class DeviceChain {
   std::unique_ptr<FixedPointProcessor> fixed_;
   SaturationCounts saturations_{};
   cl::DeviceBuffer channel_cube_, power_, cross_, inc_power_, inc_cross_, mask_, status_;
+  // upload_beams: two padded host copies written without blocking, so that
+  // reading the next CPI overlaps the device's work on this one.
+  struct BeamStaging {
+    std::vector<unsigned char> host;
+    cl::EventHandle written;
+  };
+  std::array<BeamStaging, 2> staging_;
+  int staging_next_ = 0;
   FrameIntegration integration_ = FrameIntegration::binary;
   int cpis_done_ = 0;
   cl::DeviceTimer timer_;
