@@ -1,5 +1,10 @@
 #include "io/sigmf_reader.hpp"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <algorithm>
@@ -397,8 +402,23 @@ SigmfRecording::SigmfRecording(const std::filesystem::path& meta, const std::vec
                            " samples (truncated?)");
       }
   }
-  data_.open(data_path_, std::ios::binary);
-  if (!data_) throw InputError(data_path_.string() + ": cannot open the SigMF dataset");
+  const int fd = ::open(data_path_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(data_path_.string() + ": cannot open the SigMF dataset: " + std::strerror(errno));
+  if (data_size > 0) {
+    void* p = ::mmap(nullptr, data_size, PROT_READ, MAP_PRIVATE, fd, 0);
+    const int err = errno;
+    ::close(fd);
+    if (p == MAP_FAILED) throw InputError(data_path_.string() + ": cannot map the SigMF dataset: " + std::strerror(err));
+    (void)::madvise(p, data_size, MADV_SEQUENTIAL);
+    map_.data = static_cast<const unsigned char*>(p);
+    map_.bytes = data_size;
+  } else {
+    ::close(fd);
+  }
+}
+
+SigmfRecording::Mapping::~Mapping() {
+  if (data) ::munmap(const_cast<unsigned char*>(data), bytes);
 }
 
 void SigmfRecording::read_cpi(std::size_t index, int cpi, std::vector<unsigned char>& beams) {
@@ -406,18 +426,18 @@ void SigmfRecording::read_cpi(std::size_t index, int cpi, std::vector<unsigned c
   const std::size_t channels = static_cast<std::size_t>(meta_.channels), n_s = static_cast<std::size_t>(r.samples_per_pri),
                     n_p = static_cast<std::size_t>(r.n_p), cb = 2 * meta_.datatype.component_bytes;
   const std::uint64_t start = meta_.starts.at(index).at(static_cast<std::size_t>(cpi));
-  raw_.resize(n_p * n_s * channels * cb);
-  data_.seekg(static_cast<std::streamoff>(start * cb * channels));
-  if (!data_.read(reinterpret_cast<char*>(raw_.data()), static_cast<std::streamsize>(raw_.size())))
+  const std::uint64_t first = start * cb * channels, bytes = n_p * n_s * channels * cb;
+  if (first + bytes > map_.bytes)  // checked at opening; a file that shrank since is caught here
     throw InputError(data_path_.string() + ": cannot read the samples of semta:frame " +
                      std::to_string(meta_.frames[index].frame) + " CPI " + std::to_string(cpi) + " (file changed?)");
+  const unsigned char* raw = map_.data + first;
   const auto precision = meta_.scene.simulation.precision;
   const std::size_t out_real = dsp::real_bytes(precision);
   beams.resize(n_p * n_s * channels * 2 * out_real);
   const bool fast = meta_.datatype.component == SigmfDatatype::Component::f32 && precision == dsp::Precision::single;
   const double scale = meta_.scale;
-  auto component = [&](std::size_t k) -> double {  // k-th real of raw_
-    const unsigned char* p = raw_.data() + k * meta_.datatype.component_bytes;
+  auto component = [&](std::size_t k) -> double {  // k-th real of the CPI
+    const unsigned char* p = raw + k * meta_.datatype.component_bytes;
     switch (meta_.datatype.component) {
       case SigmfDatatype::Component::f32: { float v; std::memcpy(&v, p, 4); return v; }
       case SigmfDatatype::Component::f64: { double v; std::memcpy(&v, p, 8); return v; }
@@ -434,7 +454,7 @@ void SigmfRecording::read_cpi(std::size_t index, int cpi, std::vector<unsigned c
         const std::size_t in = (p * n_s + n) * channels + ch, out = (p * channels + ch) * n_s + n;
         if (fast) {
           float v[2];
-          std::memcpy(v, raw_.data() + in * 8, 8);
+          std::memcpy(v, raw + in * 8, 8);
           if (!std::isfinite(v[0]) || !std::isfinite(v[1]))
             throw InputError(data_path_.string() + ": sample " + std::to_string(start + p * n_s + n) + " channel " +
                              std::to_string(ch) + " (semta:frame " + std::to_string(meta_.frames[index].frame) +

@@ -64,8 +64,14 @@ class SigmfRecording : public engine::RecordedUnit {
  private:
   std::filesystem::path meta_path_, data_path_;
   SigmfMetadata meta_;
-  std::ifstream data_;
-  std::vector<unsigned char> raw_;
+  // The dataset mapped read-only: each CPI is converted straight from the
+  // page cache into the chain's layout (no read copy).
+  struct Mapping {
+    const unsigned char* data = nullptr;
+    std::size_t bytes = 0;
+    ~Mapping();
+  };
+  Mapping map_;
 };
 
 }  // namespace semta::io
