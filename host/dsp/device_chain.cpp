@@ -1,6 +1,7 @@
 #include "dsp/device_chain.hpp"
 
 #include "chain_abi.h"
+#include "cl/cl_error.hpp"
 #include "core/errors.hpp"
 #include "dsp/buffer_names.hpp"
 
@@ -122,6 +123,8 @@ DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c)
   status_.fill_zero(ctx.queue());
 }
 
+DeviceChain::~DeviceChain() { (void)clFinish(ctx_.queue()); }
+
 void DeviceChain::begin_frame(FrameIntegration integration) {
   if (integration == FrameIntegration::binary && !config_.binary)
     throw Error("a binary (M-of-N) frame was asked of a chain the plan built without it");
@@ -226,18 +229,29 @@ void DeviceChain::upload_beams(std::span<const unsigned char> beams) {
                     n_fft = static_cast<std::size_t>(r.n_fft) * cb, n_p = static_cast<std::size_t>(r.n_p),
                     channels = static_cast<std::size_t>(r.channels);
   const std::size_t cube_channels = static_cast<std::size_t>(cube_radar(config_).channels);
-  std::vector<unsigned char> padded(n_p * cube_channels * n_fft, 0);  // +0.0 in either precision, as beamform.cl pads
+  auto& slot = staging_[static_cast<std::size_t>(staging_next_)];
+  staging_next_ ^= 1;
+  if (slot.written) {  // the write from this copy two CPIs ago must be done before it is refilled
+    const cl_event e = slot.written.get();
+    cl::check(clWaitForEvents(1, &e), "clWaitForEvents");
+  }
+  if (slot.host.empty()) slot.host.assign(n_p * cube_channels * n_fft, 0);  // the padding stays +0.0, as beamform.cl leaves it
   for (std::size_t p = 0; p < n_p; ++p)
     for (std::size_t ch = 0; ch < cube_channels; ++ch)
-      std::memcpy(padded.data() + (p * cube_channels + ch) * n_fft, beams.data() + (p * channels + ch) * n_s, n_s);
-  channel_cube_.write_bytes(ctx_.queue(), padded.data(), padded.size(), 0, true);
-  if (sparse_) {
+      std::memcpy(slot.host.data() + (p * cube_channels + ch) * n_fft, beams.data() + (p * channels + ch) * n_s, n_s);
+  cl_event written = nullptr;
+  cl::check(clEnqueueWriteBuffer(ctx_.queue(), channel_cube_.get(), CL_FALSE, 0, slot.host.size(), slot.host.data(), 0,
+                                 nullptr, &written),
+            "clEnqueueWriteBuffer");
+  slot.written = cl::EventHandle(written);
+  if (sparse_) {  // the sparse path's difference beam: its per-CPI slot, rows padded to samples_padded
     const std::size_t pad = static_cast<std::size_t>(r.samples_padded) * cb;
     std::vector<unsigned char> diff(n_p * pad, 0);
     for (std::size_t p = 0; p < n_p; ++p) std::memcpy(diff.data() + p * pad, beams.data() + (p * channels + 1) * n_s, n_s);
     sparse_->difference_beam().write_bytes(ctx_.queue(), diff.data(), diff.size(),
                                            static_cast<std::size_t>(sparse_->difference_offset(cpis_done_)) * cb, true);
   }
+  cl::check(clFlush(ctx_.queue()), "clFlush");
 }
 
 void DeviceChain::process_beams(int cpi, FrameTap* tap) {
