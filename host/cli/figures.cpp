@@ -42,7 +42,7 @@ int make_figures(const std::filesystem::path& run_dir, const std::vector<std::st
   // SIGINT in the caller while the child runs, so a Ctrl-C during plotting
   // was never seen by semta. Here the child inherits stdout/stderr, keeps
   // the default signal dispositions (exec resets caught ones), and the wait
-  // polls the interruption flag: on SIGINT/SIGTERM to semta alone the child
+  // polls the interruption flag: on SIGINT/SIGTERM to semta the child
   // gets SIGTERM (plot.py removes its half-written figure and exits 130).
   std::vector<std::string> args = {"python3", plot_script().string(), run_dir.string()};
   for (const auto& o : only) args.insert(args.end(), {"--only", o});
@@ -53,8 +53,19 @@ int make_figures(const std::filesystem::path& run_dir, const std::vector<std::st
   log.flush();
   std::fflush(nullptr);
   io::throw_if_interrupted("before drawing the figures");
+  // The child gets a process group of its own: a Ctrl-C at the terminal (or
+  // a SIGINT to semta's group) reaches semta alone, which forwards SIGTERM.
+  // Sent to the group, SIGINT would also hit python3 while it is still
+  // starting, before plot.py's handlers exist, and the interpreter would
+  // print its own fatal-error lines beside semta's one line.
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
   pid_t child = 0;
-  if (const int e = ::posix_spawnp(&child, "python3", nullptr, nullptr, argv.data(), environ); e != 0) return 127;
+  const int spawned = ::posix_spawnp(&child, "python3", nullptr, &attr, argv.data(), environ);
+  posix_spawnattr_destroy(&attr);
+  if (spawned != 0) return 127;
   int raw = 0;
   bool forwarded = false;
   for (;;) {

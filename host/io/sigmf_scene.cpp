@@ -20,7 +20,9 @@ Visitor(F...) -> Visitor<F...>;
 
 nlohmann::json field_json(const scenario::FieldRef& field) {
   return std::visit(
-      Visitor{[](double* v) { return nlohmann::json(*v); }, [](int* v) { return nlohmann::json(*v); },
+      Visitor{[](double* v) { return nlohmann::json(*v); },
+              [](std::optional<double>* v) { return *v ? nlohmann::json(**v) : nlohmann::json("auto"); },
+              [](int* v) { return nlohmann::json(*v); },
               [](std::int64_t* v) { return nlohmann::json(*v); }, [](bool* v) { return nlohmann::json(*v); },
               [](std::string* v) { return nlohmann::json(*v); },
               [](std::span<double> v) { return nlohmann::json(std::vector<double>(v.begin(), v.end())); },
