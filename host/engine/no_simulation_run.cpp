@@ -148,22 +148,7 @@ RunReport run_no_simulation(const scenario::Scene& scene, const RunOptions& opti
     result.units.push_back(run_unit(setup, unit, detections, options));
     if (options.unit_finished) options.unit_finished(result.units.back());
   }
-  if (setup.plan.write_h5 || setup.plan.figures) {
-    result.rcs_tables = setup.rcs.tabulate(scene.rcs);
-    for (int f = 0; f < setup.clock.frames(); ++f) {
-      const double t = setup.clock.measurement_time(0, f, false);
-      const auto s = setup.trajectory.at(t);
-      result.trajectory_time_s.push_back(t);
-      result.trajectory.push_back(
-          {s.position.x(), s.position.y(), s.position.z(), s.velocity.x(), s.velocity.y(), s.velocity.z()});
-    }
-  }
-  for (const auto& u : result.units) {
-    const std::vector<char> simulated(u.frames.size(), 1);  // every frame's detections were drawn
-    report.errors.push_back(metrics::unit_errors({u.unit, u.truth, u.measurements, u.tracks, u.smoothed, simulated},
-                                                 setup.radar, setup.tracker.target_altitude_m));
-  }
-  if (setup.plan.multistatic) add_multistatic(report);
+  finish_report(report, setup);  // every frame's detections were drawn: none is "skipped"
   result.wall_s = wall.seconds();
   return report;
 }

@@ -44,6 +44,27 @@ void add_multistatic(RunReport& report) {
   report.multistatic_errors = metrics::multistatic_errors(*report.multistatic, units, r.scene);
 }
 
+void finish_report(RunReport& report, const RunSetup& setup) {
+  RunResult& result = report.result;
+  if (setup.plan.write_h5 || setup.plan.figures) {
+    result.rcs_tables = setup.rcs.tabulate(setup.scene.rcs);
+    for (int f = 0; f < setup.clock.frames(); ++f) {
+      const double t = setup.clock.measurement_time(0, f, false);
+      const auto s = setup.trajectory.at(t);
+      result.trajectory_time_s.push_back(t);
+      result.trajectory.push_back(
+          {s.position.x(), s.position.y(), s.position.z(), s.velocity.x(), s.velocity.y(), s.velocity.z()});
+    }
+  }
+  for (const auto& u : result.units) {
+    std::vector<char> simulated;
+    for (const auto& f : u.frames) simulated.push_back(f.integration != FrameIntegration::skipped);
+    report.errors.push_back(metrics::unit_errors({u.unit, u.truth, u.measurements, u.tracks, u.smoothed, simulated},
+                                                 setup.radar, setup.tracker.target_altitude_m));
+  }
+  if (setup.plan.multistatic) add_multistatic(report);
+}
+
 dsp::ChainConfig chain_config(const RunSetup& s, cl::fft::FftBackend fft) {
   auto c = chain_config(s.plan, s.radar, s.scene);
   c.fft = fft;
@@ -105,23 +126,7 @@ RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) 
     result.units = run_units_concurrently(setup.units, chains, options, run_unit);
   }
 
-  if (setup.plan.write_h5 || setup.plan.figures) {
-    result.rcs_tables = setup.rcs.tabulate(scene.rcs);
-    for (int f = 0; f < setup.clock.frames(); ++f) {
-      const double t = setup.clock.measurement_time(0, f, false);
-      const auto s = setup.trajectory.at(t);
-      result.trajectory_time_s.push_back(t);
-      result.trajectory.push_back(
-          {s.position.x(), s.position.y(), s.position.z(), s.velocity.x(), s.velocity.y(), s.velocity.z()});
-    }
-  }
-  for (const auto& u : result.units) {
-    std::vector<char> simulated;
-    for (const auto& f : u.frames) simulated.push_back(f.integration != FrameIntegration::skipped);
-    report.errors.push_back(metrics::unit_errors({u.unit, u.truth, u.measurements, u.tracks, u.smoothed, simulated},
-                                                 setup.radar, setup.tracker.target_altitude_m));
-  }
-  if (setup.plan.multistatic) add_multistatic(report);
+  finish_report(report, setup);
   result.wall_s = wall.seconds() + context_s;
   return report;
 }

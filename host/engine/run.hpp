@@ -24,6 +24,11 @@ struct RunReport {
 // it on results it holds). Throws ConfigError for an unknown [multi] fusion.
 void add_multistatic(RunReport& report);
 
+// After the units' frame loops (waveform or no-simulation): the truth
+// trajectory and RCS tables when run.h5 or the figures read them, each
+// unit's errors against truth, and the multistatic result.
+void finish_report(RunReport& report, const RunSetup& setup);
+
 // The device chain's configuration for a scene: the stages and buffers its
 // plan says, on the given FFT backend.
 dsp::ChainConfig chain_config(const RunSetup& setup, cl::fft::FftBackend fft);
