@@ -231,10 +231,12 @@ void DeviceChain::upload_beams(std::span<const unsigned char> beams) {
   const std::size_t cube_channels = static_cast<std::size_t>(cube_radar(config_).channels);
   auto& slot = staging_[static_cast<std::size_t>(staging_next_)];
   staging_next_ ^= 1;
-  if (slot.written) {  // the write from this copy two CPIs ago must be done before it is refilled
-    const cl_event e = slot.written.get();
-    cl::check(clWaitForEvents(1, &e), "clWaitForEvents");
-  }
+  // The writes from this copy two CPIs ago must be done before it is refilled.
+  for (const auto* done : {&slot.written, &slot.difference_written})
+    if (*done) {
+      const cl_event e = done->get();
+      cl::check(clWaitForEvents(1, &e), "clWaitForEvents");
+    }
   if (slot.host.empty()) slot.host.assign(n_p * cube_channels * n_fft, 0);  // the padding stays +0.0, as beamform.cl leaves it
   for (std::size_t p = 0; p < n_p; ++p)
     for (std::size_t ch = 0; ch < cube_channels; ++ch)
@@ -246,10 +248,15 @@ void DeviceChain::upload_beams(std::span<const unsigned char> beams) {
   slot.written = cl::EventHandle(written);
   if (sparse_) {  // the sparse path's difference beam: its per-CPI slot, rows padded to samples_padded
     const std::size_t pad = static_cast<std::size_t>(r.samples_padded) * cb;
-    std::vector<unsigned char> diff(n_p * pad, 0);
-    for (std::size_t p = 0; p < n_p; ++p) std::memcpy(diff.data() + p * pad, beams.data() + (p * channels + 1) * n_s, n_s);
-    sparse_->difference_beam().write_bytes(ctx_.queue(), diff.data(), diff.size(),
-                                           static_cast<std::size_t>(sparse_->difference_offset(cpis_done_)) * cb, true);
+    if (slot.difference.empty()) slot.difference.assign(n_p * pad, 0);
+    for (std::size_t p = 0; p < n_p; ++p)
+      std::memcpy(slot.difference.data() + p * pad, beams.data() + (p * channels + 1) * n_s, n_s);
+    cl_event diff_written = nullptr;
+    cl::check(clEnqueueWriteBuffer(ctx_.queue(), sparse_->difference_beam().get(), CL_FALSE,
+                                   static_cast<std::size_t>(sparse_->difference_offset(cpis_done_)) * cb,
+                                   slot.difference.size(), slot.difference.data(), 0, nullptr, &diff_written),
+              "clEnqueueWriteBuffer");
+    slot.difference_written = cl::EventHandle(diff_written);
   }
   cl::check(clFlush(ctx_.queue()), "clFlush");
 }

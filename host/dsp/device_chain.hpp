@@ -146,9 +146,11 @@ class DeviceChain {
   cl::DeviceBuffer channel_cube_, power_, cross_, inc_power_, inc_cross_, mask_, status_;
   // upload_beams: two padded host copies written without blocking, so that
   // reading the next CPI overlaps the device's work on this one.
+  // The sparse path's difference beam travels in the same slot, to its
+  // per-CPI place in SparseMonopulse::difference_beam().
   struct BeamStaging {
-    std::vector<unsigned char> host;
-    cl::EventHandle written;
+    std::vector<unsigned char> host, difference;
+    cl::EventHandle written, difference_written;
   };
   std::array<BeamStaging, 2> staging_;
   int staging_next_ = 0;
