@@ -18,18 +18,20 @@
  * sets SEMTA_STATUS_NONFINITE_POWER (chain_abi.h; the host raises an error).
  * keep_sum != 0 (sparse monopulse, sparse_monopulse.cl) also stores the sum
  * beam's complex value in sum_spectra[sum_offset + dd * n_s + r].
- * Grids: spectrum_multiply (n_fft / 16, n_p * channels); power_cross (n_s, n_p).
+ * Grids: spectrum_multiply (n_fft / 16, n_p * channels, slabs); power_cross (n_s, n_p).
+ * slabs: a batched campaign's cubes back to back, slab_reals reals apart
+ * (engine/batch_run.hpp); one cube is slabs = 1.
  */
 #include "chain_abi.h"
 #include "complex16.h"
 
 __kernel void spectrum_multiply(__global real* cube, __global const real* filter, __global const real* doppler_window,
-                                int n_fft, int channels) {
+                                int n_fft, int channels, ulong slab_reals) {
   const int f0 = (int)get_global_id(0) * LANES;
   const int row = (int)get_global_id(1); /* p * channels + c */
   if (f0 >= n_fft) return;
   const real w = doppler_window[row / channels];
-  __global real* x = cube + 2 * ((size_t)row * n_fft + f0);
+  __global real* x = cube + (size_t)get_global_id(2) * (size_t)slab_reals + 2 * ((size_t)row * n_fft + f0);
   realv xr, xi, hr, hi;
   load_complex16(x, &xr, &xi);
   load_complex16(filter + 2 * f0, &hr, &hi);

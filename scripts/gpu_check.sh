@@ -6,10 +6,13 @@
 #   3. runs the FFT and chain benchmarks on it with VkFFT (SEMTA_BENCH_DEVICE),
 #   4. prints the real-time factor of the default run (per unit: simulated
 #      time / the unit's wall time, from metrics.json) and of a campaign of
-#      single-unit trials (trials x simulated time / campaign wall time).
+#      single-unit trials (trials x simulated time / campaign wall time),
+#      unbatched and batched (--batch B; their trials.csv must agree), and
+#      BM_CampaignBatch.
 # Usage: scripts/gpu_check.sh [BUILD_DIR]   (default build/release; build it first)
 #   GPU_CHECK_DEVICE=I   use device I of `semta devices` whatever its type (tests the script on PoCL)
 #   GPU_CHECK_TRIALS=N   campaign trials (default 16)
+#   GPU_CHECK_BATCH=B    the batched campaign's --batch (default 8), checked against --batch 1
 # Output: a summary on stdout, the logs under $GPU_CHECK_OUT (default a fresh /tmp dir).
 # Exit status: 0 every check passed; 1 a test, benchmark or run failed;
 #              2 the build (semta, semta_tests, semta_bench) is missing;
@@ -98,13 +101,35 @@ fft = "vkfft"
 device = "$index"
 set = ["multi.num_receivers=1", "multi.simulation_time=2.0"]
 EOF
-start=$(date +%s.%N)
-if "$build/semta" campaign "$out/campaign.toml" --out "$out/campaign" >"$out/campaign.log" 2>&1; then
-  end=$(date +%s.%N)
-  python3 -c "w = $end - $start; print(f'   wall {w:.2f} s, real-time factor {$trials * 2.0 / w:.1f}x ($trials trials x 2 s simulated / wall)')"
-else
-  echo "   FAILED: $(tail -1 "$out/campaign.log")"
+batch=${GPU_CHECK_BATCH:-8}
+for b in 1 "$batch"; do
+  start=$(date +%s.%N)
+  if "$build/semta" campaign "$out/campaign.toml" --out "$out/campaign_b$b" --jobs 1 --batch "$b" >"$out/campaign_b$b.log" 2>&1; then
+    end=$(date +%s.%N)
+    python3 -c "w = $end - $start; print(f'   --batch $b: wall {w:.2f} s, real-time factor {$trials * 2.0 / w:.1f}x ($trials trials x 2 s simulated / wall)')"
+  else
+    echo "   --batch $b FAILED: $(tail -1 "$out/campaign_b$b.log")"
+    status=1
+  fi
+done
+# Batched and unbatched trials.csv: the same but for the measured-time columns.
+if ! python3 - "$out/campaign_b1/trials.csv" "$out/campaign_b$batch/trials.csv" <<'PY'
+import csv, sys
+def rows(p):
+    t = list(csv.reader(open(p)))
+    keep = [i for i, c in enumerate(t[0]) if not (c.startswith("wall_") or c.startswith("time_") or c == "wall_s")]
+    return [[r[i] for i in keep] for r in t]
+a, b = rows(sys.argv[1]), rows(sys.argv[2])
+print("   batched trials.csv", "identical to unbatched (times aside)" if a == b else "DIFFERS from unbatched")
+sys.exit(0 if a == b else 1)
+PY
+then status=1; fi
+echo "== BM_CampaignBatch (B = 1..16, per-trial wall and process CPU) on the GPU"
+if ! SEMTA_BENCH_DEVICE="$index" SEMTA_BENCH_FFT=vkfft "$build/semta_bench" --benchmark_filter='BM_CampaignBatch' >"$out/batch_bench.log" 2>&1; then
+  echo "   FAILED: $(tail -1 "$out/batch_bench.log")"
   status=1
+else
+  grep BM_CampaignBatch "$out/batch_bench.log" | sed 's/^/   /'
 fi
 echo "gpu_check: exit $status"
 exit $status

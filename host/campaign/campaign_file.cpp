@@ -119,7 +119,7 @@ Campaign parse_campaign(const std::string& text, const std::string& source, cons
   r.only_keys(root, "", {"campaign", "sweep", "fidelity"});
   const auto* ct = root["campaign"].as_table();
   if (!ct) r.fail(nullptr, "campaign", "expected a [campaign] table");
-  r.only_keys(*ct, "campaign", {"name", "scene", "set", "trials", "seed", "fft", "device"});
+  r.only_keys(*ct, "campaign", {"name", "scene", "set", "trials", "seed", "fft", "device", "batch"});
 
   Campaign c;
   c.name = r.string(*ct, "campaign", "name", std::filesystem::path(source).stem().string());
@@ -141,6 +141,7 @@ Campaign parse_campaign(const std::string& text, const std::string& source, cons
   if (c.fft != "auto" && c.fft != "vkfft" && c.fft != "clfft" && c.fft != "fftw")
     r.fail(ct->get("fft"), "campaign.fft", "expected auto, vkfft, clfft or fftw, got \"" + c.fft + "\"");
   c.device = r.string(*ct, "campaign", "device", "");
+  c.batch = static_cast<int>(r.integer(*ct, "campaign", "batch", 1, kMaxCampaignBatch, 1));
 
   if (const auto* n = root.get("sweep")) {
     const auto* arr = n->as_array();

@@ -38,7 +38,13 @@ struct Campaign {
   std::uint32_t seed = 1;
   std::string fft = "auto";  // vkfft, clfft, fftw, or auto: a plain run's choice, resolved once before the first trial
   std::string device;        // --device of every trial (empty: the default device)
+  // Trials of a point advanced together on one device batch (--batch): how
+  // the campaign runs, not what it computes (every trial's numbers are the
+  // same whatever the batch), so write_campaign_toml leaves it out and a
+  // campaign may resume with another batch.
+  int batch = 1;
 };
+inline constexpr int kMaxCampaignBatch = 256;
 
 struct Point {
   int index = 0;

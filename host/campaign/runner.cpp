@@ -35,15 +35,58 @@ std::string measure_fft(const Campaign& c, const scenario::Scene& scene) {
   return std::string(cl::fft::backend_name(cl::fft::select_fastest_backend(ctx, layouts).backend));
 }
 
+// Tasks per run_batch call: a point's tasks in chunks of this many batches,
+// so that the scenes held at once stay few while a slot is refilled from the
+// same chunk (a partial batch only at a chunk's end).
+constexpr std::size_t kBatchesPerChunk = 16;
+
+// The trials of `tasks`, batch at a time (batch > 1: point by point, in the
+// tasks' order within a point), on one session; `notify` after each record.
+long long run_batched(const Campaign& c, const std::vector<Point>& points,
+                      const std::function<void(long long, const Point&, int, const engine::RunReport&)>& record,
+                      const std::vector<long long>& tasks, const std::atomic<bool>* interrupted,
+                      const std::function<void(long long)>& notify, engine::Session& session,
+                      const engine::RunOptions& run_options, int batch) {
+  std::vector<std::vector<long long>> by_point;  // in the order points first appear in `tasks`
+  std::vector<long long> point_slot(points.size(), -1);
+  for (const long long task : tasks) {
+    const auto p = static_cast<std::size_t>(task / c.trials);
+    if (point_slot[p] < 0) {
+      point_slot[p] = static_cast<long long>(by_point.size());
+      by_point.emplace_back();
+    }
+    by_point[static_cast<std::size_t>(point_slot[p])].push_back(task);
+  }
+  long long left = static_cast<long long>(tasks.size());
+  const std::size_t chunk = static_cast<std::size_t>(batch) * kBatchesPerChunk;
+  for (const auto& group : by_point)
+    for (std::size_t from = 0; from < group.size(); from += chunk) {
+      if (interrupted && interrupted->load()) return left;
+      const std::vector<long long> part(group.begin() + static_cast<std::ptrdiff_t>(from),
+                                        group.begin() + static_cast<std::ptrdiff_t>(std::min(group.size(), from + chunk)));
+      const auto& point = points[static_cast<std::size_t>(part.front() / c.trials)];
+      std::vector<scenario::Scene> scenes;
+      for (const long long task : part) scenes.push_back(trial_scene(c, point, static_cast<int>(task % c.trials)));
+      session.run_batch(scenes, batch, run_options, [&](std::size_t i, engine::RunReport&& report) {
+        const long long task = part[i];
+        record(task, point, static_cast<int>(task % c.trials), report);
+        --left;
+        notify(task);
+      });
+    }
+  return left;
+}
+
 // The trials of `tasks` in order, on one session; `notify` after each record.
 long long run_serial(const Campaign& c, const std::vector<Point>& points,
                      const std::function<void(long long, const Point&, int, const engine::RunReport&)>& record,
                      const std::vector<long long>& tasks, const std::atomic<bool>* interrupted,
-                     const std::function<void(long long)>& notify) {
+                     const std::function<void(long long)>& notify, int batch = 1) {
   engine::Session session(c.device, c.fft == "auto" ? std::nullopt : std::optional<std::string>(c.fft));
   engine::RunOptions run_options;
   run_options.device = c.device;
   run_options.interrupted = interrupted;
+  if (batch > 1) return run_batched(c, points, record, tasks, interrupted, notify, session, run_options, batch);
   long long left = static_cast<long long>(tasks.size());
   for (const long long task : tasks) {
     if (interrupted && interrupted->load()) break;
@@ -161,7 +204,7 @@ long long run_campaign_tasks(const Campaign& c, const std::vector<Point>& points
   const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(pending.size())));
   if (jobs == 1) {
     if (options.pocl_threads > 0) ::setenv("POCL_MAX_PTHREAD_COUNT", std::to_string(options.pocl_threads).c_str(), 1);
-    return run_serial(c, points, store_record(c, store), pending, options.interrupted, tick);
+    return run_serial(c, points, store_record(c, store), pending, options.interrupted, tick, options.batch);
   }
 
   // J workers, each its own process and device session; each finished trial
@@ -186,7 +229,8 @@ long long run_campaign_tasks(const Campaign& c, const std::vector<Point>& points
         ::setenv("POCL_MAX_PTHREAD_COUNT", std::to_string(options.pocl_threads).c_str(), 1);
       int rc = 0;
       try {
-        const auto left = run_serial(c, points, store_record(c, store), mine, options.interrupted, [&](long long t) { write_task(fds[1], t); });
+        const auto left = run_serial(c, points, store_record(c, store), mine, options.interrupted,
+                                     [&](long long t) { write_task(fds[1], t); }, options.batch);
         rc = left == 0 ? 0 : 130;
       } catch (const Error& e) {
         std::cerr << "semta: " << e.what() << "\n";

@@ -38,6 +38,10 @@ struct RunProgress {
 struct RunnerOptions {
   int jobs = 1;
   int pocl_threads = 0;  // POCL_MAX_PTHREAD_COUNT per worker; 0 leaves the environment alone
+  // Trials of one point advanced together, their CPIs one device batch
+  // (engine::Session::run_batch); a worker with batch > 1 runs its tasks
+  // point by point. The records are the same whatever the batch.
+  int batch = 1;
   Shard shard;
   const std::atomic<bool>* interrupted = nullptr;
   std::function<void(const RunProgress&)> progress;  // after every recorded trial (from this process)

@@ -1,5 +1,6 @@
 #include "cl/buffer.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace semta::cl {
@@ -13,6 +14,27 @@ DeviceBuffer::DeviceBuffer(ClContext& ctx, std::size_t bytes, std::string label,
   mem_ = MemHandle(clCreateBuffer(ctx.context(), flags, alloc, nullptr, &err));
   if (err != CL_SUCCESS) throw ClError("clCreateBuffer", err, {}, label_ + ", " + std::to_string(alloc) + " bytes");
   ctx.note_alloc(label_, bytes_);
+}
+
+DeviceBuffer DeviceBuffer::region(const DeviceBuffer& parent, std::size_t offset, std::size_t bytes, std::string label) {
+  if (offset + bytes > parent.bytes_ || bytes == 0)
+    throw Error("region of " + std::to_string(bytes) + " bytes at " + std::to_string(offset) + " outside buffer " +
+                parent.label_ + " (" + std::to_string(parent.bytes_) + " bytes)");
+  cl_buffer_region r{offset, bytes};
+  cl_int err = CL_SUCCESS;
+  DeviceBuffer out;
+  out.mem_ = MemHandle(clCreateSubBuffer(parent.get(), 0, CL_BUFFER_CREATE_TYPE_REGION, &r, &err));
+  if (err != CL_SUCCESS) throw ClError("clCreateSubBuffer", err, {}, label + ", " + std::to_string(bytes) + " bytes");
+  out.bytes_ = bytes;
+  out.label_ = std::move(label);
+  return out;  // ctx_ stays null: the parent's allocation holds the ledger entry
+}
+
+std::size_t DeviceBuffer::region_alignment(const ClContext& ctx) {
+  cl_uint bits = 0;
+  check(clGetDeviceInfo(ctx.device().id, CL_DEVICE_MEM_BASE_ADDR_ALIGN, sizeof bits, &bits, nullptr),
+        "clGetDeviceInfo(CL_DEVICE_MEM_BASE_ADDR_ALIGN)");
+  return std::max<std::size_t>(bits / 8, 16);
 }
 
 DeviceBuffer::DeviceBuffer(DeviceBuffer&& o) noexcept

@@ -26,6 +26,13 @@ class DeviceBuffer {
   DeviceBuffer& operator=(const DeviceBuffer&) = delete;
   ~DeviceBuffer();
 
+  // A region of `parent` (clCreateSubBuffer): the same memory, so it is not
+  // counted in the context's ledger again. `offset` must be a multiple of the
+  // device's base address alignment (region_alignment); the parent must
+  // outlive the region.
+  static DeviceBuffer region(const DeviceBuffer& parent, std::size_t offset, std::size_t bytes, std::string label);
+  static std::size_t region_alignment(const ClContext& ctx);  // bytes
+
   cl_mem get() const { return mem_.get(); }
   std::size_t bytes() const { return bytes_; }
   const std::string& label() const { return label_; }

@@ -149,6 +149,8 @@ int run_campaign(const CampaignCliOptions& o) {
   if (!o.resume.empty() && !o.out.empty() && fs::path(o.out) != fs::path(o.resume))
     throw InputError("--out and --resume name different folders (--resume DIR continues DIR)");
   if (o.jobs < 1) throw InputError("--jobs " + std::to_string(o.jobs) + ": expected 1 or more");
+  if (o.batch < 0 || o.batch > kMaxCampaignBatch)
+    throw InputError("--batch " + std::to_string(o.batch) + ": expected 1 to " + std::to_string(kMaxCampaignBatch));
   Shard shard = o.shard.empty() ? Shard{} : parse_shard(o.shard);
   int jobs = o.jobs;
   if (mpi.size() > 1) {
@@ -200,6 +202,7 @@ int run_campaign(const CampaignCliOptions& o) {
   RunnerOptions ro;
   ro.jobs = jobs;
   ro.pocl_threads = o.pocl_threads;
+  ro.batch = o.batch > 0 ? o.batch : c.batch;
   ro.shard = shard;
   ro.interrupted = &g_campaign_interrupted;
   ro.progress = [&](const RunProgress& p) { progress.update(p); };

@@ -89,6 +89,8 @@ void Commands::register_all(CLI::App& app) {
       ->capture_default_str();
   campaign->add_option("--pocl-threads", campaign_.pocl_threads,
                        "POCL_MAX_PTHREAD_COUNT of each worker (0: PoCL's own choice)");
+  campaign->add_option("--batch", campaign_.batch,
+                       "trials of a point advanced together, their CPIs one device batch (default: campaign.batch, 1)");
   campaign->add_option("--shard", campaign_.shard, "run the K-th of N deterministic slices: K/N");
   campaign->add_option("--resume", campaign_.resume, "continue the campaign in DIR: run only the missing trials");
   campaign->callback([this, campaign] {

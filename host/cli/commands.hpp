@@ -19,6 +19,7 @@ struct CampaignCliOptions {
   std::string out;
   int jobs = 2;  // measured best on the 2-core machine (bench/README.md, BM_CampaignJobs)
   int pocl_threads = 0;
+  int batch = 0;  // 0: campaign.batch (default 1)
   std::string shard;
   std::string resume;
 };

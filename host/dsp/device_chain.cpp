@@ -87,10 +87,15 @@ BufferList DeviceChain::buffers(const ChainConfig& c) {
   return b;
 }
 
-DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c)
+DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c) : DeviceChain(ctx, c, nullptr) {}
+
+DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c, cl::DeviceBuffer batch_cube_slot)
+    : DeviceChain(ctx, c, &batch_cube_slot) {}
+
+DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c, cl::DeviceBuffer* batch_cube_slot)
     : ctx_(ctx),
       config_(c),
-      range_doppler_(ctx, cube_radar(c), c.setup, c.fft, c.precision),
+      range_doppler_(ctx, cube_radar(c), c.setup, c.fft, c.precision, batch_cube_slot ? 0 : 1),
       compactor_(ctx, c.radar.samples_per_pri, c.radar.n_p, c.radar.range_gate_first, c.radar.range_gate_last,
                  c.precision) {
   using namespace buffer_names;
@@ -107,7 +112,12 @@ DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c)
   if (c.cfar && !c.fixed_point) cfar_.emplace(ctx, cfar_config(c), c.precision);
   else if (!c.cfar) threshold_.emplace(ctx, threshold_config(c), c.precision);
   const auto specs = own_buffers(c);
-  channel_cube_ = allocate(ctx, specs, kChannelCube);
+  if (batch_cube_slot) {
+    if (c.fixed_point || c.recorded) throw Error("a batch slot is a float chain that synthesises its echoes");
+    channel_cube_ = std::move(*batch_cube_slot);
+  } else {
+    channel_cube_ = allocate(ctx, specs, kChannelCube);
+  }
   const bool cross_cubes = r.channels > 1 && !c.sparse_difference;
   if (c.binary) {
     power_ = allocate(ctx, specs, kPowerCube);
@@ -278,6 +288,13 @@ void DeviceChain::process_beams(int cpi, FrameTap* tap) {
     range_doppler_.compress_range(channel_cube_, &timer_);
   }
   range_doppler_.doppler(channel_cube_);
+  finish_cpi(cpi, tap);
+}
+
+void DeviceChain::finish_cpi(int cpi, FrameTap* tap) {
+  const auto& r = config_.radar;
+  const bool save = tap && tap->cpi_cubes && cpi == 0;
+  auto q = ctx_.queue();
   const bool incoherent = integration_ == FrameIntegration::incoherent;
   range_doppler_.power_cross(channel_cube_, power_destination(), cross_destination(), status_,
                              incoherent && cpis_done_ > 0, &timer_, sparse_ ? &sparse_->sum_spectra() : nullptr,

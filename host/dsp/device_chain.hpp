@@ -85,6 +85,11 @@ struct FrameTap {
 class DeviceChain {
  public:
   DeviceChain(cl::ClContext& ctx, const ChainConfig& config);
+  // One slot of a BatchedChain (dsp/batched_chain.hpp): its channel cube is
+  // `batch_cube_slot`, a region of the batch's cube, and it has no FFT plans
+  // of its own; per CPI the batch calls form_beams, runs the range and
+  // Doppler processing of all its slots at once, then finish_cpi.
+  DeviceChain(cl::ClContext& ctx, const ChainConfig& config, cl::DeviceBuffer batch_cube_slot);
   ~DeviceChain();  // waits for uploads still reading host memory
   DeviceChain(const DeviceChain&) = delete;
   DeviceChain& operator=(const DeviceChain&) = delete;
@@ -106,6 +111,9 @@ class DeviceChain {
                   const std::vector<std::complex<double>>& noise_basis, const NoiseCounter& noise, int cpi,
                   FrameTap* tap = nullptr);
   void process_beams(int cpi, FrameTap* tap = nullptr);
+  // What process_beams does after the Doppler FFT (power/cross, per-CPI
+  // detection): a batch slot's part of a CPI once the batch ran the FFTs.
+  void finish_cpi(int cpi, FrameTap* tap = nullptr);
   // The beams form_beams left on the device, [pulse][channel][n_s] complex of
   // the kernels' real type (fp32 or fp64), n_s = samples_per_pri: the receive
   // signal a recorder writes. Read back only when called.
@@ -124,6 +132,7 @@ class DeviceChain {
   const SaturationCounts& saturations() const { return saturations_; }
 
  private:
+  DeviceChain(cl::ClContext& ctx, const ChainConfig& config, cl::DeviceBuffer* batch_cube_slot);
   // The sparse monopulse keeps one difference-beam slot per CPI of a frame.
   void check_sparse_slot() const;
   cl::DeviceBuffer& power_destination();

@@ -24,11 +24,25 @@ BufferList RangeDopplerProcessor::buffers(const sim::RadarParameters& radar, Pre
 
 RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::RadarParameters& radar,
                                              const scenario::RadarSetup& setup, cl::fft::FftBackend backend,
-                                             Precision precision)
-    : ctx_(ctx), n_s_(radar.samples_per_pri), n_p_(radar.n_p), n_fft_(radar.n_fft), channels_(radar.channels) {
+                                             Precision precision, int slabs, std::size_t slab_bytes)
+    : ctx_(ctx),
+      n_s_(radar.samples_per_pri),
+      n_p_(radar.n_p),
+      n_fft_(radar.n_fft),
+      channels_(radar.channels),
+      backend_(backend),
+      slabs_(slabs),
+      max_slabs_(slabs),
+      slab_bytes_(slab_bytes) {
   const auto layouts = fft_layouts(radar, precision);
-  range_fft_ = cl::fft::make_fft_plan(ctx, backend, layouts[0]);
-  doppler_fft_ = cl::fft::make_fft_plan(ctx, backend, layouts[1]);
+  if (slabs_ > 1 && (slab_bytes_ < layouts[0].bytes() || slab_bytes_ % real_bytes(precision) != 0))
+    throw Error("range/Doppler processor: slabs of " + std::to_string(slab_bytes_) + " bytes for cubes of " +
+                std::to_string(layouts[0].bytes()));
+  if (slabs_ == 1) slab_bytes_ = layouts[0].bytes();
+  if (slabs_ > 0) {
+    range_fft_ = cl::fft::make_fft_plan(ctx, backend, layouts[0]);
+    doppler_fft_ = cl::fft::make_fft_plan(ctx, backend, layouts[1]);
+  }
   using namespace buffer_names;
   const auto filter = to_device_complex(range_filter_spectrum(radar, setup), precision);
   const auto specs = buffers(radar, precision);
@@ -45,21 +59,37 @@ RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::Rada
 }
 
 void RangeDopplerProcessor::correlate_spectrum(cl::DeviceBuffer& cube, cl::DeviceTimer* timer) {
-  range_fft_->forward(cube.get());
-  cl::set_args(multiply_.get(), cube, filter_, window_, n_fft_, channels_);
+  if (!range_fft_) throw Error("range processing asked of a batch slot's processor (the batch runs its FFTs)");
+  range_fft_->run_slabs(cube.get(), static_cast<std::size_t>(slabs_), slab_bytes_, cl::fft::FftDirection::forward);
+  const cl_ulong slab_reals = slabs_ > 1 ? slab_bytes_ / (range_fft_->layout().element_bytes() / 2) : 0;
+  cl::set_args(multiply_.get(), cube, filter_, window_, n_fft_, channels_, slab_reals);
   const std::array<std::size_t, 3> local = {cl::vector_group_width(ctx_.device().is_cpu()), 1, 1};
   cl::launch(ctx_.queue(), multiply_.get(),
-             {static_cast<std::size_t>(n_fft_ / 16), static_cast<std::size_t>(n_p_) * channels_, 1}, 2, &local, timer);
+             {static_cast<std::size_t>(n_fft_ / 16), static_cast<std::size_t>(n_p_) * channels_,
+              static_cast<std::size_t>(slabs_)},
+             slabs_ > 1 ? 3 : 2, &local, timer);
 }
 
-void RangeDopplerProcessor::inverse_range(cl::DeviceBuffer& cube) { range_fft_->inverse(cube.get()); }
+void RangeDopplerProcessor::use_slabs(int n) {
+  if (n < 1 || n > max_slabs_)
+    throw Error("range/Doppler processor: " + std::to_string(n) + " slabs of at most " + std::to_string(max_slabs_));
+  slabs_ = n;
+}
+
+void RangeDopplerProcessor::inverse_range(cl::DeviceBuffer& cube) {
+  if (!range_fft_) throw Error("range processing asked of a batch slot's processor (the batch runs its FFTs)");
+  range_fft_->run_slabs(cube.get(), static_cast<std::size_t>(slabs_), slab_bytes_, cl::fft::FftDirection::inverse);
+}
 
 void RangeDopplerProcessor::compress_range(cl::DeviceBuffer& cube, cl::DeviceTimer* timer) {
   correlate_spectrum(cube, timer);
   inverse_range(cube);
 }
 
-void RangeDopplerProcessor::doppler(cl::DeviceBuffer& cube) { doppler_fft_->forward(cube.get()); }
+void RangeDopplerProcessor::doppler(cl::DeviceBuffer& cube) {
+  if (!doppler_fft_) throw Error("Doppler processing asked of a batch slot's processor (the batch runs its FFTs)");
+  doppler_fft_->run_slabs(cube.get(), static_cast<std::size_t>(slabs_), slab_bytes_, cl::fft::FftDirection::forward);
+}
 
 void RangeDopplerProcessor::power_cross(const cl::DeviceBuffer& cube, cl::DeviceBuffer& power,
                                         cl::DeviceBuffer* cross, cl::DeviceBuffer& status, bool accumulate,

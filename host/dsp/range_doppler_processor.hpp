@@ -20,8 +20,12 @@ namespace semta::dsp {
 
 class RangeDopplerProcessor {
  public:
+  // slabs > 1: the cube passed to compress_range/doppler holds `slabs` cubes
+  // back to back, slab_bytes apart (a batched campaign, dsp/batched_chain.hpp),
+  // each transformed and filtered as a cube alone. slabs = 0: no FFT plans
+  // (a batch slot, whose cube's FFTs the batch runs); power_cross only.
   RangeDopplerProcessor(cl::ClContext& ctx, const sim::RadarParameters& radar, const scenario::RadarSetup& setup,
-                        cl::fft::FftBackend backend, Precision precision);
+                        cl::fft::FftBackend backend, Precision precision, int slabs = 1, std::size_t slab_bytes = 0);
 
   // The two FFT layouts (range, Doppler) of a radar, for backend selection.
   static std::vector<cl::fft::FftLayout> fft_layouts(const sim::RadarParameters& radar, Precision precision);
@@ -36,17 +40,23 @@ class RangeDopplerProcessor {
   void correlate_spectrum(cl::DeviceBuffer& cube, cl::DeviceTimer* timer = nullptr);
   void inverse_range(cl::DeviceBuffer& cube);
   void doppler(cl::DeviceBuffer& cube);
+  int slabs() const { return slabs_; }
+  // Transform only the first n (1 <= n <= the constructor's slabs) slabs from now on.
+  void use_slabs(int n);
   // accumulate: add into power/cross (incoherent integration) instead of writing.
   // keep_sum: also store the complex sum beam, [doppler][range] from element keep_sum_offset (sparse monopulse).
   void power_cross(const cl::DeviceBuffer& cube, cl::DeviceBuffer& power, cl::DeviceBuffer* cross,
                    cl::DeviceBuffer& status, bool accumulate, cl::DeviceTimer* timer = nullptr,
                    cl::DeviceBuffer* keep_sum = nullptr, cl_uint keep_sum_offset = 0);
 
-  cl::fft::FftBackend backend() const { return range_fft_->backend(); }
+  cl::fft::FftBackend backend() const { return backend_; }
 
  private:
   cl::ClContext& ctx_;
   int n_s_, n_p_, n_fft_, channels_;
+  cl::fft::FftBackend backend_;
+  int slabs_, max_slabs_;
+  std::size_t slab_bytes_;
   std::unique_ptr<cl::fft::FftPlan> range_fft_, doppler_fft_;
   cl::KernelHandle multiply_, power_;
   cl::DeviceBuffer filter_, window_;

@@ -77,25 +77,14 @@ RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
   return session.run(scene, options);
 }
 
-RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) {
-  if (scene.simulation.no_simulation) return run_no_simulation(scene, options);  // never touches the device
-  auto& ctx = context();  // before the wall clock: its creation is charged below, once
-  Stopwatch wall;
-  const RunSetup setup(scene);
-  RunReport report;
-  RunResult& result = report.result;
-  result.scene = scene;
+void Session::begin_report(RunResult& result, const RunSetup& setup, ShapeChain& shape, double setup_s) {
+  auto& ctx = context();
+  result.scene = setup.scene;
   result.plan = setup.plan;
   result.radar = setup.radar;
   result.device = ctx.device().name + " (" + ctx.device().platform_name + ")";
   result.target_altitude_m = setup.tracker.target_altitude_m;
-
-  Stopwatch setup_watch;
-  auto& shape = chain_for(setup, options);
-  const int lanes = concurrent_lanes(setup);
-  const auto chains = lane_chains(shape, setup, lanes);  // lanes past the first are made on first use
-  const double context_s = std::exchange(pending_setup_s_, 0.0);  // the session's own start, charged once
-  result.setup_s = setup_watch.seconds() + context_s;
+  result.setup_s = setup_s + std::exchange(pending_setup_s_, 0.0);  // the session's own start, charged once
   result.fft_backend = std::string(cl::fft::backend_name(shape.backend));
   result.fft_measured = std::exchange(shape.fft_measured, false);
   result.fft_choice = shape.fft_choice;
@@ -104,6 +93,22 @@ RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) 
   result.programs_from_disk = static_cast<int>(ctx.programs().stats().disk_hits - programs_from_disk_reported_);
   programs_built_reported_ = ctx.programs().stats().builds;
   programs_from_disk_reported_ = ctx.programs().stats().disk_hits;
+}
+
+RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) {
+  if (scene.simulation.no_simulation) return run_no_simulation(scene, options);  // never touches the device
+  (void)context();  // before the wall clock: its creation is charged below, once
+  Stopwatch wall;
+  const RunSetup setup(scene);
+  RunReport report;
+  RunResult& result = report.result;
+
+  Stopwatch setup_watch;
+  auto& shape = chain_for(setup, options);
+  const int lanes = concurrent_lanes(setup);
+  const auto chains = lane_chains(shape, setup, lanes);  // lanes past the first are made on first use
+  const double context_s = pending_setup_s_;
+  begin_report(result, setup, shape, setup_watch.seconds());
   auto run_unit = [&](dsp::DeviceChain& chain, const sim::RadarUnit& unit, const RunOptions& opts) {
     const auto before = chain.timer().seconds();
     const auto saturated_before = chain.saturations();

@@ -9,11 +9,9 @@
 #include "scenario/writer.hpp"
 
 namespace semta::engine {
-namespace {
-
 // Everything DeviceChain's constructor reads: the [radar] section (all the
 // derived radar parameters come from it alone) and the plan's stage flags.
-std::string shape_key(const RunSetup& setup) {
+std::string Session::shape_key(const RunSetup& setup) {
   scenario::Scene radar_only;
   radar_only.radar = setup.scene.radar;
   radar_only.simulation.fixed_point = setup.scene.simulation.fixed_point;  // the integer chain is another shape
@@ -26,8 +24,6 @@ std::string shape_key(const RunSetup& setup) {
          " fp64=" + std::to_string(c.precision == dsp::Precision::fp64) +
          " migration=" + std::to_string(c.migration_compensation) + " sparse_difference=" + std::to_string(c.sparse_difference);
 }
-
-}  // namespace
 
 Session::Session(const std::string& device, const std::optional<std::string>& fft) : device_(device) {
   if (fft) {

@@ -3,6 +3,7 @@
 // context, compiled programs, the FFT backend choice and plans, the device
 // chain's buffers), kept so that the next run of a scene of the same shape
 // (a campaign trial) starts at once. `run_scene` is one run on a fresh session.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,6 +12,7 @@
 #include "cl/context.hpp"
 #include "cl/fft/fft_plan.hpp"
 #include "core/timing.hpp"
+#include "dsp/batched_chain.hpp"
 #include "dsp/device_chain.hpp"
 #include "engine/run.hpp"
 
@@ -28,6 +30,21 @@ class Session {
   // One run; result.setup_s says what this run spent building (0 when
   // everything came from an earlier run of the same shape).
   RunReport run(const scenario::Scene& scene, const RunOptions& options);
+
+  // Runs `scenes` (the trials of one campaign point: one shape, differing in
+  // seed and trial) `slots` at a time in lockstep, frame by frame, their CPIs
+  // submitted to a BatchedChain (dsp/batched_chain.hpp) as one batch; a slot
+  // whose unit has finished is refilled with the next (trial, unit). Calls
+  // `done(i, report)` as trial i finishes (not in index order when units
+  // differ in length). Every report is the one run(scenes[i]) gives, apart
+  // from the measured times: a unit's numbers depend only on its own closed
+  // loop and Philox counters, never on its slot or its batch. Scenes that
+  // cannot batch (no_simulation, a fixed-point chain, run.h5 cubes, a SigMF
+  // recording) and slots = 1 run one by one through run(). Throws what run()
+  // throws; Error when the scenes are of different shapes.
+  using TrialDone = std::function<void(std::size_t index, RunReport&& report)>;
+  void run_batch(const std::vector<scenario::Scene>& scenes, int slots, const RunOptions& options,
+                 const TrialDone& done);
 
   std::size_t chains_built() const { return chains_built_; }
 
@@ -50,7 +67,11 @@ class Session {
       std::unique_ptr<dsp::DeviceChain> chain;
     };
     std::vector<Lane> lanes;
+    std::unique_ptr<dsp::BatchedChain> batch;  // run_batch's, on the session's context
   };
+  static std::string shape_key(const RunSetup& setup);
+  // The run() header of a report: scene, plan, device, FFT choice, setup time.
+  void begin_report(RunResult& result, const RunSetup& setup, ShapeChain& shape, double setup_s);
   // The chains of `lanes` lanes for this shape (lane 0 first), made on first use.
   std::vector<dsp::DeviceChain*> lane_chains(ShapeChain& shape, const RunSetup& setup, int lanes);
   ShapeChain& chain_for(const RunSetup& setup, const RunOptions& options);

@@ -41,7 +41,7 @@ std::optional<sim::RangeOffsetCurve> range_offset_curve(const scenario::Scene& s
   return curve;
 }
 
-UnitRunner::UnitRunner(const RunSetup& setup, dsp::DeviceChain& chain, const sim::RadarUnit& unit)
+UnitRunner::UnitRunner(const RunSetup& setup, dsp::DeviceChain* chain, const sim::RadarUnit& unit)
     : setup_(setup),
       chain_(chain),
       unit_(unit),
@@ -58,137 +58,173 @@ dsp::FrameIntegration UnitRunner::integration_for(bool track_mode) const {
   return track_mode ? dsp::FrameIntegration::incoherent : dsp::FrameIntegration::binary;
 }
 
-UnitResult UnitRunner::run(const RunOptions& options, std::optional<SavedFrame>* saved, UnitRecorder* recorder) {
-  Stopwatch wall;
+void UnitRunner::start(const RunOptions& options, UnitRecorder* recorder) {
+  wall_.restart();
+  options_ = &options;
+  recorder_ = recorder;
+  frames_ = setup_.clock.frames();
+  frame_ = 0;
+  result_ = UnitResult{};
+  result_.unit = unit_;
+  tracker_.emplace(unit_, setup_.tracker);
+  scheduler_.emplace(track::search_sector(setup_.scene.radar));
+  command_ = {track::RadarMode::search, scheduler_->next_angle(track::RadarMode::search, std::nullopt)};
+}
+
+bool UnitRunner::begin_frame() {
   const auto& scene = setup_.scene;
   const auto& radar = setup_.radar;
-  const auto& plan = setup_.plan;
-  const int frames = setup_.clock.frames();
-  const int n_cpi = radar.cpi_per_frame;
+  const int f = frame_;
+  if (options_->interrupted && options_->interrupted->load()) throw Interrupted("interrupted");
   const double ave_rcs = db_to_power(scene.rcs.ave_rcs_dbsm);
-  const auto steering = scene.simulation.steering;
+  const bool track_mode = command_.mode == track::RadarMode::track;
+  integration_ = integration_for(track_mode);
+  const bool incoherent = integration_ == dsp::FrameIntegration::incoherent;
+  t_meas_ = setup_.clock.measurement_time(unit_.index, f, incoherent);
+  const sim::TruthRow truth = sim::truth_at(unit_, f, t_meas_, setup_.trajectory, radar, ave_rcs);
+  result_.truth.push_back(truth);
 
-  UnitResult result;
-  result.unit = unit_;
-  track::TrackManager tracker(unit_, setup_.tracker);
-  const track::ModeController modes;
-  track::BeamScheduler scheduler(track::search_sector(scene.radar));
-  track::BeamCommand command{track::RadarMode::search, scheduler.next_angle(track::RadarMode::search, std::nullopt)};
+  double steer = command_.steer_angle_rad;
+  if (scene.simulation.steering == scenario::Steering::truth) steer = truth.angle_rad;
+  else if (scene.simulation.steering == scenario::Steering::fixed) steer = deg_to_rad(scene.simulation.steer_angle_deg);
+  steer_ = steer;
+
+  rec_ = FrameRecord{};
+  rec_.frame = f;
+  rec_.time_s = t_meas_;
+  rec_.mode = command_.mode;
+  rec_.steer_angle_rad = steer;
+  recorded_frame_ = RecordedFrame{f, t_meas_, command_.mode, FrameIntegration::skipped, steer, {}, truth};
+  first_measurement_ = result_.measurements.size();
+  const bool skip = setup_.plan.fast_simulation && truth.snr_db < scene.radar.min_SNR_db;
+  if (skip) {
+    rec_.integration = FrameIntegration::skipped;
+    ++result_.frames_skipped;
+    return false;
+  }
+  rec_.integration = recorded(integration_);
+  recorded_frame_.integration = rec_.integration;
   const auto& array = echo_model_.array();
+  beams_ = dsp::BeamSet{array.sum_weights(steer), {}};
+  beams_.difference = array.difference_weights(beams_.sum);
+  return true;
+}
 
-  for (int f = 0; f < frames; ++f) {
-    if (options.interrupted && options.interrupted->load()) throw Interrupted("interrupted");
-    const bool track_mode = command.mode == track::RadarMode::track;
-    const auto integration = integration_for(track_mode);
-    const bool incoherent = integration == dsp::FrameIntegration::incoherent;
-    const double t_meas = setup_.clock.measurement_time(unit_.index, f, incoherent);
-    const sim::TruthRow truth = sim::truth_at(unit_, f, t_meas, setup_.trajectory, radar, ave_rcs);
-    result.truth.push_back(truth);
+void UnitRunner::cpi_echo(int c, sim::CpiEcho& echo, sim::EchoTable& table) {
+  ScopedStage s(result_.host_seconds, "echo model (host)");
+  echo = echo_model_.cpi(unit_, setup_.clock.cpi_start(unit_.index, frame_, c), steer_);
+  table = sim::build_echo_table(echo, setup_.radar);
+}
 
-    double steer = command.steer_angle_rad;
-    if (steering == scenario::Steering::truth) steer = truth.angle_rad;
-    else if (steering == scenario::Steering::fixed) steer = deg_to_rad(scene.simulation.steer_angle_deg);
+dsp::NoiseCounter UnitRunner::noise(int c) const {
+  return {setup_.key, static_cast<std::uint32_t>(unit_.index),
+          static_cast<std::uint32_t>(frame_ * setup_.radar.cpi_per_frame + c)};
+}
 
-    FrameRecord rec;
-    rec.frame = f;
-    rec.time_s = t_meas;
-    rec.mode = command.mode;
-    rec.steer_angle_rad = steer;
-    RecordedFrame recorded_frame{f, t_meas, command.mode, FrameIntegration::skipped, steer, {}, truth};
-    const std::size_t first_measurement = result.measurements.size();
-    const bool skip = plan.fast_simulation && truth.snr_db < scene.radar.min_SNR_db;
-    if (skip) {
-      rec.integration = FrameIntegration::skipped;
-      ++result.frames_skipped;
-    } else {
-      rec.integration = recorded(integration);
-      recorded_frame.integration = rec.integration;
-      const bool save_here = saved && f == scene.simulation.saved_frame && plan.write_h5;
-      std::optional<SavedFrame> frame_save;
-      if (save_here) {
-        frame_save.emplace();
-        frame_save->unit = unit_.index;
-        frame_save->frame = f;
-        frame_save->steer_angle_rad = steer;
-        frame_save->integration = integration;
-        frame_save->tap.cpi_cubes = plan.h5_cubes;
-      }
-      dsp::FrameTap* tap = frame_save ? &frame_save->tap : nullptr;
-      dsp::BeamSet beams{array.sum_weights(steer), {}};
-      beams.difference = array.difference_weights(beams.sum);
-      std::vector<std::complex<double>> basis;
-      if (tap && tap->cpi_cubes && plan.element_cube) basis = array.noise_basis(beams.sum, beams.difference);
-      chain_.begin_frame(integration);
-      for (int c = 0; c < n_cpi; ++c) {
-        sim::CpiEcho echo;
-        sim::EchoTable table;
-        {
-          ScopedStage s(result.host_seconds, "echo model (host)");
-          echo = echo_model_.cpi(unit_, setup_.clock.cpi_start(unit_.index, f, c), steer);
-          table = sim::build_echo_table(echo, radar);
-        }
-        ScopedStage s(result.host_seconds, "device submit (host)");
-        const dsp::NoiseCounter noise{setup_.key, static_cast<std::uint32_t>(unit_.index),
-                                      static_cast<std::uint32_t>(f * n_cpi + c)};
-        if (recorder) {  // the beams leave the device only for the recording
-          chain_.form_beams(echo, table, beams, basis, noise, c, tap);
-          recorded_frame.cpi_start_s.push_back(setup_.clock.cpi_start(unit_.index, f, c));
-          recorder->cpi(recorded_frame, c, chain_.read_beams());
-          chain_.process_beams(c, tap);
-        } else {
-          chain_.process_cpi(echo, table, beams, basis, noise, c, tap);
-        }
-        ++result.cpis;
-      }
-      std::vector<dsp::DetectedCell> cells;
-      {
-        ScopedStage s(result.host_seconds, "device wait + readback (host)");
-        cells = chain_.end_frame(tap);
-      }
-      rec.detected_cells = static_cast<int>(cells.size());
-      std::vector<measure::Measurement> ms;
-      {
-        ScopedStage s(result.host_seconds, "clustering + estimation (host)");
-        const auto labels = clusterer_.label(cells, static_cast<std::size_t>(radar.n_p),
-                                             static_cast<std::size_t>(radar.samples_per_pri));
-        ms = estimator_.estimate(cells, labels, {steer, plan.monopulse}, {unit_.index, f, t_meas});
-      }
-      result.measurements.insert(result.measurements.end(), ms.begin(), ms.end());
-      if (frame_save) *saved = std::move(frame_save);
-    }
-    rec.measurements = static_cast<int>(result.measurements.size() - first_measurement);
-    if (recorder) recorder->frame_done(recorded_frame);
+void UnitRunner::end_frame(const std::vector<dsp::DetectedCell>& cells) {
+  const auto& radar = setup_.radar;
+  const int f = frame_;
+  if (rec_.integration != FrameIntegration::skipped) {
+    result_.cpis += radar.cpi_per_frame;
+    rec_.detected_cells = static_cast<int>(cells.size());
+    std::vector<measure::Measurement> ms;
     {
-      ScopedStage s(result.host_seconds, "tracking (host)");
-      tracker.step(f, t_meas, std::span(result.measurements).subspan(first_measurement));
-      const double next_time = setup_.clock.measurement_time(unit_.index, f + 1, false);
-      const auto next = track::next_beam_command(tracker, modes, scheduler, next_time);
-      command = next;
+      ScopedStage s(result_.host_seconds, "clustering + estimation (host)");
+      const auto labels = clusterer_.label(cells, static_cast<std::size_t>(radar.n_p),
+                                           static_cast<std::size_t>(radar.samples_per_pri));
+      ms = estimator_.estimate(cells, labels, {steer_, setup_.plan.monopulse}, {unit_.index, f, t_meas_});
     }
-    result.frames.push_back(rec);
-    if (options.progress) {
-      FrameProgress p;
-      p.unit = unit_.index;
-      p.units = static_cast<int>(setup_.units.size());
-      p.frame = f;
-      p.frames = frames;
-      p.sim_time_s = t_meas;
-      p.simulation_time_s = scene.multi.simulation_time;
-      p.record = &result.frames.back();
-      p.truth = &result.truth.back();
-      p.best_measurement = nearest(result.measurements, first_measurement, truth);
-      const auto* primary = tracker.primary_track();
-      p.track = primary && !tracker.history().empty() ? &tracker.history().back() : nullptr;
-      options.progress->frame_done(p);
-    }
+    result_.measurements.insert(result_.measurements.end(), ms.begin(), ms.end());
   }
+  rec_.measurements = static_cast<int>(result_.measurements.size() - first_measurement_);
+  if (recorder_) recorder_->frame_done(recorded_frame_);
   {
-    ScopedStage s(result.host_seconds, "tracking (host)");
-    result.tracks = tracker.history();
-    if (plan.bidirectional_single) result.smoothed = tracker.smoothed_history();
+    ScopedStage s(result_.host_seconds, "tracking (host)");
+    tracker_->step(f, t_meas_, std::span(result_.measurements).subspan(first_measurement_));
+    const double next_time = setup_.clock.measurement_time(unit_.index, f + 1, false);
+    command_ = track::next_beam_command(*tracker_, modes_, *scheduler_, next_time);
   }
-  result.wall_s = wall.seconds();
-  return result;
+  result_.frames.push_back(rec_);
+  if (options_->progress) {
+    FrameProgress p;
+    p.unit = unit_.index;
+    p.units = static_cast<int>(setup_.units.size());
+    p.frame = f;
+    p.frames = frames_;
+    p.sim_time_s = t_meas_;
+    p.simulation_time_s = setup_.scene.multi.simulation_time;
+    p.record = &result_.frames.back();
+    p.truth = &result_.truth.back();
+    p.best_measurement = nearest(result_.measurements, first_measurement_, result_.truth.back());
+    const auto* primary = tracker_->primary_track();
+    p.track = primary && !tracker_->history().empty() ? &tracker_->history().back() : nullptr;
+    options_->progress->frame_done(p);
+  }
+  ++frame_;
+}
+
+UnitResult UnitRunner::finish() {
+  {
+    ScopedStage s(result_.host_seconds, "tracking (host)");
+    result_.tracks = tracker_->history();
+    if (setup_.plan.bidirectional_single) result_.smoothed = tracker_->smoothed_history();
+  }
+  result_.wall_s = wall_.seconds();
+  return std::move(result_);
+}
+
+UnitResult UnitRunner::run(const RunOptions& options, std::optional<SavedFrame>* saved, UnitRecorder* recorder) {
+  if (!chain_) throw Error("UnitRunner::run without a device chain");
+  auto& chain = *chain_;
+  const auto& scene = setup_.scene;
+  const auto& plan = setup_.plan;
+  const int n_cpi = setup_.radar.cpi_per_frame;
+  start(options, recorder);
+  while (!done()) {
+    if (!begin_frame()) {
+      end_frame({});
+      continue;
+    }
+    const int f = frame_;
+    const auto integration = integration_;
+    const bool save_here = saved && f == scene.simulation.saved_frame && plan.write_h5;
+    std::optional<SavedFrame> frame_save;
+    if (save_here) {
+      frame_save.emplace();
+      frame_save->unit = unit_.index;
+      frame_save->frame = f;
+      frame_save->steer_angle_rad = steer_;
+      frame_save->integration = integration;
+      frame_save->tap.cpi_cubes = plan.h5_cubes;
+    }
+    dsp::FrameTap* tap = frame_save ? &frame_save->tap : nullptr;
+    std::vector<std::complex<double>> basis;
+    if (tap && tap->cpi_cubes && plan.element_cube) basis = echo_model_.array().noise_basis(beams_.sum, beams_.difference);
+    chain.begin_frame(integration);
+    for (int c = 0; c < n_cpi; ++c) {
+      sim::CpiEcho echo;
+      sim::EchoTable table;
+      cpi_echo(c, echo, table);
+      ScopedStage s(result_.host_seconds, "device submit (host)");
+      const dsp::NoiseCounter counter = noise(c);
+      if (recorder) {  // the beams leave the device only for the recording
+        chain.form_beams(echo, table, beams_, basis, counter, c, tap);
+        recorded_frame_.cpi_start_s.push_back(setup_.clock.cpi_start(unit_.index, f, c));
+        recorder->cpi(recorded_frame_, c, chain.read_beams());
+        chain.process_beams(c, tap);
+      } else {
+        chain.process_cpi(echo, table, beams_, basis, counter, c, tap);
+      }
+    }
+    std::vector<dsp::DetectedCell> cells;
+    {
+      ScopedStage s(result_.host_seconds, "device wait + readback (host)");
+      cells = chain.end_frame(tap);
+    }
+    if (frame_save) *saved = std::move(frame_save);
+    end_frame(cells);
+  }
+  return finish();
 }
 
 }  // namespace semta::engine

@@ -125,6 +125,45 @@ TEST(SystemCampaign, RowsAreTheSameWhateverJobsAndShards) {
   fs::remove_all(dir);
 }
 
+// Batched trials (--batch, campaign.batch): 5 trials per point, so batches
+// of 4 leave a partial one; the rows are those of the unbatched campaign,
+// every column but the measured times. The batch is how the campaign runs,
+// not what it is: campaign.toml is the same and a resume may change it.
+TEST(SystemCampaign, BatchedAndUnbatchedTrialsAreTheSame) {
+  const auto dir = test::fresh_temp_dir("campaign");
+  std::string text = kTinyCampaign;
+  text.replace(text.find("trials = 4"), 10, "trials = 5");
+  const auto f = write_campaign(dir, text).string(), d = dir.string();
+  auto r = test::run_cli("campaign " + f + " --out " + d + "/b1 --jobs 1 --batch 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto b1 = read_csv(dir / "b1" / "trials.csv");
+  ASSERT_EQ(b1.size(), 1u + 4 * 5);
+  r = test::run_cli("campaign " + f + " --out " + d + "/b4 --jobs 1 --batch 4");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(without_times(read_csv(dir / "b4" / "trials.csv")), without_times(b1));
+  EXPECT_EQ(test::read_text(dir / "b4" / "campaign.toml"), test::read_text(dir / "b1" / "campaign.toml"));
+
+  // The campaign-file key, with two workers each batching its own tasks.
+  std::string keyed = text;
+  keyed.replace(keyed.find("trials = 5"), 10, "trials = 5\nbatch = 3");
+  const auto fk = write_campaign(dir, keyed).string();
+  r = test::run_cli("campaign " + fk + " --out " + d + "/k3 --jobs 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(without_times(read_csv(dir / "k3" / "trials.csv")), without_times(b1));
+
+  // Bad input: one line, exit status 2.
+  r = test::run_cli("campaign " + f + " --out " + d + "/bad --batch 100000");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--batch 100000: expected 1 to"), std::string::npos) << r.err;
+  std::string zero = text;
+  zero.replace(zero.find("trials = 5"), 10, "trials = 5\nbatch = 0");
+  r = test::run_cli("campaign " + write_campaign(dir, zero).string() + " --out " + d + "/bad0");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("campaign.batch"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "bad0" / "campaign.toml"));
+  fs::remove_all(dir);
+}
+
 TEST(SystemCampaign, CommonRandomNumbersAndReplay) {
   const auto dir = test::fresh_temp_dir("campaign");
   const auto file = write_campaign(dir, kTinyCampaign);

@@ -4,6 +4,7 @@
 
 #include "cl/cl_error.hpp"
 #include "cl/context.hpp"
+#include "cl/handles.hpp"
 #include "cl/fft/clfft_plan.hpp"
 #include "cl/fft/fft_error.hpp"
 #include "cl/fft/fftw_mapped_plan.hpp"
@@ -82,6 +83,28 @@ void FftPlan::run(cl_mem data, FftDirection direction) {
                    "buffer of " + std::to_string(size) + " bytes is smaller than the " +
                        std::to_string(layout_.bytes()) + " bytes of " + layout_.describe());
   execute(data, direction);
+}
+
+void FftPlan::run_slabs(cl_mem data, std::size_t slabs, std::size_t slab_bytes, FftDirection direction) {
+  if (slabs == 1 && slab_bytes >= layout_.bytes()) return run(data, direction);
+  std::size_t size = 0;
+  if (data) check(clGetMemObjectInfo(data, CL_MEM_SIZE, sizeof size, &size, nullptr), "clGetMemObjectInfo(CL_MEM_SIZE)");
+  if (!data || slab_bytes < layout_.bytes() || size < slabs * slab_bytes)
+    throw FftError(std::string(backend_title(backend())), "FftPlan::run_slabs", CL_INVALID_BUFFER_SIZE,
+                   std::string(error_name(CL_INVALID_BUFFER_SIZE)),
+                   std::to_string(slabs) + " slabs of " + std::to_string(slab_bytes) + " bytes in a buffer of " +
+                       std::to_string(size) + " for " + layout_.describe());
+  execute_slabs(data, slabs, slab_bytes, direction);
+}
+
+void FftPlan::execute_slabs(cl_mem data, std::size_t slabs, std::size_t slab_bytes, FftDirection direction) {
+  for (std::size_t s = 0; s < slabs; ++s) {
+    cl_buffer_region region{s * slab_bytes, layout_.bytes()};
+    cl_int err = CL_SUCCESS;
+    const MemHandle slab(clCreateSubBuffer(data, 0, CL_BUFFER_CREATE_TYPE_REGION, &region, &err));
+    check(err, "clCreateSubBuffer");
+    execute(slab.get(), direction);
+  }
 }
 
 std::unique_ptr<FftPlan> make_fft_plan(ClContext& ctx, FftBackend backend, const FftLayout& layout) {

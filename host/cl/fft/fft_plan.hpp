@@ -79,6 +79,14 @@ class FftPlan {
   void forward(cl_mem data) { run(data, FftDirection::forward); }
   void inverse(cl_mem data) { run(data, FftDirection::inverse); }
   void run(cl_mem data, FftDirection direction);
+  // `slabs` copies of the layout back to back in `data`, `slab_bytes` apart
+  // (>= layout().bytes(), a multiple of the device's base address alignment):
+  // every slab transformed as run() transforms it alone, bit for bit (a
+  // batched campaign's trials, engine/batch_run.hpp). FFTW maps the whole
+  // array once and runs its plan on each slab; VkFFT and clFFT run their plan
+  // on a sub-buffer per slab (one launch per slab: a plan batched over slabs
+  // may choose other kernels, and so other roundings).
+  void run_slabs(cl_mem data, std::size_t slabs, std::size_t slab_bytes, FftDirection direction);
 
   FftBackend backend() const { return backend_; }
   const FftLayout& layout() const { return layout_; }
@@ -90,6 +98,7 @@ class FftPlan {
 
  private:
   virtual void execute(cl_mem data, FftDirection direction) = 0;
+  virtual void execute_slabs(cl_mem data, std::size_t slabs, std::size_t slab_bytes, FftDirection direction);
   FftBackend backend_;
   FftLayout layout_;
 };

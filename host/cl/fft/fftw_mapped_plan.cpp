@@ -40,4 +40,18 @@ void FftwMappedPlan::execute(cl_mem data, FftDirection direction) {
   check(clEnqueueUnmapMemObject(queue_, data, host, 0, nullptr, nullptr), "clEnqueueUnmapMemObject");
 }
 
+void FftwMappedPlan::execute_slabs(cl_mem data, std::size_t slabs, std::size_t slab_bytes, FftDirection direction) {
+  cl_int err = CL_SUCCESS;
+  const std::size_t bytes = (slabs - 1) * slab_bytes + layout().bytes();
+  void* host = clEnqueueMapBuffer(queue_, data, CL_TRUE, CL_MAP_READ | CL_MAP_WRITE, 0, bytes, 0, nullptr, nullptr, &err);
+  check(err, "clEnqueueMapBuffer");
+  try {
+    for (std::size_t s = 0; s < slabs; ++s) host_.execute(static_cast<unsigned char*>(host) + s * slab_bytes, direction);
+  } catch (...) {
+    (void)clEnqueueUnmapMemObject(queue_, data, host, 0, nullptr, nullptr);
+    throw;
+  }
+  check(clEnqueueUnmapMemObject(queue_, data, host, 0, nullptr, nullptr), "clEnqueueUnmapMemObject");
+}
+
 }  // namespace semta::cl::fft

@@ -28,6 +28,8 @@ class FftwMappedPlan final : public FftPlan {
 
  private:
   void execute(cl_mem data, FftDirection direction) override;
+  // One map of all slabs, the host plan on each (the slab stride keeps FFTW's alignment).
+  void execute_slabs(cl_mem data, std::size_t slabs, std::size_t slab_bytes, FftDirection direction) override;
 
   cl_command_queue queue_;
   FftwHostPlan host_;
