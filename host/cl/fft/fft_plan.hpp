@@ -82,10 +82,10 @@ class FftPlan {
   // `slabs` copies of the layout back to back in `data`, `slab_bytes` apart
   // (>= layout().bytes(), a multiple of the device's base address alignment):
   // every slab transformed as run() transforms it alone, bit for bit (a
-  // batched campaign's trials, engine/batch_run.hpp). FFTW maps the whole
-  // array once and runs its plan on each slab; VkFFT and clFFT run their plan
-  // on a sub-buffer per slab (one launch per slab: a plan batched over slabs
-  // may choose other kernels, and so other roundings).
+  // batched campaign's trials, engine/batch_run.hpp). FFTW maps all once, its one plan on each slab (a plan
+  // over more transforms may choose other algorithms and roundings); VkFFT launches once for all unpadded
+  // slabs (numberBatches = slabs; checked bit for bit on PoCL by campaign runs), else once per slab on
+  // sub-buffers, as clFFT always does.
   void run_slabs(cl_mem data, std::size_t slabs, std::size_t slab_bytes, FftDirection direction);
 
   FftBackend backend() const { return backend_; }

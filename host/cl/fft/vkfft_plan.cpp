@@ -10,7 +10,9 @@
 #include <optional>
 #include <vector>
 
+#include "cl/cl_error.hpp"
 #include "cl/context.hpp"
+#include "cl/handles.hpp"
 #include "cl/fft/cache_file.hpp"
 #include "cl/fft/fft_error.hpp"
 #include "cl/fft/fft_factors.hpp"
@@ -242,24 +244,31 @@ std::optional<std::string> to_vkfft_load_string(const std::string& payload) {
 
 VkfftPlan::VkfftPlan(ClContext& ctx, const FftLayout& layout, const VkfftTuning& tuning,
                      const std::filesystem::path& cache_dir)
-    : FftPlan(ctx, FftBackend::vkfft, layout), app_(std::make_unique<App>()), tuning_(tuning) {
-  App& a = *app_;
+    : FftPlan(ctx, FftBackend::vkfft, layout), app_(std::make_unique<App>()), ctx_(&ctx), cache_dir_(cache_dir),
+      tuning_(tuning) {
+  outcome_ = plan(*app_, ctx, layout, 1, tuning, cache_dir, &plan_seconds_);
+}
+
+VkfftCacheOutcome VkfftPlan::plan(App& a, ClContext& ctx, const FftLayout& layout, std::size_t slabs,
+                                  const VkfftTuning& tuning, const std::filesystem::path& cache_dir,
+                                  double* plan_seconds) {
   a.platform = ctx.device().platform;
   a.device = ctx.device().id;
   a.context = ctx.context();
   a.queue = ctx.queue();
-  a.buffer_size = layout.bytes();
+  a.buffer_size = layout.bytes() * slabs;
 
   VkFFTConfiguration cfg{};
   if (layout.axis == FftAxis::contiguous) {
     cfg.FFTdim = 1;
     cfg.size[0] = layout.cols;
-    cfg.numberBatches = layout.rows;
+    cfg.numberBatches = layout.rows * slabs;
   } else {
     cfg.FFTdim = 2;
     cfg.size[0] = layout.cols;
     cfg.size[1] = layout.rows;
     cfg.omitDimension[0] = 1;
+    if (slabs > 1) cfg.numberBatches = slabs;  // batch stride: the whole rows x cols array
   }
   cfg.doublePrecision = layout.double_precision ? 1 : 0;
   cfg.normalize = 0;
@@ -279,7 +288,8 @@ VkfftPlan::VkfftPlan(ClContext& ctx, const FftLayout& layout, const VkfftTuning&
   const std::filesystem::path dir =
       !cache_dir.empty() ? cache_dir : (ctx.programs().dir().empty() ? std::filesystem::path() : ctx.programs().dir() / "fft");
   const std::string key = "vkfft-binaries-v1\n" + dev.platform_name + "\n" + dev.name + "\n" + dev.driver_version +
-                          "\nvkfft " + std::to_string(VkFFTGetVersion()) + "\n" + layout.key() + "\n" + tuning.key();
+                          "\nvkfft " + std::to_string(VkFFTGetVersion()) + "\n" + layout.key() + "\n" + tuning.key() +
+                          (slabs > 1 ? "\nslabs " + std::to_string(slabs) : "");
   const auto path = cache_path(dir, "vkfft", key, ".bin");
   const bool bluestein = largest_prime_factor(layout.cols) > 13 || largest_prime_factor(layout.rows) > 13;
   const bool cacheable = !path.empty() && !bluestein;
@@ -292,9 +302,8 @@ VkfftPlan::VkfftPlan(ClContext& ctx, const FftLayout& layout, const VkfftTuning&
         load_cfg.loadApplicationFromString = 1;
         load_cfg.loadApplicationString = load->data();
         if (initializeVkFFT(&a.app, load_cfg) == VKFFT_SUCCESS) {
-          outcome_ = VkfftCacheOutcome::loaded;
-          plan_seconds_ = seconds_since(t0);
-          return;
+          *plan_seconds = seconds_since(t0);
+          return VkfftCacheOutcome::loaded;
         }
         // A binary the runtime refuses (driver updated in place): rebuild.
         deleteVkFFT(&a.app);
@@ -304,18 +313,19 @@ VkfftPlan::VkfftPlan(ClContext& ctx, const FftLayout& layout, const VkfftTuning&
   }
   cfg.saveApplicationToString = cacheable ? 1 : 0;
   const VkFFTResult res = initializeVkFFT(&a.app, cfg);
-  plan_seconds_ = seconds_since(t0);
+  *plan_seconds = seconds_since(t0);
   if (res != VKFFT_SUCCESS)
-    throw FftError("VkFFT", "initializeVkFFT", res, std::string(vkfft_result_name(res)), layout.describe());
+    throw FftError("VkFFT", "initializeVkFFT", res, std::string(vkfft_result_name(res)),
+                   layout.describe() + (slabs > 1 ? " x " + std::to_string(slabs) + " slabs" : ""));
   if (cacheable && a.app.useBluesteinFFT[0] == 0 && a.app.useBluesteinFFT[1] == 0 &&
       write_cache_file(path, key, pack(saved_binaries(a.app))))
-    outcome_ = VkfftCacheOutcome::compiled_and_stored;
+    return VkfftCacheOutcome::compiled_and_stored;
+  return VkfftCacheOutcome::compiled_uncached;
 }
 
 VkfftPlan::~VkfftPlan() = default;
 
-void VkfftPlan::execute(cl_mem data, FftDirection direction) {
-  App& a = *app_;
+void VkfftPlan::append(App& a, cl_mem data, FftDirection direction, const FftLayout& layout) {
   a.buffer = data;
   VkFFTLaunchParams params{};
   params.commandQueue = &a.queue;
@@ -325,7 +335,30 @@ void VkfftPlan::execute(cl_mem data, FftDirection direction) {
   const VkFFTResult res = VkFFTAppend(&a.app, inverse, &params);
   if (res != VKFFT_SUCCESS)
     throw FftError("VkFFT", direction == FftDirection::forward ? "VkFFTAppend(forward)" : "VkFFTAppend(inverse)",
-                   res, std::string(vkfft_result_name(res)), layout().describe());
+                   res, std::string(vkfft_result_name(res)), layout.describe());
+}
+
+void VkfftPlan::execute(cl_mem data, FftDirection direction) { append(*app_, data, direction, layout()); }
+
+void VkfftPlan::execute_slabs(cl_mem data, std::size_t slabs, std::size_t slab_bytes, FftDirection direction) {
+  if (slab_bytes != layout().bytes()) {  // padded slabs: the plan on a sub-buffer per slab
+    for (std::size_t s = 0; s < slabs; ++s) {
+      cl_buffer_region region{s * slab_bytes, layout().bytes()};
+      cl_int err = CL_SUCCESS;
+      const MemHandle slab(clCreateSubBuffer(data, 0, CL_BUFFER_CREATE_TYPE_REGION, &region, &err));
+      check(err, "clCreateSubBuffer");
+      execute(slab.get(), direction);
+    }
+    return;
+  }
+  auto& app = batched_[slabs];
+  if (!app) {
+    auto made = std::make_unique<App>();
+    double seconds = 0;
+    (void)plan(*made, *ctx_, layout(), slabs, tuning_, cache_dir_, &seconds);
+    app = std::move(made);
+  }
+  append(*app, data, direction, layout());
 }
 
 }  // namespace semta::cl::fft

@@ -15,6 +15,7 @@
 // compiled binaries are therefore cached on disk, see VkfftCacheOutcome.
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -70,10 +71,23 @@ class VkfftPlan final : public FftPlan {
   const VkfftTuning& tuning() const { return tuning_; }
 
  private:
-  void execute(cl_mem data, FftDirection direction) override;
-
   struct App;
+  void execute(cl_mem data, FftDirection direction) override;
+  // Slabs back to back (slab_bytes = layout().bytes()): one launch per axis
+  // for all of them, from a second application planned for that many slabs
+  // (numberBatches) on first use, one per slab count met (its binaries are
+  // cached like the plan's); otherwise one launch per slab.
+  void execute_slabs(cl_mem data, std::size_t slabs, std::size_t slab_bytes, FftDirection direction) override;
+  // Plans `app` for `slabs` copies of the layout; returns the cache outcome.
+  static VkfftCacheOutcome plan(App& app, ClContext& ctx, const FftLayout& layout, std::size_t slabs,
+                                const VkfftTuning& tuning, const std::filesystem::path& cache_dir,
+                                double* plan_seconds);
+  static void append(App& app, cl_mem data, FftDirection direction, const FftLayout& layout);
+
   std::unique_ptr<App> app_;
+  ClContext* ctx_;
+  std::filesystem::path cache_dir_;
+  std::map<std::size_t, std::unique_ptr<App>> batched_;  // by slab count, planned on first use
   VkfftTuning tuning_;
   VkfftCacheOutcome outcome_ = VkfftCacheOutcome::compiled_uncached;
   double plan_seconds_ = 0;
