@@ -305,7 +305,6 @@ void DeviceChain::finish_cpi(int cpi, FrameTap* tap) {
 }
 
 std::vector<DetectedCell> DeviceChain::end_frame(FrameTap* tap) {
-  const auto& r = config_.radar;
   const bool incoherent = integration_ == FrameIntegration::incoherent;
   if (incoherent) detect(inc_power_, 0, 1, cpis_done_ > 1);
   if (fixed_) {  // the estimator reads float power and cross: dequantise the frame's integer cubes
