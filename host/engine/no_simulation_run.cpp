@@ -5,6 +5,7 @@
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "engine/range_glint_sequence.hpp"
 #include "engine/run_setup.hpp"
 #include "sim/detection_simulator.hpp"
 #include "sim/error_curves.hpp"
@@ -65,6 +66,9 @@ UnitResult run_unit(const RunSetup& setup, const sim::RadarUnit& unit, const sim
   const track::ModeController modes;
   track::BeamScheduler scheduler(track::search_sector(scene.radar));
   track::BeamCommand command{track::RadarMode::search, scheduler.next_angle(track::RadarMode::search, std::nullopt)};
+  // The glint with the tracker's own extent and wavelength, so its correlation time is the one the filter assumes.
+  RangeGlintSequence glint(unit, setup.trajectory, detections.range_glint_var(), setup.tracker.target_extent_m,
+                           setup.tracker.wavelength_m, setup.key);
   for (int f = 0; f < frames; ++f) {
     if (options.interrupted && options.interrupted->load()) throw Interrupted("interrupted");
     const auto integration = integration_for(scene, command.mode == track::RadarMode::track);
@@ -84,7 +88,8 @@ UnitResult run_unit(const RunSetup& setup, const sim::RadarUnit& unit, const sim
     const std::size_t first = result.measurements.size();
     {
       ScopedStage s(result.host_seconds, "detection simulator (host)");
-      const auto ms = detections.frame(unit, truth, {integration, steer, setup.plan.monopulse});
+      const double range_glint = glint.next(f, t_meas);
+      const auto ms = detections.frame(unit, truth, {integration, steer, setup.plan.monopulse, range_glint});
       result.measurements.insert(result.measurements.end(), ms.begin(), ms.end());
     }
     rec.measurements = static_cast<int>(result.measurements.size() - first);

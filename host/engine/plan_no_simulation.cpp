@@ -23,7 +23,8 @@ constexpr LeftOut kSignalLevel[] = {
     {"binary m-of-n integration", "search frames use the calibrated M-of-N detection curve"},
     {"incoherent integration", "track frames use the calibrated incoherent detection curve"},
     {"clustering", "no cells: one measurement per detection"},
-    {"estimation", "no centroid: errors drawn from the calibrated variances plus the range offset curve"},
+    {"estimation", "no centroid: errors drawn from the calibrated variances plus the range offset curve, the range "
+                   "glint as the frame-correlated sequence the tracker models"},
     {"run.h5 cubes", "no cubes exist"},
 };
 
@@ -58,7 +59,8 @@ void apply_no_simulation(Plan& p, const scenario::Scene& scene, const sim::Radar
   p.buffers.clear();
   p.stages.push_back({"detection simulator", true,
                       "no_simulation = true: per frame and unit, Pd(effective SNR) of the search / track curve, "
-                      "errors from the measured variances, false measurements at the calibrated rate, from " +
+                      "errors from the measured variances (the range glint correlated over frames, "
+                      "tau = lambda / (2 dim omega)), false measurements at the calibrated rate, from " +
                           (scene.simulation.curves.empty() ? std::string("the built-in scenarios/curves")
                                                            : "simulation.curves = \"" + scene.simulation.curves + "\"") +
                           " (made for this radar: " + std::to_string(radar.n_ant) + " elements, " +

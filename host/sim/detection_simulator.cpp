@@ -64,6 +64,7 @@ measure::Measurement DetectionSimulator::finish(measure::Measurement m, double s
                                                 bool monopulse) const {
   m.snr_db = snr_db;
   m.range_var_m2 = variance_.range_var(snr_db);
+  m.range_glint_var_m2 = std::min(variance_.range_glint_var(), m.range_var_m2);  // as measure/estimator.cpp
   m.radial_velocity_var = variance_.velocity_var(snr_db);
   m.angle_valid = monopulse;
   m.angle_var_rad2 = monopulse ? variance_.angle_var(snr_db, steer) : variance_.angle_var_without_monopulse();
@@ -103,7 +104,8 @@ std::vector<measure::Measurement> DetectionSimulator::frame(const RadarUnit& uni
     v = v_max - std::fmod(v_max - v, 2 * v_max);  // wrap into (-v_max, v_max]
     if (v <= -v_max) v += 2 * v_max;
     const double bias = raw_offset_ ? raw_offset_->offset_m(truth.range_m) : 0.0;
-    double apparent = truth.range_m + bias + std::sqrt(variance_.range_var(s_m)) * n_rv[0] + coupling * v;
+    const double white_var = std::max(variance_.range_var(s_m) - variance_.range_glint_var(), 0.0);
+    double apparent = truth.range_m + bias + draw.range_glint_m + std::sqrt(white_var) * n_rv[0] + coupling * v;
     if (m.cells == 1) {  // the centroid of one cell is the cell
       apparent = radar_.range_of_bin(std::round(apparent / radar_.range_bin_m));
       v = std::round(v / radar_.velocity_bin_mps) * radar_.velocity_bin_mps;

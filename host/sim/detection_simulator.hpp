@@ -14,7 +14,11 @@
 //   detection      with probability Pd_i(S_e) (i: search M-of-N or track
 //                  incoherent), and only inside the tested range window
 //   measured SNR   S_m = S_e + gain_i(S_e) + spread_i(S_e) n    (n ~ N(0,1))
-//   errors         range  R + offset(R) + sqrt(var_R(S_m)) n    (range offset curve: the raw centroid bias)
+//   errors         range  R + offset(R) + g + sqrt(var_R(S_m) - s_g^2) n   (range offset curve: the raw
+//                         centroid bias; g the frame's range glint, drawn by the caller as the
+//                         frame-correlated sequence of variance s_g^2 = VarianceModel::range_glint_var
+//                         that the tracker models, engine/range_glint_sequence.hpp; range_glint_var_m2
+//                         set on every measurement as the chain's estimator sets it)
 //                  radial velocity v + sqrt(var_v(S_m)) n, wrapped into the Doppler axis
 //                  angle  theta + sqrt(var_theta(S_m, steer)) n (monopulse; else the steering, not valid)
 //                  with VarianceModel's variances of the measured-error curves, the angle std
@@ -28,7 +32,8 @@
 //                  mean false SNR.
 // Random numbers: Philox (seed, trial) with counter (block, frame, unit,
 // kDetectionDraws): a trial replays alone and trial t draws the same numbers
-// at every fidelity point.
+// at every fidelity point. Blocks 0 and 1: the target; 2 to 2 + 63: the false
+// measurements; kRangeGlintBlock: the range glint's innovation.
 #include <optional>
 #include <vector>
 
@@ -68,10 +73,14 @@ struct FrameDraw {
   CurveIntegration integration = CurveIntegration::search;
   double steer_rad = 0;
   bool monopulse = true;  // the plan's: n_ant >= 2
+  double range_glint_m = 0;  // g above (0: the range error is white)
 };
 
 class DetectionSimulator {
  public:
+  // Philox block of the range glint sequence's innovations (above the false measurements' blocks).
+  static constexpr std::uint32_t kRangeGlintBlock = 1u << 16;
+
   DetectionSimulator(const RadarParameters& radar, EffectiveSnr snr, DetectionCurves curves, VarianceModel variance,
                      std::optional<RangeOffsetCurve> raw_offset, bool range_off, PhiloxKey key);
 
@@ -81,6 +90,8 @@ class DetectionSimulator {
   double effective_snr_db(const RadarUnit& unit, const TruthRow& truth, double steer_rad) const {
     return snr_(unit, truth, steer_rad);
   }
+  // s_g^2, the variance of FrameDraw::range_glint_m.
+  double range_glint_var() const { return variance_.range_glint_var(); }
 
  private:
   measure::Measurement finish(measure::Measurement m, double snr_db, double steer, bool monopulse) const;

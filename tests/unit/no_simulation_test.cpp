@@ -71,6 +71,7 @@ TEST(UnitNoSimulation, DrawsFollowTheCurvesAndReplay) {
   // bounds at 5 sigma.
   const auto sim = make(0.7, 0.4);
   int detected = 0, false_count = 0, frames = 4000;
+  bool shift_checked = false;
   double sum_dr = 0, sum_dr2 = 0, var_sum = 0;
   for (int f = 0; f < frames; ++f) {
     const auto truth = sim::truth_at(unit, f, 0.0256 * f / 40, setup.trajectory, setup.radar, 10.0);
@@ -79,16 +80,28 @@ TEST(UnitNoSimulation, DrawsFollowTheCurvesAndReplay) {
       const double dr = m.range_m - truth.range_m;
       if (std::abs(dr) < 3 * setup.radar.range_bin_m && m.cells == 4) {
         ++detected;
-        sum_dr += dr, sum_dr2 += dr * dr, var_sum += m.range_var_m2;
+        // The range error is the caller's glint (0 here) plus the white rest of the variance.
+        EXPECT_DOUBLE_EQ(m.range_glint_var_m2, std::min(sim.range_glint_var(), m.range_var_m2));
+        sum_dr += dr, sum_dr2 += dr * dr, var_sum += m.range_var_m2 - m.range_glint_var_m2;
       } else {
         ++false_count;
       }
     }
     if (f == 7) EXPECT_EQ(ms.size(), sim.frame(unit, truth, {sim::CurveIntegration::track, truth.angle_rad, true}).size());
+    if (!shift_checked && !ms.empty() && ms.front().cells == 4) {
+      shift_checked = true;
+      // The same draws with a glint of 1.5 m: the range moves by it, nothing else does.
+      const auto shifted = sim.frame(unit, truth, {sim::CurveIntegration::track, truth.angle_rad, true, 1.5});
+      ASSERT_EQ(shifted.size(), ms.size());
+      EXPECT_NEAR(shifted.front().range_m - ms.front().range_m, 1.5, 1e-9);
+      EXPECT_EQ(shifted.front().angle_rad, ms.front().angle_rad);
+    }
   }
+  EXPECT_TRUE(shift_checked);
   EXPECT_NEAR(static_cast<double>(detected) / frames, 0.7, 0.035);
   EXPECT_NEAR(static_cast<double>(false_count) / frames, 0.4, 0.05);
-  // Range errors: mean 0, variance the model's at the measured SNR (std of the variance estimate ~ sqrt(2/2800) = 2.7%).
+  // Range errors: mean 0, variance the model's at the measured SNR less the glint's (std of the variance
+  // estimate ~ sqrt(2/2800) = 2.7%).
   const double mean = sum_dr / detected, var = sum_dr2 / detected - mean * mean;
   EXPECT_NEAR(mean, 0.0, 5 * std::sqrt(var / detected));
   EXPECT_NEAR(var / (var_sum / detected), 1.0, 0.15);
