@@ -6,14 +6,17 @@
 #include <ctime>
 #include <sstream>
 
+#include "campaign/monopulse_fit.hpp"
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "core/hash.hpp"
+#include "core/timing.hpp"
 #include "engine/plan.hpp"
 #include "metrics/unit_errors.hpp"
 #include "scenario/writer.hpp"
 #include "sim/detection_curves.hpp"
 #include "sim/detection_simulator.hpp"
+#include "sim/monopulse_slope.hpp"
 #include "sim/rcs_model.hpp"
 #include "sim/trajectory.hpp"
 
@@ -25,6 +28,9 @@ constexpr int kMinDetectionsPerBin = 5;    // measured_snr.csv rows
 constexpr int kMinVarianceSamples = 30;    // measured_variance.csv bins (as the former scripts/calibrate_curves.py had)
 constexpr int kMinOffsetSamples = 30;      // range_offset.csv and angle_offset.csv bins
 constexpr double kAngleOffsetBin = 0.05;   // beamwidths
+constexpr double kMonopulseMinSnrDb = 15;  // monopulse.csv: measurements above it (the ratio's noise is small)
+constexpr double kMonopulseFitSpan = 0.5;  // beamwidths each side of the axis: the slope fit's region
+constexpr int kMinMonopulseSamples = 100;  // for the fit
 
 std::string num(double v, int digits = 6) {
   std::ostringstream os;
@@ -62,6 +68,11 @@ struct Samples {
   std::map<int, Moments> range_res, doppler_res, sine_res;  // key: 2 dB bin of the measured SNR (beam on target)
   std::map<int, Moments> range_offset;                       // key: 500 m bin of the true range (beam on target)
   std::map<int, Moments> angle_ratio;                        // key: steering offset bin; du^2 / predicted var
+  // Monopulse response, every steering: q = sin(angle estimate) - u_0 against x = sin(truth) - u_0,
+  // u_0 the quantised beams' null (the estimator's axis). Sums of the odd cubic fit q = k x + k3 x^3
+  // over |offset| <= kMonopulseFitSpan, and the signed angle error per offset bin.
+  MonopulseSlopeFit mono_fit;
+  std::map<int, Moments> mono_bias;  // key: signed offset bin (kAngleOffsetBin beamwidths); angle error, rad
   std::size_t on_target = 0;
 };
 
@@ -84,6 +95,7 @@ void add_trial(Samples& s, const Point& point, const engine::RunReport& report) 
   const double velocity_res = radar.lambda / (2 * radar.cpi_s);
   const double range_res = kSpeedOfLight / (2 * radar.bw);
   const double sine_res = radar.n_ant >= 2 ? radar.lambda / (radar.n_ant * radar.element_spacing) : 0;
+  const sim::UniformLinearArray array(radar);
   for (const auto& u : res.units) {
     std::size_t m = 0;
     for (std::size_t f = 0; f < u.frames.size(); ++f) {
@@ -139,6 +151,15 @@ void add_trial(Samples& s, const Point& point, const engine::RunReport& report) 
         const double var = predicted.angle_var(best->snr_db, rec.steer_angle_rad);
         s.angle_ratio[static_cast<int>(std::floor(offset / kAngleOffsetBin))].add(da * da / var);
       }
+      if (best->angle_valid && radar.beamwidth_rad > 0 && best->snr_db >= kMonopulseMinSnrDb) {
+        const double u0 = array.monopulse_axis_sin(rec.steer_angle_rad);
+        const double signed_offset = (truth.angle_rad - std::asin(std::clamp(u0, -1.0, 1.0))) / radar.beamwidth_rad;
+        s.mono_bias[static_cast<int>(std::floor(signed_offset / kAngleOffsetBin))].add(best->angle_rad -
+                                                                                        truth.angle_rad);
+        if (std::abs(signed_offset) <= kMonopulseFitSpan) {
+          s.mono_fit.add(std::sin(truth.angle_rad) - u0, std::sin(best->angle_rad) - u0);
+        }
+      }
     }
   }
 }
@@ -165,6 +186,11 @@ std::pair<double, double> fit(const std::vector<std::tuple<double, double, int>>
   }
   return {std::sqrt(best_a2), std::sqrt(best_f2)};
 }
+
+// The seed of a calibration point's trials: the request's seed plus the point's index.
+std::uint32_t point_seed(std::uint32_t seed, int point_index) { return seed + static_cast<std::uint32_t>(point_index); }
+
+bool radar_monopulse(const scenario::Scene& scene) { return scene.radar.n_ant >= 2; }
 
 std::string today() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -206,9 +232,27 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
   const auto scenes = validate_points(c, points);
   const auto identity = sim::RadarIdentity::of(scenes.front());
   Samples s;
-  visit_campaign_trials(
-      c, points, [&](const Point& p, int, const engine::RunReport& report) { add_trial(s, p, report); }, interrupted,
-      progress);
+  // Each point with its own seed (r.seed + point index): with one campaign seed, trial t has the same
+  // receiver noise at every point (common random numbers, what a comparison of points wants), so one
+  // noise alarm of trial 0 came back at all 8 ranges and 3 steerings of the track integration: the
+  // first calibration counted 24 false measurements from one noise realisation (rate 1/234 per frame,
+  // twice the default scene's). Independent points make every curve's samples independent.
+  RunProgress total;
+  total.total = static_cast<long long>(points.size()) * c.trials;
+  const Stopwatch watch;
+  for (const auto& point : points) {
+    Campaign cp = c;
+    cp.seed = point_seed(r.seed, point.index);
+    const long long before = total.done;
+    visit_campaign_trials(
+        cp, {point}, [&](const Point& p, int, const engine::RunReport& report) { add_trial(s, p, report); },
+        interrupted, [&](const RunProgress& sub) {
+          total.done = total.ran = before + sub.done;
+          total.task = before + sub.task;
+          total.elapsed_s = watch.seconds();
+          if (progress) progress(total);
+        });
+  }
 
   // Provenance, shared by every file.
   std::string ranges;
@@ -218,7 +262,8 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
                      "# Campaign (semta calibrate, through the campaign runner): scene " + scenes.front().source +
                      " (scene_hash " + hex64(fnv1a64(scene_text)) + "), one unit at dist_from_center in " + ranges +
                      " m, int_type binary and incoherent, steering truth / fixed at 0 deg / tracker; " +
-                     std::to_string(r.trials) + " trial(s) per point, seed " + std::to_string(r.seed) + ", " +
+                     std::to_string(r.trials) + " trial(s) per point, seed " + std::to_string(r.seed) +
+                     " + point index (each point its own noise), " +
                      num(r.seconds) + " s each; " + std::to_string(s.frames[0] + s.frames[1]) + " frames, " +
                      std::to_string(s.on_target) + " on-target measurements.\n" + identity.header();
   std::map<std::string, std::string> files;
@@ -289,6 +334,42 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
              "," + std::to_string(m.n) + "\n";
       }
     files["angle_offset.csv"] = t;
+  }
+  {
+    // The measured inverse slope (campaign/monopulse_fit.hpp): what radar.mono_coeff should be.
+    const auto& f = s.mono_fit;
+    if (radar_monopulse(scenes.front()) && f.samples() < kMinMonopulseSamples)
+      throw InputError("semta calibrate: " + std::to_string(f.samples()) + " monopulse measurements above " +
+                       num(kMonopulseMinSnrDb) + " dB within " + num(kMonopulseFitSpan) + " beamwidth of the axis (" +
+                       std::to_string(kMinMonopulseSamples) + " needed for the slope); run longer (--seconds, --trials)");
+    std::string fit_line = "# no monopulse (n_ant < 2)\n";
+    if (f.samples() >= kMinMonopulseSamples) {
+      const auto slope = f.fit();
+      const auto& scene = scenes.front();
+      const auto params = sim::derive_radar(scene);
+      const double used = params.mono_coeff;
+      const double derived = sim::array_mono_coeff(params, deg_to_rad(scene.radar.search_sector_deg[0]),
+                                                   deg_to_rad(scene.radar.search_sector_deg[1]));
+      const double measured = slope.coefficient(used), measured_ci = slope.coefficient_ci95(used);
+      fit_line = "# mono_coeff_measured = " + num(measured) + "  (95% +- " + num(measured_ci, 3) +
+                 "; odd cubic fit q = k x + k3 x^3 of " + std::to_string(slope.samples) +
+                 " measurements: k = " + num(slope.k) + ", k3 = " + num(slope.k3) + ")\n# mono_coeff_derived = " + num(derived) +
+                 "  (sim::array_mono_coeff: the quantised beams' slope over the search sector; measured - derived = " +
+                 num(100 * (measured - derived) / derived, 3) + "%)\n# mono_coeff_used = " + num(used) +
+                 "  (radar.mono_coeff of the runs)\n";
+    }
+    std::string t = "# Monopulse response (the estimator's angle about the quantised beams' null u_0): the slope fitted\n"
+                    "# over |offset| <= " + num(kMonopulseFitSpan) + " beamwidth of measurements above " +
+                    num(kMonopulseMinSnrDb) + " dB, q = sin(estimate) - u_0 against x = sin(truth) - u_0,\n"
+                    "# gives the inverse slope mono_coeff_measured = mono_coeff_used / k; bias_deg: the mean angle error\n"
+                    "# (estimate - truth) per signed offset bin (truth - axis) / beamwidth of " + num(kAngleOffsetBin) +
+                    " with >= " + std::to_string(kMinOffsetSamples) + " samples; bias_ci95_deg: 1.96 std / sqrt(samples).\n" +
+                    prov + fit_line + "offset_beamwidths,bias_deg,bias_ci95_deg,samples\n";
+    for (const auto& [k, m] : s.mono_bias)
+      if (m.n >= kMinOffsetSamples)
+        t += num((k + 0.5) * kAngleOffsetBin) + "," + num(rad_to_deg(m.mean())) + "," +
+             num(rad_to_deg(1.96 * std::sqrt(m.var() / m.n)), 3) + "," + std::to_string(m.n) + "\n";
+    files["monopulse.csv"] = t;
   }
   {
     std::string t = "# Measured measurement-error curves: input of semta::sim::ErrorCurves (preferred over crb_variance.csv).\n"

@@ -8,13 +8,19 @@
 // (radar.int_type = binary: search M-of-N; incoherent: track), and three
 // beam controls: steering = truth (beam on the target), fixed at boresight
 // (the target drifts through the beam: steering offsets) and tracker (the
-// seed's loop, with search scans). Trial t runs with the Philox key (seed, t).
+// seed's loop, with search scans). Trial t of point p runs with the Philox key
+// (seed + p, t): every point its own noise, so that no noise alarm or fade is
+// counted at every point (with one seed, common random numbers repeat them).
 //
 // Per frame: the effective SNR (sim::EffectiveSnr), whether an on-target
 // measurement came (metrics' criterion: 3 range bins, 2 Doppler bins), its
 // SNR, cells and errors; the other measurements are false. Written:
 //   detection.csv, measured_snr.csv, false_measurements.csv (sim/detection_curves.hpp),
 //   angle_offset.csv   angle std against steering offset, relative to the variance model
+//   monopulse.csv      the monopulse coefficient measured (odd cubic fit of the estimator's sine
+//                      offset against the truth's about the quantised beams' null, measurements
+//                      above 15 dB within half a beamwidth), next to the array's derived one and
+//                      the one the runs used, and the mean angle error per signed steering offset
 //   measured_variance.csv, range_offset.csv   (formats of sim/error_curves.hpp and
 //                      sim/range_offset_curve.hpp; beam-on-target frames only, as before)
 // each with its provenance (command, scene, radar hash and keys, trials,
