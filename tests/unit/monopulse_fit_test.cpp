@@ -30,7 +30,7 @@ TEST(UnitCalibrationMonopulse, FitIsUnbiasedInNoiseAndItsIntervalHasTheRightWidt
   // q = k x + k3 x^3 + sigma n, k = 1.06 (a coefficient 6% off), sigma = 0.002, 4000 samples with
   // x uniform over +-0.11 (Philox, fixed key). The estimate's std is sigma sqrt((X'X)^-1_11)
   // (~0.0017 here); bounds: 5 of those on k, and the reported standard error within 10% of it
-  // (its relative std is 1 / sqrt(2 n) = 1.1%).
+  // (its relative std is 1 / sqrt(2 n) = 1.1%); the interval is 1.96 (the 97.5% normal quantile) of it.
   const double k = 1.06, k3 = 12.0, sigma = 0.002;
   campaign::MonopulseSlopeFit fit;
   double xx = 0, x4 = 0, x6 = 0;
@@ -46,7 +46,7 @@ TEST(UnitCalibrationMonopulse, FitIsUnbiasedInNoiseAndItsIntervalHasTheRightWidt
   EXPECT_NEAR(s.k, k, 5 * se);
   EXPECT_NEAR(s.k_se / se, 1.0, 0.1);
   EXPECT_NEAR(s.coefficient(0.159), 0.159 / k, 5 * se * 0.159 / (k * k));
-  EXPECT_NEAR(s.coefficient_ci95(0.159), 1.96 * s.k_se * 0.159 / (s.k * s.k), 1e-9);
+  EXPECT_NEAR(s.coefficient_ci95(0.159), 1.959963984540054 * s.k_se * 0.159 / (s.k * s.k), 1e-9);
 }
 
 TEST(UnitCalibrationMonopulse, TooFewOrDegenerateSamplesGiveNoSlope) {
