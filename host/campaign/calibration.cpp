@@ -66,6 +66,7 @@ struct Samples {
   int frames[2] = {0, 0}, false_count[2] = {0, 0};
   Moments false_snr[2], noise_db[2];
   std::map<int, Moments> range_res, doppler_res, sine_res;  // key: 2 dB bin of the measured SNR (beam on target)
+  std::map<int, Moments> sine_res_by[2];                     // the same per integration (angle_integration.csv)
   std::map<int, Moments> range_offset;                       // key: 500 m bin of the true range (beam on target)
   std::map<int, Moments> angle_ratio;                        // key: steering offset bin; du^2 / predicted var
   // Monopulse response, every steering: q = sin(angle estimate) - u_0 against x = sin(truth) - u_0,
@@ -143,6 +144,7 @@ void add_trial(Samples& s, const Point& point, const engine::RunReport& report) 
         s.range_res[b].add(dr / range_res);
         s.doppler_res[b].add(dv / velocity_res);
         s.sine_res[b].add((std::sin(best->angle_rad) - std::sin(truth.angle_rad)) / sine_res);
+        s.sine_res_by[i][b].add((std::sin(best->angle_rad) - std::sin(truth.angle_rad)) / sine_res);
         s.range_offset[static_cast<int>(std::floor(truth.range_m / 500)) * 500 + 250].add(dr);
       }
       if (best->angle_valid && radar.beamwidth_rad > 0) {
@@ -406,6 +408,33 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
       t += "\n";
     }
     files["measured_variance.csv"] = t;
+
+    // The angle curve pools both integrations (the tracker reads one curve), but their errors differ at
+    // one SNR: a search frame's M-of-N cluster is read from other cells than a track frame's
+    // incoherent sum. no_simulation draws each integration's angle error as the pooled curve times
+    // std_ratio = sqrt(sum_b n_b var_b / sum_b n_b model_b^2) over the integration's 2 dB bins.
+    const auto [a, floor] = fits[2];
+    std::string r = "# Angle error of each integration relative to measured_variance.csv's angle curve (which pools\n"
+                    "# both): std_ratio^2 = sum over the 2 dB bins of measured SNR (>= " +
+                    std::to_string(kMinVarianceSamples) + " samples) of samples * variance / sum of samples *\n"
+                    "# curve^2, beam-on-target frames; std_ratio_ci95 ~ 1.96 std_ratio / sqrt(2 samples).\n" + prov +
+                    "integration,std_ratio,std_ratio_ci95,samples\n";
+    for (int i = 0; i < 2; ++i) {
+      double measured = 0, model = 0;
+      int n = 0;
+      for (const auto& [b, m] : s.sine_res_by[i])
+        if (m.n >= kMinVarianceSamples) {
+          const double curve = std::hypot(a * crb_std_res(b), floor);
+          measured += m.n * m.var(), model += m.n * curve * curve, n += m.n;
+        }
+      if (n == 0)
+        throw InputError("semta calibrate: no SNR bin of integration " + std::to_string(i) + " has " +
+                         std::to_string(kMinVarianceSamples) + " angle errors; run longer (--seconds, --trials)");
+      const double ratio = std::sqrt(measured / model);
+      r += std::to_string(i) + "," + num(ratio) + "," + num(1.96 * ratio / std::sqrt(2.0 * n), 4) + "," +
+           std::to_string(n) + "\n";
+    }
+    files["angle_integration.csv"] = r;
   }
   {
     std::string t = "# Range offset curve: mean centroid range error (m) vs true range, applied when radar.range_off = true\n"

@@ -184,6 +184,13 @@ DetectionCurves DetectionCurves::load(const std::filesystem::path& dir, const sc
       label = dir.string();
     }
   }
+  // Optional (curve sets made before it): each integration's angle std relative to the pooled curve.
+  if (dir.empty()) {
+    if (const auto text = semta::embedded::find("scenarios/curves/" + std::string(kAngleIntegration)))
+      texts[std::string(kAngleIntegration)] = std::string(*text);
+  } else if (std::filesystem::exists(dir / std::string(kAngleIntegration))) {
+    texts[std::string(kAngleIntegration)] = read_file(dir / std::string(kAngleIntegration));
+  }
   return parse(texts, label, scene);
 }
 
@@ -270,6 +277,30 @@ DetectionCurves DetectionCurves::parse(const std::map<std::string, std::string>&
       y.push_back(ratio[r] / ratio[0]);
     }
     c.angle_factor_ = PiecewiseLinear(std::move(x), std::move(y), source(kAngleOffset));
+  }
+  if (const auto it = texts.find(std::string(kAngleIntegration)); it != texts.end()) {
+    const auto& text = it->second;
+    check_radar_header(text, source(kAngleIntegration), identity);
+    const auto t = NumericCsv::parse(text, source(kAngleIntegration));
+    const auto& integration = t.column("integration");
+    const auto& ratio = t.column("std_ratio");
+    (void)t.column("std_ratio_ci95");
+    (void)t.column("samples");
+    bool seen[2] = {false, false};
+    for (std::size_t r = 0; r < t.rows(); ++r) {
+      const double i = integration[r];
+      if ((i != 0 && i != 1) || seen[static_cast<int>(i)])
+        throw InputError(source(kAngleIntegration) + ":" + std::to_string(t.line(r)) +
+                         ": column 'integration': expected one row each for 0 (search) and 1 (track), found " +
+                         std::to_string(i));
+      if (!(ratio[r] > 0))
+        throw InputError(source(kAngleIntegration) + ":" + std::to_string(t.line(r)) +
+                         ": column 'std_ratio': expected a ratio > 0, found " + std::to_string(ratio[r]));
+      seen[static_cast<int>(i)] = true;
+      c.angle_integration_[static_cast<int>(i)] = ratio[r];
+    }
+    if (!seen[0] || !seen[1])
+      throw InputError(source(kAngleIntegration) + ": expected one row each for integration 0 (search) and 1 (track)");
   }
   return c;
 }

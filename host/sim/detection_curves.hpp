@@ -23,6 +23,9 @@
 //       the angle error's std against the steering offset, relative to the
 //       variance model; read relative to its first (smallest offset) row, the
 //       one the measured variances were fitted at.
+//   angle_integration.csv  integration,std_ratio,std_ratio_ci95,samples   (optional)
+//       each integration's angle std relative to measured_variance.csv's
+//       angle curve, which pools both (search frames' errors are larger).
 //
 // Every file carries, in '#' lines, its provenance (command, trials, seed)
 // and the radar it was made for: "# radar_hash: H" and one
@@ -79,6 +82,8 @@ class DetectionCurves {
   double cells(CurveIntegration i, double effective_snr_db) const;
   // Factor on the angle std at a steering offset |angle - steer| / beamwidth (1 at the first row).
   double angle_std_factor(double offset_beamwidths) const;
+  // Factor on the angle std of integration i (angle_integration.csv; 1 without the file).
+  double angle_integration_factor(CurveIntegration i) const { return angle_integration_[static_cast<int>(i)]; }
   // Off-target measurements per frame at the frame's effective SNR
   // (detection.csv false_per_frame; without that column the rate of false_measurements.csv).
   double false_per_frame(CurveIntegration i, double effective_snr_db) const;
@@ -89,6 +94,7 @@ class DetectionCurves {
   static constexpr std::string_view kMeasuredSnr = "measured_snr.csv";
   static constexpr std::string_view kFalse = "false_measurements.csv";
   static constexpr std::string_view kAngleOffset = "angle_offset.csv";
+  static constexpr std::string_view kAngleIntegration = "angle_integration.csv";  // optional
 
  private:
   struct PerIntegration {
@@ -97,6 +103,7 @@ class DetectionCurves {
   PerIntegration curves_[2];
   FalseMeasurementRate false_[2];
   std::optional<PiecewiseLinear> angle_factor_;
+  double angle_integration_[2] = {1.0, 1.0};
   std::string source_;
 };
 

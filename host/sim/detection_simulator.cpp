@@ -115,7 +115,7 @@ std::vector<measure::Measurement> DetectionSimulator::frame(const RadarUnit& uni
     if (range_off_ && raw_offset_) m.range_m = raw_offset_->corrected_range_m(m.range_m);
     const double offset_bw =
         radar_.beamwidth_rad > 0 ? std::abs(truth.angle_rad - draw.steer_rad) / radar_.beamwidth_rad : 0.0;
-    m.angle_rad = truth.angle_rad + curves_.angle_std_factor(offset_bw) *
+    m.angle_rad = truth.angle_rad + curves_.angle_integration_factor(i) * curves_.angle_std_factor(offset_bw) *
                                         std::sqrt(variance_.angle_var(s_m, draw.steer_rad)) * n_as[0];
     m.power_db = s_m + noise_db;
     out.push_back(finish(m, s_m, draw.steer_rad, monopulse));

@@ -22,7 +22,8 @@
 //                  radial velocity v + sqrt(var_v(S_m)) n, wrapped into the Doppler axis
 //                  angle  theta + sqrt(var_theta(S_m, steer)) n (monopulse; else the steering, not valid)
 //                  with VarianceModel's variances of the measured-error curves, the angle std
-//                  times the calibrated factor at the steering offset (angle_offset.csv).
+//                  times the calibrated factor at the steering offset (angle_offset.csv) and
+//                  the integration's (angle_integration.csv: the curve pools both).
 //   axes           (SimulateAxes) range bins c/(2 f_s), Doppler bins lambda prf/(2 n_p); a
 //                  one-cell cluster's centroid is its cell, so a measurement with one cell
 //                  (calibrated mean cells below 1.5) lies on the bin grid, as in the chain,

@@ -46,6 +46,27 @@ TEST(UnitNoSimulation, CurvesInterpolateAndNameTheLineOfABadValue) {
   }
 }
 
+TEST(UnitNoSimulation, AngleIntegrationFactorIsOptionalAndChecked) {
+  const auto scene = scenario::load_default_scene();
+  auto texts = curves(scene, 0.5, 0.1);
+  EXPECT_DOUBLE_EQ(sim::DetectionCurves::parse(texts, "mem", scene).angle_integration_factor(sim::CurveIntegration::track),
+                   1.0);  // curve sets made before the file: the pooled curve as it is
+  const auto h = sim::RadarIdentity::of(scene).header();
+  texts["angle_integration.csv"] = h + "integration,std_ratio,std_ratio_ci95,samples\n0,1.3,0,100\n1,0.8,0,100\n";
+  const auto c = sim::DetectionCurves::parse(texts, "mem", scene);
+  EXPECT_DOUBLE_EQ(c.angle_integration_factor(sim::CurveIntegration::search), 1.3);
+  EXPECT_DOUBLE_EQ(c.angle_integration_factor(sim::CurveIntegration::track), 0.8);
+  texts["angle_integration.csv"] = h + "integration,std_ratio,std_ratio_ci95,samples\n0,1.3,0,100\n1,0,0,100\n";
+  try {
+    (void)sim::DetectionCurves::parse(texts, "mem", scene);
+    FAIL() << "std_ratio = 0 accepted";
+  } catch (const InputError& e) {
+    const int header = 1 + static_cast<int>(sim::RadarIdentity::of(scene).keys.size()) + 1;
+    EXPECT_NE(std::string(e.what()).find("mem/angle_integration.csv:" + std::to_string(header + 2)), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(UnitNoSimulation, BeamGainIsZeroOnTargetAndSixDbDownAtHalfTheBeamwidth) {
   const auto scene = scenario::load_default_scene();
   const engine::RunSetup setup(scene);
