@@ -149,10 +149,12 @@ endif()
 if(SEMTA_FUZZ)
   file(GLOB SEMTA_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/core/*.cpp ${CMAKE_SOURCE_DIR}/host/scenario/*.cpp)
   list(APPEND SEMTA_FUZZ_SOURCES ${CMAKE_SOURCE_DIR}/host/sim/radar_parameters.cpp
+    ${CMAKE_SOURCE_DIR}/host/sim/monopulse_slope.cpp ${CMAKE_SOURCE_DIR}/host/sim/array.cpp
     ${CMAKE_SOURCE_DIR}/host/io/sigmf_reader.cpp ${CMAKE_SOURCE_DIR}/host/io/sigmf_scene.cpp
     ${CMAKE_SOURCE_DIR}/host/io/sigmf_writer.cpp ${CMAKE_SOURCE_DIR}/host/io/atomic_file.cpp
     ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp)
-  set(SEMTA_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  # The preset builds -O2 with line tables only (a sanitizer report names file and line).
+  set(SEMTA_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_library(semta_fuzz_core STATIC ${SEMTA_FUZZ_SOURCES})
   target_include_directories(semta_fuzz_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels ${CMAKE_SOURCE_DIR}/tests)
   target_include_directories(semta_fuzz_core SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR})
