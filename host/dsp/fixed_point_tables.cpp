@@ -5,6 +5,7 @@
 #include <complex>
 
 #include "core/constants.hpp"
+#include "dsp/adc_model.hpp"
 #include "dsp/reference/fft_reference.hpp"
 #include "dsp/waveform.hpp"
 #include "dsp/windows.hpp"
@@ -58,8 +59,7 @@ FixedPointTables make_fixed_point_tables(const FixedPointConfig& c, const sim::R
   while ((1 << t.log2_range) < t.n_range) ++t.log2_range;
   while ((1 << t.log2_doppler) < t.n_p) ++t.log2_doppler;
 
-  const double sigma = std::sqrt(radar.n_ant * radar.noise_power_w / 2);
-  t.adc_gain = std::ldexp(1.0, c.adc_bits - 1) * std::pow(10.0, c.adc_noise_dbfs / 20) / sigma;
+  t.adc_gain = adc_gain(c, radar);
 
   t.range_twiddle = twiddles(t.n_range, c.twiddle);
   t.doppler_twiddle = twiddles(t.n_p, c.twiddle);

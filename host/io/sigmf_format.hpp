@@ -3,7 +3,12 @@
 // 1.2): the names of the `semta:` extension keys, shared by the writer and
 // the reader so the two cannot drift apart.
 //
-//   global    core:datatype cf32_le (cf64_le under precision = "double"),
+//   global    core:datatype cf32_le (cf64_le under precision = "double"), or
+//             with simulation.fixed_point the ADC's codes: ci16_le (ci32_le
+//             above 16 adc_bits) with semta:adc_scale = 1/g (amplitude per
+//             code, dsp/adc_model.hpp), semta:adc_bits, semta:adc_rounding
+//             ("nearest": code k is k steps, "truncate": [k, k+1) steps,
+//             read as its centre k + 1/2, so the chain's ADC remakes k);
 //             core:sample_rate = f_s, core:num_channels = 1 (sum) or 2 (sum,
 //             difference), core:version, core:extensions [semta, required];
 //             semta:signal "beams", semta:channels, semta:synthesis,

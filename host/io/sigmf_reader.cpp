@@ -79,6 +79,18 @@ class Fields {
   std::string source_, where_;
 };
 
+// Every fp32 of a block finite: an IEEE single is inf or NaN exactly when its
+// exponent bits are all ones. One branch-free pass the compiler vectorises.
+bool finite_f32(const unsigned char* data, std::size_t bytes) {
+  std::uint32_t all_ones = 0;
+  for (std::size_t i = 0; i + 4 <= bytes; i += 4) {
+    std::uint32_t w;
+    std::memcpy(&w, data + i, 4);
+    all_ones |= static_cast<std::uint32_t>((w & 0x7f800000u) == 0x7f800000u);
+  }
+  return all_ones == 0;
+}
+
 bool same(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); }
 
 std::string text(double v) {
@@ -218,6 +230,12 @@ SigmfMetadata parse_sigmf_meta(std::string_view text_in, const std::string& sour
     if (m.datatype.is_integer()) {
       m.scale = g.number("semta:adc_scale");
       if (!(m.scale > 0)) g.fail("semta:adc_scale", "a positive amplitude per integer step", &g.raw("semta:adc_scale"));
+      if (g.has("semta:adc_rounding")) {
+        const auto rounding = g.string("semta:adc_rounding");
+        if (rounding != "nearest" && rounding != "truncate")
+          g.fail("semta:adc_rounding", "\"nearest\" or \"truncate\" (the ADC's rounding)", &g.raw("semta:adc_rounding"));
+        m.code_offset = rounding == "truncate" ? 0.5 : 0.0;
+      }
     }
     m.fft_backend = g.has("semta:fft_backend") ? g.string("semta:fft_backend") : std::string();
 
@@ -434,16 +452,35 @@ void SigmfRecording::read_cpi(std::size_t index, int cpi, std::vector<unsigned c
   const auto precision = meta_.scene.simulation.precision;
   const std::size_t out_real = dsp::real_bytes(precision);
   beams.resize(n_p * n_s * channels * 2 * out_real);
+  if (meta_.datatype.component == SigmfDatatype::Component::f32 && precision == dsp::Precision::single &&
+      finite_f32(raw, bytes)) {
+    // The recording's own layout and type: only the channels to separate, row by row, in
+    // straight copies the compiler vectorises (the checked loop below runs only to name
+    // the first non-finite sample).
+    const std::size_t row = n_s * 8;
+    for (std::size_t p = 0; p < n_p; ++p) {
+      const unsigned char* in = raw + p * row * channels;
+      if (channels == 1) {
+        std::memcpy(beams.data() + p * row, in, row);
+        continue;
+      }
+      for (std::size_t ch = 0; ch < channels; ++ch) {
+        unsigned char* out = beams.data() + (p * channels + ch) * row;
+        for (std::size_t n = 0; n < n_s; ++n) std::memcpy(out + n * 8, in + (n * channels + ch) * 8, 8);
+      }
+    }
+    return;
+  }
   const bool fast = meta_.datatype.component == SigmfDatatype::Component::f32 && precision == dsp::Precision::single;
-  const double scale = meta_.scale;
+  const double scale = meta_.scale, offset = meta_.code_offset;
   auto component = [&](std::size_t k) -> double {  // k-th real of the CPI
     const unsigned char* p = raw + k * meta_.datatype.component_bytes;
     switch (meta_.datatype.component) {
       case SigmfDatatype::Component::f32: { float v; std::memcpy(&v, p, 4); return v; }
       case SigmfDatatype::Component::f64: { double v; std::memcpy(&v, p, 8); return v; }
-      case SigmfDatatype::Component::i32: { std::int32_t v; std::memcpy(&v, p, 4); return v * scale; }
-      case SigmfDatatype::Component::i16: { std::int16_t v; std::memcpy(&v, p, 2); return v * scale; }
-      case SigmfDatatype::Component::i8: { std::int8_t v; std::memcpy(&v, p, 1); return v * scale; }
+      case SigmfDatatype::Component::i32: { std::int32_t v; std::memcpy(&v, p, 4); return (v + offset) * scale; }
+      case SigmfDatatype::Component::i16: { std::int16_t v; std::memcpy(&v, p, 2); return (v + offset) * scale; }
+      case SigmfDatatype::Component::i8: { std::int8_t v; std::memcpy(&v, p, 1); return (v + offset) * scale; }
     }
     return 0;
   };

@@ -38,6 +38,10 @@ struct SigmfMetadata {
   SigmfDatatype datatype;
   int channels = 1;
   double scale = 1.0;  // amplitude of one integer step (semta:adc_scale); 1 for floats
+  // Where in its quantisation cell a code's value lies, in steps: 0 for an ADC that rounds to
+  // nearest, 0.5 for one that truncates (semta:adc_rounding = "truncate": code k holds
+  // [k, k+1) steps); a sample is (code + code_offset) scale.
+  double code_offset = 0.0;
   sim::RadarUnit unit;
   std::string fft_backend;  // semta:fft_backend, "" when absent
   std::vector<engine::RecordedFrame> frames;        // recorded and skipped, in frame order

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstring>
 #include <ctime>
+#include <optional>
 
 #include "core/errors.hpp"
+#include "dsp/adc_model.hpp"
 #include "dsp/precision.hpp"
 #include "io/atomic_file.hpp"
 #include "io/sigmf_format.hpp"
@@ -62,6 +64,18 @@ class SigmfUnitWriter {
     const bool fp64 = precision_ == dsp::Precision::fp64;
     auto& g = meta_json_["global"];
     g["core:datatype"] = fp64 ? "cf64_le" : "cf32_le";
+    if (s.scene.simulation.fixed_point) {
+      // The fixed-point chain digitises the beams: the recording holds its ADC's codes, worth
+      // semta:adc_scale = 1/g each; `semta process` presents each code at the centre of its
+      // quantisation cell, so the chain's ADC makes the same code again (io/sigmf_format.hpp).
+      adc_ = dsp::fixed_point_config(s.scene.fixed_point);
+      adc_gain_ = dsp::adc_gain(*adc_, r);
+      code_bytes_ = adc_->adc_bits <= 16 ? 2 : 4;
+      g["core:datatype"] = code_bytes_ == 2 ? "ci16_le" : "ci32_le";
+      g["semta:adc_scale"] = 1.0 / adc_gain_;
+      g["semta:adc_bits"] = adc_->adc_bits;
+      g["semta:adc_rounding"] = adc_->rounding == dsp::FxpRounding::truncate ? "truncate" : "nearest";
+    }
     g["core:sample_rate"] = r.f_s;
     g["core:version"] = std::string(sigmf_keys::kVersion);
     g["core:num_channels"] = r.channels;
@@ -91,7 +105,8 @@ class SigmfUnitWriter {
     meta_json_["captures"] = nlohmann::json::array();
     meta_json_["annotations"] = nlohmann::json::array();
     cpi_samples_ = static_cast<std::size_t>(r.n_p) * static_cast<std::size_t>(r.samples_per_pri);
-    row_.resize(static_cast<std::size_t>(r.channels) * cpi_samples_ * dsp::complex_bytes(precision_));
+    in_bytes_ = static_cast<std::size_t>(r.channels) * cpi_samples_ * dsp::complex_bytes(precision_);
+    row_.resize(adc_ ? static_cast<std::size_t>(r.channels) * cpi_samples_ * 2 * code_bytes_ : in_bytes_);
   }
 
   ~SigmfUnitWriter() {
@@ -105,12 +120,17 @@ class SigmfUnitWriter {
   void cpi(const engine::RecordedFrame& f, int c, std::span<const unsigned char> beams) {
     const std::size_t cb = dsp::complex_bytes(precision_), channels = static_cast<std::size_t>(radar_.channels),
                       n_s = static_cast<std::size_t>(radar_.samples_per_pri), n_p = static_cast<std::size_t>(radar_.n_p);
-    if (beams.size() != row_.size()) throw Error("sigmf writer: a CPI of unexpected size");
-    for (std::size_t p = 0; p < n_p; ++p)
-      for (std::size_t ch = 0; ch < channels; ++ch)
-        for (std::size_t n = 0; n < n_s; ++n)
-          std::memcpy(row_.data() + ((p * n_s + n) * channels + ch) * cb, beams.data() + ((p * channels + ch) * n_s + n) * cb,
-                      cb);
+    if (beams.size() != in_bytes_) throw Error("sigmf writer: a CPI of unexpected size");
+    if (adc_) {
+      if (precision_ == dsp::Precision::fp64) digitise<double>(beams, channels, n_s, n_p);
+      else digitise<float>(beams, channels, n_s, n_p);
+    } else {
+      for (std::size_t p = 0; p < n_p; ++p)
+        for (std::size_t ch = 0; ch < channels; ++ch)
+          for (std::size_t n = 0; n < n_s; ++n)
+            std::memcpy(row_.data() + ((p * n_s + n) * channels + ch) * cb,
+                        beams.data() + ((p * channels + ch) * n_s + n) * cb, cb);
+    }
     out_.write(reinterpret_cast<const char*>(row_.data()), static_cast<std::streamsize>(row_.size()));
     if (!out_) throw IoError(data_.string() + ": write failed (disk full?)");
     if (c == 0) frame_start_ = samples_;
@@ -155,8 +175,32 @@ class SigmfUnitWriter {
   }
 
  private:
+  // The ADC codes of one CPI, [pulse][n_s][channel] (dsp/adc_model.hpp: the kernel's rule in Real).
+  template <class Real>
+  void digitise(std::span<const unsigned char> beams, std::size_t channels, std::size_t n_s, std::size_t n_p) {
+    const Real gain = static_cast<Real>(adc_gain_);
+    for (std::size_t p = 0; p < n_p; ++p)
+      for (std::size_t ch = 0; ch < channels; ++ch)
+        for (std::size_t n = 0; n < n_s; ++n)
+          for (std::size_t part = 0; part < 2; ++part) {
+            Real x;
+            std::memcpy(&x, beams.data() + (2 * ((p * channels + ch) * n_s + n) + part) * sizeof(Real), sizeof(Real));
+            const std::int32_t code = dsp::adc_code(x, gain, adc_->adc_bits, adc_->rounding);
+            unsigned char* out = row_.data() + (2 * ((p * n_s + n) * channels + ch) + part) * code_bytes_;
+            if (code_bytes_ == 2) {
+              const auto c16 = static_cast<std::int16_t>(code);
+              std::memcpy(out, &c16, 2);
+            } else {
+              std::memcpy(out, &code, 4);
+            }
+          }
+  }
+
   std::filesystem::path meta_, data_, data_tmp_;
   sim::RadarParameters radar_;
+  std::optional<dsp::FixedPointConfig> adc_;  // simulation.fixed_point: the ADC whose codes are recorded
+  double adc_gain_ = 0;
+  std::size_t code_bytes_ = 0, in_bytes_ = 0;
   double epoch_s_;
   dsp::Precision precision_;
   std::ofstream out_;

@@ -7,7 +7,8 @@
    and detected in that cell in every frame.
 2. The recordings `semta run --set simulation.save_sigmf=true` writes pass
    sigmf's own validation (SigMFFile.validate against the SigMF schema) and
-   read back through sigmf with the sample count and channels semta wrote.
+   read back through sigmf with the sample count and channels semta wrote:
+   cf32_le from the float chain, ci16_le ADC codes from the fixed-point one.
 
 Usage: sigmf_interop.py SEMTA_BINARY. Exit 77 (ctest SKIP) only when the
 sigmf package is not installed (scripts/requirements.txt lists it).
@@ -134,11 +135,43 @@ def check_semta_recordings(work: pathlib.Path):
         print(f"{m.name}: valid SigMF ({cpis} captures, {handle.sample_count} samples x 2 channels)")
 
 
+def check_semta_fixed_point_recording(work: pathlib.Path):
+    """The fixed-point chain's recording: its ADC codes as ci16_le with the ADC scale, valid
+    SigMF, read by sigmf as the integers semta wrote (autoscale off) within the ADC's range."""
+    out = work / "run_fxp"
+    r = subprocess.run([SEMTA, "run", "--out", str(out), "--set", "multi.simulation_time=0.1",
+                        "--set", "multi.num_receivers=1", "--set", "simulation.save_sigmf=true",
+                        "--set", "simulation.fixed_point=true", "--set", "simulation.timestampfile=false"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    metas = sorted((out / "semta").glob("*.sigmf-meta"))
+    assert len(metas) == 1, metas
+    m = metas[0]
+    handle = sigmf.fromfile(str(m), autoscale=False)
+    handle.validate()
+    g = json.load(open(m))["global"]
+    assert g["core:datatype"] == "ci16_le", g["core:datatype"]
+    bits, scale = g["semta:adc_bits"], g["semta:adc_scale"]
+    assert scale > 0, scale
+    n_s, n_p, cpis = g["semta:samples_per_pri"], g["semta:pulses_per_cpi"], len(handle.get_captures())
+    assert handle.sample_count == cpis * n_p * n_s, (handle.sample_count, cpis, n_p, n_s)
+    x = handle.read_samples(0, n_p * n_s)  # the first CPI, [sample][channel]
+    assert x.shape == (n_p * n_s, 2), x.shape
+    raw = np.fromfile(str(m).replace(".sigmf-meta", ".sigmf-data"), dtype="<i2", count=2 * 2 * n_p * n_s)
+    assert np.array_equal(x.view(np.float32).reshape(-1), raw.astype(np.float32)), "sigmf reads other integers"
+    lo, hi = int(raw.min()), int(raw.max())
+    assert -2 ** (bits - 1) <= lo and hi <= 2 ** (bits - 1) - 1, (lo, hi, bits)
+    assert hi - lo > 16, (lo, hi)  # noise at adc_noise_dbfs spans many codes
+    print(f"{m.name}: valid SigMF ci16_le ({cpis} captures, codes {lo}..{hi} of a {bits}-bit ADC, "
+          f"{scale:.3g} per code)")
+
+
 def main():
     with tempfile.TemporaryDirectory(prefix="semta-sigmf-") as d:
         work = pathlib.Path(d)
         check_python_recording(work)
         check_semta_recordings(work)
+        check_semta_fixed_point_recording(work)
 
 
 if __name__ == "__main__":

@@ -46,6 +46,50 @@ TEST(SystemSigmf, ProcessReproducesTheRunsDetectionsAndTracksExactly) {
   fs::remove_all(out);
 }
 
+// The fixed-point chain records its ADC's codes (ci16_le with the ADC scale);
+// `semta process` hands them to the same fixed-point chain, whose ADC makes
+// the same codes again, so the detections and tracks are the run's bit for
+// bit. Both rounding modes: truncation reads each code at its cell's centre.
+TEST(SystemSigmf, FixedPointRecordsAdcCodesAndProcessReproducesTheRunExactly) {
+  for (const char* rounding : {"nearest", "truncate"}) {
+    SCOPED_TRACE(rounding);
+    const auto out = test::fresh_temp_dir("sigmf-fxp");
+    const auto run = test::run_cli("run --out " + (out / "run").string() + kShort +
+                                   " --set multi.num_receivers=1 --set simulation.save_sigmf=true"
+                                   " --set simulation.fixed_point=true --set fixed_point.rounding=" + rounding);
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto rd = out / "run" / "semta";
+    const auto meta = json::parse(test::read_text(rd / "semta_unit0.sigmf-meta"));
+    const auto& g = meta.at("global");
+    EXPECT_EQ(g.at("core:datatype"), "ci16_le");
+    EXPECT_EQ(g.at("semta:adc_bits"), 12);  // the default [fixed_point] adc_bits
+    EXPECT_EQ(g.at("semta:adc_rounding"), rounding);
+    EXPECT_GT(g.at("semta:adc_scale").get<double>(), 0);
+    // 4 bytes a sample and channel (two int16), each code within the 12-bit ADC's range.
+    const auto data = test::read_text(rd / "semta_unit0.sigmf-data");
+    const std::size_t samples = data.size() / (4 * g.at("core:num_channels").get<std::size_t>());
+    EXPECT_EQ(samples, meta.at("captures").size() * g.at("semta:pulses_per_cpi").get<std::size_t>() *
+                           g.at("semta:samples_per_pri").get<std::size_t>());
+    std::int16_t lo = 0, hi = 0;
+    for (std::size_t i = 0; i + 2 <= data.size(); i += 2) {
+      std::int16_t v;
+      std::memcpy(&v, data.data() + i, 2);
+      lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    EXPECT_GE(lo, -2048);
+    EXPECT_LE(hi, 2047);
+    EXPECT_GT(hi - lo, 16) << "the codes should span more than noise quantised to a few steps";
+    const auto proc = test::run_cli("process " + (rd / "semta_unit0.sigmf-meta").string() + " --out " + (out / "proc").string());
+    ASSERT_EQ(proc.status, 0) << proc.err;
+    const auto pd = out / "proc" / "semta_process";
+    const auto detections = test::read_text(rd / "detections.csv");
+    EXPECT_GT(std::count(detections.begin(), detections.end(), '\n'), 3);
+    for (const char* f : {"detections.csv", "tracks.csv", "truth.csv", "errors.csv"})
+      EXPECT_TRUE(same_file(rd / f, pd / f)) << f << " differs between the fixed-point run and semta process";
+    fs::remove_all(out);
+  }
+}
+
 TEST(SystemSigmf, RecordingsAreOnlyWrittenWhenAsked) {
   const auto out = test::fresh_temp_dir("sigmf");
   const auto run = test::run_cli("run --out " + out.string() + kShort + " --set multi.num_receivers=1");
