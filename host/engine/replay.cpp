@@ -1,5 +1,8 @@
 #include "engine/replay.hpp"
 
+#include <future>
+#include <utility>
+
 #include "cl/device.hpp"
 #include "cl/fft/backend_choice.hpp"
 #include "core/errors.hpp"
@@ -20,6 +23,49 @@ dsp::FrameIntegration chain_integration(FrameIntegration i) {
   return i == FrameIntegration::incoherent ? dsp::FrameIntegration::incoherent : dsp::FrameIntegration::binary;
 }
 
+// The recording's CPIs in processing order, each read one step ahead on a
+// helper thread: while the device processes CPI k (and while the host
+// waits for a frame's detections, clusters and tracks), CPI k+1 is read and
+// converted into the other of two buffers. One read in flight at a time, in
+// order, so a bad sample is reported at the CPI it belongs to, as before.
+class ReadAhead {
+ public:
+  ReadAhead(RecordedUnit& source, int cpi_per_frame) : source_(source) {
+    const auto& frames = source.frames();
+    for (std::size_t i = 0; i < frames.size(); ++i)
+      if (frames[i].integration != FrameIntegration::skipped)
+        for (int c = 0; c < cpi_per_frame; ++c) order_.push_back({i, c});
+    start(0);
+  }
+  ~ReadAhead() {
+    if (pending_.valid()) pending_.wait();  // the helper writes into buffers_: done before they go
+  }
+  ReadAhead(const ReadAhead&) = delete;
+  ReadAhead& operator=(const ReadAhead&) = delete;
+
+  // The beams of CPI `cpi` of frame `index` (the next in order); the one after is started.
+  const std::vector<unsigned char>& next(std::size_t index, int cpi) {
+    if (next_ >= order_.size() || order_[next_] != std::pair{index, cpi})
+      throw Error("replay: CPI read out of order");  // the loop below asks in order_'s order
+    pending_.get();  // rethrows the reader's InputError
+    const std::size_t slot = next_ % 2;
+    start(++next_);
+    return buffers_[slot];
+  }
+
+ private:
+  void start(std::size_t k) {
+    if (k >= order_.size()) return;
+    pending_ = std::async(std::launch::async, [this, k] { source_.read_cpi(order_[k].first, order_[k].second, buffers_[k % 2]); });
+  }
+
+  RecordedUnit& source_;
+  std::vector<std::pair<std::size_t, int>> order_;
+  std::size_t next_ = 0;
+  std::vector<unsigned char> buffers_[2];
+  std::future<void> pending_;
+};
+
 // One unit's frames: the loop of UnitRunner::run from the beams on, with the
 // recorded steering in place of the beam command.
 UnitResult replay_unit(RecordedUnit& source, dsp::DeviceChain& chain, const RunResult& run,
@@ -32,7 +78,7 @@ UnitResult replay_unit(RecordedUnit& source, dsp::DeviceChain& chain, const RunR
   measure::CentroidEstimator estimator(radar, sim::VarianceModel(radar, sim::ErrorCurves::best_available()),
                                              range_offset_curve(run.scene));
   track::TrackManager tracker(result.unit, tracker_config);
-  std::vector<unsigned char> beams;
+  ReadAhead reader(source, radar.cpi_per_frame);
   const auto& frames = source.frames();
   for (std::size_t i = 0; i < frames.size(); ++i) {
     if (options.interrupted && options.interrupted->load()) throw Interrupted("interrupted");
@@ -50,12 +96,13 @@ UnitResult replay_unit(RecordedUnit& source, dsp::DeviceChain& chain, const RunR
     } else {
       chain.begin_frame(chain_integration(fr.integration));
       for (int c = 0; c < radar.cpi_per_frame; ++c) {
+        const std::vector<unsigned char>* beams = nullptr;
         {
-          ScopedStage s(result.host_seconds, "read recording (host)");
-          source.read_cpi(i, c, beams);
+          ScopedStage s(result.host_seconds, "read recording (host: wait for the read-ahead)");
+          beams = &reader.next(i, c);
         }
         ScopedStage s(result.host_seconds, "device submit (host)");
-        chain.upload_beams(beams);
+        chain.upload_beams(*beams);
         chain.process_beams(c);
         ++result.cpis;
       }
