@@ -3,14 +3,18 @@
 // selection, alignment to the common time, fusion, the tracker, and with
 // bi_multi the backward pass and the combination) per fused time step.
 //
-// Target: under 2 us per fused time step for 3 units. Baseline in the same
-// run: BM_TrackKalmanPredictUpdate (track_bench.cpp), one single-unit
-// predict + update, the operation each step is made of several times over.
+// Target: under 2 us per fused time step for 3 units. Baselines in the same
+// run: the *Baseline variants, the code before the information-form rewrite
+// (bench/multi_baseline.cpp, with the updater's rcond estimate always asked:
+// exact_condition_first = false), on the same inputs; and
+// BM_TrackKalmanPredictUpdate (track_bench.cpp), one single-unit predict +
+// update.
 #include <benchmark/benchmark.h>
 
 #include <random>
 #include <vector>
 
+#include "multi_baseline.hpp"
 #include "multi/fusion.hpp"
 #include "multi/multistatic.hpp"
 #include "track/initiator.hpp"
@@ -23,6 +27,13 @@ constexpr double kFrameS = 0.0256;
 
 track::BidirectionalSmoother two_filter() {
   return track::BidirectionalSmoother(track::ConstantVelocityPredictor(2.0), track::TentativeTrackInitiator(100.0));
+}
+
+// The updater as it was: Eigen's rcond estimate for every S.
+track::BidirectionalSmoother two_filter_baseline() {
+  track::KalmanUpdaterOptions o;
+  o.exact_condition_first = false;
+  return track::BidirectionalSmoother(track::ConstantVelocityPredictor(2.0), track::TentativeTrackInitiator(100.0), o);
 }
 
 // One unit's covariance: 0.7 m along its line of sight, 9 m across it.
@@ -68,9 +79,7 @@ History history(int frames) {
   return h;
 }
 
-void BM_MultiFuse3Units(benchmark::State& state) {
-  const auto method = static_cast<multi::FusionMethod>(state.range(0));
-  const multi::TrackFuser fuser(method, two_filter());
+std::vector<multi::UnitEstimate> three_units() {
   std::vector<multi::UnitEstimate> e;
   for (int u = 0; u < 3; ++u) {
     track::GaussianState s;
@@ -78,25 +87,57 @@ void BM_MultiFuse3Units(benchmark::State& state) {
     s.covariance = unit_covariance((u - 1) * 0.4636);
     e.push_back({u, s});
   }
+  return e;
+}
+
+void BM_MultiFuse3Units(benchmark::State& state) {
+  const auto method = static_cast<multi::FusionMethod>(state.range(0));
+  const multi::TrackFuser fuser(method, two_filter());
+  const auto e = three_units();
   for (auto _ : state) benchmark::DoNotOptimize(fuser.fuse(e));
   state.SetItemsProcessed(state.iterations());
   state.SetLabel(std::string(multi::to_string(method)));
 }
 BENCHMARK(BM_MultiFuse3Units)->Arg(0)->Arg(1)->Arg(2);
 
+void BM_MultiFuse3UnitsBaseline(benchmark::State& state) {
+  const auto method = static_cast<multi::FusionMethod>(state.range(0));
+  const bench_baseline::ChainFuser fuser(method, two_filter_baseline());
+  const auto e = three_units();
+  for (auto _ : state) benchmark::DoNotOptimize(fuser.fuse(e));
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(std::string(multi::to_string(method)) + ", before");
+}
+BENCHMARK(BM_MultiFuse3UnitsBaseline)->Arg(0)->Arg(1)->Arg(2);
+
+multi::MultistaticConfig config(const benchmark::State& state) {
+  multi::MultistaticConfig c;
+  c.fusion = static_cast<multi::FusionMethod>(state.range(0));
+  c.bidirectional = state.range(1) != 0;
+  return c;
+}
+
 // The whole multistatic pass over 390 frames; items = fused time steps.
 void BM_MultiPassPerStep(benchmark::State& state) {
   const int frames = 390;
   const History h = history(frames);
-  const track::ConstantVelocityPredictor predictor(2.0);
-  multi::MultistaticConfig c;
-  c.fusion = static_cast<multi::FusionMethod>(state.range(0));
-  c.bidirectional = state.range(1) != 0;
-  const multi::MultistaticTracker tracker(predictor, two_filter(), c);
+  const multi::MultistaticConfig c = config(state);
+  const multi::MultistaticTracker tracker(track::ConstantVelocityPredictor(2.0), two_filter(), c);
   for (auto _ : state) benchmark::DoNotOptimize(tracker.run(h.units, frames));
   state.SetItemsProcessed(state.iterations() * frames);
   state.SetLabel(std::string(multi::to_string(c.fusion)) + (c.bidirectional ? ", bi_multi" : ", forward"));
 }
 BENCHMARK(BM_MultiPassPerStep)->Args({0, 0})->Args({0, 1})->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMicrosecond);
+
+void BM_MultiPassPerStepBaseline(benchmark::State& state) {
+  const int frames = 390;
+  const History h = history(frames);
+  const multi::MultistaticConfig c = config(state);
+  const bench_baseline::MultistaticTrackerV1 tracker(track::ConstantVelocityPredictor(2.0), two_filter_baseline(), c);
+  for (auto _ : state) benchmark::DoNotOptimize(tracker.run(h.units, frames));
+  state.SetItemsProcessed(state.iterations() * frames);
+  state.SetLabel(std::string(multi::to_string(c.fusion)) + (c.bidirectional ? ", bi_multi" : ", forward") + ", before");
+}
+BENCHMARK(BM_MultiPassPerStepBaseline)->Args({0, 0})->Args({0, 1})->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -9,10 +9,16 @@
 //                            optimal combination of independent estimates
 //                            (Bar-Shalom, Willett and Tian 2011, "Tracking and
 //                            Data Fusion", ch. 7, fusion without memory).
-//                            Computed as a chain of two-filter fusions (the
-//                            BidirectionalSmoother's fuse: a Kalman update
-//                            with H = I, R = P_i, by Cholesky solve, Joseph
-//                            form), never with an explicit inverse.
+//                            Computed in information form: each unit's
+//                            P_i^-1 comes from the factor its usability
+//                            check already made (the inverse of its
+//                            correlation form, track/spd_factor.hpp), and the
+//                            sum is judged and inverted the same way. Where
+//                            the sum cannot be solved with, the chain of
+//                            two-filter fusions (the BidirectionalSmoother's
+//                            fuse: a Kalman update with H = I, R = P_i, by
+//                            Cholesky solve, Joseph form) decides which unit
+//                            to refuse and why.
 //   diagonal                 the seed's inverse-variance-weighted average, per
 //                            state component, cross terms dropped: with
 //                            sigma_j^-2 = sum_i sigma_ij^-2,
@@ -24,7 +30,8 @@
 //                            w_i proportional to 1 / tr P_i (position block;
 //                            Niehsen 2002, "Information fusion based on fast
 //                            covariance intersection filtering", FUSION);
-//                            computed as the information chain over P_i / w_i.
+//                            computed as the information sum with the
+//                            weights (the chain over P_i / w_i as fallback).
 //
 // A unit whose estimate cannot be used is refused with a stated reason
 // (non-finite mean; a non-finite, singular or non-positive-definite
@@ -82,6 +89,16 @@ class TrackFuser {
   static std::optional<std::string> unusable(const track::GaussianState& state);
 
  private:
+  // One usable unit: its estimate and its information matrix P^-1.
+  struct Contribution {
+    const UnitEstimate* estimate = nullptr;
+    track::MatrixN<track::kStateSize> information;
+  };
+  // unusable(), keeping P^-1 of a usable state.
+  static std::optional<std::string> judge(const track::GaussianState& state,
+                                          track::MatrixN<track::kStateSize>& information);
+  std::optional<track::GaussianState> fuse_information(std::span<const Contribution> usable) const;
+  FusedEstimate fuse_by_chain(std::vector<UnitEstimate> usable) const;
   FusedEstimate fuse_chain(std::span<const UnitEstimate> estimates, std::span<const double> weights) const;
   FusedEstimate fuse_diagonal(std::span<const UnitEstimate> estimates) const;
 

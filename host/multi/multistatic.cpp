@@ -16,6 +16,13 @@ track::GaussianState state_of(const track::TrackRecord& r) {
   return s;
 }
 
+// The tracker's fuse (one per frame and pass, and one per combination) is
+// a 4x4 Kalman update: the updater's fixed-size factor, same equations.
+track::KalmanUpdaterOptions fixed_size_factor(track::KalmanUpdaterOptions options) {
+  options.fixed_size_factor = true;
+  return options;
+}
+
 }  // namespace
 
 std::string_view to_string(MultiTrackStatus status) {
@@ -24,12 +31,22 @@ std::string_view to_string(MultiTrackStatus status) {
 
 std::vector<const track::TrackRecord*> primary_records(std::span<const track::TrackRecord> records, int frames) {
   std::vector<const track::TrackRecord*> out(static_cast<std::size_t>(std::max(frames, 0)), nullptr);
-  std::map<int, int> associated;  // track -> measurements used so far (the initiating one included)
+  // track -> measurements used so far (the initiating one included). Track
+  // ids are small non-negative integers (TrackManager counts them up from
+  // 0), so a vector indexed by id; a map holds any other id.
+  std::vector<int> associated_by_id;
+  std::map<int, int> associated_other;
+  auto associated = [&](int id) -> int& {
+    constexpr int kIndexedIds = 1 << 16;
+    if (id < 0 || id >= kIndexedIds) return associated_other[id];
+    if (static_cast<std::size_t>(id) >= associated_by_id.size()) associated_by_id.resize(static_cast<std::size_t>(id) + 1, 0);
+    return associated_by_id[static_cast<std::size_t>(id)];
+  };
   std::vector<int> best_updates(out.size(), -1);
   for (const auto& r : records) {
-    if (r.associated) ++associated[r.track];
+    if (r.associated) ++associated(r.track);
     if (r.status != track::TrackStatus::confirmed || r.frame < 0 || r.frame >= frames) continue;
-    const int updates = associated[r.track] - 1;  // Track::updates: after the initiating measurement
+    const int updates = associated(r.track) - 1;  // Track::updates: after the initiating measurement
     auto& best = out[static_cast<std::size_t>(r.frame)];
     int& best_u = best_updates[static_cast<std::size_t>(r.frame)];
     if (!best || updates > best_u || (updates == best_u && r.track < best->track)) {
@@ -42,7 +59,10 @@ std::vector<const track::TrackRecord*> primary_records(std::span<const track::Tr
 
 MultistaticTracker::MultistaticTracker(const track::ConstantVelocityPredictor& predictor,
                                        const track::BidirectionalSmoother& two_filter, MultistaticConfig config)
-    : predictor_(predictor), two_filter_(two_filter), fuser_(config.fusion, two_filter), config_(config) {
+    : predictor_(predictor),
+      two_filter_(two_filter.with_fusion_options(fixed_size_factor(two_filter.fusion_options()))),
+      fuser_(config.fusion, two_filter),
+      config_(config) {
   if (config_.miss_max < 0) throw ConfigError("multi: miss_max must be >= 0");
 }
 
@@ -103,6 +123,7 @@ track::GaussianState MultistaticTracker::update(const track::GaussianState& pred
 
 std::vector<MultiTrackPoint> MultistaticTracker::filter(std::span<const FusedPoint> fused, bool backward) const {
   std::vector<MultiTrackPoint> out;
+  out.reserve(fused.size());
   std::optional<track::GaussianState> state;
   int misses = 0;
   const std::size_t n = fused.size();
@@ -126,26 +147,41 @@ std::vector<MultiTrackPoint> MultistaticTracker::filter(std::span<const FusedPoi
 
 std::vector<MultiTrackPoint> MultistaticTracker::combine(std::span<const MultiTrackPoint> forward,
                                                          std::span<const MultiTrackPoint> backward) const {
-  std::map<int, const MultiTrackPoint*> fwd, bwd;
-  for (const auto& p : forward) fwd[p.frame] = &p;
-  for (const auto& p : backward) bwd[p.frame] = &p;
-  std::map<int, MultiTrackPoint> out;
-  for (const auto& [frame, f] : fwd) {
+  // Both passes are in frame order with at most one point per frame
+  // (filter's output, frames numbered from 0 by fuse_frames): index them by
+  // frame, no map.
+  int frames = 0;
+  for (const auto& p : forward) frames = std::max(frames, p.frame + 1);
+  for (const auto& p : backward) frames = std::max(frames, p.frame + 1);
+  std::vector<const MultiTrackPoint*> fwd(static_cast<std::size_t>(frames), nullptr),
+      bwd(static_cast<std::size_t>(frames), nullptr);
+  for (const auto& p : forward) {
+    if (p.frame < 0) throw InternalError("multi: combining points of a negative frame");
+    fwd[static_cast<std::size_t>(p.frame)] = &p;
+  }
+  for (const auto& p : backward) {
+    if (p.frame < 0) throw InternalError("multi: combining points of a negative frame");
+    bwd[static_cast<std::size_t>(p.frame)] = &p;
+  }
+  std::vector<MultiTrackPoint> v;
+  v.reserve(static_cast<std::size_t>(frames));
+  for (int frame = 0; frame < frames; ++frame) {
+    const MultiTrackPoint* f = fwd[static_cast<std::size_t>(frame)];
+    if (!f) {
+      if (const MultiTrackPoint* b = bwd[static_cast<std::size_t>(frame)]) v.push_back(*b);
+      continue;
+    }
     MultiTrackPoint c = *f;
     // The backward filter from the later frames only (as the unit smoother
     // takes it), so the point of this frame enters once with the Kalman rule.
-    auto later = bwd.find(frame + 1);
-    if (later != bwd.end()) {
-      const track::GaussianState b = predictor_.predict(later->second->state, f->time_s);
-      c.state = update(f->state, b);
+    if (frame + 1 < frames) {
+      if (const MultiTrackPoint* later = bwd[static_cast<std::size_t>(frame + 1)]) {
+        const track::GaussianState b = predictor_.predict(later->state, f->time_s);
+        c.state = update(f->state, b);
+      }
     }
-    out[frame] = c;
+    v.push_back(c);
   }
-  for (const auto& [frame, b] : bwd)
-    if (!out.count(frame)) out[frame] = *b;
-  std::vector<MultiTrackPoint> v;
-  v.reserve(out.size());
-  for (auto& [frame, p] : out) v.push_back(p);
   return v;
 }
 

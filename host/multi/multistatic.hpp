@@ -22,7 +22,10 @@
 //    shrinks the covariance far below the error (MultistaticUpdate::kalman,
 //    kept to measure this); the default combines them by covariance
 //    intersection (intersect(), the same fuse on scaled covariances), which
-//    is consistent whatever the correlation.
+//    is consistent whatever the correlation. Both go through the units'
+//    two-filter updater with its fixed-size factor
+//    (track::KalmanUpdaterOptions::fixed_size_factor): the same equations
+//    and decisions, equal to rounding, several times faster for a 4x4.
 // 4. bi_multi: the same filter backward in time over the fused sequence,
 //    combined with the forward one at each frame as the unit smoother does
 //    (the backward filter predicted from the later frames), by the same rule.

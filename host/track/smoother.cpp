@@ -14,6 +14,12 @@ BidirectionalSmoother::BidirectionalSmoother(const ConstantVelocityPredictor& pr
       filter_updater_(ConvertedMeasurementModel::measurement_matrix(), options),
       fusion_updater_(MatrixN<kStateSize>::Identity(), options) {}
 
+BidirectionalSmoother BidirectionalSmoother::with_fusion_options(const KalmanUpdaterOptions& options) const {
+  BidirectionalSmoother s = *this;
+  s.fusion_updater_ = KalmanUpdaterT<kStateSize, kStateSize>(MatrixN<kStateSize>::Identity(), options);
+  return s;
+}
+
 GaussianState BidirectionalSmoother::fuse(const GaussianState& forward, const GaussianState& backward) const {
   if (forward.time_s != backward.time_s)
     throw InternalError("track: fusing estimates of different times");

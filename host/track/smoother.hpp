@@ -58,6 +58,11 @@ class BidirectionalSmoother {
   // The two-filter combination of two estimates of the state at one time.
   GaussianState fuse(const GaussianState& forward, const GaussianState& backward) const;
 
+  // The options of fuse's updater, and this smoother with them replaced (the
+  // multistatic tracker's fuse asks for KalmanUpdaterOptions::fixed_size_factor).
+  const KalmanUpdaterOptions& fusion_options() const { return fusion_updater_.options(); }
+  BidirectionalSmoother with_fusion_options(const KalmanUpdaterOptions& options) const;
+
  private:
   ConstantVelocityPredictor predictor_;
   TentativeTrackInitiator initiator_;

@@ -26,6 +26,7 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "track/spd_factor.hpp"
 #include "track/state.hpp"
 
 namespace semta::track {
@@ -33,6 +34,23 @@ namespace semta::track {
 struct KalmanUpdaterOptions {
   bool use_joseph_form = true;  // false: P+ = (I - K H) P-, exact only for the optimal gain in exact arithmetic
   bool force_symmetric = true;  // replace P+ by (P+ + P+^T) / 2
+  // The conditioning test of S (kMinInnovationRcond): true first computes
+  // the exact reciprocal condition from the factor's inverse
+  // (track/spd_factor.hpp, ~20 ns for a 4x4) and asks Eigen's 1-norm
+  // estimate (LLT::rcond, ~300 ns) only where that fails; the estimate is
+  // never below the exact value, so the decisions, the factor and every
+  // result are the same either way. false: the estimate always (the
+  // behaviour before; kept so the benchmark can show the difference).
+  bool exact_condition_first = true;
+  // true: S is factored by the fixed-size Cholesky of track/spd_factor.hpp
+  // and the gain made with S^-1 from that factor (for the 4x4 of the
+  // two-filter fusion several times faster than Eigen's LLT and its
+  // triangular solves with a matrix right-hand side); the same equations and
+  // the same decisions (a factor that fails or an exact condition below the
+  // bound falls back to Eigen's LLT and its verdict), results equal to
+  // rounding. false (the default) keeps the single-unit tracks bit for bit
+  // as they were; the multistatic tracker asks for true.
+  bool fixed_size_factor = false;
 };
 
 // S was not finite, not positive definite, too ill-conditioned to solve
@@ -108,18 +126,34 @@ class KalmanUpdaterT {
     // Cholesky factor of S), and the condition is judged free of units.
     const VectorN<Nz> scale = sigma.cwiseInverse();
     const MatrixN<Nz> correlation = scale.asDiagonal() * mp.covariance * scale.asDiagonal();
+    if (options_.fixed_size_factor) {
+      MatrixN<Nz> lower;
+      if (cholesky_lower<Nz>(correlation, lower) &&
+          exact_rcond<Nz>(correlation, inverse_from_cholesky<Nz>(lower)) >= kMinInnovationRcond) {
+        mp.innovation_cholesky.noalias() = sigma.asDiagonal() * lower;
+        return mp;
+      }
+    }
     const Eigen::LLT<MatrixN<Nz>> correlation_factor(correlation);
     if (correlation_factor.info() != Eigen::Success)
       throw SingularInnovation("track: innovation covariance S is not positive definite");
-    const double rcond = correlation_factor.rcond();
-    if (!(rcond >= kMinInnovationRcond))
-      throw SingularInnovation("track: innovation covariance S is singular (rcond " + std::to_string(rcond) + ")");
+    if (!(options_.exact_condition_first &&
+          exact_rcond_passes<Nz>(correlation, correlation_factor, kMinInnovationRcond))) {
+      const double rcond = correlation_factor.rcond();
+      if (!(rcond >= kMinInnovationRcond))
+        throw SingularInnovation("track: innovation covariance S is singular (rcond " + std::to_string(rcond) + ")");
+    }
     mp.innovation_cholesky.noalias() = sigma.asDiagonal() * MatrixN<Nz>(correlation_factor.matrixL());
     return mp;
   }
 
   // K = P- H^T S^-1, from L L^T K^T = (P- H^T)^T: two triangular solves.
   Gain gain(const MeasurementPredictionT& mp) const {
+    if (options_.fixed_size_factor) {  // K = P- H^T (L^-T L^-1)
+      Gain k;
+      k.noalias() = mp.cross_covariance * inverse_from_cholesky<Nz>(mp.innovation_cholesky);
+      return k;
+    }
     const auto l = mp.innovation_cholesky.template triangularView<Eigen::Lower>();
     Eigen::Matrix<double, Nz, Nx> kt = l.solve(mp.cross_covariance.transpose());
     kt = l.transpose().solve(kt);
