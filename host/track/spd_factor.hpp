@@ -81,6 +81,26 @@ MatrixN<N> inverse_from_cholesky(const MatrixN<N>& lower) {
   return inverse;
 }
 
+// X = (L L^T)^-1 B by forward and back substitution (the solve, not the
+// inverse, as DESIGN.md asks of a gain).
+template <int N, int M>
+Eigen::Matrix<double, N, M> cholesky_solve(const MatrixN<N>& lower, const Eigen::Matrix<double, N, M>& b) {
+  Eigen::Matrix<double, N, M> x = b;
+  for (int c = 0; c < M; ++c) {
+    for (int i = 0; i < N; ++i) {  // L y = b
+      double s = x(i, c);
+      for (int k = 0; k < i; ++k) s -= lower(i, k) * x(k, c);
+      x(i, c) = s / lower(i, i);
+    }
+    for (int i = N - 1; i >= 0; --i) {  // L^T x = y
+      double s = x(i, c);
+      for (int k = i + 1; k < N; ++k) s -= lower(k, i) * x(k, c);
+      x(i, c) = s / lower(i, i);
+    }
+  }
+  return x;
+}
+
 // 1 / (||A||_1 ||A^-1||_1) with A^-1 from the factor; 0 where that overflows
 // or is not a number (never a false pass).
 template <int N>

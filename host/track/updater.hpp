@@ -43,12 +43,12 @@ struct KalmanUpdaterOptions {
   // behaviour before; kept so the benchmark can show the difference).
   bool exact_condition_first = true;
   // true: S is factored by the fixed-size Cholesky of track/spd_factor.hpp
-  // and the gain made with S^-1 from that factor (for the 4x4 of the
-  // two-filter fusion several times faster than Eigen's LLT and its
-  // triangular solves with a matrix right-hand side); the same equations and
-  // the same decisions (a factor that fails or an exact condition below the
-  // bound falls back to Eigen's LLT and its verdict), results equal to
-  // rounding. false (the default) keeps the single-unit tracks bit for bit
+  // and the gain solved with that factor by written-out substitution (for
+  // the 4x4 of the two-filter fusion several times faster than Eigen's LLT
+  // and its triangular solves with a matrix right-hand side); the same
+  // equations and the same decisions (a factor that fails or an exact
+  // condition below the bound falls back to Eigen's LLT and its verdict),
+  // results equal to rounding. false (the default) keeps the single-unit tracks bit for bit
   // as they were; the multistatic tracker asks for true.
   bool fixed_size_factor = false;
 };
@@ -149,11 +149,8 @@ class KalmanUpdaterT {
 
   // K = P- H^T S^-1, from L L^T K^T = (P- H^T)^T: two triangular solves.
   Gain gain(const MeasurementPredictionT& mp) const {
-    if (options_.fixed_size_factor) {  // K = P- H^T (L^-T L^-1)
-      Gain k;
-      k.noalias() = mp.cross_covariance * inverse_from_cholesky<Nz>(mp.innovation_cholesky);
-      return k;
-    }
+    if (options_.fixed_size_factor)  // the same two triangular solves, written out for the fixed size
+      return cholesky_solve<Nz, Nx>(mp.innovation_cholesky, mp.cross_covariance.transpose().eval()).transpose();
     const auto l = mp.innovation_cholesky.template triangularView<Eigen::Lower>();
     Eigen::Matrix<double, Nz, Nx> kt = l.solve(mp.cross_covariance.transpose());
     kt = l.transpose().solve(kt);
