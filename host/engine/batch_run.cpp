@@ -19,20 +19,11 @@
 #include "engine/run.hpp"
 #include "engine/run_setup.hpp"
 #include "engine/session.hpp"
+#include "engine/stage_seconds.hpp"
 #include "engine/unit_runner.hpp"
 
 namespace semta::engine {
 namespace {
-
-std::map<std::string, double> difference(const std::map<std::string, double>& after,
-                                         const std::map<std::string, double>& before) {
-  std::map<std::string, double> d;
-  for (const auto& [k, v] : after) {
-    auto it = before.find(k);
-    d[k] = v - (it == before.end() ? 0.0 : it->second);
-  }
-  return d;
-}
 
 // What a batch cannot do: no device (no_simulation), a chain that does not
 // batch, the saved frame's cubes (run.h5) or a recording (save_sigmf).
@@ -160,7 +151,7 @@ void Session::run_batch(const std::vector<scenario::Scene>& scenes, int slots, c
       auto& chain = batch.slot(static_cast<int>(k));
       Trial& t = trials[s.trial];
       auto u = s.runner->finish();
-      u.device_seconds = difference(chain.timer().seconds(), s.timer_before);
+      u.device_seconds = stage_seconds_since(chain.timer().seconds(), s.timer_before);
       t.units[s.unit] = std::move(u);
       s.runner.reset();
       if (--t.units_left == 0) {

@@ -10,24 +10,12 @@
 #include "engine/recording.hpp"
 #include "engine/no_simulation_run.hpp"
 #include "engine/session.hpp"
+#include "engine/stage_seconds.hpp"
 #include "engine/concurrent_units.hpp"
 #include "engine/unit_runner.hpp"
 #include "multi/multistatic_setup.hpp"
 
 namespace semta::engine {
-namespace {
-
-std::map<std::string, double> difference(const std::map<std::string, double>& after,
-                                         const std::map<std::string, double>& before) {
-  std::map<std::string, double> d;
-  for (const auto& [k, v] : after) {
-    auto it = before.find(k);
-    d[k] = v - (it == before.end() ? 0.0 : it->second);
-  }
-  return d;
-}
-
-}  // namespace
 
 int concurrent_lanes(const RunSetup& setup) { return setup.plan.unit_lanes; }
 
@@ -118,7 +106,7 @@ RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) 
     if (opts.recorder && setup.plan.sigmf)
       recorder = opts.recorder(unit, {setup.scene, setup.radar, setup.plan, result.fft_backend});
     auto u = runner.run(opts, saved_unit ? &result.saved : nullptr, recorder.get());
-    u.device_seconds = difference(chain.timer().seconds(), before);
+    u.device_seconds = stage_seconds_since(chain.timer().seconds(), before);
     for (int i = 0; i < dsp::kFxpStages; ++i) u.saturations[i] = chain.saturations()[i] - saturated_before[i];
     return u;
   };
