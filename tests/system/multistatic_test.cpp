@@ -36,7 +36,8 @@ const engine::RunReport& default_scene_with_jitter(double jitter_s) {
 }
 
 // Time alignment. On the default scene, timing_jitter 0 and 10 ms give
-// fused RMSEs 0.92 and 0.86 m (issue 12's 10%: asserted). Before the unit
+// fused RMSEs 0.995 and 0.909 m (2026-12-22; 0.92 and 0.86 m with a build of
+// 2026-12-16, another realisation; issue 12's 10%: asserted). Before the unit
 // tracks were made consistent they were 1.16 and 0.90 m: the jitter changes
 // the random realisation (the frames see the target at other times and
 // aspects), and overconfident unit tracks made the fused track follow each
