@@ -105,6 +105,25 @@ PiecewiseLinear group_curve(const NumericCsv& t, CurveIntegration which, std::st
   return PiecewiseLinear(std::move(x), std::move(y), t.source() + ": " + std::string(column));
 }
 
+// Files with one row per integration, 0 (search) and 1 (track):
+// false_measurements.csv and angle_integration.csv. Checks each row's
+// integration (0 or 1, each once) and hands the row to `read_row(r, i)`.
+template <class ReadRow>
+void read_integration_rows(const NumericCsv& t, const std::vector<double>& integration, ReadRow read_row) {
+  bool seen[2] = {false, false};
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const double i = integration[r];
+    if ((i != 0 && i != 1) || seen[static_cast<int>(i)])
+      throw InputError(t.source() + ":" + std::to_string(t.line(r)) +
+                       ": column 'integration': expected one row each for 0 (search) and 1 (track), found " +
+                       std::to_string(i));
+    read_row(r, static_cast<int>(i));
+    seen[static_cast<int>(i)] = true;
+  }
+  if (!seen[0] || !seen[1])
+    throw InputError(t.source() + ": expected one row each for integration 0 (search) and 1 (track)");
+}
+
 }  // namespace
 
 RadarIdentity RadarIdentity::of(const scenario::Scene& scene) {
@@ -239,21 +258,12 @@ DetectionCurves DetectionCurves::parse(const std::map<std::string, std::string>&
     const auto& noise = t.column("noise_db");
     (void)t.column("per_frame_ci95");
     (void)t.column("frames");
-    bool seen[2] = {false, false};
-    for (std::size_t r = 0; r < t.rows(); ++r) {
-      const double i = integration[r];
-      if ((i != 0 && i != 1) || seen[static_cast<int>(i)])
-        throw InputError(source(kFalse) + ":" + std::to_string(t.line(r)) +
-                         ": column 'integration': expected one row each for 0 (search) and 1 (track), found " +
-                         std::to_string(i));
+    read_integration_rows(t, integration, [&](std::size_t r, int i) {
       if (!(rate[r] >= 0))
         throw InputError(source(kFalse) + ":" + std::to_string(t.line(r)) +
                          ": column 'per_frame': expected a rate >= 0, found " + std::to_string(rate[r]));
-      seen[static_cast<int>(i)] = true;
-      c.false_[static_cast<int>(i)] = {rate[r], snr[r], noise[r]};
-    }
-    if (!seen[0] || !seen[1])
-      throw InputError(source(kFalse) + ": expected one row each for integration 0 (search) and 1 (track)");
+      c.false_[i] = {rate[r], snr[r], noise[r]};
+    });
   }
   {
     const auto& text = text_of(kAngleOffset);
@@ -286,21 +296,12 @@ DetectionCurves DetectionCurves::parse(const std::map<std::string, std::string>&
     const auto& ratio = t.column("std_ratio");
     (void)t.column("std_ratio_ci95");
     (void)t.column("samples");
-    bool seen[2] = {false, false};
-    for (std::size_t r = 0; r < t.rows(); ++r) {
-      const double i = integration[r];
-      if ((i != 0 && i != 1) || seen[static_cast<int>(i)])
-        throw InputError(source(kAngleIntegration) + ":" + std::to_string(t.line(r)) +
-                         ": column 'integration': expected one row each for 0 (search) and 1 (track), found " +
-                         std::to_string(i));
+    read_integration_rows(t, integration, [&](std::size_t r, int i) {
       if (!(ratio[r] > 0))
         throw InputError(source(kAngleIntegration) + ":" + std::to_string(t.line(r)) +
                          ": column 'std_ratio': expected a ratio > 0, found " + std::to_string(ratio[r]));
-      seen[static_cast<int>(i)] = true;
-      c.angle_integration_[static_cast<int>(i)] = ratio[r];
-    }
-    if (!seen[0] || !seen[1])
-      throw InputError(source(kAngleIntegration) + ": expected one row each for integration 0 (search) and 1 (track)");
+      c.angle_integration_[i] = ratio[r];
+    });
   }
   return c;
 }
