@@ -7,6 +7,7 @@
 #include "core/errors.hpp"
 #include "engine/range_glint_sequence.hpp"
 #include "engine/run_setup.hpp"
+#include "engine/unit_frame_end.hpp"
 #include "sim/detection_simulator.hpp"
 #include "sim/error_curves.hpp"
 #include "track/beam_scheduler.hpp"
@@ -101,26 +102,9 @@ UnitResult run_unit(const RunSetup& setup, const sim::RadarUnit& unit, const sim
       command = track::next_beam_command(tracker, modes, scheduler, setup.clock.measurement_time(unit.index, f + 1, false));
     }
     result.frames.push_back(rec);
-    if (options.progress) {
-      FrameProgress p;
-      p.unit = unit.index;
-      p.units = static_cast<int>(setup.units.size());
-      p.frame = f;
-      p.frames = frames;
-      p.sim_time_s = t_meas;
-      p.simulation_time_s = scene.multi.simulation_time;
-      p.record = &result.frames.back();
-      p.truth = &result.truth.back();
-      p.best_measurement = rec.measurements > 0 ? &result.measurements[first] : nullptr;
-      p.track = tracker.primary_track() && !tracker.history().empty() ? &tracker.history().back() : nullptr;
-      options.progress->frame_done(p);
-    }
+    report_frame_progress(options.progress, setup, f, frames, t_meas, result, first, tracker);
   }
-  {
-    ScopedStage s(result.host_seconds, "tracking (host)");
-    result.tracks = tracker.history();
-    if (setup.plan.bidirectional_single) result.smoothed = tracker.smoothed_history();
-  }
+  take_tracks(result, setup, tracker);
   result.wall_s = wall.seconds();
   return result;
 }

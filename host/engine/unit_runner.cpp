@@ -5,6 +5,7 @@
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "engine/recording.hpp"
+#include "engine/unit_frame_end.hpp"
 #include "sim/error_curves.hpp"
 #include "sim/range_offset_curve.hpp"
 #include "sim/variance_model.hpp"
@@ -15,22 +16,6 @@
 #include "track/track_manager.hpp"
 
 namespace semta::engine {
-namespace {
-
-const measure::Measurement* nearest(const std::vector<measure::Measurement>& ms, std::size_t from, const sim::TruthRow& t) {
-  const measure::Measurement* best = nullptr;
-  double best_d = 0;
-  for (std::size_t i = from; i < ms.size(); ++i) {
-    const double d = std::abs(ms[i].range_m - t.range_m);
-    if (!best || d < best_d) {
-      best = &ms[i];
-      best_d = d;
-    }
-  }
-  return best;
-}
-
-}  // namespace
 
 std::optional<sim::RangeOffsetCurve> range_offset_curve(const scenario::Scene& scene) {
   if (!scene.radar.range_off) return std::nullopt;
@@ -145,30 +130,12 @@ void UnitRunner::end_frame(const std::vector<dsp::DetectedCell>& cells) {
     command_ = track::next_beam_command(*tracker_, modes_, *scheduler_, next_time);
   }
   result_.frames.push_back(rec_);
-  if (options_->progress) {
-    FrameProgress p;
-    p.unit = unit_.index;
-    p.units = static_cast<int>(setup_.units.size());
-    p.frame = f;
-    p.frames = frames_;
-    p.sim_time_s = t_meas_;
-    p.simulation_time_s = setup_.scene.multi.simulation_time;
-    p.record = &result_.frames.back();
-    p.truth = &result_.truth.back();
-    p.best_measurement = nearest(result_.measurements, first_measurement_, result_.truth.back());
-    const auto* primary = tracker_->primary_track();
-    p.track = primary && !tracker_->history().empty() ? &tracker_->history().back() : nullptr;
-    options_->progress->frame_done(p);
-  }
+  report_frame_progress(options_->progress, setup_, f, frames_, t_meas_, result_, first_measurement_, *tracker_);
   ++frame_;
 }
 
 UnitResult UnitRunner::finish() {
-  {
-    ScopedStage s(result_.host_seconds, "tracking (host)");
-    result_.tracks = tracker_->history();
-    if (setup_.plan.bidirectional_single) result_.smoothed = tracker_->smoothed_history();
-  }
+  take_tracks(result_, setup_, *tracker_);
   result_.wall_s = wall_.seconds();
   return std::move(result_);
 }
