@@ -36,7 +36,8 @@ ClContext::ClContext(const DeviceInfo& device, std::filesystem::path cache_dir)
     : device_(device),
       context_(make_context(device)),
       queue_(make_queue(context_.get(), device.id)),
-      programs_(context_.get(), device, cache_dir.empty() ? ProgramCache::default_dir() : std::move(cache_dir)) {}
+      programs_(context_.get(), device, cache_dir.empty() ? ProgramCache::default_dir() : std::move(cache_dir)),
+      tuning_(device.is_cpu()) {}
 
 KernelHandle ClContext::create_kernel(std::string_view file, std::string_view name, const std::string& options) {
   cl_program program = programs_.get(file, options);

@@ -10,6 +10,7 @@
 #include "cl/device.hpp"
 #include "cl/handles.hpp"
 #include "cl/program_cache.hpp"
+#include "cl/tuning/launch_tuning.hpp"
 
 namespace semta::cl {
 
@@ -24,11 +25,18 @@ class ClContext {
   cl_context context() const { return context_.get(); }
   cl_command_queue queue() const { return queue_.get(); }
   ProgramCache& programs() { return programs_; }
+  const ProgramCache& programs() const { return programs_; }
 
   // A kernel object from kernels/<file> built with `options`.
   KernelHandle create_kernel(std::string_view file, std::string_view name, const std::string& options = {});
 
   void finish() const;
+
+  // The work-group sizes every host class launches with: today's constants
+  // for this device type unless a run loaded a `semta tune` result
+  // (cl/tuning/tuning_cache.hpp). Read at each launch.
+  const LaunchTuning& launch_tuning() const { return tuning_; }
+  void set_launch_tuning(const LaunchTuning& tuning) { tuning_ = tuning; }
 
   // Device-memory ledger: every DeviceBuffer registers here, so tests can
   // compare what a run allocated with what engine::Plan estimated.
@@ -44,6 +52,7 @@ class ClContext {
   ContextHandle context_;
   QueueHandle queue_;
   ProgramCache programs_;
+  LaunchTuning tuning_;
   std::size_t allocated_ = 0;
   std::size_t peak_ = 0;
   std::map<std::string, std::size_t> by_label_;

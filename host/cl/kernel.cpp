@@ -32,6 +32,7 @@ void launch(cl_command_queue q, cl_kernel k, std::array<std::size_t, 3> global, 
             const std::array<std::size_t, 3>* local, DeviceTimer* timer) {
   for (int d = 0; d < dims; ++d)
     if (global[static_cast<std::size_t>(d)] == 0) return;  // nothing to do; OpenCL rejects empty ranges
+  if (local && (*local)[0] == 0) local = nullptr;  // the driver chooses
   std::array<std::size_t, 3> g = global;
   if (local)
     for (int d = 0; d < dims; ++d) {

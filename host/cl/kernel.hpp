@@ -61,7 +61,9 @@ class DeviceTimer {
 
 // Enqueues an NDRange. `global` is the exact work size; when `local` is given
 // the global size is rounded up to a multiple of it and the kernel must guard
-// against the excess (each kernel documents its guard).
+// against the excess (each kernel documents its guard). A local size whose
+// first entry is 0 is no local size: the driver chooses (a tuned "driver"
+// entry, cl/tuning/launch_tuning.hpp).
 void launch(cl_command_queue q, cl_kernel k, std::array<std::size_t, 3> global, int dims,
             const std::array<std::size_t, 3>* local = nullptr, DeviceTimer* timer = nullptr);
 
@@ -69,6 +71,13 @@ inline void launch_1d(cl_command_queue q, cl_kernel k, std::size_t n, DeviceTime
   launch(q, k, {n, 1, 1}, 1, nullptr, timer);
 }
 
+inline void launch_1d(cl_command_queue q, cl_kernel k, std::size_t n, const std::array<std::size_t, 3>& local,
+                      DeviceTimer* timer = nullptr) {
+  launch(q, k, {n, 1, 1}, 1, &local, timer);
+}
+
+// The defaults of the tuning table (cl/tuning/launch_tuning.hpp; a tuned
+// run reads the context's table instead).
 // Work-group size for kernels whose work-items loop (no barriers, so any
 // size is correct): on a CPU device every work-group runs on one thread, so
 // small groups let all cores share a short grid (left to itself PoCL may put
@@ -82,11 +91,5 @@ inline std::size_t looping_group_size(bool cpu_device) { return cpu_device ? 1 :
 // the default CPI's beams, 0.41-0.45 ms with 2 to 16 per group, 0.59 with 1.
 // GPUs: a multiple of the warp width.
 inline std::size_t vector_group_width(bool cpu_device) { return cpu_device ? 8 : 64; }
-
-inline void launch_looping_1d(cl_command_queue q, cl_kernel k, std::size_t n, bool cpu_device,
-                              DeviceTimer* timer = nullptr) {
-  const std::array<std::size_t, 3> local = {looping_group_size(cpu_device), 1, 1};
-  launch(q, k, {n, 1, 1}, 1, &local, timer);
-}
 
 }  // namespace semta::cl

@@ -55,7 +55,8 @@ void Commands::register_all(CLI::App& app) {
   });
 
   auto* tune = app.add_subcommand(
-      "tune", "measure the FFT backends for a scene's FFT shapes on a device and cache the fastest for later runs");
+      "tune", "measure the FFT backends and the kernels' work-group sizes for a scene's shapes on a device and "
+              "cache the fastest for later runs");
   add_scene_options(tune, scene_);
   tune->add_option("--device", device_, "OpenCL device: an index from `semta devices`, cpu or gpu");
   tune->callback([this] { selected_ = [this] { return run_tune(scene_, device_); }; });

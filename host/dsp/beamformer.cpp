@@ -82,7 +82,7 @@ void Beamformer::form_factorised(const cl::DeviceBuffer& signal, std::span<const
                  static_cast<float>(sum_norm), static_cast<float>(diff_norm), noise.epoch, noise.unit, noise.key.seed,
                  noise.key.trial);
   set_difference_args(factorised_.get(), 14, cube, difference);
-  const std::array<std::size_t, 3> local = {cl::vector_group_width(ctx_.device().is_cpu()), 1, 1};
+  const auto local = ctx_.launch_tuning().local(cl::TunedKernel::beamform_factorised);
   cl::launch(ctx_.queue(), factorised_.get(),
              {static_cast<std::size_t>(n_fft_ / 16), static_cast<std::size_t>(n_p_), 1}, 2, &local, timer);
 }
@@ -102,7 +102,7 @@ void Beamformer::form_elements(const cl::DeviceBuffer& signal, const BeamSet& be
                  static_cast<float>(noise_scale_), static_cast<float>(sum_norm), static_cast<float>(diff_norm),
                  noise.epoch, noise.unit, noise.key.seed, noise.key.trial);
   set_difference_args(elements_.get(), 16, cube, difference);
-  const std::array<std::size_t, 3> local = {cl::vector_group_width(ctx_.device().is_cpu()), 1, 1};
+  const auto local = ctx_.launch_tuning().local(cl::TunedKernel::beamform_elements);
   cl::launch(ctx_.queue(), elements_.get(), {static_cast<std::size_t>(n_fft_ / 16), static_cast<std::size_t>(n_p_), 1},
              2, &local, timer);
 }
@@ -120,7 +120,7 @@ void Beamformer::materialise_elements(const cl::DeviceBuffer& signal,
     element_gains_.write_bytes(ctx_.queue(), g.data(), g.size(), 0, true);
   }
   const cl::DeviceBuffer& gains = factorised ? element_gains_ : basis_;  // unused when per element
-  const std::array<std::size_t, 3> local = {64, 1, 1};
+  const auto local = ctx_.launch_tuning().local(cl::TunedKernel::element_cube);
   if (precision_ == Precision::fp64)
     cl::set_args(materialise_.get(), signal, gains, basis_, element_cube_, n_s_, n_s_pad_, n_p_, n_ant_, factorised,
                  noise_scale_, noise.epoch, noise.unit, noise.key.seed, noise.key.trial);

@@ -40,12 +40,12 @@ void CfarDetector::detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& mask,
   const auto& c = config_;
   auto q = ctx_.queue();
   cl::set_args(prefix_kernel_.get(), power, prefix_, status, c.n_s, c.n_p);
-  const bool cpu = ctx_.device().is_cpu();
-  cl::launch_looping_1d(q, prefix_kernel_.get(), static_cast<std::size_t>(c.n_p), cpu, timer);
+  const auto& tuning = ctx_.launch_tuning();
+  cl::launch_1d(q, prefix_kernel_.get(), static_cast<std::size_t>(c.n_p), tuning.local(cl::TunedKernel::cfar_row_prefix), timer);
   cl::set_args(detect_kernel_.get(), power, prefix_, integrated ? alpha_k_buf_ : alpha_1_buf_, noise_, mask, status,
                c.n_s, c.n_p, c.window.guard_range, c.window.train_range, c.window.guard_doppler,
                c.window.train_doppler, c.gate_first, c.gate_last, mark);
-  cl::launch_looping_1d(q, detect_kernel_.get(), static_cast<std::size_t>((c.n_s + 15) / 16), cpu, timer);
+  cl::launch_1d(q, detect_kernel_.get(), static_cast<std::size_t>((c.n_s + 15) / 16), tuning.local(cl::TunedKernel::cfar_detect), timer);
 }
 
 }  // namespace semta::dsp

@@ -35,8 +35,8 @@ std::vector<DetectedCell> DetectionCompactor::compact(cl::DeviceBuffer& mask, co
   auto q = ctx_.queue();
   const int m = in.min_hits;
   cl::set_args(count_.get(), mask, counts_, cells_, n_s_, m, gate_first_, gate_last_);
-  const bool cpu = ctx_.device().is_cpu();
-  cl::launch_looping_1d(q, count_.get(), static_cast<std::size_t>(groups_), cpu, timer);
+  const auto& tuning = ctx_.launch_tuning();
+  cl::launch_1d(q, count_.get(), static_cast<std::size_t>(groups_), tuning.local(cl::TunedKernel::count_hits), timer);
   cl::set_args(scan_.get(), counts_, groups_);
   cl::launch_1d(q, scan_.get(), 1, timer);
   const cl::DeviceBuffer& noise = in.noise ? *in.noise : *in.power;
@@ -49,7 +49,7 @@ std::vector<DetectedCell> DetectionCompactor::compact(cl::DeviceBuffer& mask, co
   else
     cl::set_args(emit_.get(), mask, counts_, *in.power, cross, noise, scalar, records_, cells_, n_s_, m, gate_first_,
                  gate_last_, has_cross, scalar_noise, static_cast<float>(in.scale));
-  cl::launch_looping_1d(q, emit_.get(), static_cast<std::size_t>(groups_), cpu, timer);
+  cl::launch_1d(q, emit_.get(), static_cast<std::size_t>(groups_), tuning.local(cl::TunedKernel::emit_hits), timer);
 
   std::uint32_t total = 0;
   counts_.read_bytes(q, &total, sizeof total, static_cast<std::size_t>(groups_) * sizeof(std::uint32_t));

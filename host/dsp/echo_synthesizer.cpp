@@ -134,7 +134,7 @@ void EchoSynthesizer::synthesize(const sim::EchoTable& t, cl::DeviceTimer* timer
                off(layout_.psi0), off(layout_.hi), off(layout_.lo), off(layout_.wre), off(layout_.wim), chirp_,
                signal_, n_s_pad_, n_p_, scatterers_);
   const std::size_t per_item = 16 * kBlocksPerItem;
-  const std::array<std::size_t, 3> local = {cl::vector_group_width(ctx_.device().is_cpu()), 1, 1};
+  const auto local = ctx_.launch_tuning().local(cl::TunedKernel::synthesize_echo);
   cl::launch(q, kernel_.get(),
              {(static_cast<std::size_t>(n_s_pad_) + per_item - 1) / per_item, static_cast<std::size_t>(n_p_),
               static_cast<std::size_t>(tables_)},

@@ -159,7 +159,7 @@ void FixedPointProcessor::quantise(const cl::DeviceBuffer& channel_cube, cl::Dev
   else
     cl::set_args(adc_.get(), channel_cube, cube_, counters_, status, t_.source_row, t_.n_s, t_.n_range, rows,
                  static_cast<float>(t_.adc_gain), c.adc_bits, c.data.word, c.data.fraction, c.mode_bits());
-  cl::launch_looping_1d(ctx_.queue(), adc_.get(), static_cast<std::size_t>(rows), ctx_.device().is_cpu(), timer);
+  cl::launch_1d(ctx_.queue(), adc_.get(), static_cast<std::size_t>(rows), tuning().local(cl::TunedKernel::fxp_adc), timer);
 }
 
 void FixedPointProcessor::compress_range(cl::DeviceTimer* timer) {
@@ -167,14 +167,15 @@ void FixedPointProcessor::compress_range(cl::DeviceTimer* timer) {
   // One row per work-item (eight lanes inside); one per group lets PoCL's threads share the rows.
   cl::set_args(range_fft_.get(), cube_, scratch_, range_tw_, filter_, window_, doppler_, range_exp_, counters_, rows,
                t_.log2_range, t_.n_s, t_.channels);
-  cl::launch_looping_1d(ctx_.queue(), range_fft_.get(), static_cast<std::size_t>(rows), ctx_.device().is_cpu(), timer);
+  cl::launch_1d(ctx_.queue(), range_fft_.get(), static_cast<std::size_t>(rows),
+                tuning().local(cl::TunedKernel::fxp_range_compress), timer);
 }
 
 void FixedPointProcessor::doppler(cl::DeviceTimer* timer) {
   const std::size_t items = static_cast<std::size_t>(t_.channels) * static_cast<std::size_t>((t_.n_s + 7) / 8);
   cl::set_args(doppler_fft_.get(), doppler_, doppler_tw_, doppler_exp_, counters_, t_.n_s, t_.channels,
                t_.log2_doppler, static_cast<int>(FxpStage::doppler));
-  cl::launch_looping_1d(ctx_.queue(), doppler_fft_.get(), items, ctx_.device().is_cpu(), timer);
+  cl::launch_1d(ctx_.queue(), doppler_fft_.get(), items, tuning().local(cl::TunedKernel::fxp_doppler_fft), timer);
 }
 
 void FixedPointProcessor::power(bool accumulate, cl::DeviceTimer* timer) {
@@ -182,7 +183,8 @@ void FixedPointProcessor::power(bool accumulate, cl::DeviceTimer* timer) {
   const cl::DeviceBuffer& cross = t_.channels > 1 ? cross_ : power_;  // unused with one channel
   cl::set_args(power_k_.get(), doppler_, doppler_exp_, power_, cross, counters_, t_.n_s, t_.n_p, t_.log2_doppler,
                t_.channels, c.data.fraction, c.power.word, c.power.fraction, c.mode_bits(), accumulate ? 1 : 0);
-  cl::launch_looping_1d(ctx_.queue(), power_k_.get(), static_cast<std::size_t>(t_.n_p), ctx_.device().is_cpu(), timer);
+  cl::launch_1d(ctx_.queue(), power_k_.get(), static_cast<std::size_t>(t_.n_p), tuning().local(cl::TunedKernel::fxp_power),
+                timer);
 }
 
 void FixedPointProcessor::cfar(cl::DeviceBuffer& mask, const MarkParams& mark, bool integrated,
@@ -190,16 +192,16 @@ void FixedPointProcessor::cfar(cl::DeviceBuffer& mask, const MarkParams& mark, b
   const auto& c = t_.config;
   const auto& w = t_.window;
   cl::set_args(prefix_k_.get(), power_, prefix_, t_.n_s, t_.n_p);
-  cl::launch_looping_1d(ctx_.queue(), prefix_k_.get(), static_cast<std::size_t>(t_.n_p), ctx_.device().is_cpu(),
-                        timer);
+  cl::launch_1d(ctx_.queue(), prefix_k_.get(), static_cast<std::size_t>(t_.n_p),
+                tuning().local(cl::TunedKernel::fxp_cfar_prefix), timer);
   // S_q 2^-Fs in power values, times power_scale per 2^-Fp: the float chain's units.
   const double noise_scale = std::ldexp(t_.power_scale, c.power.fraction - c.cfar_sum.fraction);
   cl::set_args(detect_.get(), power_, prefix_, integrated ? scale_k_ : scale_1_, cells_, sums_, noise_, mask,
                counters_, t_.n_s, t_.n_p, w.guard_range, w.train_range, w.guard_doppler, w.train_doppler,
                t_.gate_first, t_.gate_last, c.power.fraction, c.cfar_sum.word, c.cfar_sum.fraction,
                kCfarScaleFraction, c.mode_bits(), noise_scale, mark);
-  cl::launch_looping_1d(ctx_.queue(), detect_.get(), static_cast<std::size_t>((t_.n_s + 7) / 8),
-                        ctx_.device().is_cpu(), timer);
+  cl::launch_1d(ctx_.queue(), detect_.get(), static_cast<std::size_t>((t_.n_s + 7) / 8),
+                tuning().local(cl::TunedKernel::fxp_cfar_detect), timer);
 }
 
 void FixedPointProcessor::dequantise(cl::DeviceBuffer& power_f, cl::DeviceBuffer* cross_f, cl::DeviceTimer* timer) {
@@ -207,8 +209,9 @@ void FixedPointProcessor::dequantise(cl::DeviceBuffer& power_f, cl::DeviceBuffer
   cl::DeviceBuffer& cf = cross_f ? *cross_f : power_f;
   cl::set_args(dequant_.get(), power_, cross, power_f, cf, t_.n_s, t_.n_p, cross_f ? t_.channels : 1,
                t_.power_scale);
+  const auto local = tuning().local(cl::TunedKernel::fxp_dequantise);
   cl::launch(ctx_.queue(), dequant_.get(), {static_cast<std::size_t>(t_.n_s), static_cast<std::size_t>(t_.n_p), 1}, 2,
-             nullptr, timer);
+             &local, timer);
 }
 
 std::vector<std::complex<double>> FixedPointProcessor::read_range_output() {

@@ -81,6 +81,7 @@ class FixedPointProcessor {
   cl::DeviceBuffer& cfar_sums() { return sums_; }
 
  private:
+  const cl::LaunchTuning& tuning() const { return ctx_.launch_tuning(); }
   cl::ClContext& ctx_;
   FixedPointTables t_;
   Precision precision_;

@@ -63,7 +63,7 @@ void RangeDopplerProcessor::correlate_spectrum(cl::DeviceBuffer& cube, cl::Devic
   range_fft_->run_slabs(cube.get(), static_cast<std::size_t>(slabs_), slab_bytes_, cl::fft::FftDirection::forward);
   const cl_ulong slab_reals = slabs_ > 1 ? slab_bytes_ / (range_fft_->layout().element_bytes() / 2) : 0;
   cl::set_args(multiply_.get(), cube, filter_, window_, n_fft_, channels_, slab_reals);
-  const std::array<std::size_t, 3> local = {cl::vector_group_width(ctx_.device().is_cpu()), 1, 1};
+  const auto local = ctx_.launch_tuning().local(cl::TunedKernel::spectrum_multiply);
   cl::launch(ctx_.queue(), multiply_.get(),
              {static_cast<std::size_t>(n_fft_ / 16), static_cast<std::size_t>(n_p_) * channels_,
               static_cast<std::size_t>(slabs_)},
@@ -99,8 +99,9 @@ void RangeDopplerProcessor::power_cross(const cl::DeviceBuffer& cube, cl::Device
   const cl::DeviceBuffer& kept = keep_sum ? *keep_sum : power;  // unused unless keep_sum
   cl::set_args(power_.get(), cube, power, x, status, n_s_, n_fft_, n_p_, channels_, accumulate ? 1 : 0, kept,
                keep_sum_offset, keep_sum ? 1 : 0);
+  const auto local = ctx_.launch_tuning().local(cl::TunedKernel::power_cross);
   cl::launch(ctx_.queue(), power_.get(), {static_cast<std::size_t>(n_s_), static_cast<std::size_t>(n_p_), 1}, 2,
-             nullptr, timer);
+             &local, timer);
 }
 
 }  // namespace semta::dsp

@@ -84,10 +84,12 @@ void SparseMonopulse::cross_at(std::vector<DetectedCell>& cells, int first_cpi, 
     cells_.write_bytes(q, indices_.data(), indices_.size() * sizeof(std::uint32_t), 0, false);
     cl::set_args(taps_kernel_.get(), difference_, taps_, window_, cells_, partial_, n_s_, n_s_pad_, n_p_, taps_len_,
                  count, first_cpi, cpis);
+    const auto taps_local = ctx_.launch_tuning().local(cl::TunedKernel::difference_range_taps);
     cl::launch(q, taps_kernel_.get(), {static_cast<std::size_t>(n_p_), static_cast<std::size_t>(count) * cpis, 1}, 2,
-               nullptr, timer);
+               &taps_local, timer);
     cl::set_args(cross_kernel_.get(), partial_, sum_spectra_, cells_, cross_, n_s_, n_p_, count, first_cpi, cpis);
-    cl::launch_1d(q, cross_kernel_.get(), static_cast<std::size_t>(count), timer);
+    cl::launch_1d(q, cross_kernel_.get(), static_cast<std::size_t>(count),
+                  ctx_.launch_tuning().local(cl::TunedKernel::doppler_cross), timer);
     const std::size_t rb = real_bytes(precision_);
     std::vector<unsigned char> bytes(static_cast<std::size_t>(count) * rb);
     cross_.read_bytes(q, bytes.data(), bytes.size(), 0);

@@ -30,7 +30,8 @@ void ThresholdDetector::detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& 
   auto q = ctx_.queue();
   const std::array<std::size_t, 3> grid = {static_cast<std::size_t>(c.n_s), static_cast<std::size_t>(c.n_p), 1};
   cl::set_args(hist_kernel_.get(), power, hist_, status, c.n_s, c.n_p, c.gate_first, c.gate_last);
-  cl::launch(q, hist_kernel_.get(), grid, 2, nullptr, timer);
+  const auto hist_local = ctx_.launch_tuning().local(cl::TunedKernel::noise_histogram);
+  cl::launch(q, hist_kernel_.get(), grid, 2, &hist_local, timer);
   // The floor is the mean noise of the cube's statistic: the median over the
   // median-to-mean ratio of Gamma(K) (ln 2 for one CPI).
   const double ratio = gamma_median_over_mean(k);
@@ -45,7 +46,8 @@ void ThresholdDetector::detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& 
     cl::set_args(detect_kernel_.get(), power, hist_, mask, static_cast<float>(factor), c.n_s, c.n_p, c.gate_first,
                  c.gate_last, mark);
   }
-  cl::launch(q, detect_kernel_.get(), grid, 2, nullptr, timer);
+  const auto detect_local = ctx_.launch_tuning().local(cl::TunedKernel::threshold_detect);
+  cl::launch(q, detect_kernel_.get(), grid, 2, &detect_local, timer);
 }
 
 double ThresholdDetector::read_floor() const {

@@ -1,12 +1,14 @@
 #include "engine/replay.hpp"
 
 #include <future>
+#include <iostream>
 #include <utility>
 
 #include "cl/device.hpp"
 #include "cl/fft/backend_choice.hpp"
 #include "core/errors.hpp"
 #include "dsp/range_doppler_processor.hpp"
+#include "engine/launch_tuner.hpp"
 #include "engine/unit_runner.hpp"
 #include "measure/clustering.hpp"
 #include "measure/estimator.hpp"
@@ -168,6 +170,10 @@ RunReport replay(const scenario::Scene& scene, std::span<RecordedUnit* const> un
   result.fft_choice = std::string(cl::fft::describe(choice.reason));
   auto config = chain_config(result.plan, result.radar, scene);
   config.fft = choice.backend;
+  const auto tuning = cached_launch_tuning(ctx, config);
+  if (!tuning.warning.empty()) std::cerr << tuning.warning << "\n";
+  ctx.set_launch_tuning(tuning.tuning);
+  result.launch_tuning = tuning.description;
   dsp::DeviceChain chain(ctx, config);
   result.setup_s = setup_watch.seconds();
 

@@ -76,6 +76,7 @@ void Session::begin_report(RunResult& result, const RunSetup& setup, ShapeChain&
   result.fft_backend = std::string(cl::fft::backend_name(shape.backend));
   result.fft_measured = std::exchange(shape.fft_measured, false);
   result.fft_choice = shape.fft_choice;
+  result.launch_tuning = shape.tuning_choice;
   result.setup_fft_choice_s = std::exchange(shape.fft_choice_s, 0.0);
   result.programs_built = static_cast<int>(ctx.programs().stats().builds - programs_built_reported_);
   result.programs_from_disk = static_cast<int>(ctx.programs().stats().disk_hits - programs_from_disk_reported_);

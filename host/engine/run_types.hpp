@@ -89,6 +89,7 @@ struct RunResult {
   std::string fft_backend;
   bool fft_measured = false;  // the backend choice was measured this run (not read from the cache)
   std::string fft_choice;     // how it was chosen (cl/fft/backend_choice.hpp: describe)
+  std::string launch_tuning = "default work-group sizes";  // or the `semta tune` cache file used (engine/launch_tuner.hpp)
   double wall_s = 0;
   // Before the first frame: device context, program builds or cache loads,
   // the FFT backend choice (any measurement) and FFT plans, buffers.

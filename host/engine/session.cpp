@@ -1,10 +1,12 @@
 #include "engine/session.hpp"
 
 #include <algorithm>
+#include <iostream>
 
 #include "cl/device.hpp"
 #include "cl/fft/backend_choice.hpp"
 #include "dsp/range_doppler_processor.hpp"
+#include "engine/launch_tuner.hpp"
 #include "engine/run_setup.hpp"
 #include "scenario/writer.hpp"
 
@@ -51,6 +53,7 @@ std::vector<dsp::DeviceChain*> Session::lane_chains(ShapeChain& shape, const Run
     lane.chain = std::make_unique<dsp::DeviceChain>(*lane.ctx, chain_config(setup, shape.backend));
     shape.lanes.push_back(std::move(lane));
   }
+  for (auto& lane : shape.lanes) lane.ctx->set_launch_tuning(shape.tuning);
   for (int k = 1; k < lanes; ++k) out.push_back(shape.lanes[static_cast<std::size_t>(k - 1)].chain.get());
   return out;
 }
@@ -63,6 +66,7 @@ Session::ShapeChain& Session::chain_for(const RunSetup& setup, const RunOptions&
   auto it = std::find_if(chains_.begin(), chains_.end(), [&](const ShapeChain& c) { return c.shape == key; });
   if (it != chains_.end()) {
     std::rotate(it, it + 1, chains_.end());
+    ctx.set_launch_tuning(chains_.back().tuning);  // the context is shared by the shapes
     return chains_.back();
   }
   if (chains_.size() >= kMaxChains) chains_.erase(chains_.begin());
@@ -83,7 +87,13 @@ Session::ShapeChain& Session::chain_for(const RunSetup& setup, const RunOptions&
   made.fft_measured = choice.reason == cl::fft::BackendChoiceReason::measured;
   made.fft_choice = std::string(cl::fft::describe(choice.reason));
   made.fft_choice_s = fft_watch.seconds();
-  made.chain = std::make_unique<dsp::DeviceChain>(ctx, chain_config(setup, made.backend));
+  const auto config = chain_config(setup, made.backend);
+  auto tuning = cached_launch_tuning(ctx, config);
+  if (!tuning.warning.empty()) std::cerr << tuning.warning << "\n";
+  made.tuning = tuning.tuning;
+  made.tuning_choice = std::move(tuning.description);
+  ctx.set_launch_tuning(made.tuning);
+  made.chain = std::make_unique<dsp::DeviceChain>(ctx, config);
   ctx.programs().set_build_notice({});  // the notice captured this run's options
   ++chains_built_;
   chains_.push_back(std::move(made));

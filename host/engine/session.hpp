@@ -59,6 +59,9 @@ class Session {
     bool fft_measured = false;
     std::string fft_choice;   // how the backend was chosen (cl/fft/backend_choice.hpp)
     double fft_choice_s = 0;  // spent choosing it, charged to the run that built the chain
+    // Work-group sizes (engine/launch_tuner.hpp), set on the contexts before each run of this shape.
+    cl::LaunchTuning tuning;
+    std::string tuning_choice;
     std::unique_ptr<dsp::DeviceChain> chain;
     // Concurrent units: lane k > 0 runs a chain of its own on a context (and
     // so a command queue) of its own; lane 0 is `chain` on the session's.

@@ -147,6 +147,7 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
   j["fft_backend"] = r.fft_backend;
   j["fft_backend_measured_this_run"] = r.fft_measured;
   j["fft_backend_choice"] = r.fft_choice;
+  j["launch_tuning"] = r.launch_tuning;
   // Before the first frame, apart from the run's stages (stages_s).
   j["setup_s"] = r.setup_s;
   j["setup"] = {{"fft_choice_s", r.setup_fft_choice_s},

@@ -60,26 +60,58 @@ bool write_cache_file(const std::filesystem::path& path, std::string_view key, s
   }
 }
 
-std::optional<std::string> read_cache_file(const std::filesystem::path& path, std::string_view key) noexcept {
+CacheFileRead inspect_cache_file(const std::filesystem::path& path, std::string_view key) noexcept {
+  CacheFileRead r;
   try {
-    if (path.empty()) return std::nullopt;
+    std::error_code ec;
+    if (path.empty() || !std::filesystem::exists(path, ec)) return r;
     std::ifstream in(path, std::ios::binary);
-    if (!in) return std::nullopt;
+    if (!in) {
+      r.problem = "cannot be opened";
+      return r;
+    }
     std::string magic(kMagic.size(), '\0');
-    if (!in.read(magic.data(), static_cast<std::streamsize>(magic.size())) || magic != kMagic) return std::nullopt;
+    if (!in.read(magic.data(), static_cast<std::streamsize>(magic.size())) || magic != kMagic) {
+      r.problem = "is not a semta cache file (no \"" + std::string(kMagic.substr(0, kMagic.size() - 1)) + "\" header)";
+      return r;
+    }
     std::uint64_t key_len = 0, payload_len = 0, sum = 0;
-    if (!in.read(reinterpret_cast<char*>(&key_len), sizeof key_len) || key_len != key.size()) return std::nullopt;
+    if (!in.read(reinterpret_cast<char*>(&key_len), sizeof key_len) || key_len > kMaxPayload) {
+      r.problem = "is truncated or corrupt (key length)";
+      return r;
+    }
     std::string stored(key_len, '\0');
-    if (!in.read(stored.data(), static_cast<std::streamsize>(key_len)) || stored != key) return std::nullopt;
-    if (!in.read(reinterpret_cast<char*>(&payload_len), sizeof payload_len) || payload_len > kMaxPayload)
-      return std::nullopt;
+    if (!in.read(stored.data(), static_cast<std::streamsize>(key_len))) {
+      r.problem = "is truncated (key)";
+      return r;
+    }
+    if (stored != key) {
+      r.problem = "was made for another device, driver or shape (its key differs from this run's)";
+      return r;
+    }
+    if (!in.read(reinterpret_cast<char*>(&payload_len), sizeof payload_len) || payload_len > kMaxPayload) {
+      r.problem = "is truncated or corrupt (payload length)";
+      return r;
+    }
     std::string payload(payload_len, '\0');
-    if (!in.read(payload.data(), static_cast<std::streamsize>(payload_len))) return std::nullopt;
-    if (!in.read(reinterpret_cast<char*>(&sum), sizeof sum) || sum != checksum(key, payload)) return std::nullopt;
-    return payload;
+    if (!in.read(payload.data(), static_cast<std::streamsize>(payload_len))) {
+      r.problem = "is truncated (payload)";
+      return r;
+    }
+    if (!in.read(reinterpret_cast<char*>(&sum), sizeof sum) || sum != checksum(key, payload)) {
+      r.problem = "is corrupt (checksum mismatch)";
+      return r;
+    }
+    r.payload = std::move(payload);
   } catch (...) {
-    return std::nullopt;
+    r.payload.reset();
+    r.problem = "cannot be read";
   }
+  return r;
+}
+
+std::optional<std::string> read_cache_file(const std::filesystem::path& path, std::string_view key) noexcept {
+  return inspect_cache_file(path, key).payload;
 }
 
 }  // namespace semta::cl::fft

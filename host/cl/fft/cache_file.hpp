@@ -15,6 +15,15 @@ namespace semta::cl::fft {
 bool write_cache_file(const std::filesystem::path& path, std::string_view key, std::string_view payload) noexcept;
 std::optional<std::string> read_cache_file(const std::filesystem::path& path, std::string_view key) noexcept;
 
+// read_cache_file with the reason a present file is not used, for a cache
+// whose reader reports it (the launch tuning, cl/tuning/tuning_cache.hpp):
+// payload set, or `problem` empty when there is no file, else what is wrong.
+struct CacheFileRead {
+  std::optional<std::string> payload;
+  std::string problem;
+};
+CacheFileRead inspect_cache_file(const std::filesystem::path& path, std::string_view key) noexcept;
+
 // "<dir>/<prefix>-<hex hash of key><suffix>"; empty when dir is empty (no cache).
 std::filesystem::path cache_path(const std::filesystem::path& dir, std::string_view prefix, std::string_view key,
                                  std::string_view suffix);
