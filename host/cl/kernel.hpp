@@ -92,4 +92,12 @@ inline std::size_t looping_group_size(bool cpu_device) { return cpu_device ? 1 :
 // GPUs: a multiple of the warp width.
 inline std::size_t vector_group_width(bool cpu_device) { return cpu_device ? 8 : 64; }
 
+// An untuned launch of a looping kernel (the chain's host classes launch
+// with ctx.launch_tuning() instead).
+inline void launch_looping_1d(cl_command_queue q, cl_kernel k, std::size_t n, bool cpu_device,
+                              DeviceTimer* timer = nullptr) {
+  const std::array<std::size_t, 3> local = {looping_group_size(cpu_device), 1, 1};
+  launch(q, k, {n, 1, 1}, 1, &local, timer);
+}
+
 }  // namespace semta::cl

@@ -41,11 +41,13 @@ void CfarDetector::detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& mask,
   auto q = ctx_.queue();
   cl::set_args(prefix_kernel_.get(), power, prefix_, status, c.n_s, c.n_p);
   const auto& tuning = ctx_.launch_tuning();
-  cl::launch_1d(q, prefix_kernel_.get(), static_cast<std::size_t>(c.n_p), tuning.local(cl::TunedKernel::cfar_row_prefix), timer);
+  cl::launch_1d(q, prefix_kernel_.get(), static_cast<std::size_t>(c.n_p),
+                tuning.local(cl::TunedKernel::cfar_row_prefix), timer);
   cl::set_args(detect_kernel_.get(), power, prefix_, integrated ? alpha_k_buf_ : alpha_1_buf_, noise_, mask, status,
                c.n_s, c.n_p, c.window.guard_range, c.window.train_range, c.window.guard_doppler,
                c.window.train_doppler, c.gate_first, c.gate_last, mark);
-  cl::launch_1d(q, detect_kernel_.get(), static_cast<std::size_t>((c.n_s + 15) / 16), tuning.local(cl::TunedKernel::cfar_detect), timer);
+  cl::launch_1d(q, detect_kernel_.get(), static_cast<std::size_t>((c.n_s + 15) / 16),
+                tuning.local(cl::TunedKernel::cfar_detect), timer);
 }
 
 }  // namespace semta::dsp
