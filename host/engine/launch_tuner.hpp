@@ -83,7 +83,11 @@ struct LaunchTuneResult {
 inline constexpr double kMinGain = 0.03;
 
 // Measures, writes the cache file and returns what it wrote. Leaves the
-// context's tuning at the defaults. Throws Error when no frame of the
+// context's tuning at the defaults. Candidates are bounded by the device's
+// max_work_group_size only, not by each kernel's CL_KERNEL_WORK_GROUP_SIZE:
+// on a device where a kernel takes less (a GPU with a register-heavy
+// kernel) the launch fails with a ClError naming the kernel and tuning
+// stops; PoCL takes every candidate. Throws Error when no frame of the
 // scene is simulated (fast_simulation skips them all) or a candidate
 // changes the detections.
 LaunchTuneResult tune_launches(cl::ClContext& ctx, const RunSetup& setup, cl::fft::FftBackend fft,
