@@ -70,6 +70,15 @@ TEST(SystemCliTune, TunedRunWritesTheSameResultsAndADamagedCacheIsNamedAndIgnore
   const auto tuned_cache = test::fresh_temp_dir("tuned-cache");
   const auto plain_cache = test::fresh_temp_dir("plain-cache");
   const auto out = test::fresh_temp_dir("tuned-runs");
+  // The plain run first; the tuned run then starts from a copy of its cache
+  // (programs and FFTW wisdom), so that both run the same FFTW plans: FFTW
+  // measures its plans, and two fresh caches may pick plans that round
+  // differently, which is not what this test is about.
+  auto r = test::run_cli("run --out " + out.string() + scene + " --set simulation.filename=plain",
+                         "SEMTA_CACHE_DIR=" + plain_cache.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(metrics_of(out / "plain")["launch_tuning"], "default work-group sizes");
+  fs::copy(plain_cache, tuned_cache, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
   fs::path file;
   {
     const engine::RunSetup setup(scenario::load_default_scene(overrides));
@@ -81,14 +90,10 @@ TEST(SystemCliTune, TunedRunWritesTheSameResultsAndADamagedCacheIsNamedAndIgnore
     file = cl::tuning_cache_file(local, shape);
     ASSERT_TRUE(cl::write_tuning(file, cl::tuning_key(local.device(), shape), record));
   }
-  auto r = test::run_cli("run --out " + out.string() + scene + " --set simulation.filename=tuned",
-                         "SEMTA_CACHE_DIR=" + tuned_cache.string());
+  r = test::run_cli("run --out " + out.string() + scene + " --set simulation.filename=tuned",
+                    "SEMTA_CACHE_DIR=" + tuned_cache.string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(metrics_of(out / "tuned")["launch_tuning"], "tuned work-group sizes (" + file.string() + ")");
-  r = test::run_cli("run --out " + out.string() + scene + " --set simulation.filename=plain",
-                    "SEMTA_CACHE_DIR=" + plain_cache.string());
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(metrics_of(out / "plain")["launch_tuning"], "default work-group sizes");
   int compared = 0;
   for (const auto& entry : fs::directory_iterator(out / "plain")) {
     if (entry.path().extension() != ".csv") continue;  // metrics.json holds times; scenario.toml its file name
