@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <complex>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,7 @@
 #include "cl/buffer.hpp"
 #include "cl/context.hpp"
 #include "cl/fft/clfft_library.hpp"
+#include "cl/fft/cache_file.hpp"
 #include "cl/fft/clfft_plan.hpp"
 #include "cl/fft/fastest_backend.hpp"
 #include "cl/fft/fft_error.hpp"
@@ -349,6 +351,25 @@ TEST(KernelFftFftwHost, WisdomIsStoredInTheCacheDirectory) {
   const auto files = files_with_prefix(dir, "fftw-wisdom-");
   ASSERT_EQ(files.size(), 1u);
   EXPECT_GT(std::filesystem::file_size(files[0]), 0u);
+  std::filesystem::remove_all(dir);
+}
+
+// The wisdom file is shared by every process on the machine, so planning
+// holds its lock from reading it to writing it back (fftw_host_plan.cpp):
+// another process (here util-linux `flock -n`, which fails at once on a held
+// lock) cannot take it while we hold it, and can once we let go.
+TEST(KernelFftFftwHost, WisdomFileLockExcludesOtherProcesses) {
+  const auto dir = semta::test::fresh_temp_dir("fftw-wisdom-lock");
+  const auto file = dir / "fftw-wisdom-0.txt";
+  const auto lock_file = dir / ".fftw-wisdom-0.txt.lock";
+  const std::string try_lock = "flock -n '" + lock_file.string() + "' true";
+  {
+    CacheFileLock held(file);
+    ASSERT_TRUE(std::filesystem::exists(lock_file));
+    EXPECT_NE(std::system(try_lock.c_str()), 0) << "another process took a held lock";
+  }
+  EXPECT_EQ(std::system(try_lock.c_str()), 0) << "the lock outlived its holder";
+  { CacheFileLock none(std::filesystem::path{}); }  // no cache directory: holds nothing, throws nothing
   std::filesystem::remove_all(dir);
 }
 

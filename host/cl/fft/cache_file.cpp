@@ -1,5 +1,7 @@
 #include "cl/fft/cache_file.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -23,6 +25,27 @@ std::filesystem::path cache_path(const std::filesystem::path& dir, std::string_v
                                  std::string_view suffix) {
   if (dir.empty()) return {};
   return dir / (std::string(prefix) + "-" + hex64(fnv1a64(key)) + std::string(suffix));
+}
+
+CacheFileLock::CacheFileLock(const std::filesystem::path& path) noexcept {
+  if (path.empty()) return;
+  try {
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+    // Hidden beside the file, so that listings of the cache's files by prefix do not see it.
+    const auto lock_path = path.parent_path() / ("." + path.filename().string() + ".lock");
+    fd_ = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ >= 0 && ::flock(fd_, LOCK_EX) != 0) {
+      ::close(fd_);
+      fd_ = -1;
+    }
+  } catch (...) {
+    fd_ = -1;
+  }
+}
+
+CacheFileLock::~CacheFileLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing the descriptor releases the flock
 }
 
 bool write_cache_file(const std::filesystem::path& path, std::string_view key, std::string_view payload) noexcept {

@@ -24,6 +24,21 @@ struct CacheFileRead {
 };
 CacheFileRead inspect_cache_file(const std::filesystem::path& path, std::string_view key) noexcept;
 
+// An exclusive advisory lock (flock) on "<dir>/.<name>.lock" for a read-modify-write
+// of one cache file shared by every process on the machine (FFTW's wisdom:
+// one file for all shapes). Best effort, never throws: without a cache
+// directory, or where the lock file cannot be opened, it holds nothing.
+class CacheFileLock {
+ public:
+  explicit CacheFileLock(const std::filesystem::path& path) noexcept;
+  ~CacheFileLock();
+  CacheFileLock(const CacheFileLock&) = delete;
+  CacheFileLock& operator=(const CacheFileLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 // "<dir>/<prefix>-<hex hash of key><suffix>"; empty when dir is empty (no cache).
 std::filesystem::path cache_path(const std::filesystem::path& dir, std::string_view prefix, std::string_view key,
                                  std::string_view suffix);

@@ -137,6 +137,13 @@ class Plans {
                        "cannot start FFTW's threads");
       st.threads_ready[Double] = true;
     }
+    // One wisdom file holds every shape of every process on the machine.
+    // Under its lock, from reading it to writing it back: the first process
+    // to plan a shape decides that shape's plan for all later ones (so two
+    // runs of one scene use the same plan and round the same), and what we
+    // write back is the union with what others wrote since (imported just
+    // now), never our older copy over theirs.
+    CacheFileLock file_lock(wisdom_path_);
     if (!wisdom_key_.empty())
       if (auto w = read_cache_file(wisdom_path_, wisdom_key_)) F::import_wisdom(*w);
     const bool contiguous = layout_.axis == FftAxis::contiguous;
