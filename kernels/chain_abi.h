@@ -11,11 +11,13 @@
 
 #ifdef __OPENCL_VERSION__
 #define SEMTA_ABI_INT int
+#define SEMTA_ABI_UINT uint
 #define SEMTA_ABI_FLOAT float
 #define SEMTA_ABI_DEFAULT(v)
 #else
 #include <CL/cl.h>
 #define SEMTA_ABI_INT cl_int
+#define SEMTA_ABI_UINT cl_uint
 #define SEMTA_ABI_FLOAT cl_float
 #define SEMTA_ABI_DEFAULT(v) = v
 #endif
@@ -42,5 +44,18 @@ typedef struct mark_params {
   SEMTA_ABI_FLOAT bins_per_mps_cpi SEMTA_ABI_DEFAULT(0); /* T_cpi / dr: range bins moved per (m/s) per CPI */
   SEMTA_ABI_FLOAT velocity_bin SEMTA_ABI_DEFAULT(0);     /* dv, m/s per Doppler row */
 } mark_params;
+
+/* One slot of a batched launch (dsp/batched_chain.hpp): the launch's grid
+ * has one index per entry of a small table of these (the slots that take
+ * part, in any order), and each work-item finds its slot's buffers at
+ * slot * stride in the batch's buffers. */
+#define SEMTA_SLOT_INCOHERENT 1u /* the slot's frame integrates incoherently */
+#define SEMTA_SLOT_ACCUMULATE 2u /* add into the incoherent sums (not the frame's first CPI) */
+typedef struct slot_entry {
+  SEMTA_ABI_UINT slot SEMTA_ABI_DEFAULT(0);   /* the slot's index in the batch */
+  SEMTA_ABI_UINT flags SEMTA_ABI_DEFAULT(0);  /* SEMTA_SLOT_* */
+  SEMTA_ABI_UINT offset SEMTA_ABI_DEFAULT(0); /* a per-slot element offset the stage defines */
+  SEMTA_ABI_UINT spare SEMTA_ABI_DEFAULT(0);  /* keeps the entry 16 bytes (uint4 alignment) */
+} slot_entry;
 
 #endif

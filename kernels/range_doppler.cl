@@ -18,7 +18,8 @@
  * sets SEMTA_STATUS_NONFINITE_POWER (chain_abi.h; the host raises an error).
  * keep_sum != 0 (sparse monopulse, sparse_monopulse.cl) also stores the sum
  * beam's complex value in sum_spectra[sum_offset + dd * n_s + r].
- * Grids: spectrum_multiply (n_fft / 16, n_p * channels, slabs); power_cross (n_s, n_p).
+ * Grids: spectrum_multiply (n_fft / 16, n_p * channels, slabs); power_cross (n_s, n_p);
+ * power_cross_slots (n_s, n_p, slots in the table): a batch's slots in one launch.
  * slabs: a batched campaign's cubes back to back, slab_reals reals apart
  * (engine/batch_run.hpp); one cube is slabs = 1.
  */
@@ -40,19 +41,18 @@ __kernel void spectrum_multiply(__global real* cube, __global const real* filter
   store_complex16(x, xr * hr - xi * hi, xr * hi + xi * hr);
 }
 
-__kernel void power_cross(__global const real2* cube, __global real* power, __global real* cross,
-                          __global uint* status, int n_s, int n_fft, int n_p, int channels, int accumulate,
-                          __global real2* sum_spectra, uint sum_offset, int keep_sum) {
-  const int r = (int)get_global_id(0);
-  const int dd = (int)get_global_id(1);
-  if (r >= n_s) return;
+/* One cell (r, dd) of one cube: the body of power_cross and power_cross_slots,
+ * so that a batched slot gets the very operations of its cube alone. */
+inline void power_cross_cell(__global const real2* cube, __global real* power, __global real* cross,
+                             __global uint* status, int r, int dd, int n_s, int n_fft, int n_p, int channels,
+                             int accumulate, __global real2* sum_spectra, int keep_sum) {
   const int d = (dd + n_p - n_p / 2) % n_p; /* FFT bin shown in row dd */
   const size_t base = (size_t)d * (size_t)channels * (size_t)n_fft + (size_t)r;
   const real2 s = cube[base];
   const real pw = s.x * s.x + s.y * s.y;
   const size_t out = (size_t)dd * (size_t)n_s + (size_t)r;
   if (!isfinite(pw)) atomic_or(status, SEMTA_STATUS_NONFINITE_POWER);
-  if (keep_sum) sum_spectra[(size_t)sum_offset + out] = s;
+  if (keep_sum) sum_spectra[out] = s;
   if (accumulate) power[out] += pw;
   else power[out] = pw;
   if (channels > 1) {
@@ -61,4 +61,35 @@ __kernel void power_cross(__global const real2* cube, __global real* power, __gl
     if (accumulate) cross[out] += x;
     else cross[out] = x;
   }
+}
+
+__kernel void power_cross(__global const real2* cube, __global real* power, __global real* cross,
+                          __global uint* status, int n_s, int n_fft, int n_p, int channels, int accumulate,
+                          __global real2* sum_spectra, uint sum_offset, int keep_sum) {
+  const int r = (int)get_global_id(0);
+  const int dd = (int)get_global_id(1);
+  if (r >= n_s) return;
+  power_cross_cell(cube, power, cross, status, r, dd, n_s, n_fft, n_p, channels, accumulate,
+                   sum_spectra + sum_offset, keep_sum);
+}
+
+/* power_cross of every slot in `slots` (chain_abi.h slot_entry; grid z = entry):
+ * slot s's cube at cube + s cube_stride, its power/cross planes at
+ * s out_stride + (incoherent ? incoherent_plane : binary_plane), its status
+ * word at s status_stride, its kept sum beams at s sum_stride + entry.offset;
+ * SEMTA_SLOT_ACCUMULATE adds into the incoherent sums. Strides in elements. */
+__kernel void power_cross_slots(__global const real2* cube, ulong cube_stride, __global real* power,
+                                __global real* cross, ulong out_stride, ulong binary_plane, ulong incoherent_plane,
+                                __global uint* status, ulong status_stride, int n_s, int n_fft, int n_p,
+                                int channels, __global real2* sum_spectra, ulong sum_stride, int keep_sum,
+                                __global const slot_entry* slots) {
+  const int r = (int)get_global_id(0);
+  const int dd = (int)get_global_id(1);
+  if (r >= n_s) return;
+  const slot_entry e = slots[get_global_id(2)];
+  const size_t s = (size_t)e.slot;
+  const size_t plane = s * out_stride + ((e.flags & SEMTA_SLOT_INCOHERENT) ? incoherent_plane : binary_plane);
+  power_cross_cell(cube + s * cube_stride, power + plane, cross + plane, status + s * status_stride, r, dd, n_s,
+                   n_fft, n_p, channels, (e.flags & SEMTA_SLOT_ACCUMULATE) ? 1 : 0,
+                   sum_spectra + s * sum_stride + e.offset, keep_sum);
 }

@@ -15,35 +15,84 @@ std::size_t cube_bytes(const ChainConfig& c) {
          complex_bytes(c.precision);
 }
 
-// A slot's stride: its cube rounded up to the sub-buffer alignment (and to
-// 64 bytes, so FFTW sees every slab as aligned as a cube of its own).
-std::size_t slab_bytes(cl::ClContext& ctx, const ChainConfig& c) {
-  const std::size_t align = std::max<std::size_t>(cl::DeviceBuffer::region_alignment(ctx), 64);
-  return (cube_bytes(c) + align - 1) / align * align;
+// Sub-buffer offsets must be multiples of the device's base address
+// alignment; 64 bytes at least, so FFTW sees every slab as aligned as a cube
+// of its own.
+std::size_t region_alignment(cl::ClContext& ctx) {
+  return std::max<std::size_t>(cl::DeviceBuffer::region_alignment(ctx), 64);
 }
+
+std::size_t round_up(std::size_t n, std::size_t align) { return (n + align - 1) / align * align; }
+
+bool cross_cubes(const ChainConfig& c) { return c.radar.channels > 1 && !c.sparse_difference; }
 
 }  // namespace
 
 bool BatchedChain::supports(const ChainConfig& c) { return !c.fixed_point && !c.recorded && !c.element_cube; }
 
+BatchedChain::SlotArray BatchedChain::slot_array(std::size_t bytes_per_slot, const std::string& label) const {
+  SlotArray a;
+  a.stride = round_up(bytes_per_slot, align_);
+  a.all = cl::DeviceBuffer(ctx_, a.stride * static_cast<std::size_t>(slot_count_),
+                           label + " (batch of " + std::to_string(slot_count_) + ")");
+  return a;
+}
+
 BatchedChain::BatchedChain(cl::ClContext& ctx, const ChainConfig& c, int slots)
     : ctx_(ctx),
-      slab_bytes_(slab_bytes(ctx, c)),
-      cube_(ctx, slab_bytes_ * static_cast<std::size_t>(std::max(slots, 1)),
+      slot_count_(std::max(slots, 1)),
+      align_(region_alignment(ctx)),
+      slab_bytes_(round_up(cube_bytes(c), align_)),
+      cube_(ctx, slab_bytes_ * static_cast<std::size_t>(slot_count_),
             std::string(buffer_names::kChannelCube) + " (batch of " + std::to_string(slots) + ")"),
-      range_doppler_(ctx, DeviceChain::cube_radar(c), c.setup, c.fft, c.precision, std::max(slots, 1), slab_bytes_) {
+      range_doppler_(ctx, DeviceChain::cube_radar(c), c.setup, c.fft, c.precision, slot_count_, slab_bytes_),
+      power_table_(ctx, slot_count_, "power/cross slot table") {
   if (slots < 1) throw Error("a batched chain needs at least one slot");
   if (!supports(c)) throw Error("batched chain asked for a fixed-point, recorded or element-cube chain");
+  using namespace buffer_names;
   cube_.fill_zero(ctx.queue());  // slots without a CPI are transformed too: keep them finite
-  for (int s = 0; s < slots; ++s)
-    slots_.push_back(std::make_unique<DeviceChain>(
-        ctx, c,
-        cl::DeviceBuffer::region(cube_, static_cast<std::size_t>(s) * slab_bytes_, cube_bytes(c),
-                                 std::string(buffer_names::kChannelCube) + " slot " + std::to_string(s))));
+  plane_bytes_ = c.radar.cells() * real_bytes(c.precision);
+  const std::size_t plane = round_up(plane_bytes_, align_);
+  binary_plane_ = 0;
+  incoherent_plane_ = c.binary ? plane : 0;
+  const std::size_t planes = (c.binary ? 1 : 0) + (c.incoherent ? 1 : 0);
+  power_ = slot_array(planes * plane, kPowerCube);
+  if (cross_cubes(c)) cross_ = slot_array(planes * plane, kCrossCube);
+  status_ = slot_array(sizeof(cl_uint), kChainStatus);
+  if (c.sparse_difference) {
+    const auto& r = c.radar;
+    sum_spectra_ = slot_array(static_cast<std::size_t>(r.cpi_per_frame) * r.cells() * complex_bytes(c.precision),
+                              kSumSpectra);
+  }
+  for (int s = 0; s < slots; ++s) slots_.push_back(std::make_unique<DeviceChain>(ctx, c, regions(c, s)));
+}
+
+SlotRegions BatchedChain::regions(const ChainConfig& c, int s) {
+  using namespace buffer_names;
+  const std::size_t slot = static_cast<std::size_t>(s);
+  const std::string of = " slot " + std::to_string(s);
+  auto region = [&](const SlotArray& a, std::size_t offset, std::size_t bytes, const char* name) {
+    return cl::DeviceBuffer::region(a.all, slot * a.stride + offset, bytes, name + of);
+  };
+  SlotRegions r;
+  r.cube = cl::DeviceBuffer::region(cube_, slot * slab_bytes_, cube_bytes(c), kChannelCube + of);
+  if (c.binary) r.power = region(power_, binary_plane_, plane_bytes_, kPowerCube);
+  if (c.incoherent) r.inc_power = region(power_, incoherent_plane_, plane_bytes_, kIncoherentPower);
+  if (cross_.all) {
+    if (c.binary) r.cross = region(cross_, binary_plane_, plane_bytes_, kCrossCube);
+    if (c.incoherent) r.inc_cross = region(cross_, incoherent_plane_, plane_bytes_, kIncoherentCross);
+  }
+  r.status = region(status_, 0, sizeof(cl_uint), kChainStatus);
+  if (sum_spectra_.all)
+    r.sum_spectra = region(sum_spectra_, 0,
+                           static_cast<std::size_t>(c.radar.cpi_per_frame) * c.radar.cells() * complex_bytes(c.precision),
+                           kSumSpectra);
+  return r;
 }
 
 void BatchedChain::process_cpis(std::span<const SlotCpi> cpis) {
   if (cpis.empty()) return;
+  if (cpis.front().cpi == 0) timer_.resolve();  // the last frame step's end_frame readbacks drained the queue
   int used = 0;
   for (const auto& c : cpis) {
     used = std::max(used, c.slot + 1);
@@ -52,7 +101,40 @@ void BatchedChain::process_cpis(std::span<const SlotCpi> cpis) {
   range_doppler_.use_slabs(used);
   range_doppler_.compress_range(cube_, &timer_);
   range_doppler_.doppler(cube_);
-  for (const auto& c : cpis) slot(c.slot).finish_cpi(c.cpi);
+  power_cross(cpis);
+  for (const auto& c : cpis) slot(c.slot).detect_cpi(c.cpi);
+}
+
+// What DeviceChain::finish_cpi launches for one slot, for all at once: the
+// slot's integration picks its plane, the frame's first CPI writes and the
+// later ones of an incoherent frame add, and the sparse path keeps the CPI's
+// sum beam at its place in the frame.
+void BatchedChain::power_cross(std::span<const SlotCpi> cpis) {
+  std::vector<slot_entry> entries;
+  entries.reserve(cpis.size());
+  for (const auto& c : cpis) {
+    const DeviceChain& chain = slot(c.slot);
+    const bool incoherent = chain.integration() == FrameIntegration::incoherent;
+    slot_entry e;
+    e.slot = static_cast<cl_uint>(c.slot);
+    e.flags = (incoherent ? SEMTA_SLOT_INCOHERENT : 0u) |
+              (incoherent && chain.cpis_done() > 0 ? SEMTA_SLOT_ACCUMULATE : 0u);
+    if (sum_spectra_.all) {
+      if (chain.cpis_done() >= chain.config().radar.cpi_per_frame)
+        throw Error("more CPIs in a frame than cpi_per_frame: the sparse monopulse keeps one slot per CPI");
+      e.offset = static_cast<cl_uint>(static_cast<std::size_t>(chain.cpis_done()) * chain.config().radar.cells());
+    }
+    entries.push_back(e);
+  }
+  PowerCrossSlots b;
+  b.cube = {&cube_, slab_bytes_};
+  b.power = power_.strided();
+  b.cross = cross_.strided();
+  b.status = status_.strided();
+  b.sum_spectra = sum_spectra_.strided();
+  b.binary_plane = binary_plane_;
+  b.incoherent_plane = incoherent_plane_;
+  range_doppler_.power_cross_slots(b, power_table_.upload(entries), entries.size(), &timer_);
 }
 
 }  // namespace semta::dsp

@@ -6,12 +6,19 @@
 // engine/batch_run.hpp):
 //
 //   per slot    echo synthesis, beamforming (into the slot's region of the cube),
-//               power/cross, per-CPI detection, and per frame the integration,
-//               compaction and sparse monopulse (each slot's own buffers: its
-//               own integration and steering)
+//               per-CPI detection, and per frame the incoherent detection,
+//               compaction, sparse monopulse and readback (each slot's own
+//               buffers and integration; the frame-end work reads little)
 //   per batch   range FFT, matched-filter multiply (one launch, a grid
 //               dimension per slot), inverse range FFT, Doppler FFT, over the
-//               slots 0..k-1 where k is one past the highest slot with a CPI
+//               slots 0..k-1 where k is one past the highest slot with a CPI;
+//               power/cross (one launch over the slots with a CPI, a table of
+//               slot_entry saying each slot's integration: binary frames
+//               write the power plane, incoherent ones add into the sums)
+//
+// The batched buffers (cube, power and cross planes, status words, the
+// sparse path's kept sum beams) are each one device buffer with a region per
+// slot; the slot's chain uses its regions as its own buffers (SlotRegions).
 //
 // Every slot's numbers are those its chain gives alone (FftPlan::run_slabs:
 // the same plan on every slab; the multiply kernel's slab dimension only
@@ -22,6 +29,7 @@
 #include <vector>
 
 #include "dsp/device_chain.hpp"
+#include "dsp/slot_table.hpp"
 
 namespace semta::dsp {
 
@@ -50,14 +58,35 @@ class BatchedChain {
   };
   void process_cpis(std::span<const SlotCpi> cpis);
 
-  // The batch's own stages (the filter multiply); the slots keep theirs.
+  // The batch's own launches (those for all slots at once); the slots keep
+  // theirs. Resolved at the first CPI of each frame step, when the previous
+  // step's end_frame readbacks have drained the queue.
   cl::DeviceTimer& timer() { return timer_; }
 
  private:
+  // One batch buffer holding every slot's region of a per-slot buffer,
+  // `stride` bytes apart (a multiple of the sub-buffer alignment).
+  struct SlotArray {
+    cl::DeviceBuffer all;
+    std::size_t stride = 0;
+    SlotStrided strided() const { return {all ? &all : nullptr, stride}; }
+  };
+  SlotArray slot_array(std::size_t bytes_per_slot, const std::string& label) const;
+  SlotRegions regions(const ChainConfig& c, int s);
+  void power_cross(std::span<const SlotCpi> cpis);
+
   cl::ClContext& ctx_;
+  int slot_count_;
+  std::size_t align_;
   std::size_t slab_bytes_;
   cl::DeviceBuffer cube_;
   RangeDopplerProcessor range_doppler_;
+  // power: per slot a binary plane (when the plan has binary frames) then an
+  // incoherent plane (when it has incoherent ones); cross the same, absent
+  // without a full difference channel.
+  std::size_t plane_bytes_ = 0, binary_plane_ = 0, incoherent_plane_ = 0;
+  SlotArray power_, cross_, status_, sum_spectra_;
+  SlotTable power_table_;
   std::vector<std::unique_ptr<DeviceChain>> slots_;
   cl::DeviceTimer timer_;
 };

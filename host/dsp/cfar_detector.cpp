@@ -16,14 +16,17 @@ BufferList CfarDetector::buffers(const CfarConfig& c, Precision precision) {
   return b;
 }
 
-CfarDetector::CfarDetector(cl::ClContext& ctx, const CfarConfig& c, Precision precision) : ctx_(ctx), config_(c) {
+CfarDetector::CfarDetector(cl::ClContext& ctx, const CfarConfig& c, Precision precision, SlotRegions* slot)
+    : ctx_(ctx), config_(c) {
   if (!ctx.device().fp64)
     throw InputError("detect_type = \"CFAR\" needs fp64 (cl_khr_fp64) for its running sums; device " +
                      ctx.device().name + " has none (use detect_type = \"threshold\")");
   using namespace buffer_names;
   const auto specs = buffers(c, precision);
-  prefix_ = allocate(ctx, specs, kCfarRowSums);
-  noise_ = allocate(ctx, specs, kNoiseEstimate);
+  SlotRegions none;
+  SlotRegions& given = slot ? *slot : none;
+  prefix_ = region_or_allocate(given.cfar_prefix, ctx, specs, kCfarRowSums);
+  noise_ = region_or_allocate(given.cfar_noise, ctx, specs, kNoiseEstimate);
   alpha_1_ = cfar_alpha_table(c.window, c.n_s, c.pfa, 1);
   alpha_k_ = cfar_alpha_table(c.window, c.n_s, c.pfa, c.integrated_cpis);
   alpha_1_buf_ = allocate(ctx, specs, kCfarAlpha, 0);

@@ -9,6 +9,7 @@
 #include "dsp/mark_params.hpp"
 #include "dsp/buffer_spec.hpp"
 #include "dsp/precision.hpp"
+#include "dsp/slot_regions.hpp"
 
 namespace semta::dsp {
 
@@ -22,7 +23,8 @@ struct CfarConfig {
 
 class CfarDetector {
  public:
-  CfarDetector(cl::ClContext& ctx, const CfarConfig& config, Precision precision);
+  // slot: a batch slot's cfar_prefix and cfar_noise regions, used in place of its own (dsp/slot_regions.hpp).
+  CfarDetector(cl::ClContext& ctx, const CfarConfig& config, Precision precision, SlotRegions* slot = nullptr);
 
   // `integrated` selects the alpha table of an incoherent sum of K CPIs.
   void detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& mask, cl::DeviceBuffer& status, const MarkParams& mark,

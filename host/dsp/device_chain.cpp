@@ -89,47 +89,46 @@ BufferList DeviceChain::buffers(const ChainConfig& c) {
 
 DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c) : DeviceChain(ctx, c, nullptr) {}
 
-DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c, cl::DeviceBuffer batch_cube_slot)
-    : DeviceChain(ctx, c, &batch_cube_slot) {}
+DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c, SlotRegions regions)
+    : DeviceChain(ctx, c, &regions) {}
 
-DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c, cl::DeviceBuffer* batch_cube_slot)
+DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c, SlotRegions* slot)
     : ctx_(ctx),
       config_(c),
-      range_doppler_(ctx, cube_radar(c), c.setup, c.fft, c.precision, batch_cube_slot ? 0 : 1),
+      range_doppler_(ctx, cube_radar(c), c.setup, c.fft, c.precision, slot ? 0 : 1),
       compactor_(ctx, c.radar.samples_per_pri, c.radar.n_p, c.radar.range_gate_first, c.radar.range_gate_last,
                  c.precision) {
   using namespace buffer_names;
   const auto& r = c.radar;
   if (!c.recorded) {
-    synth_.emplace(ctx, c.radar, c.tables, c.scatterers, c.precision);
+    synth_.emplace(ctx, c.radar, c.tables, c.scatterers, c.precision, slot);
     beams_.emplace(ctx, c.radar, c.per_element, c.element_cube, c.precision);
   }
   if (c.fixed_point) fixed_ = std::make_unique<FixedPointProcessor>(ctx, *c.fixed_point, c.precision, c.cfar);
   if (c.sparse_difference) {
     if (c.fixed_point || r.channels < 2) throw Error("sparse difference beam asked of a chain without a float difference channel");
-    sparse_.emplace(ctx, r, c.setup, c.precision);
+    sparse_.emplace(ctx, r, c.setup, c.precision, slot);
   }
-  if (c.cfar && !c.fixed_point) cfar_.emplace(ctx, cfar_config(c), c.precision);
-  else if (!c.cfar) threshold_.emplace(ctx, threshold_config(c), c.precision);
+  if (c.cfar && !c.fixed_point) cfar_.emplace(ctx, cfar_config(c), c.precision, slot);
+  else if (!c.cfar) threshold_.emplace(ctx, threshold_config(c), c.precision, slot);
   const auto specs = own_buffers(c);
-  if (batch_cube_slot) {
-    if (c.fixed_point || c.recorded) throw Error("a batch slot is a float chain that synthesises its echoes");
-    channel_cube_ = std::move(*batch_cube_slot);
-  } else {
-    channel_cube_ = allocate(ctx, specs, kChannelCube);
-  }
+  SlotRegions none;
+  SlotRegions& given = slot ? *slot : none;
+  if (slot && (c.fixed_point || c.recorded)) throw Error("a batch slot is a float chain that synthesises its echoes");
+  if (slot && !given.cube) throw Error("a batch slot's channel cube is the batch's: none was given");
+  channel_cube_ = region_or_allocate(given.cube, ctx, specs, kChannelCube);
   const bool cross_cubes = r.channels > 1 && !c.sparse_difference;
   if (c.binary) {
-    power_ = allocate(ctx, specs, kPowerCube);
-    if (cross_cubes) cross_ = allocate(ctx, specs, kCrossCube);
+    power_ = region_or_allocate(given.power, ctx, specs, kPowerCube);
+    if (cross_cubes) cross_ = region_or_allocate(given.cross, ctx, specs, kCrossCube);
   }
   if (c.incoherent) {
-    inc_power_ = allocate(ctx, specs, kIncoherentPower);
-    if (cross_cubes) inc_cross_ = allocate(ctx, specs, kIncoherentCross);
+    inc_power_ = region_or_allocate(given.inc_power, ctx, specs, kIncoherentPower);
+    if (cross_cubes) inc_cross_ = region_or_allocate(given.inc_cross, ctx, specs, kIncoherentCross);
   }
-  mask_ = allocate(ctx, specs, kHitMask);
+  mask_ = region_or_allocate(given.mask, ctx, specs, kHitMask);
   mask_.fill_zero(ctx.queue());
-  status_ = allocate(ctx, specs, kChainStatus);
+  status_ = region_or_allocate(given.status, ctx, specs, kChainStatus);
   status_.fill_zero(ctx.queue());
 }
 
@@ -300,7 +299,11 @@ void DeviceChain::finish_cpi(int cpi, FrameTap* tap) {
                              incoherent && cpis_done_ > 0, &timer_, sparse_ ? &sparse_->sum_spectra() : nullptr,
                              static_cast<cl_uint>(static_cast<std::size_t>(cpis_done_) * r.cells()));
   if (save) tap->rd_power = read_reals(q, power_destination(), config_.precision);
-  if (!incoherent) detect(power_, cpi, r.cpi_per_frame, false);
+  detect_cpi(cpi);
+}
+
+void DeviceChain::detect_cpi(int cpi) {
+  if (integration_ == FrameIntegration::binary) detect(power_, cpi, config_.radar.cpi_per_frame, false);
   ++cpis_done_;
 }
 

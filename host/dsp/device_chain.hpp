@@ -36,6 +36,7 @@
 #include "dsp/fixed_point_processor.hpp"
 #include "dsp/precision.hpp"
 #include "dsp/range_doppler_processor.hpp"
+#include "dsp/slot_regions.hpp"
 #include "dsp/sparse_monopulse.hpp"
 #include "dsp/threshold_detector.hpp"
 #include "scenario/scene.hpp"
@@ -85,11 +86,11 @@ struct FrameTap {
 class DeviceChain {
  public:
   DeviceChain(cl::ClContext& ctx, const ChainConfig& config);
-  // One slot of a BatchedChain (dsp/batched_chain.hpp): its channel cube is
-  // `batch_cube_slot`, a region of the batch's cube, and it has no FFT plans
-  // of its own; per CPI the batch calls form_beams, runs the range and
-  // Doppler processing of all its slots at once, then finish_cpi.
-  DeviceChain(cl::ClContext& ctx, const ChainConfig& config, cl::DeviceBuffer batch_cube_slot);
+  // One slot of a BatchedChain (dsp/batched_chain.hpp): its channel cube and
+  // the other buffers given in `regions` are regions of the batch's buffers,
+  // and it has no FFT plans of its own; per CPI the batch runs the stages of
+  // all its slots at once and calls the slot's per-slot parts.
+  DeviceChain(cl::ClContext& ctx, const ChainConfig& config, SlotRegions regions);
   ~DeviceChain();  // waits for uploads still reading host memory
   DeviceChain(const DeviceChain&) = delete;
   DeviceChain& operator=(const DeviceChain&) = delete;
@@ -114,6 +115,15 @@ class DeviceChain {
   // What process_beams does after the Doppler FFT (power/cross, per-CPI
   // detection): a batch slot's part of a CPI once the batch ran the FFTs.
   void finish_cpi(int cpi, FrameTap* tap = nullptr);
+  // The rest of finish_cpi once the batch also wrote the slot's power/cross
+  // (its power_destination, accumulating after the frame's first CPI):
+  // binary frames' per-CPI detection, then the CPI is counted.
+  void detect_cpi(int cpi);
+  // The CPI's detection ran batched as well: only count the CPI.
+  void count_cpi() { ++cpis_done_; }
+  FrameIntegration integration() const { return integration_; }
+  int cpis_done() const { return cpis_done_; }
+  const ChainConfig& config() const { return config_; }
   // The beams form_beams left on the device, [pulse][channel][n_s] complex of
   // the kernels' real type (fp32 or fp64), n_s = samples_per_pri: the receive
   // signal a recorder writes. Read back only when called.
@@ -132,7 +142,7 @@ class DeviceChain {
   const SaturationCounts& saturations() const { return saturations_; }
 
  private:
-  DeviceChain(cl::ClContext& ctx, const ChainConfig& config, cl::DeviceBuffer* batch_cube_slot);
+  DeviceChain(cl::ClContext& ctx, const ChainConfig& config, SlotRegions* regions);
   // The sparse monopulse keeps one difference-beam slot per CPI of a frame.
   void check_sparse_slot() const;
   cl::DeviceBuffer& power_destination();

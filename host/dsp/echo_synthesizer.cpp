@@ -62,7 +62,7 @@ BufferList EchoSynthesizer::buffers(const sim::RadarParameters& radar, int table
 }
 
 EchoSynthesizer::EchoSynthesizer(cl::ClContext& ctx, const sim::RadarParameters& radar, int tables, int scatterers,
-                                 Precision precision)
+                                 Precision precision, SlotRegions* slot)
     : ctx_(ctx), n_s_(radar.samples_per_pri), n_s_pad_(radar.samples_padded), n_p_(radar.n_p), tables_(tables),
       scatterers_(scatterers), precision_(precision), layout_(layout(tables, radar.n_p, scatterers, precision)) {
   require_precision(precision, ctx.device());
@@ -73,7 +73,8 @@ EchoSynthesizer::EchoSynthesizer(cl::ClContext& ctx, const sim::RadarParameters&
     slots_[i].staging.assign(layout_.total, 0);
   }
   chirp_ = allocate(ctx, specs, kChirpTable);
-  signal_ = allocate(ctx, specs, kSignal);
+  SlotRegions none;
+  signal_ = region_or_allocate((slot ? *slot : none).signal, ctx, specs, kSignal);
   auto chirp_values = sim::chirp_table(radar);
   chirp_values.resize(static_cast<std::size_t>(n_s_pad_), 0.0);  // the padding samples are never in a window
   const auto chirp = to_device_complex(chirp_values, precision);

@@ -11,6 +11,7 @@
 #include "cl/kernel.hpp"
 #include "dsp/buffer_spec.hpp"
 #include "dsp/precision.hpp"
+#include "dsp/slot_regions.hpp"
 #include "sim/echo_table.hpp"
 #include "sim/radar_parameters.hpp"
 
@@ -21,7 +22,9 @@ class EchoSynthesizer {
   // Blocks of 16 samples per work-item (the BLOCKS option of the kernel).
   static constexpr int kBlocksPerItem = 4;
 
-  EchoSynthesizer(cl::ClContext& ctx, const sim::RadarParameters& radar, int tables, int scatterers, Precision precision);
+  // slot: a batch slot's signal region, used in place of its own (dsp/slot_regions.hpp).
+  EchoSynthesizer(cl::ClContext& ctx, const sim::RadarParameters& radar, int tables, int scatterers, Precision precision,
+                  SlotRegions* slot = nullptr);
 
   // Enqueues the table upload and the synthesis kernel; returns at once.
   void synthesize(const sim::EchoTable& table, cl::DeviceTimer* timer = nullptr);

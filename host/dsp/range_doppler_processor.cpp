@@ -33,7 +33,8 @@ RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::Rada
       backend_(backend),
       slabs_(slabs),
       max_slabs_(slabs),
-      slab_bytes_(slab_bytes) {
+      slab_bytes_(slab_bytes),
+      precision_(precision) {
   const auto layouts = fft_layouts(radar, precision);
   if (slabs_ > 1 && (slab_bytes_ < layouts[0].bytes() || slab_bytes_ % real_bytes(precision) != 0))
     throw Error("range/Doppler processor: slabs of " + std::to_string(slab_bytes_) + " bytes for cubes of " +
@@ -56,6 +57,7 @@ RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::Rada
   const std::string opt = precision_option(precision);
   multiply_ = ctx.create_kernel("range_doppler.cl", "spectrum_multiply", opt);
   power_ = ctx.create_kernel("range_doppler.cl", "power_cross", opt);
+  power_slots_ = ctx.create_kernel("range_doppler.cl", "power_cross_slots", opt);
 }
 
 void RangeDopplerProcessor::correlate_spectrum(cl::DeviceBuffer& cube, cl::DeviceTimer* timer) {
@@ -101,6 +103,26 @@ void RangeDopplerProcessor::power_cross(const cl::DeviceBuffer& cube, cl::Device
                keep_sum_offset, keep_sum ? 1 : 0);
   cl::launch(ctx_.queue(), power_.get(), {static_cast<std::size_t>(n_s_), static_cast<std::size_t>(n_p_), 1}, 2,
              nullptr, timer);
+}
+
+void RangeDopplerProcessor::power_cross_slots(const PowerCrossSlots& b, const cl::DeviceBuffer& slots,
+                                              std::size_t entries, cl::DeviceTimer* timer) {
+  const std::size_t rb = real_bytes(precision_), cb = complex_bytes(precision_);
+  auto elements = [](std::size_t bytes, std::size_t size) {
+    if (bytes % size != 0) throw Error("power_cross_slots: a stride of " + std::to_string(bytes) + " bytes");
+    return static_cast<cl_ulong>(bytes / size);
+  };
+  const cl::DeviceBuffer& cross = b.cross.buffer ? *b.cross.buffer : *b.power.buffer;  // unused with one channel
+  const bool keep_sum = b.sum_spectra.buffer != nullptr;
+  const cl::DeviceBuffer& kept = keep_sum ? *b.sum_spectra.buffer : *b.power.buffer;   // unused unless keep_sum
+  if (b.cross.buffer && b.cross.stride != b.power.stride)
+    throw Error("power_cross_slots: the power and cross regions differ in stride");
+  cl::set_args(power_slots_.get(), *b.cube.buffer, elements(b.cube.stride, cb), *b.power.buffer, cross,
+               elements(b.power.stride, rb), elements(b.binary_plane, rb), elements(b.incoherent_plane, rb),
+               *b.status.buffer, elements(b.status.stride, sizeof(cl_uint)), n_s_, n_fft_, n_p_, channels_, kept,
+               keep_sum ? elements(b.sum_spectra.stride, cb) : cl_ulong{0}, keep_sum ? 1 : 0, slots);
+  cl::launch(ctx_.queue(), power_slots_.get(),
+             {static_cast<std::size_t>(n_s_), static_cast<std::size_t>(n_p_), entries}, 3, nullptr, timer);
 }
 
 }  // namespace semta::dsp

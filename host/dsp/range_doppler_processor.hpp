@@ -13,10 +13,23 @@
 #include "cl/kernel.hpp"
 #include "dsp/buffer_spec.hpp"
 #include "dsp/precision.hpp"
+#include "dsp/slot_table.hpp"
 #include "scenario/scene.hpp"
 #include "sim/radar_parameters.hpp"
 
 namespace semta::dsp {
+
+// A batch's buffers as power_cross_slots sees them: each slot's region of
+// one parent `stride` bytes after the previous slot's (dsp/batched_chain.hpp).
+struct SlotStrided {
+  const cl::DeviceBuffer* buffer = nullptr;
+  std::size_t stride = 0;  // bytes
+};
+
+struct PowerCrossSlots {
+  SlotStrided cube, power, cross, status, sum_spectra;  // cross, sum_spectra: buffer null when absent
+  std::size_t binary_plane = 0, incoherent_plane = 0;   // bytes into a slot's power (and cross) region
+};
 
 class RangeDopplerProcessor {
  public:
@@ -49,6 +62,14 @@ class RangeDopplerProcessor {
                    cl::DeviceBuffer& status, bool accumulate, cl::DeviceTimer* timer = nullptr,
                    cl::DeviceBuffer* keep_sum = nullptr, cl_uint keep_sum_offset = 0);
 
+  // power_cross of every slot in `slots` in one launch: entry e's slot writes
+  // its binary or incoherent plane (SEMTA_SLOT_INCOHERENT), adding into it
+  // under SEMTA_SLOT_ACCUMULATE, and with a sum_spectra buffer keeps its sum
+  // beam from element e.offset of its region. The same per-cell operations
+  // as power_cross on the slot's buffers alone.
+  void power_cross_slots(const PowerCrossSlots& buffers, const cl::DeviceBuffer& slots, std::size_t entries,
+                         cl::DeviceTimer* timer = nullptr);
+
   cl::fft::FftBackend backend() const { return backend_; }
 
  private:
@@ -58,7 +79,8 @@ class RangeDopplerProcessor {
   int slabs_, max_slabs_;
   std::size_t slab_bytes_;
   std::unique_ptr<cl::fft::FftPlan> range_fft_, doppler_fft_;
-  cl::KernelHandle multiply_, power_;
+  Precision precision_;
+  cl::KernelHandle multiply_, power_, power_slots_;
   cl::DeviceBuffer filter_, window_;
 };
 

@@ -47,13 +47,15 @@ BufferList SparseMonopulse::buffers(const sim::RadarParameters& radar, Precision
 }
 
 SparseMonopulse::SparseMonopulse(cl::ClContext& ctx, const sim::RadarParameters& radar,
-                                 const scenario::RadarSetup& setup, Precision precision)
+                                 const scenario::RadarSetup& setup, Precision precision, SlotRegions* slot)
     : ctx_(ctx), n_s_(radar.samples_per_pri), n_s_pad_(radar.samples_padded), n_p_(radar.n_p),
       taps_len_(radar.pulse_samples), max_cells_(cells_per_launch(radar)), precision_(precision) {
   using namespace buffer_names;
   const auto specs = buffers(radar, precision);
-  difference_ = allocate(ctx, specs, kDifferenceBeam);
-  sum_spectra_ = allocate(ctx, specs, kSumSpectra);
+  SlotRegions none;
+  SlotRegions& given = slot ? *slot : none;
+  difference_ = region_or_allocate(given.difference_beam, ctx, specs, kDifferenceBeam);
+  sum_spectra_ = region_or_allocate(given.sum_spectra, ctx, specs, kSumSpectra);
   taps_ = allocate(ctx, specs, kMatchedTaps);
   window_ = allocate(ctx, specs, kDopplerWindow);
   cells_ = allocate(ctx, specs, kSparseCells);

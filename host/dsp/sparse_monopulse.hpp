@@ -16,6 +16,7 @@
 #include "dsp/buffer_spec.hpp"
 #include "dsp/detected_cell.hpp"
 #include "dsp/precision.hpp"
+#include "dsp/slot_regions.hpp"
 #include "scenario/scene.hpp"
 #include "sim/radar_parameters.hpp"
 
@@ -23,8 +24,9 @@ namespace semta::dsp {
 
 class SparseMonopulse {
  public:
+  // slot: a batch slot's difference_beam and sum_spectra regions, used in place of its own (dsp/slot_regions.hpp).
   SparseMonopulse(cl::ClContext& ctx, const sim::RadarParameters& radar, const scenario::RadarSetup& setup,
-                  Precision precision);
+                  Precision precision, SlotRegions* slot = nullptr);
 
   // The device buffers the constructor allocates (engine::Plan lists them).
   static BufferList buffers(const sim::RadarParameters& radar, Precision precision);

@@ -14,9 +14,11 @@ BufferList ThresholdDetector::buffers() {
            (kNoiseHistogramBins + 2) * sizeof(std::uint32_t)}};
 }
 
-ThresholdDetector::ThresholdDetector(cl::ClContext& ctx, const ThresholdConfig& c, Precision precision)
+ThresholdDetector::ThresholdDetector(cl::ClContext& ctx, const ThresholdConfig& c, Precision precision,
+                                     SlotRegions* slot)
     : ctx_(ctx), config_(c), precision_(precision) {
-  hist_ = allocate(ctx, buffers(), buffer_names::kNoiseHistogram);
+  SlotRegions none;
+  hist_ = region_or_allocate((slot ? *slot : none).histogram, ctx, buffers(), buffer_names::kNoiseHistogram);
   hist_.fill_zero(ctx.queue());
   const std::string opt = precision_option(precision);
   hist_kernel_ = ctx.create_kernel("threshold.cl", "noise_histogram", opt);

@@ -8,6 +8,7 @@
 #include "dsp/mark_params.hpp"
 #include "dsp/buffer_spec.hpp"
 #include "dsp/precision.hpp"
+#include "dsp/slot_regions.hpp"
 
 namespace semta::dsp {
 
@@ -19,7 +20,9 @@ struct ThresholdConfig {
 
 class ThresholdDetector {
  public:
-  ThresholdDetector(cl::ClContext& ctx, const ThresholdConfig& config, Precision precision);
+  // slot: a batch slot's histogram region, used in place of its own (dsp/slot_regions.hpp).
+  ThresholdDetector(cl::ClContext& ctx, const ThresholdConfig& config, Precision precision,
+                    SlotRegions* slot = nullptr);
 
   // The device buffers the constructor allocates (engine::Plan lists them).
   static BufferList buffers();

@@ -1,0 +1,42 @@
+#include "dsp/slot_table.hpp"
+
+#include "cl/cl_error.hpp"
+#include "core/errors.hpp"
+
+namespace semta::dsp {
+
+SlotTable::SlotTable(cl::ClContext& ctx, int max_entries, const std::string& label)
+    : ctx_(ctx), max_entries_(static_cast<std::size_t>(std::max(max_entries, 1))) {
+  for (std::size_t i = 0; i < kCopies; ++i)
+    copies_.push_back({cl::DeviceBuffer(ctx, max_entries_ * sizeof(slot_entry), label, CL_MEM_READ_ONLY),
+                       std::vector<slot_entry>(max_entries_), {}});
+}
+
+SlotTable::~SlotTable() {
+  for (auto& c : copies_)
+    if (c.written) {
+      const cl_event e = c.written.get();
+      (void)clWaitForEvents(1, &e);  // destructors never throw
+    }
+}
+
+const cl::DeviceBuffer& SlotTable::upload(std::span<const slot_entry> entries) {
+  if (entries.empty() || entries.size() > max_entries_)
+    throw Error("slot table of " + std::to_string(entries.size()) + " entries for at most " +
+                std::to_string(max_entries_));
+  Copy& c = copies_[next_];
+  next_ = (next_ + 1) % copies_.size();
+  if (c.written) {
+    const cl_event e = c.written.get();
+    cl::check(clWaitForEvents(1, &e), "clWaitForEvents", "slot table upload");
+  }
+  std::copy(entries.begin(), entries.end(), c.host.begin());
+  cl_event written = nullptr;
+  cl::check(clEnqueueWriteBuffer(ctx_.queue(), c.buffer.get(), CL_FALSE, 0, entries.size() * sizeof(slot_entry),
+                                 c.host.data(), 0, nullptr, &written),
+            "clEnqueueWriteBuffer", "slot table upload");
+  c.written = cl::EventHandle(written);
+  return c.buffer;
+}
+
+}  // namespace semta::dsp

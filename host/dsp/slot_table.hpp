@@ -1,0 +1,43 @@
+#pragma once
+// The slot_entry table (kernels/chain_abi.h) of a batched launch
+// (dsp/batched_chain.hpp): which slots take part and their per-slot flags,
+// read by the kernel at get_global_id over the entries. Uploaded without
+// blocking, from a ring of host copies each refilled only once its last
+// upload has finished: a blocking write would wait for the whole in-order
+// queue and stop the host from preparing the next CPI while the device works.
+#include <span>
+#include <string>
+#include <vector>
+
+#include "chain_abi.h"
+#include "cl/buffer.hpp"
+#include "cl/context.hpp"
+#include "cl/handles.hpp"
+
+namespace semta::dsp {
+
+class SlotTable {
+ public:
+  SlotTable(cl::ClContext& ctx, int max_entries, const std::string& label);
+  ~SlotTable();  // waits for uploads still reading the host copies
+  SlotTable(const SlotTable&) = delete;
+  SlotTable& operator=(const SlotTable&) = delete;
+
+  // Enqueues the upload of `entries` and returns the device copy to bind;
+  // the kernels enqueued after it read these entries (in-order queue).
+  const cl::DeviceBuffer& upload(std::span<const slot_entry> entries);
+
+ private:
+  static constexpr std::size_t kCopies = 4;
+  struct Copy {
+    cl::DeviceBuffer buffer;
+    std::vector<slot_entry> host;
+    cl::EventHandle written;
+  };
+  cl::ClContext& ctx_;
+  std::size_t max_entries_;
+  std::vector<Copy> copies_;
+  std::size_t next_ = 0;
+};
+
+}  // namespace semta::dsp

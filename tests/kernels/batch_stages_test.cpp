@@ -1,0 +1,186 @@
+// The batched launches of a BatchedChain (dsp/batched_chain.hpp) against the
+// per-slot launch they replace: for B = 1..4 slots, listed in the slot table
+// out of order and with a slot left out, each slot's region must hold
+// exactly the bytes the one-cube launch writes into buffers of its own from
+// the same inputs (bit equality, not a tolerance: a batched trial must
+// reproduce its unbatched result), the regions of the slots left out and the
+// padding between regions must be untouched (canaries: every byte of the
+// batch buffers starts random), and the values must match the fp64 C++
+// formula of the stage within the stated float rounding bounds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "chain_abi.h"
+#include "dsp/range_doppler_processor.hpp"
+#include "dsp/slot_table.hpp"
+#include "scenario/loader.hpp"
+#include "sim/radar_parameters.hpp"
+#include "support/device.hpp"
+
+namespace {
+using namespace semta;
+using Bytes = std::vector<unsigned char>;
+
+// Finite reals in [-1, 1] as device bytes: the canaries and inputs.
+Bytes random_reals(std::size_t count, dsp::Precision p, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> v(count);
+  for (auto& x : v) x = u(rng);
+  return dsp::to_device_reals(v, p);
+}
+
+double real_at(const Bytes& b, std::size_t offset_bytes, std::size_t i, dsp::Precision p) {
+  if (p == dsp::Precision::fp64) {
+    double d;
+    std::memcpy(&d, b.data() + offset_bytes + 8 * i, 8);
+    return d;
+  }
+  float f;
+  std::memcpy(&f, b.data() + offset_bytes + 4 * i, 4);
+  return f;
+}
+
+Bytes read_all(cl::ClContext& ctx, const cl::DeviceBuffer& b) {
+  Bytes out(b.bytes());
+  b.read_bytes(ctx.queue(), out.data(), out.size(), 0);
+  return out;
+}
+
+cl::DeviceBuffer upload(cl::ClContext& ctx, const Bytes& bytes, const std::string& label) {
+  cl::DeviceBuffer b(ctx, bytes.size(), label);
+  b.write_bytes(ctx.queue(), bytes.data(), bytes.size(), 0, true);
+  return b;
+}
+
+Bytes slice(const Bytes& b, std::size_t offset, std::size_t n) {
+  return Bytes(b.begin() + static_cast<std::ptrdiff_t>(offset), b.begin() + static_cast<std::ptrdiff_t>(offset + n));
+}
+
+std::size_t round_up(std::size_t n, std::size_t a) { return (n + a - 1) / a * a; }
+
+// The slot table of a batch of B: slots in descending order, slot 1 left
+// out when there are three or more, each slot's integration and
+// accumulation varied with its index.
+std::vector<slot_entry> entries_for(int slots, std::size_t cells, int cpis) {
+  std::vector<slot_entry> e;
+  for (int s = slots - 1; s >= 0; --s) {
+    if (slots >= 3 && s == 1) continue;
+    slot_entry x;
+    x.slot = static_cast<cl_uint>(s);
+    const bool incoherent = s % 2 == 1 || s == 2;
+    x.flags = (incoherent ? SEMTA_SLOT_INCOHERENT : 0u) | (incoherent && s != 2 ? SEMTA_SLOT_ACCUMULATE : 0u);
+    x.offset = static_cast<cl_uint>(static_cast<std::size_t>(s % cpis) * cells);
+    e.push_back(x);
+  }
+  return e;
+}
+
+// power_cross_slots against power_cross per slot, both precisions, with a
+// full difference channel (cross planes) and with the sparse path's one
+// channel and kept sum beams.
+TEST(KernelBatchStages, PowerCrossOfEverySlotIsItsOwnLaunchBitForBit) {
+  auto& ctx = test::device_context();
+  const auto scene = scenario::load_default_scene({});
+  const auto full = sim::derive_radar(scene);
+  const std::size_t align = std::max<std::size_t>(cl::DeviceBuffer::region_alignment(ctx), 64);
+  for (const dsp::Precision p : {dsp::Precision::single, dsp::Precision::fp64}) {
+    if (p == dsp::Precision::fp64 && !ctx.device().fp64) continue;
+    for (const bool sparse : {false, true}) {
+      auto radar = full;
+      if (sparse) radar.channels = 1;
+      const std::size_t rb = dsp::real_bytes(p), cb = dsp::complex_bytes(p), cells = radar.cells();
+      const std::size_t cube = static_cast<std::size_t>(radar.n_p) * radar.channels * radar.n_fft * cb;
+      const std::size_t plane_bytes = cells * rb, plane = round_up(plane_bytes, align);
+      const int cpis = radar.cpi_per_frame;
+      const std::size_t sum_bytes = static_cast<std::size_t>(cpis) * cells * cb;
+      dsp::RangeDopplerProcessor alone(ctx, radar, scene.radar, cl::fft::FftBackend::fftw, p, 1);
+      for (int slots = 1; slots <= 4; ++slots) {
+        SCOPED_TRACE(std::string(p == dsp::Precision::fp64 ? "fp64" : "fp32") + (sparse ? ", sparse" : ", full") +
+                     ", B = " + std::to_string(slots));
+        const auto B = static_cast<std::size_t>(slots);
+        const std::size_t cube_stride = round_up(cube, align), out_stride = 2 * plane, status_stride = align,
+                          sum_stride = round_up(sum_bytes, align);
+        const Bytes cube_in = random_reals(B * cube_stride / rb, p, 1),
+                    power_in = random_reals(B * out_stride / rb, p, 2), cross_in = random_reals(B * out_stride / rb, p, 3),
+                    sum_in = random_reals(B * sum_stride / rb, p, 4);
+        Bytes status_in(B * status_stride, 0);
+        auto cube_all = upload(ctx, cube_in, "cube batch"), power_all = upload(ctx, power_in, "power batch"),
+             cross_all = upload(ctx, cross_in, "cross batch"), status_all = upload(ctx, status_in, "status batch"),
+             sum_all = upload(ctx, sum_in, "sum batch");
+        dsp::RangeDopplerProcessor batch(ctx, radar, scene.radar, cl::fft::FftBackend::fftw, p, slots, cube_stride);
+        dsp::SlotTable table(ctx, slots, "slot table");
+        const auto entries = entries_for(slots, cells, cpis);
+        dsp::PowerCrossSlots b;
+        b.cube = {&cube_all, cube_stride};
+        b.power = {&power_all, out_stride};
+        if (!sparse) b.cross = {&cross_all, out_stride};
+        b.status = {&status_all, status_stride};
+        if (sparse) b.sum_spectra = {&sum_all, sum_stride};
+        b.binary_plane = 0;
+        b.incoherent_plane = plane;
+        batch.power_cross_slots(b, table.upload(entries), entries.size());
+        Bytes power_out = read_all(ctx, power_all), cross_out = read_all(ctx, cross_all),
+              status_out = read_all(ctx, status_all), sum_out = read_all(ctx, sum_all);
+        // What each listed slot gets from its own launch on copies of its inputs; the
+        // expected batch buffers start as the inputs and take those bytes.
+        Bytes power_want = power_in, cross_want = cross_in, status_want = status_in, sum_want = sum_in;
+        for (const auto& e : entries) {
+          const std::size_t s = e.slot;
+          const bool incoherent = (e.flags & SEMTA_SLOT_INCOHERENT) != 0;
+          const std::size_t at = s * out_stride + (incoherent ? plane : 0);
+          auto c1 = upload(ctx, slice(cube_in, s * cube_stride, cube), "cube");
+          auto p1 = upload(ctx, slice(power_in, at, plane_bytes), "power");
+          auto x1 = upload(ctx, slice(cross_in, at, plane_bytes), "cross");
+          auto st1 = upload(ctx, slice(status_in, s * status_stride, 4), "status");
+          auto k1 = upload(ctx, slice(sum_in, s * sum_stride, sum_bytes), "sum");
+          alone.power_cross(c1, p1, sparse ? nullptr : &x1, st1, (e.flags & SEMTA_SLOT_ACCUMULATE) != 0, nullptr,
+                            sparse ? &k1 : nullptr, e.offset);
+          const Bytes p_alone = read_all(ctx, p1), x_alone = read_all(ctx, x1), k_alone = read_all(ctx, k1);
+          std::memcpy(power_want.data() + at, p_alone.data(), plane_bytes);
+          std::memcpy(cross_want.data() + at, x_alone.data(), plane_bytes);
+          std::memcpy(sum_want.data() + s * sum_stride, k_alone.data(), sum_bytes);
+          std::memcpy(status_want.data() + s * status_stride, read_all(ctx, st1).data(), 4);
+          // The fp64 formula on the same inputs: |S|^2 and Re(D conj(S)) of
+          // the fftshifted row, one rounding per product and sum in the
+          // device type (bound: 4 ulp of |S|^2 + |D||S|, plus the prior sum's
+          // ulp when accumulating).
+          const double eps = p == dsp::Precision::fp64 ? 0x1p-52 : 0x1p-23;
+          double worst = 0;
+          for (std::size_t dd = 0; dd < static_cast<std::size_t>(radar.n_p); dd += 7)
+            for (std::size_t r = 0; r < static_cast<std::size_t>(radar.samples_per_pri); r += 5) {
+              const std::size_t d = (dd + radar.n_p - radar.n_p / 2) % radar.n_p;
+              const std::size_t base = d * radar.channels * radar.n_fft + r;
+              const double sx = real_at(cube_in, s * cube_stride, 2 * base, p),
+                           sy = real_at(cube_in, s * cube_stride, 2 * base + 1, p);
+              const std::size_t o = dd * radar.samples_per_pri + r;
+              const double prior = (e.flags & SEMTA_SLOT_ACCUMULATE) ? real_at(power_in, at, o, p) : 0.0;
+              const double want = prior + sx * sx + sy * sy;
+              const double got = real_at(power_out, at, o, p);
+              const double bound = 4 * eps * (sx * sx + sy * sy + std::abs(prior));
+              worst = std::max(worst, std::abs(got - want) / bound);
+              if (!sparse) {
+                const double dx = real_at(cube_in, s * cube_stride, 2 * (base + radar.n_fft), p),
+                             dy = real_at(cube_in, s * cube_stride, 2 * (base + radar.n_fft) + 1, p);
+                const double xprior = (e.flags & SEMTA_SLOT_ACCUMULATE) ? real_at(cross_in, at, o, p) : 0.0;
+                const double xwant = xprior + dx * sx + dy * sy;
+                const double xbound = 4 * eps * (std::hypot(dx, dy) * std::hypot(sx, sy) + std::abs(xprior));
+                worst = std::max(worst, std::abs(real_at(cross_out, at, o, p) - xwant) / xbound);
+              }
+            }
+          EXPECT_LE(worst, 1.0) << "slot " << s << ": worst error over its bound";
+        }
+        EXPECT_TRUE(power_out == power_want) << "power planes differ from the per-slot launches (or a canary moved)";
+        EXPECT_TRUE(cross_out == cross_want) << "cross planes differ from the per-slot launches (or a canary moved)";
+        EXPECT_TRUE(sum_out == sum_want) << "kept sum beams differ from the per-slot launches (or a canary moved)";
+        EXPECT_TRUE(status_out == status_want) << "status words differ";
+      }
+    }
+  }
+}
+
+}  // namespace
