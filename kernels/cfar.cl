@@ -26,7 +26,8 @@
  * sets SEMTA_STATUS_NONFINITE_NOISE (chain_abi.h).
  * Grids: cfar_row_prefix (n_p); cfar_detect (n_s / 16 rounded up): 16 range
  * columns per work-item as double16 lanes when their windows are unclipped,
- * one column at a time near the edges.
+ * one column at a time near the edges. The _slots variants: the same with a
+ * second dimension over a batch's slots (chain_abi.h slot_entry table).
  */
 #include "precision.h"
 #include "chain_abi.h"
@@ -53,10 +54,9 @@ inline double16 shift_in_zeros(double16 v, int by) {
   }
 }
 
-__kernel void cfar_row_prefix(__global const real* power, __global double* prefix, __global uint* status, int n_s,
-                              int n_p) {
-  const int d = (int)get_global_id(0);
-  if (d >= n_p) return;
+/* Row d's prefix sums: the body of cfar_row_prefix and cfar_row_prefix_slots. */
+inline void cfar_prefix_row(__global const real* power, __global double* prefix, __global uint* status, int n_s,
+                            int d) {
   __global const real* row = power + (size_t)d * n_s;
   __global double* out = prefix + (size_t)d * (n_s + 1);
   double carry = 0;
@@ -77,6 +77,25 @@ __kernel void cfar_row_prefix(__global const real* power, __global double* prefi
     out[r + 1] = carry;
   }
   if (!isfinite(carry)) atomic_or(status, SEMTA_STATUS_NONFINITE_NOISE);
+}
+
+__kernel void cfar_row_prefix(__global const real* power, __global double* prefix, __global uint* status, int n_s,
+                              int n_p) {
+  const int d = (int)get_global_id(0);
+  if (d >= n_p) return;
+  cfar_prefix_row(power, prefix, status, n_s, d);
+}
+
+/* cfar_row_prefix of every slot in `slots` (chain_abi.h; grid y = entry):
+ * slot s's power at power + s power_stride, its row sums at prefix +
+ * s prefix_stride, its status word at s status_stride (elements). */
+__kernel void cfar_row_prefix_slots(__global const real* power, ulong power_stride, __global double* prefix,
+                                    ulong prefix_stride, __global uint* status, ulong status_stride, int n_s, int n_p,
+                                    __global const slot_entry* slots) {
+  const int d = (int)get_global_id(0);
+  if (d >= n_p) return;
+  const size_t s = (size_t)slots[get_global_id(1)].slot;
+  cfar_prefix_row(power + s * power_stride, prefix + s * prefix_stride, status + s * status_stride, n_s, d);
 }
 
 inline double window_sum(__global const double* prefix, int d, int lo, int hi, int n_s) {
@@ -122,11 +141,11 @@ inline double16 window_sum16(__global const double* prefix, int d, int lo, int h
 #define STORE_NOISE16(v, ptr) vstore16(convert_float16(v), 0, ptr)
 #endif
 
-__kernel void cfar_detect(__global const real* power, __global const double* prefix, __global const double* alpha,
-                          __global real* noise, __global uint* mask, __global uint* status, int n_s, int n_p,
-                          int guard_r, int train_r, int guard_d, int train_d, int gate_first, int gate_last,
-                          mark_params mp) {
-  const int r0 = (int)get_global_id(0) * 16;
+/* Range columns r0 .. r0 + 15: the body of cfar_detect and cfar_detect_slots. */
+inline void cfar_detect_columns(__global const real* power, __global const double* prefix,
+                                __global const double* alpha, __global real* noise, __global uint* mask,
+                                __global uint* status, int n_s, int n_p, int guard_r, int train_r, int guard_d,
+                                int train_d, int gate_first, int gate_last, mark_params mp, int r0) {
   if (r0 >= n_s || r0 + 15 < gate_first || r0 > gate_last) return;
   const int wr = guard_r + train_r, wd = guard_d + train_d;
   const int first = max(r0, gate_first), last = min(min(r0 + 15, gate_last), n_s - 1);
@@ -165,4 +184,28 @@ __kernel void cfar_detect(__global const real* power, __global const double* pre
     enter_g = enter_g + 1 == n_p ? 0 : enter_g + 1;
     leave_g = leave_g + 1 == n_p ? 0 : leave_g + 1;
   }
+}
+
+__kernel void cfar_detect(__global const real* power, __global const double* prefix, __global const double* alpha,
+                          __global real* noise, __global uint* mask, __global uint* status, int n_s, int n_p,
+                          int guard_r, int train_r, int guard_d, int train_d, int gate_first, int gate_last,
+                          mark_params mp) {
+  cfar_detect_columns(power, prefix, alpha, noise, mask, status, n_s, n_p, guard_r, train_r, guard_d, train_d,
+                      gate_first, gate_last, mp, (int)get_global_id(0) * 16);
+}
+
+/* cfar_detect of every slot in `slots` (grid y = entry), each slot's power,
+ * row sums, noise estimate, hit mask and status word at s times its stride
+ * (elements); one alpha table and mark_params for all (the same CPI of
+ * frames of the same shape). */
+__kernel void cfar_detect_slots(__global const real* power, ulong power_stride, __global const double* prefix,
+                                ulong prefix_stride, __global const double* alpha, __global real* noise,
+                                ulong noise_stride, __global uint* mask, ulong mask_stride, __global uint* status,
+                                ulong status_stride, int n_s, int n_p, int guard_r, int train_r, int guard_d,
+                                int train_d, int gate_first, int gate_last, mark_params mp,
+                                __global const slot_entry* slots) {
+  const size_t s = (size_t)slots[get_global_id(1)].slot;
+  cfar_detect_columns(power + s * power_stride, prefix + s * prefix_stride, alpha, noise + s * noise_stride,
+                      mask + s * mask_stride, status + s * status_stride, n_s, n_p, guard_r, train_r, guard_d,
+                      train_d, gate_first, gate_last, mp, (int)get_global_id(0) * 16);
 }

@@ -14,6 +14,7 @@
  *                  and zeroes the bins for the next use.
  * threshold_detect grid (n_s, n_p): marks detections (detection_mark.h).
  * A non-finite power sets SEMTA_STATUS_NONFINITE_NOISE (chain_abi.h).
+ * The _slots variants run the same for a batch's slots in one launch.
  */
 #include "precision.h"
 #include "chain_abi.h"
@@ -27,10 +28,9 @@ inline uint power_bin(real p) {
   return key < HIST_BINS ? key : (HIST_BINS - 1);
 }
 
-__kernel void noise_histogram(__global const real* power, __global uint* hist, __global uint* status, int n_s,
-                              int n_p, int gate_first, int gate_last) {
-  const int r = (int)get_global_id(0);
-  const int d = (int)get_global_id(1);
+/* The bodies of the kernels below, shared with their _slots variants. */
+inline void histogram_cell(__global const real* power, __global uint* hist, __global uint* status, int r, int d,
+                           int n_s, int n_p, int gate_first, int gate_last) {
   if (r >= n_s || d >= n_p || r < gate_first || r > gate_last) return;
   const real p = power[(size_t)d * n_s + r];
   if (!isfinite(p)) {
@@ -40,8 +40,7 @@ __kernel void noise_histogram(__global const real* power, __global uint* hist, _
   atomic_inc(hist + power_bin(p > 0 ? p : 0));
 }
 
-__kernel void noise_floor(__global uint* hist, real median_to_mean) {
-  if (get_global_id(0) != 0) return;
+inline void floor_of(__global uint* hist, real median_to_mean) {
   uint total = 0;
   for (int b = 0; b < HIST_BINS; ++b) total += hist[b];
   const float half_total = 0.5f * (float)total;
@@ -62,12 +61,54 @@ __kernel void noise_floor(__global uint* hist, real median_to_mean) {
   out[0] = floor_value;
 }
 
-__kernel void threshold_detect(__global const real* power, __global const uint* hist, __global uint* mask,
-                               real threshold_factor, int n_s, int n_p, int gate_first, int gate_last,
-                               mark_params mp) {
-  const int r = (int)get_global_id(0);
-  const int d = (int)get_global_id(1);
+inline void detect_cell(__global const real* power, __global const uint* hist, __global uint* mask,
+                        real threshold_factor, int r, int d, int n_s, int n_p, int gate_first, int gate_last,
+                        mark_params mp) {
   if (r >= n_s || d >= n_p || r < gate_first || r > gate_last) return;
   const real floor_value = ((__global const real*)(hist + HIST_BINS))[0];
   if (power[(size_t)d * n_s + r] > threshold_factor * floor_value) mark_detection(mask, d, r, n_p, n_s, mp);
+}
+
+__kernel void noise_histogram(__global const real* power, __global uint* hist, __global uint* status, int n_s,
+                              int n_p, int gate_first, int gate_last) {
+  histogram_cell(power, hist, status, (int)get_global_id(0), (int)get_global_id(1), n_s, n_p, gate_first, gate_last);
+}
+
+__kernel void noise_floor(__global uint* hist, real median_to_mean) {
+  if (get_global_id(0) != 0) return;
+  floor_of(hist, median_to_mean);
+}
+
+__kernel void threshold_detect(__global const real* power, __global const uint* hist, __global uint* mask,
+                               real threshold_factor, int n_s, int n_p, int gate_first, int gate_last,
+                               mark_params mp) {
+  detect_cell(power, hist, mask, threshold_factor, (int)get_global_id(0), (int)get_global_id(1), n_s, n_p, gate_first,
+              gate_last, mp);
+}
+
+/* The three kernels for every slot in `slots` (chain_abi.h slot_entry; the
+ * last grid dimension = entry), each slot's power, histogram, hit mask and
+ * status word at s times its stride (elements). The histogram counts are
+ * integers (atomic_inc), so their order does not change them. */
+__kernel void noise_histogram_slots(__global const real* power, ulong power_stride, __global uint* hist,
+                                    ulong hist_stride, __global uint* status, ulong status_stride, int n_s, int n_p,
+                                    int gate_first, int gate_last, __global const slot_entry* slots) {
+  const size_t s = (size_t)slots[get_global_id(2)].slot;
+  histogram_cell(power + s * power_stride, hist + s * hist_stride, status + s * status_stride, (int)get_global_id(0),
+                 (int)get_global_id(1), n_s, n_p, gate_first, gate_last);
+}
+
+__kernel void noise_floor_slots(__global uint* hist, ulong hist_stride, real median_to_mean,
+                                __global const slot_entry* slots, uint entries) {
+  if (get_global_id(0) >= entries) return;
+  floor_of(hist + (size_t)slots[get_global_id(0)].slot * hist_stride, median_to_mean);
+}
+
+__kernel void threshold_detect_slots(__global const real* power, ulong power_stride, __global const uint* hist,
+                                     ulong hist_stride, __global uint* mask, ulong mask_stride, real threshold_factor,
+                                     int n_s, int n_p, int gate_first, int gate_last, mark_params mp,
+                                     __global const slot_entry* slots) {
+  const size_t s = (size_t)slots[get_global_id(2)].slot;
+  detect_cell(power + s * power_stride, hist + s * hist_stride, mask + s * mask_stride, threshold_factor,
+              (int)get_global_id(0), (int)get_global_id(1), n_s, n_p, gate_first, gate_last, mp);
 }

@@ -40,13 +40,15 @@ BatchedChain::SlotArray BatchedChain::slot_array(std::size_t bytes_per_slot, con
 
 BatchedChain::BatchedChain(cl::ClContext& ctx, const ChainConfig& c, int slots)
     : ctx_(ctx),
+      config_(c),
       slot_count_(std::max(slots, 1)),
       align_(region_alignment(ctx)),
       slab_bytes_(round_up(cube_bytes(c), align_)),
       cube_(ctx, slab_bytes_ * static_cast<std::size_t>(slot_count_),
             std::string(buffer_names::kChannelCube) + " (batch of " + std::to_string(slots) + ")"),
       range_doppler_(ctx, DeviceChain::cube_radar(c), c.setup, c.fft, c.precision, slot_count_, slab_bytes_),
-      power_table_(ctx, slot_count_, "power/cross slot table") {
+      power_table_(ctx, slot_count_, "power/cross slot table"),
+      detect_table_(ctx, slot_count_, "detection slot table") {
   if (slots < 1) throw Error("a batched chain needs at least one slot");
   if (!supports(c)) throw Error("batched chain asked for a fixed-point, recorded or element-cube chain");
   using namespace buffer_names;
@@ -64,7 +66,20 @@ BatchedChain::BatchedChain(cl::ClContext& ctx, const ChainConfig& c, int slots)
     sum_spectra_ = slot_array(static_cast<std::size_t>(r.cpi_per_frame) * r.cells() * complex_bytes(c.precision),
                               kSumSpectra);
   }
+  const std::size_t cells = c.radar.cells();
+  mask_ = slot_array(cells * sizeof(std::uint32_t), kHitMask);
+  if (c.cfar) {
+    for (const auto& b : CfarDetector::buffers(DeviceChain::cfar_config(c), c.precision)) {
+      if (b.name == kCfarRowSums) cfar_prefix_ = slot_array(b.bytes, kCfarRowSums);
+      if (b.name == kNoiseEstimate) cfar_noise_ = slot_array(b.bytes, kNoiseEstimate);
+    }
+  } else {
+    histogram_ = slot_array(ThresholdDetector::buffers().front().bytes, kNoiseHistogram);
+  }
   for (int s = 0; s < slots; ++s) slots_.push_back(std::make_unique<DeviceChain>(ctx, c, regions(c, s)));
+  auto own = regions(c, 0);
+  if (c.cfar) cfar_.emplace(ctx, DeviceChain::cfar_config(c), c.precision, &own);
+  else threshold_.emplace(ctx, DeviceChain::threshold_config(c), c.precision, &own);
 }
 
 SlotRegions BatchedChain::regions(const ChainConfig& c, int s) {
@@ -83,6 +98,13 @@ SlotRegions BatchedChain::regions(const ChainConfig& c, int s) {
     if (c.incoherent) r.inc_cross = region(cross_, incoherent_plane_, plane_bytes_, kIncoherentCross);
   }
   r.status = region(status_, 0, sizeof(cl_uint), kChainStatus);
+  r.mask = region(mask_, 0, c.radar.cells() * sizeof(std::uint32_t), kHitMask);
+  for (const auto& b : CfarDetector::buffers(DeviceChain::cfar_config(c), c.precision)) {
+    if (cfar_prefix_.all && b.name == kCfarRowSums) r.cfar_prefix = region(cfar_prefix_, 0, b.bytes, kCfarRowSums);
+    if (cfar_noise_.all && b.name == kNoiseEstimate) r.cfar_noise = region(cfar_noise_, 0, b.bytes, kNoiseEstimate);
+  }
+  if (histogram_.all)
+    r.histogram = region(histogram_, 0, ThresholdDetector::buffers().front().bytes, kNoiseHistogram);
   if (sum_spectra_.all)
     r.sum_spectra = region(sum_spectra_, 0,
                            static_cast<std::size_t>(c.radar.cpi_per_frame) * c.radar.cells() * complex_bytes(c.precision),
@@ -102,7 +124,37 @@ void BatchedChain::process_cpis(std::span<const SlotCpi> cpis) {
   range_doppler_.compress_range(cube_, &timer_);
   range_doppler_.doppler(cube_);
   power_cross(cpis);
-  for (const auto& c : cpis) slot(c.slot).detect_cpi(c.cpi);
+  detect(cpis);
+  for (const auto& c : cpis) slot(c.slot).count_cpi();
+}
+
+// What DeviceChain::detect_cpi launches per slot in a binary frame, for all
+// such slots at once: the CPI's power plane into the slot's hit mask with
+// the CPI's bit (the same CPI of the same frame shape for every slot, so one
+// mark_params and one alpha table serve all).
+void BatchedChain::detect(std::span<const SlotCpi> cpis) {
+  std::vector<slot_entry> entries;
+  int cpi = -1;
+  for (const auto& c : cpis) {
+    if (slot(c.slot).integration() != FrameIntegration::binary) continue;
+    if (cpi >= 0 && c.cpi != cpi) throw Error("batched detection of CPIs " + std::to_string(cpi) + " and " +
+                                              std::to_string(c.cpi) + " in one submission");
+    cpi = c.cpi;
+    slot_entry e;
+    e.slot = static_cast<cl_uint>(c.slot);
+    entries.push_back(e);
+  }
+  if (entries.empty()) return;
+  const auto mark = mark_params_for(config_.radar, cpi, config_.radar.cpi_per_frame, config_.migration_compensation);
+  const auto& table = detect_table_.upload(entries);
+  // binary_plane_ is 0: the binary power cube is a slot's power region from its start.
+  if (cfar_)
+    cfar_->detect_slots({power_.strided(), cfar_prefix_.strided(), cfar_noise_.strided(), mask_.strided(),
+                         status_.strided()},
+                        table, entries.size(), mark, false, &timer_);
+  else
+    threshold_->detect_slots({power_.strided(), histogram_.strided(), mask_.strided(), status_.strided()}, table,
+                             entries.size(), mark, 1, &timer_);
 }
 
 // What DeviceChain::finish_cpi launches for one slot, for all at once: the

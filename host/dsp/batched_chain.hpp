@@ -14,10 +14,15 @@
 //               slots 0..k-1 where k is one past the highest slot with a CPI;
 //               power/cross (one launch over the slots with a CPI, a table of
 //               slot_entry saying each slot's integration: binary frames
-//               write the power plane, incoherent ones add into the sums)
+//               write the power plane, incoherent ones add into the sums);
+//               per-CPI detection (CFAR or threshold into each slot's hit
+//               mask) of the slots in binary frames, one launch per kernel
+//               over a table of those slots (incoherent frames detect once at
+//               the frame's end, per slot)
 //
 // The batched buffers (cube, power and cross planes, status words, the
-// sparse path's kept sum beams) are each one device buffer with a region per
+// sparse path's kept sum beams, hit masks, CFAR row sums and noise
+// estimates, threshold histograms) are each one device buffer with a region per
 // slot; the slot's chain uses its regions as its own buffers (SlotRegions).
 //
 // Every slot's numbers are those its chain gives alone (FftPlan::run_slabs:
@@ -74,8 +79,10 @@ class BatchedChain {
   SlotArray slot_array(std::size_t bytes_per_slot, const std::string& label) const;
   SlotRegions regions(const ChainConfig& c, int s);
   void power_cross(std::span<const SlotCpi> cpis);
+  void detect(std::span<const SlotCpi> cpis);
 
   cl::ClContext& ctx_;
+  ChainConfig config_;
   int slot_count_;
   std::size_t align_;
   std::size_t slab_bytes_;
@@ -86,7 +93,13 @@ class BatchedChain {
   // without a full difference channel.
   std::size_t plane_bytes_ = 0, binary_plane_ = 0, incoherent_plane_ = 0;
   SlotArray power_, cross_, status_, sum_spectra_;
-  SlotTable power_table_;
+  // per-CPI detection: each slot's hit mask and its detector's buffers
+  SlotArray mask_, cfar_prefix_, cfar_noise_, histogram_;
+  SlotTable power_table_, detect_table_;
+  // The batch's launcher of the detection kernels; its own buffers are
+  // slot 0's regions again (it binds the batch's buffers, never its own).
+  std::optional<CfarDetector> cfar_;
+  std::optional<ThresholdDetector> threshold_;
   std::vector<std::unique_ptr<DeviceChain>> slots_;
   cl::DeviceTimer timer_;
 };

@@ -17,7 +17,7 @@ BufferList CfarDetector::buffers(const CfarConfig& c, Precision precision) {
 }
 
 CfarDetector::CfarDetector(cl::ClContext& ctx, const CfarConfig& c, Precision precision, SlotRegions* slot)
-    : ctx_(ctx), config_(c) {
+    : ctx_(ctx), config_(c), precision_(precision) {
   if (!ctx.device().fp64)
     throw InputError("detect_type = \"CFAR\" needs fp64 (cl_khr_fp64) for its running sums; device " +
                      ctx.device().name + " has none (use detect_type = \"threshold\")");
@@ -36,6 +36,8 @@ CfarDetector::CfarDetector(cl::ClContext& ctx, const CfarConfig& c, Precision pr
   const std::string opt = precision_option(precision);
   prefix_kernel_ = ctx.create_kernel("cfar.cl", "cfar_row_prefix", opt);
   detect_kernel_ = ctx.create_kernel("cfar.cl", "cfar_detect", opt);
+  prefix_slots_ = ctx.create_kernel("cfar.cl", "cfar_row_prefix_slots", opt);
+  detect_slots_ = ctx.create_kernel("cfar.cl", "cfar_detect_slots", opt);
 }
 
 void CfarDetector::detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& mask, cl::DeviceBuffer& status,
@@ -49,6 +51,27 @@ void CfarDetector::detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& mask,
                c.n_s, c.n_p, c.window.guard_range, c.window.train_range, c.window.guard_doppler,
                c.window.train_doppler, c.gate_first, c.gate_last, mark);
   cl::launch_looping_1d(q, detect_kernel_.get(), static_cast<std::size_t>((c.n_s + 15) / 16), cpu, timer);
+}
+
+void CfarDetector::detect_slots(const CfarSlots& b, const cl::DeviceBuffer& slots, std::size_t entries,
+                                const MarkParams& mark, bool integrated, cl::DeviceTimer* timer) {
+  const auto& c = config_;
+  auto q = ctx_.queue();
+  const std::size_t rb = real_bytes(precision_);
+  const cl_ulong power = stride_elements(b.power.stride, rb), prefix = stride_elements(b.prefix.stride, sizeof(double)),
+                 noise = stride_elements(b.noise.stride, rb), mask = stride_elements(b.mask.stride, sizeof(cl_uint)),
+                 status = stride_elements(b.status.stride, sizeof(cl_uint));
+  const bool cpu = ctx_.device().is_cpu();
+  // The one-slot launches' work-group shape, with the slots as a second dimension.
+  const std::array<std::size_t, 3> local = {cl::looping_group_size(cpu), 1, 1};
+  cl::set_args(prefix_slots_.get(), *b.power.buffer, power, *b.prefix.buffer, prefix, *b.status.buffer, status, c.n_s,
+               c.n_p, slots);
+  cl::launch(q, prefix_slots_.get(), {static_cast<std::size_t>(c.n_p), entries, 1}, 2, &local, timer);
+  cl::set_args(detect_slots_.get(), *b.power.buffer, power, *b.prefix.buffer, prefix,
+               integrated ? alpha_k_buf_ : alpha_1_buf_, *b.noise.buffer, noise, *b.mask.buffer, mask,
+               *b.status.buffer, status, c.n_s, c.n_p, c.window.guard_range, c.window.train_range,
+               c.window.guard_doppler, c.window.train_doppler, c.gate_first, c.gate_last, mark, slots);
+  cl::launch(q, detect_slots_.get(), {static_cast<std::size_t>((c.n_s + 15) / 16), entries, 1}, 2, &local, timer);
 }
 
 }  // namespace semta::dsp

@@ -10,6 +10,7 @@
 #include "dsp/buffer_spec.hpp"
 #include "dsp/precision.hpp"
 #include "dsp/slot_regions.hpp"
+#include "dsp/slot_table.hpp"
 
 namespace semta::dsp {
 
@@ -21,6 +22,11 @@ struct CfarConfig {
   int integrated_cpis = 1;            // K of the incoherent frames' alpha table
 };
 
+// A batch's CFAR inputs and outputs, one region per slot (dsp/batched_chain.hpp).
+struct CfarSlots {
+  SlotStrided power, prefix, noise, mask, status;
+};
+
 class CfarDetector {
  public:
   // slot: a batch slot's cfar_prefix and cfar_noise regions, used in place of its own (dsp/slot_regions.hpp).
@@ -29,6 +35,13 @@ class CfarDetector {
   // `integrated` selects the alpha table of an incoherent sum of K CPIs.
   void detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& mask, cl::DeviceBuffer& status, const MarkParams& mark,
               bool integrated, cl::DeviceTimer* timer = nullptr);
+
+  // detect for every slot in `slots` (chain_abi.h slot_entry) at once, on
+  // the slots' regions of `buffers`: the same per-cell operations as detect
+  // on one slot's buffers, so each slot's noise estimate and hit mask are
+  // those it gets alone.
+  void detect_slots(const CfarSlots& buffers, const cl::DeviceBuffer& slots, std::size_t entries,
+                    const MarkParams& mark, bool integrated, cl::DeviceTimer* timer = nullptr);
 
   // The device buffers the constructor allocates (engine::Plan lists them).
   static BufferList buffers(const CfarConfig& config, Precision precision);
@@ -39,7 +52,8 @@ class CfarDetector {
  private:
   cl::ClContext& ctx_;
   CfarConfig config_;
-  cl::KernelHandle prefix_kernel_, detect_kernel_;
+  Precision precision_;
+  cl::KernelHandle prefix_kernel_, detect_kernel_, prefix_slots_, detect_slots_;
   cl::DeviceBuffer prefix_, noise_, alpha_1_buf_, alpha_k_buf_;
   std::vector<double> alpha_1_, alpha_k_;
 };

@@ -10,29 +10,12 @@
 namespace semta::dsp {
 namespace {
 
-CfarConfig cfar_config(const ChainConfig& c) {
-  CfarConfig f;
-  f.window = {c.setup.num_guard[0], c.setup.num_train[0], c.setup.num_guard[1], c.setup.num_train[1]};
-  f.pfa = c.setup.Pfa;
-  f.n_s = c.radar.samples_per_pri;
-  f.n_p = c.radar.n_p;
-  f.gate_first = c.radar.range_gate_first;
-  f.gate_last = c.radar.range_gate_last;
-  f.integrated_cpis = c.radar.cpi_per_frame;
-  return f;
-}
-
 std::vector<std::complex<double>> crop_rows(const std::vector<std::complex<double>>& data, std::size_t rows,
                                             std::size_t stride, std::size_t offset, std::size_t keep) {
   std::vector<std::complex<double>> out(rows * keep);
   for (std::size_t r = 0; r < rows; ++r)
     for (std::size_t i = 0; i < keep; ++i) out[r * keep + i] = data[r * stride + offset + i];
   return out;
-}
-
-ThresholdConfig threshold_config(const ChainConfig& c) {
-  const auto& r = c.radar;
-  return {c.setup.thresh_db, r.samples_per_pri, r.n_p, r.range_gate_first, r.range_gate_last};
 }
 
 // The chain's own buffers: the channel cube between the stages, the power
@@ -61,6 +44,23 @@ BufferList own_buffers(const ChainConfig& c) {
 }
 
 }  // namespace
+
+CfarConfig DeviceChain::cfar_config(const ChainConfig& c) {
+  CfarConfig f;
+  f.window = {c.setup.num_guard[0], c.setup.num_train[0], c.setup.num_guard[1], c.setup.num_train[1]};
+  f.pfa = c.setup.Pfa;
+  f.n_s = c.radar.samples_per_pri;
+  f.n_p = c.radar.n_p;
+  f.gate_first = c.radar.range_gate_first;
+  f.gate_last = c.radar.range_gate_last;
+  f.integrated_cpis = c.radar.cpi_per_frame;
+  return f;
+}
+
+ThresholdConfig DeviceChain::threshold_config(const ChainConfig& c) {
+  const auto& r = c.radar;
+  return {c.setup.thresh_db, r.samples_per_pri, r.n_p, r.range_gate_first, r.range_gate_last};
+}
 
 sim::RadarParameters DeviceChain::cube_radar(const ChainConfig& c) {
   auto r = c.radar;

@@ -101,6 +101,9 @@ class DeviceChain {
   // The radar as the channel cube and its FFTs see it: one channel (the sum
   // beam) when the difference beam is sparse. FFT layouts come from this.
   static sim::RadarParameters cube_radar(const ChainConfig& config);
+  // The detectors' settings the chain builds them with.
+  static CfarConfig cfar_config(const ChainConfig& config);
+  static ThresholdConfig threshold_config(const ChainConfig& config);
 
   void begin_frame(FrameIntegration integration);
   void process_cpi(const sim::CpiEcho& echo, const sim::EchoTable& table, const BeamSet& beams,

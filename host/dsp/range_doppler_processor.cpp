@@ -108,10 +108,7 @@ void RangeDopplerProcessor::power_cross(const cl::DeviceBuffer& cube, cl::Device
 void RangeDopplerProcessor::power_cross_slots(const PowerCrossSlots& b, const cl::DeviceBuffer& slots,
                                               std::size_t entries, cl::DeviceTimer* timer) {
   const std::size_t rb = real_bytes(precision_), cb = complex_bytes(precision_);
-  auto elements = [](std::size_t bytes, std::size_t size) {
-    if (bytes % size != 0) throw Error("power_cross_slots: a stride of " + std::to_string(bytes) + " bytes");
-    return static_cast<cl_ulong>(bytes / size);
-  };
+  const auto elements = stride_elements;
   const cl::DeviceBuffer& cross = b.cross.buffer ? *b.cross.buffer : *b.power.buffer;  // unused with one channel
   const bool keep_sum = b.sum_spectra.buffer != nullptr;
   const cl::DeviceBuffer& kept = keep_sum ? *b.sum_spectra.buffer : *b.power.buffer;   // unused unless keep_sum

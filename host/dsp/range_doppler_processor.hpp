@@ -19,13 +19,6 @@
 
 namespace semta::dsp {
 
-// A batch's buffers as power_cross_slots sees them: each slot's region of
-// one parent `stride` bytes after the previous slot's (dsp/batched_chain.hpp).
-struct SlotStrided {
-  const cl::DeviceBuffer* buffer = nullptr;
-  std::size_t stride = 0;  // bytes
-};
-
 struct PowerCrossSlots {
   SlotStrided cube, power, cross, status, sum_spectra;  // cross, sum_spectra: buffer null when absent
   std::size_t binary_plane = 0, incoherent_plane = 0;   // bytes into a slot's power (and cross) region

@@ -5,6 +5,12 @@
 
 namespace semta::dsp {
 
+cl_ulong stride_elements(std::size_t bytes, std::size_t element_bytes) {
+  if (bytes % element_bytes != 0)
+    throw Error("batch stride of " + std::to_string(bytes) + " bytes for elements of " + std::to_string(element_bytes));
+  return static_cast<cl_ulong>(bytes / element_bytes);
+}
+
 SlotTable::SlotTable(cl::ClContext& ctx, int max_entries, const std::string& label)
     : ctx_(ctx), max_entries_(static_cast<std::size_t>(std::max(max_entries, 1))) {
   for (std::size_t i = 0; i < kCopies; ++i)

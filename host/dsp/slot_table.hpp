@@ -16,6 +16,16 @@
 
 namespace semta::dsp {
 
+// A batch's buffer as a batched launch sees it: each slot's region of one
+// parent `stride` bytes after the previous slot's (dsp/batched_chain.hpp).
+struct SlotStrided {
+  const cl::DeviceBuffer* buffer = nullptr;
+  std::size_t stride = 0;  // bytes
+};
+
+// `bytes` in elements of `element_bytes` (kernels take strides in elements).
+cl_ulong stride_elements(std::size_t bytes, std::size_t element_bytes);
+
 class SlotTable {
  public:
   SlotTable(cl::ClContext& ctx, int max_entries, const std::string& label);

@@ -24,6 +24,39 @@ ThresholdDetector::ThresholdDetector(cl::ClContext& ctx, const ThresholdConfig& 
   hist_kernel_ = ctx.create_kernel("threshold.cl", "noise_histogram", opt);
   floor_kernel_ = ctx.create_kernel("threshold.cl", "noise_floor", opt);
   detect_kernel_ = ctx.create_kernel("threshold.cl", "threshold_detect", opt);
+  hist_slots_ = ctx.create_kernel("threshold.cl", "noise_histogram_slots", opt);
+  floor_slots_ = ctx.create_kernel("threshold.cl", "noise_floor_slots", opt);
+  detect_slots_ = ctx.create_kernel("threshold.cl", "threshold_detect_slots", opt);
+}
+
+void ThresholdDetector::detect_slots(const ThresholdSlots& b, const cl::DeviceBuffer& slots, std::size_t entries,
+                                     const MarkParams& mark, int k, cl::DeviceTimer* timer) {
+  const auto& c = config_;
+  auto q = ctx_.queue();
+  const std::size_t rb = real_bytes(precision_);
+  const cl_ulong power = stride_elements(b.power.stride, rb),
+                 hist = stride_elements(b.histogram.stride, sizeof(std::uint32_t)),
+                 mask = stride_elements(b.mask.stride, sizeof(std::uint32_t)),
+                 status = stride_elements(b.status.stride, sizeof(std::uint32_t));
+  const std::array<std::size_t, 3> grid = {static_cast<std::size_t>(c.n_s), static_cast<std::size_t>(c.n_p), entries};
+  cl::set_args(hist_slots_.get(), *b.power.buffer, power, *b.histogram.buffer, hist, *b.status.buffer, status, c.n_s,
+               c.n_p, c.gate_first, c.gate_last, slots);
+  cl::launch(q, hist_slots_.get(), grid, 3, nullptr, timer);
+  const double ratio = gamma_median_over_mean(k);  // as detect()
+  const double factor = std::pow(10.0, c.thresh_db / 10.0);
+  const cl_uint n = static_cast<cl_uint>(entries);
+  if (precision_ == Precision::fp64) {
+    cl::set_args(floor_slots_.get(), *b.histogram.buffer, hist, ratio, slots, n);
+    cl::launch_1d(q, floor_slots_.get(), entries, timer);
+    cl::set_args(detect_slots_.get(), *b.power.buffer, power, *b.histogram.buffer, hist, *b.mask.buffer, mask, factor,
+                 c.n_s, c.n_p, c.gate_first, c.gate_last, mark, slots);
+  } else {
+    cl::set_args(floor_slots_.get(), *b.histogram.buffer, hist, static_cast<float>(ratio), slots, n);
+    cl::launch_1d(q, floor_slots_.get(), entries, timer);
+    cl::set_args(detect_slots_.get(), *b.power.buffer, power, *b.histogram.buffer, hist, *b.mask.buffer, mask,
+                 static_cast<float>(factor), c.n_s, c.n_p, c.gate_first, c.gate_last, mark, slots);
+  }
+  cl::launch(q, detect_slots_.get(), grid, 3, nullptr, timer);
 }
 
 void ThresholdDetector::detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& mask, cl::DeviceBuffer& status,

@@ -9,6 +9,7 @@
 #include "dsp/buffer_spec.hpp"
 #include "dsp/precision.hpp"
 #include "dsp/slot_regions.hpp"
+#include "dsp/slot_table.hpp"
 
 namespace semta::dsp {
 
@@ -16,6 +17,11 @@ struct ThresholdConfig {
   double thresh_db = 15;
   int n_s = 0, n_p = 0;
   int gate_first = 0, gate_last = 0;
+};
+
+// A batch's threshold-detection inputs and outputs, one region per slot (dsp/batched_chain.hpp).
+struct ThresholdSlots {
+  SlotStrided power, histogram, mask, status;
 };
 
 class ThresholdDetector {
@@ -31,6 +37,12 @@ class ThresholdDetector {
   void detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& mask, cl::DeviceBuffer& status, const MarkParams& mark,
               int integrated_cpis, cl::DeviceTimer* timer = nullptr);
 
+  // detect for every slot in `slots` (chain_abi.h slot_entry) at once, on
+  // the slots' regions of `buffers`: the same per-cell operations as detect
+  // on one slot's buffers (each slot's own histogram, floor and hit mask).
+  void detect_slots(const ThresholdSlots& buffers, const cl::DeviceBuffer& slots, std::size_t entries,
+                    const MarkParams& mark, int integrated_cpis, cl::DeviceTimer* timer = nullptr);
+
   // Floor of the last detect() (real bits after the 4096 bins), for compaction.
   const cl::DeviceBuffer& histogram() const { return hist_; }
   double read_floor() const;
@@ -39,7 +51,7 @@ class ThresholdDetector {
   cl::ClContext& ctx_;
   ThresholdConfig config_;
   Precision precision_;
-  cl::KernelHandle hist_kernel_, floor_kernel_, detect_kernel_;
+  cl::KernelHandle hist_kernel_, floor_kernel_, detect_kernel_, hist_slots_, floor_slots_, detect_slots_;
   cl::DeviceBuffer hist_;
 };
 

@@ -12,10 +12,14 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "chain_abi.h"
+#include "dsp/cfar_detector.hpp"
 #include "dsp/range_doppler_processor.hpp"
+#include "dsp/reference/cfar_reference.hpp"
+#include "dsp/threshold_detector.hpp"
 #include "dsp/slot_table.hpp"
 #include "scenario/loader.hpp"
 #include "sim/radar_parameters.hpp"
@@ -180,6 +184,191 @@ TEST(KernelBatchStages, PowerCrossOfEverySlotIsItsOwnLaunchBitForBit) {
         EXPECT_TRUE(status_out == status_want) << "status words differ";
       }
     }
+  }
+}
+
+// Per-slot detection inputs: exponential noise of mean 1 (the square-law
+// power of unit noise) with a few strong cells, different in every slot, and
+// hit masks holding earlier CPIs' bits.
+struct DetectionInputs {
+  int n_p = 64, n_s = 2000, gate_first = 67, gate_last = 1867;
+  std::size_t cells() const { return static_cast<std::size_t>(n_p) * n_s; }
+  std::vector<float> power(int slot) const {
+    std::mt19937_64 rng(100 + slot);
+    std::exponential_distribution<double> noise(1.0);
+    std::vector<float> cube(cells());
+    for (auto& v : cube) v = static_cast<float>(noise(rng));
+    for (auto [d, r, gain] : {std::tuple{10 + slot, 500, 1e3}, std::tuple{63, 501 + 40 * slot, 1e12},
+                              std::tuple{0, 1866, 30.0}, std::tuple{32, 70 + slot, 1e6}})
+      cube[static_cast<std::size_t>(d) * n_s + r] = static_cast<float>(gain);
+    return cube;
+  }
+  // CPI 1 of 4 with range-migration extension, so that marks span several bins.
+  dsp::MarkParams mark() const {
+    dsp::MarkParams m;
+    m.cpi = 1;
+    m.cpis = 4;
+    m.compensate = 1;
+    m.bins_per_mps_cpi = 0.37f;
+    m.velocity_bin = 1.5f;
+    return m;
+  }
+};
+
+// The batch's strided buffers of one kind, every byte starting random
+// (canaries), and the per-slot copies the one-slot launch gets.
+struct Strided {
+  std::size_t bytes = 0, stride = 0;
+  Bytes initial;
+  cl::DeviceBuffer all;
+  Strided(cl::ClContext& ctx, std::size_t bytes_per_slot, int slots, std::size_t align, unsigned seed)
+      : bytes(bytes_per_slot), stride(round_up(bytes_per_slot, align)) {
+    initial = random_reals(stride * static_cast<std::size_t>(slots) / 4, dsp::Precision::single, seed);
+    all = upload(ctx, initial, "batch buffer");
+  }
+  void set(cl::ClContext& ctx, int slot, const void* data) {
+    std::memcpy(initial.data() + static_cast<std::size_t>(slot) * stride, data, bytes);
+    all.write_bytes(ctx.queue(), data, bytes, static_cast<std::size_t>(slot) * stride, true);
+  }
+  dsp::SlotStrided strided() const { return {&all, stride}; }
+  Bytes of(int slot) const { return slice(initial, static_cast<std::size_t>(slot) * stride, bytes); }
+};
+
+std::vector<std::uint32_t> earlier_bits(std::size_t cells, int slot) {
+  std::mt19937 rng(200 + slot);
+  std::vector<std::uint32_t> m(cells);
+  for (auto& v : m) v = (rng() % 50 == 0) ? 1u : 0u;  // CPI 0's bit on a few cells
+  return m;
+}
+
+TEST(KernelBatchStages, CfarOfEverySlotIsItsOwnLaunchBitForBit) {
+  auto& ctx = test::device_context();
+  if (!ctx.device().fp64) GTEST_SKIP() << "CFAR needs fp64";
+  const DetectionInputs in;
+  const dsp::CfarWindow window{2, 8, 2, 4};
+  const dsp::CfarConfig config{window, 1e-4, in.n_s, in.n_p, in.gate_first, in.gate_last, 4};
+  const std::size_t align = std::max<std::size_t>(cl::DeviceBuffer::region_alignment(ctx), 64);
+  const std::size_t cells = in.cells(), prefix_bytes = static_cast<std::size_t>(in.n_p) * (in.n_s + 1) * 8;
+  for (int slots = 1; slots <= 4; ++slots) {
+    SCOPED_TRACE("B = " + std::to_string(slots));
+    Strided power(ctx, cells * 4, slots, align, 11), prefix(ctx, prefix_bytes, slots, align, 12),
+        noise(ctx, cells * 4, slots, align, 13), mask(ctx, cells * 4, slots, align, 14), status(ctx, 4, slots, align, 15);
+    for (int s = 0; s < slots; ++s) {
+      power.set(ctx, s, in.power(s).data());
+      mask.set(ctx, s, earlier_bits(cells, s).data());
+      const std::uint32_t zero = 0;
+      status.set(ctx, s, &zero);
+    }
+    // The batch's launcher keeps its own buffers in regions it never binds.
+    cl::DeviceBuffer spare_prefix(ctx, prefix_bytes, "spare"), spare_noise(ctx, cells * 4, "spare");
+    dsp::SlotRegions spare;
+    spare.cfar_prefix = std::move(spare_prefix);
+    spare.cfar_noise = std::move(spare_noise);
+    dsp::CfarDetector batch(ctx, config, dsp::Precision::single, &spare);
+    dsp::SlotTable table(ctx, slots, "slot table");
+    const auto entries = entries_for(slots, cells, 1);
+    batch.detect_slots({power.strided(), prefix.strided(), noise.strided(), mask.strided(), status.strided()},
+                       table.upload(entries), entries.size(), in.mark(), false);
+    Bytes prefix_want = prefix.initial, noise_want = noise.initial, mask_want = mask.initial,
+          status_want = status.initial;
+    for (const auto& e : entries) {
+      const int s = static_cast<int>(e.slot);
+      // Alone: the slot's inputs in buffers of its own (its row sums in a buffer we can read back).
+      cl::DeviceBuffer p1 = upload(ctx, power.of(s), "power"), m1 = upload(ctx, mask.of(s), "mask"),
+                       st1 = upload(ctx, status.of(s), "status"), pre = upload(ctx, prefix.of(s), "prefix");
+      dsp::SlotRegions own;
+      own.cfar_prefix = cl::DeviceBuffer::region(pre, 0, prefix_bytes, "prefix region");
+      own.cfar_noise = upload(ctx, noise.of(s), "noise");
+      dsp::CfarDetector alone(ctx, config, dsp::Precision::single, &own);
+      alone.detect(p1, m1, st1, in.mark(), false);
+      const std::size_t at = static_cast<std::size_t>(s);
+      std::memcpy(prefix_want.data() + at * prefix.stride, read_all(ctx, pre).data(), prefix_bytes);
+      const Bytes noise_alone = read_all(ctx, alone.noise_estimate()), mask_alone = read_all(ctx, m1);
+      std::memcpy(noise_want.data() + at * noise.stride, noise_alone.data(), cells * 4);
+      std::memcpy(mask_want.data() + at * mask.stride, mask_alone.data(), cells * 4);
+      std::memcpy(status_want.data() + at * status.stride, read_all(ctx, st1).data(), 4);
+      // fp64 reference: every cell it detects carries this CPI's bit, and the
+      // noise estimate of every tested cell agrees to 1e-5 (fp32 storage of
+      // an fp64 mean: 6e-8; the bound of KernelCfar.MatchesTheFp64Reference).
+      const auto cube = in.power(s);
+      const auto want = dsp::reference::cfar(std::vector<double>(cube.begin(), cube.end()), in.n_p, in.n_s, window,
+                                             1e-4, 1, in.gate_first, in.gate_last);
+      EXPECT_GE(want.cells.size(), 4u) << "the strong cells are detected";
+      for (const auto c : want.cells) {
+        std::uint32_t bits;
+        std::memcpy(&bits, mask_alone.data() + 4 * c, 4);
+        EXPECT_TRUE(bits & 2u) << "slot " << s << " cell " << c;
+      }
+      double worst = 0;
+      for (std::size_t d = 0; d < static_cast<std::size_t>(in.n_p); ++d)
+        for (int r = in.gate_first; r <= in.gate_last; ++r) {
+          const std::size_t c = d * in.n_s + static_cast<std::size_t>(r);
+          float got;
+          std::memcpy(&got, noise_alone.data() + 4 * c, 4);
+          worst = std::max(worst, std::abs(got / want.noise[c] - 1.0));
+        }
+      EXPECT_LE(worst, 1e-5) << "slot " << s;
+    }
+    EXPECT_TRUE(read_all(ctx, prefix.all) == prefix_want) << "row sums differ (or a canary moved)";
+    EXPECT_TRUE(read_all(ctx, noise.all) == noise_want) << "noise estimates differ (or a canary moved)";
+    EXPECT_TRUE(read_all(ctx, mask.all) == mask_want) << "hit masks differ (or a canary moved)";
+    EXPECT_TRUE(read_all(ctx, status.all) == status_want) << "status words differ";
+  }
+}
+
+TEST(KernelBatchStages, ThresholdOfEverySlotIsItsOwnLaunchBitForBit) {
+  auto& ctx = test::device_context();
+  const DetectionInputs in;
+  const dsp::ThresholdConfig config{15.0, in.n_s, in.n_p, in.gate_first, in.gate_last};
+  const std::size_t align = std::max<std::size_t>(cl::DeviceBuffer::region_alignment(ctx), 64);
+  const std::size_t cells = in.cells(), hist_bytes = dsp::ThresholdDetector::buffers().front().bytes;
+  for (int slots = 1; slots <= 4; ++slots) {
+    SCOPED_TRACE("B = " + std::to_string(slots));
+    Strided power(ctx, cells * 4, slots, align, 21), hist(ctx, hist_bytes, slots, align, 22),
+        mask(ctx, cells * 4, slots, align, 23), status(ctx, 4, slots, align, 24);
+    const std::vector<std::uint32_t> zero_hist(hist_bytes / 4, 0);  // as the detector leaves its bins
+    for (int s = 0; s < slots; ++s) {
+      power.set(ctx, s, in.power(s).data());
+      hist.set(ctx, s, zero_hist.data());
+      mask.set(ctx, s, earlier_bits(cells, s).data());
+      const std::uint32_t zero = 0;
+      status.set(ctx, s, &zero);
+    }
+    dsp::ThresholdDetector batch(ctx, config, dsp::Precision::single);
+    dsp::SlotTable table(ctx, slots, "slot table");
+    const auto entries = entries_for(slots, cells, 1);
+    batch.detect_slots({power.strided(), hist.strided(), mask.strided(), status.strided()}, table.upload(entries),
+                       entries.size(), in.mark(), 1);
+    Bytes hist_want = hist.initial, mask_want = mask.initial, status_want = status.initial;
+    for (const auto& e : entries) {
+      const int s = static_cast<int>(e.slot);
+      cl::DeviceBuffer p1 = upload(ctx, power.of(s), "power"), m1 = upload(ctx, mask.of(s), "mask"),
+                       st1 = upload(ctx, status.of(s), "status");
+      dsp::ThresholdDetector alone(ctx, config, dsp::Precision::single);
+      alone.detect(p1, m1, st1, in.mark(), 1);
+      const std::size_t at = static_cast<std::size_t>(s);
+      const Bytes mask_alone = read_all(ctx, m1);
+      std::memcpy(hist_want.data() + at * hist.stride, read_all(ctx, alone.histogram()).data(), hist_bytes);
+      std::memcpy(mask_want.data() + at * mask.stride, mask_alone.data(), cells * 4);
+      std::memcpy(status_want.data() + at * status.stride, read_all(ctx, st1).data(), 4);
+      // The floor is the noise mean (1) to 2%: a median of 1.2e5 samples has
+      // ~0.3% standard error and the bins ~0.19 dB interpolated linearly; then
+      // every gated cell over 10^1.5 floor carries this CPI's bit (fp64 compare).
+      const double floor = alone.read_floor();
+      EXPECT_NEAR(floor, 1.0, 0.02) << "slot " << s;
+      const auto cube = in.power(s);
+      for (std::size_t d = 0; d < static_cast<std::size_t>(in.n_p); ++d)
+        for (int r = in.gate_first; r <= in.gate_last; ++r) {
+          const std::size_t c = d * in.n_s + static_cast<std::size_t>(r);
+          if (static_cast<double>(cube[c]) <= std::pow(10.0, 1.5) * floor * (1 + 1e-6)) continue;
+          std::uint32_t bits;
+          std::memcpy(&bits, mask_alone.data() + 4 * c, 4);
+          EXPECT_TRUE(bits & 2u) << "slot " << s << " cell " << c;
+        }
+    }
+    EXPECT_TRUE(read_all(ctx, hist.all) == hist_want) << "histograms and floors differ (or a canary moved)";
+    EXPECT_TRUE(read_all(ctx, mask.all) == mask_want) << "hit masks differ (or a canary moved)";
+    EXPECT_TRUE(read_all(ctx, status.all) == status_want) << "status words differ";
   }
 }
 

@@ -15,12 +15,15 @@ using namespace semta;
 // are refilled, and the last round is a partial batch), tracker-steered so
 // that search and track frames (binary and incoherent integration) meet in
 // one batch; fast_simulation, so that a slot may idle through a skipped frame.
-std::vector<scenario::Scene> trials() {
+std::vector<scenario::Scene> trials(int count = 5, const std::vector<std::string>& extra = {}) {
   std::vector<scenario::Scene> s;
-  for (int t = 0; t < 5; ++t)
-    s.push_back(scenario::load_default_scene({"multi.num_receivers=2", "multi.simulation_time=1.0",
-                                              "simulation.fast_simulation=true", "simulation.seed=7",
-                                              "simulation.trial=" + std::to_string(t)}));
+  for (int t = 0; t < count; ++t) {
+    std::vector<std::string> o = {"multi.num_receivers=2", "multi.simulation_time=1.0",
+                                  "simulation.fast_simulation=true", "simulation.seed=7",
+                                  "simulation.trial=" + std::to_string(t)};
+    o.insert(o.end(), extra.begin(), extra.end());
+    s.push_back(scenario::load_default_scene(o));
+  }
   return s;
 }
 
@@ -32,8 +35,8 @@ void expect_same_errors(const metrics::ErrorSummary& a, const metrics::ErrorSumm
   EXPECT_EQ(a.rmse_position_m, b.rmse_position_m);
 }
 
-TEST(SystemBatchRun, BatchedTrialsAreTheTrialsOneByOne) {
-  const auto scenes = trials();
+// Every trial's numbers, batched in 4 slots against one by one, as the tests below ask.
+void expect_batched_equal_alone(const std::vector<scenario::Scene>& scenes, int min_measurements) {
   std::vector<engine::RunReport> alone;
   {
     engine::Session session("", std::string("fftw"));
@@ -93,7 +96,15 @@ TEST(SystemBatchRun, BatchedTrialsAreTheTrialsOneByOne) {
   // The batch held trials in both modes, and the comparison had something to compare.
   EXPECT_GT(search, 0);
   EXPECT_GT(track, 0);
-  EXPECT_GT(measurements, 50);
+  EXPECT_GT(measurements, min_measurements);
+}
+
+TEST(SystemBatchRun, BatchedTrialsAreTheTrialsOneByOne) { expect_batched_equal_alone(trials(), 50); }
+
+// The other detector and the full difference channel (cross planes in the
+// batch's power/cross launch, threshold detection batched per CPI).
+TEST(SystemBatchRun, ThresholdDetectionAndFullDifferenceBeamToo) {
+  expect_batched_equal_alone(trials(3, {"radar.detect_type=threshold", "simulation.difference_beam=full"}), 20);
 }
 
 // A scene that cannot batch (the fixed-point chain) runs one by one and still reports every trial.
