@@ -26,10 +26,14 @@
  *   the sum beam only and the difference beam goes, unpadded for the FFT, to
  *   difference_beam[difference_offset + p * n_s_pad + n] (sparse_monopulse.cl
  *   evaluates it at the declared cells); cube_channels = channels otherwise.
+ * beamform_factorised_slots: beamform_factorised of a batch's slots in one
+ *   launch (dsp/batched_chain.hpp), each with its own gains, norms and noise
+ *   counter; grid (n_fft / 16, n_p, slots).
  * The beam kernels make 16 samples per work-item (fastmath.h, philox_v16.h);
  * n_fft is a multiple of 16 (host/sim/radar_parameters.cpp). Grid:
  * (n_fft / 16, n_p); samples n_s .. n_fft-1 are the zero padding.
  */
+#include "chain_abi.h"
 #include "complex16.h"
 #include "fastmath.h"
 #include "noise.h"
@@ -43,18 +47,18 @@ inline bool store_padding(__global real* cube, size_t row, int channels, int n_f
   return true;
 }
 
-__kernel void beamform_factorised(__global const real* signal, __global const real2* gains, __global real* cube,
-                                  int n_s, int n_s_pad, int n_fft, int channels, real noise_scale, real sum_norm,
-                                  real diff_norm, uint epoch, uint unit, uint seed, uint trial,
-                                  __global real* difference_beam, uint difference_offset, int cube_channels) {
-  const int n0 = (int)get_global_id(0) * LANES;
-  const int p = (int)get_global_id(1);
+/* Samples n0 .. n0 + 15 of pulse p of one CPI: the body of beamform_factorised
+ * and beamform_factorised_slots. difference_beam points at the CPI's place. */
+inline void beamform_factorised_item(__global const real* signal, __global const real2* gains, __global real* cube,
+                                     int n_s, int n_s_pad, int n_fft, int channels, real noise_scale, real sum_norm,
+                                     real diff_norm, uint epoch, uint unit, uint seed, uint trial,
+                                     __global real* difference_beam, int cube_channels, int n0, int p) {
   if (n0 >= n_fft) return;
   const size_t row = (size_t)p * (size_t)cube_channels * (size_t)n_fft;
   const realv zero = (realv)(0);
   if (store_padding(cube, row, cube_channels, n_fft, n0, n_s)) return;
   __global real* delta = cube_channels > 1 ? cube + 2 * (row + n_fft + n0)
-                                           : difference_beam + 2 * ((size_t)difference_offset + (size_t)p * n_s_pad + n0);
+                                           : difference_beam + 2 * ((size_t)p * n_s_pad + n0);
   const int16 n = n0 + LANE_INDEX;
   const int16 valid = n < n_s;
   realv sr, si;
@@ -77,6 +81,37 @@ __kernel void beamform_factorised(__global const real* signal, __global const re
     yi = g1.x * si + g1.y * sr + a1 * gy;
     store_complex16(delta, select(zero, yr, MASK_OF(valid)), select(zero, yi, MASK_OF(valid)));
   }
+}
+
+__kernel void beamform_factorised(__global const real* signal, __global const real2* gains, __global real* cube,
+                                  int n_s, int n_s_pad, int n_fft, int channels, real noise_scale, real sum_norm,
+                                  real diff_norm, uint epoch, uint unit, uint seed, uint trial,
+                                  __global real* difference_beam, uint difference_offset, int cube_channels) {
+  beamform_factorised_item(signal, gains, cube, n_s, n_s_pad, n_fft, channels, noise_scale, sum_norm, diff_norm, epoch,
+                           unit, seed, trial, difference_beam + 2 * (size_t)difference_offset, cube_channels,
+                           (int)get_global_id(0) * LANES, (int)get_global_id(1));
+}
+
+/* beamform_factorised of every slot in `slots` (chain_abi.h beam_slot; grid
+ * z = entry): entry e's gains [pulse][channel] then its (sum_norm,
+ * diff_norm) at params + e params_stride (real2 elements), its noise counter
+ * in the entry; slot s's signal, cube and difference beams at s times their
+ * strides (reals), the CPI's difference beam difference_offset further. */
+__kernel void beamform_factorised_slots(__global const real* signal, ulong signal_stride, __global const real2* params,
+                                        int params_stride, __global real* cube, ulong cube_stride, int n_s,
+                                        int n_s_pad, int n_fft, int n_p, int channels, real noise_scale,
+                                        __global real* difference_beam, ulong difference_stride,
+                                        uint difference_offset, int cube_channels,
+                                        __global const beam_slot* slots) {
+  const size_t e = get_global_id(2);
+  const beam_slot b = slots[e];
+  const size_t s = (size_t)b.slot;
+  __global const real2* gains = params + e * (size_t)params_stride;
+  const real2 norms = gains[n_p * channels];
+  beamform_factorised_item(signal + s * signal_stride, gains, cube + s * cube_stride, n_s, n_s_pad, n_fft, channels,
+                           noise_scale, norms.x, norms.y, b.epoch, b.unit, b.seed, b.trial,
+                           difference_beam + s * difference_stride + 2 * (size_t)difference_offset, cube_channels,
+                           (int)get_global_id(0) * LANES, (int)get_global_id(1));
 }
 
 __kernel void beamform_elements(__global const real* signal, __global const real2* weights, __global real* cube,

@@ -58,4 +58,18 @@ typedef struct slot_entry {
   SEMTA_ABI_UINT spare SEMTA_ABI_DEFAULT(0);  /* keeps the entry 16 bytes (uint4 alignment) */
 } slot_entry;
 
+/* One slot of a batched beamforming launch (beamform.cl): the slot and the
+ * Philox counter words of its CPI's receiver noise (beamformer.hpp
+ * NoiseCounter); 32 bytes. */
+typedef struct beam_slot {
+  SEMTA_ABI_UINT slot SEMTA_ABI_DEFAULT(0);
+  SEMTA_ABI_UINT epoch SEMTA_ABI_DEFAULT(0);
+  SEMTA_ABI_UINT unit SEMTA_ABI_DEFAULT(0);
+  SEMTA_ABI_UINT seed SEMTA_ABI_DEFAULT(0);
+  SEMTA_ABI_UINT trial SEMTA_ABI_DEFAULT(0);
+  SEMTA_ABI_UINT spare0 SEMTA_ABI_DEFAULT(0);
+  SEMTA_ABI_UINT spare1 SEMTA_ABI_DEFAULT(0);
+  SEMTA_ABI_UINT spare2 SEMTA_ABI_DEFAULT(0);
+} beam_slot;
+
 #endif

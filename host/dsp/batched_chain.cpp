@@ -26,6 +26,12 @@ std::size_t round_up(std::size_t n, std::size_t align) { return (n + align - 1) 
 
 bool cross_cubes(const ChainConfig& c) { return c.radar.channels > 1 && !c.sparse_difference; }
 
+std::size_t listed_bytes(const BufferList& list, const char* name) {
+  for (const auto& b : list)
+    if (b.name == name) return b.bytes;
+  throw Error(std::string("batched chain: no \"") + name + "\" in the stage's buffer list");
+}
+
 }  // namespace
 
 bool BatchedChain::supports(const ChainConfig& c) { return !c.fixed_point && !c.recorded && !c.element_cube; }
@@ -47,8 +53,13 @@ BatchedChain::BatchedChain(cl::ClContext& ctx, const ChainConfig& c, int slots)
       cube_(ctx, slab_bytes_ * static_cast<std::size_t>(slot_count_),
             std::string(buffer_names::kChannelCube) + " (batch of " + std::to_string(slots) + ")"),
       range_doppler_(ctx, DeviceChain::cube_radar(c), c.setup, c.fft, c.precision, slot_count_, slab_bytes_),
-      power_table_(ctx, slot_count_, "power/cross slot table"),
-      detect_table_(ctx, slot_count_, "detection slot table") {
+      power_table_(ctx, static_cast<std::size_t>(slot_count_) * sizeof(slot_entry), "power/cross slot table"),
+      detect_table_(ctx, static_cast<std::size_t>(slot_count_) * sizeof(slot_entry), "detection slot table"),
+      beam_table_(ctx, static_cast<std::size_t>(slot_count_) * sizeof(beam_slot), "beamforming slot table"),
+      beam_params_(ctx,
+                   static_cast<std::size_t>(slot_count_) *
+                       (static_cast<std::size_t>(c.radar.n_p) * c.radar.channels + 1) * complex_bytes(c.precision),
+                   "beamforming gains (batch)") {
   if (slots < 1) throw Error("a batched chain needs at least one slot");
   if (!supports(c)) throw Error("batched chain asked for a fixed-point, recorded or element-cube chain");
   using namespace buffer_names;
@@ -75,6 +86,14 @@ BatchedChain::BatchedChain(cl::ClContext& ctx, const ChainConfig& c, int slots)
     }
   } else {
     histogram_ = slot_array(ThresholdDetector::buffers().front().bytes, kNoiseHistogram);
+  }
+  if (!c.per_element) {
+    signal_ = slot_array(listed_bytes(EchoSynthesizer::buffers(c.radar, c.tables, c.scatterers, c.precision), kSignal),
+                         kSignal);
+    if (c.sparse_difference)
+      difference_ = slot_array(listed_bytes(SparseMonopulse::buffers(c.radar, c.precision), kDifferenceBeam),
+                               kDifferenceBeam);
+    beams_.emplace(ctx, c.radar, false, false, c.precision);
   }
   for (int s = 0; s < slots; ++s) slots_.push_back(std::make_unique<DeviceChain>(ctx, c, regions(c, s)));
   auto own = regions(c, 0);
@@ -103,6 +122,13 @@ SlotRegions BatchedChain::regions(const ChainConfig& c, int s) {
     if (cfar_prefix_.all && b.name == kCfarRowSums) r.cfar_prefix = region(cfar_prefix_, 0, b.bytes, kCfarRowSums);
     if (cfar_noise_.all && b.name == kNoiseEstimate) r.cfar_noise = region(cfar_noise_, 0, b.bytes, kNoiseEstimate);
   }
+  if (signal_.all)
+    r.signal = region(signal_, 0, listed_bytes(EchoSynthesizer::buffers(c.radar, c.tables, c.scatterers, c.precision), kSignal),
+                      kSignal);
+  if (difference_.all)
+    r.difference_beam =
+        region(difference_, 0, listed_bytes(SparseMonopulse::buffers(c.radar, c.precision), kDifferenceBeam),
+               kDifferenceBeam);
   if (histogram_.all)
     r.histogram = region(histogram_, 0, ThresholdDetector::buffers().front().bytes, kNoiseHistogram);
   if (sum_spectra_.all)
@@ -118,14 +144,49 @@ void BatchedChain::process_cpis(std::span<const SlotCpi> cpis) {
   int used = 0;
   for (const auto& c : cpis) {
     used = std::max(used, c.slot + 1);
-    slot(c.slot).form_beams(*c.echo, *c.table, *c.beams, {}, c.noise, c.cpi);
+    if (beams_) slot(c.slot).synthesize(*c.table);
+    else slot(c.slot).form_beams(*c.echo, *c.table, *c.beams, {}, c.noise, c.cpi);
   }
+  if (beams_) form_beams(cpis);
   range_doppler_.use_slabs(used);
   range_doppler_.compress_range(cube_, &timer_);
   range_doppler_.doppler(cube_);
   power_cross(cpis);
   detect(cpis);
   for (const auto& c : cpis) slot(c.slot).count_cpi();
+}
+
+// What DeviceChain::form_beams launches after the synthesis on the
+// factorised path, for all slots at once: each slot's gains and norms (the
+// values form_factorised would pass it) and Philox counter, in the order of
+// the slot table; the sparse path's difference beam goes to the CPI's place
+// (the same CPI of the frame in every slot).
+void BatchedChain::form_beams(std::span<const SlotCpi> cpis) {
+  std::vector<beam_slot> entries;
+  params_host_.clear();
+  int cpis_done = -1;
+  for (const auto& c : cpis) {
+    const int done = slot(c.slot).cpis_done();
+    if (cpis_done >= 0 && done != cpis_done) throw Error("batched beamforming of slots at different CPIs of their frames");
+    cpis_done = done;
+    beam_slot b;
+    b.slot = static_cast<cl_uint>(c.slot);
+    b.epoch = c.noise.epoch;
+    b.unit = c.noise.unit;
+    b.seed = c.noise.key.seed;
+    b.trial = c.noise.key.trial;
+    entries.push_back(b);
+    beams_->pack_factorised(c.echo->channel_gains, *c.beams, params_host_);
+  }
+  BeamformSlots b;
+  b.signal = signal_.strided();
+  b.cube = {&cube_, slab_bytes_};
+  b.difference_beam = difference_.strided();
+  if (difference_.all)
+    b.difference_offset = static_cast<cl_uint>(static_cast<std::size_t>(cpis_done) * config_.radar.n_p *
+                                               static_cast<std::size_t>(config_.radar.samples_padded));
+  const auto& params = beam_params_.upload(params_host_);
+  beams_->form_factorised_slots(b, params, beam_table_.upload(entries), entries.size(), &timer_);
 }
 
 // What DeviceChain::detect_cpi launches per slot in a binary frame, for all

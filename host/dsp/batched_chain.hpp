@@ -5,11 +5,15 @@
 // with the cube run once for the whole batch (a batched campaign,
 // engine/batch_run.hpp):
 //
-//   per slot    echo synthesis, beamforming (into the slot's region of the cube),
-//               per-CPI detection, and per frame the incoherent detection,
+//   per slot    echo synthesis (into the slot's region of the batch's signal),
+//               beamforming on the per-element path, and per frame the
+//               incoherent detection,
 //               compaction, sparse monopulse and readback (each slot's own
 //               buffers and integration; the frame-end work reads little)
-//   per batch   range FFT, matched-filter multiply (one launch, a grid
+//   per batch   factorised beamforming + receiver noise (one launch, each
+//               slot's gains, beam norms and Philox counter in a small table,
+//               each slot's signal, cube and difference beams regions),
+//               range FFT, matched-filter multiply (one launch, a grid
 //               dimension per slot), inverse range FFT, Doppler FFT, over the
 //               slots 0..k-1 where k is one past the highest slot with a CPI;
 //               power/cross (one launch over the slots with a CPI, a table of
@@ -80,6 +84,7 @@ class BatchedChain {
   SlotRegions regions(const ChainConfig& c, int s);
   void power_cross(std::span<const SlotCpi> cpis);
   void detect(std::span<const SlotCpi> cpis);
+  void form_beams(std::span<const SlotCpi> cpis);
 
   cl::ClContext& ctx_;
   ChainConfig config_;
@@ -96,6 +101,12 @@ class BatchedChain {
   // per-CPI detection: each slot's hit mask and its detector's buffers
   SlotArray mask_, cfar_prefix_, cfar_noise_, histogram_;
   SlotTable power_table_, detect_table_;
+  // factorised beamforming: each slot's echo signal and (sparse path)
+  // difference beams; the per-CPI gains, norms and noise counters
+  SlotArray signal_, difference_;
+  std::optional<Beamformer> beams_;
+  SlotTable beam_table_, beam_params_;
+  std::vector<unsigned char> params_host_;
   // The batch's launcher of the detection kernels; its own buffers are
   // slot 0's regions again (it binds the batch's buffers, never its own).
   std::optional<CfarDetector> cfar_;

@@ -43,6 +43,7 @@ Beamformer::Beamformer(cl::ClContext& ctx, const sim::RadarParameters& radar, bo
   } else {
     gains_ = allocate(ctx, specs, kBeamWeights);
     factorised_ = ctx.create_kernel("beamform.cl", "beamform_factorised", opt);
+    factorised_slots_ = ctx.create_kernel("beamform.cl", "beamform_factorised_slots", opt);
   }
   if (element_cube) {
     element_cube_ = allocate(ctx, specs, kElementCube);
@@ -85,6 +86,45 @@ void Beamformer::form_factorised(const cl::DeviceBuffer& signal, std::span<const
   const std::array<std::size_t, 3> local = {cl::vector_group_width(ctx_.device().is_cpu()), 1, 1};
   cl::launch(ctx_.queue(), factorised_.get(),
              {static_cast<std::size_t>(n_fft_ / 16), static_cast<std::size_t>(n_p_), 1}, 2, &local, timer);
+}
+
+std::size_t Beamformer::factorised_params_bytes() const {
+  return (static_cast<std::size_t>(n_p_) * static_cast<std::size_t>(channels_) + 1) * complex_bytes(precision_);
+}
+
+void Beamformer::pack_factorised(std::span<const std::complex<double>> channel_gains, const BeamSet& beams,
+                                 std::vector<unsigned char>& out) const {
+  if (channel_gains.size() != static_cast<std::size_t>(n_p_) * static_cast<std::size_t>(channels_))
+    throw Error("beamformer: " + std::to_string(channel_gains.size()) + " channel gains for " +
+                std::to_string(n_p_) + " pulses x " + std::to_string(channels_) + " channels");
+  const double sum_norm = norm(beams.sum), diff_norm = channels_ > 1 ? norm(beams.difference) : 0.0;
+  const auto gains = to_device_complex(channel_gains, precision_);
+  const double norms[2] = {sum_norm, diff_norm};
+  const auto n = to_device_reals(norms, precision_);  // the static_cast<float> form_factorised applies
+  out.insert(out.end(), gains.begin(), gains.end());
+  out.insert(out.end(), n.begin(), n.end());
+}
+
+void Beamformer::form_factorised_slots(const BeamformSlots& b, const cl::DeviceBuffer& params,
+                                       const cl::DeviceBuffer& slots, std::size_t entries, cl::DeviceTimer* timer) {
+  if (!factorised_slots_) throw Error("batched factorised beamforming asked of a per-element beamformer");
+  const std::size_t rb = real_bytes(precision_);
+  const cl_int params_stride = static_cast<cl_int>(factorised_params_bytes() / complex_bytes(precision_));
+  const cl::DeviceBuffer& difference = b.difference_beam.buffer ? *b.difference_beam.buffer : *b.cube.buffer;
+  const cl_ulong difference_stride = b.difference_beam.buffer ? stride_elements(b.difference_beam.stride, rb) : 0;
+  const cl_int cube_channels = b.difference_beam.buffer ? 1 : channels_;
+  const cl_ulong signal_stride = stride_elements(b.signal.stride, rb), cube_stride = stride_elements(b.cube.stride, rb);
+  if (precision_ == Precision::fp64)
+    cl::set_args(factorised_slots_.get(), *b.signal.buffer, signal_stride, params, params_stride, *b.cube.buffer,
+                 cube_stride, n_s_, n_s_pad_, n_fft_, n_p_, channels_, noise_scale_, difference, difference_stride,
+                 b.difference_offset, cube_channels, slots);
+  else
+    cl::set_args(factorised_slots_.get(), *b.signal.buffer, signal_stride, params, params_stride, *b.cube.buffer,
+                 cube_stride, n_s_, n_s_pad_, n_fft_, n_p_, channels_, static_cast<float>(noise_scale_), difference,
+                 difference_stride, b.difference_offset, cube_channels, slots);
+  const std::array<std::size_t, 3> local = {cl::vector_group_width(ctx_.device().is_cpu()), 1, 1};
+  cl::launch(ctx_.queue(), factorised_slots_.get(),
+             {static_cast<std::size_t>(n_fft_ / 16), static_cast<std::size_t>(n_p_), entries}, 3, &local, timer);
 }
 
 void Beamformer::form_elements(const cl::DeviceBuffer& signal, const BeamSet& beams, const NoiseCounter& noise,

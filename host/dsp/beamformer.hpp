@@ -11,6 +11,7 @@
 #include "core/philox.hpp"
 #include "dsp/buffer_spec.hpp"
 #include "dsp/precision.hpp"
+#include "dsp/slot_table.hpp"
 #include "sim/radar_parameters.hpp"
 
 namespace semta::dsp {
@@ -34,6 +35,14 @@ struct BeamSet {
   std::vector<std::complex<double>> difference;  // d, n_ant
 };
 
+// A batch's beamforming buffers, one region per slot (dsp/batched_chain.hpp):
+// each slot's echo signal, channel cube and (sparse path) difference beams;
+// difference_offset: the CPI's place in a slot's difference beams (elements).
+struct BeamformSlots {
+  SlotStrided signal, cube, difference_beam;  // difference_beam: buffer null on the full path
+  cl_uint difference_offset = 0;
+};
+
 class Beamformer {
  public:
   Beamformer(cl::ClContext& ctx, const sim::RadarParameters& radar, bool per_element, bool element_cube,
@@ -43,6 +52,18 @@ class Beamformer {
   void form_factorised(const cl::DeviceBuffer& signal, std::span<const std::complex<double>> channel_gains,
                        const BeamSet& beams, const NoiseCounter& noise, cl::DeviceBuffer& channel_cube,
                        cl::DeviceTimer* timer = nullptr, DifferenceDestination difference = {});
+  // form_factorised for every slot of a batch in one launch. `params`: per
+  // entry of the beam_slot table `slots` (kernels/chain_abi.h), in order,
+  // what pack_factorised appends for that slot's CPI. The same per-sample
+  // operations as form_factorised on the slot's buffers alone.
+  void form_factorised_slots(const BeamformSlots& buffers, const cl::DeviceBuffer& params,
+                             const cl::DeviceBuffer& slots, std::size_t entries, cl::DeviceTimer* timer = nullptr);
+  // One slot's gains and beam norms as the batched kernel reads them (the
+  // values form_factorised passes: the gains in the device type, the norms
+  // rounded to it), appended to `out`; factorised_params_bytes per slot.
+  void pack_factorised(std::span<const std::complex<double>> channel_gains, const BeamSet& beams,
+                       std::vector<unsigned char>& out) const;
+  std::size_t factorised_params_bytes() const;
   // Per-element path: y_c = w_c^H x + noise.
   void form_elements(const cl::DeviceBuffer& signal, const BeamSet& beams, const NoiseCounter& noise,
                      cl::DeviceBuffer& channel_cube, cl::DeviceTimer* timer = nullptr,
@@ -68,7 +89,7 @@ class Beamformer {
   int n_s_, n_s_pad_, n_p_, n_fft_, n_ant_, channels_;
   Precision precision_;
   double noise_scale_;
-  cl::KernelHandle factorised_, elements_, materialise_;
+  cl::KernelHandle factorised_, factorised_slots_, elements_, materialise_;
   cl::DeviceBuffer gains_, weights_, element_gains_, basis_, element_cube_;
 };
 

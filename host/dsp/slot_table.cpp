@@ -1,5 +1,7 @@
 #include "dsp/slot_table.hpp"
 
+#include <cstring>
+
 #include "cl/cl_error.hpp"
 #include "core/errors.hpp"
 
@@ -11,11 +13,11 @@ cl_ulong stride_elements(std::size_t bytes, std::size_t element_bytes) {
   return static_cast<cl_ulong>(bytes / element_bytes);
 }
 
-SlotTable::SlotTable(cl::ClContext& ctx, int max_entries, const std::string& label)
-    : ctx_(ctx), max_entries_(static_cast<std::size_t>(std::max(max_entries, 1))) {
+SlotTable::SlotTable(cl::ClContext& ctx, std::size_t max_bytes, const std::string& label)
+    : ctx_(ctx), max_bytes_(std::max<std::size_t>(max_bytes, 1)) {
   for (std::size_t i = 0; i < kCopies; ++i)
-    copies_.push_back({cl::DeviceBuffer(ctx, max_entries_ * sizeof(slot_entry), label, CL_MEM_READ_ONLY),
-                       std::vector<slot_entry>(max_entries_), {}});
+    copies_.push_back({cl::DeviceBuffer(ctx, max_bytes_, label, CL_MEM_READ_ONLY),
+                       std::vector<unsigned char>(max_bytes_), {}});
 }
 
 SlotTable::~SlotTable() {
@@ -26,20 +28,19 @@ SlotTable::~SlotTable() {
     }
 }
 
-const cl::DeviceBuffer& SlotTable::upload(std::span<const slot_entry> entries) {
-  if (entries.empty() || entries.size() > max_entries_)
-    throw Error("slot table of " + std::to_string(entries.size()) + " entries for at most " +
-                std::to_string(max_entries_));
+const cl::DeviceBuffer& SlotTable::upload_bytes(const void* data, std::size_t bytes) {
+  if (bytes == 0 || bytes > max_bytes_)
+    throw Error("slot table of " + std::to_string(bytes) + " bytes for at most " + std::to_string(max_bytes_));
   Copy& c = copies_[next_];
   next_ = (next_ + 1) % copies_.size();
   if (c.written) {
     const cl_event e = c.written.get();
     cl::check(clWaitForEvents(1, &e), "clWaitForEvents", "slot table upload");
   }
-  std::copy(entries.begin(), entries.end(), c.host.begin());
+  std::memcpy(c.host.data(), data, bytes);
   cl_event written = nullptr;
-  cl::check(clEnqueueWriteBuffer(ctx_.queue(), c.buffer.get(), CL_FALSE, 0, entries.size() * sizeof(slot_entry),
-                                 c.host.data(), 0, nullptr, &written),
+  cl::check(clEnqueueWriteBuffer(ctx_.queue(), c.buffer.get(), CL_FALSE, 0, bytes, c.host.data(), 0, nullptr,
+                                 &written),
             "clEnqueueWriteBuffer", "slot table upload");
   c.written = cl::EventHandle(written);
   return c.buffer;

@@ -1,7 +1,7 @@
 #pragma once
-// The slot_entry table (kernels/chain_abi.h) of a batched launch
-// (dsp/batched_chain.hpp): which slots take part and their per-slot flags,
-// read by the kernel at get_global_id over the entries. Uploaded without
+// The slot table (kernels/chain_abi.h slot_entry, beam_slot) of a batched
+// launch (dsp/batched_chain.hpp): which slots take part and their per-slot
+// parameters, read by the kernel at get_global_id over the entries. Uploaded without
 // blocking, from a ring of host copies each refilled only once its last
 // upload has finished: a blocking write would wait for the whole in-order
 // queue and stop the host from preparing the next CPI while the device works.
@@ -28,24 +28,28 @@ cl_ulong stride_elements(std::size_t bytes, std::size_t element_bytes);
 
 class SlotTable {
  public:
-  SlotTable(cl::ClContext& ctx, int max_entries, const std::string& label);
+  SlotTable(cl::ClContext& ctx, std::size_t max_bytes, const std::string& label);
   ~SlotTable();  // waits for uploads still reading the host copies
   SlotTable(const SlotTable&) = delete;
   SlotTable& operator=(const SlotTable&) = delete;
 
   // Enqueues the upload of `entries` and returns the device copy to bind;
   // the kernels enqueued after it read these entries (in-order queue).
-  const cl::DeviceBuffer& upload(std::span<const slot_entry> entries);
+  const cl::DeviceBuffer& upload_bytes(const void* data, std::size_t bytes);
+  template <typename T>
+  const cl::DeviceBuffer& upload(const std::vector<T>& entries) {
+    return upload_bytes(entries.data(), entries.size() * sizeof(T));
+  }
 
  private:
   static constexpr std::size_t kCopies = 4;
   struct Copy {
     cl::DeviceBuffer buffer;
-    std::vector<slot_entry> host;
+    std::vector<unsigned char> host;
     cl::EventHandle written;
   };
   cl::ClContext& ctx_;
-  std::size_t max_entries_;
+  std::size_t max_bytes_;
   std::vector<Copy> copies_;
   std::size_t next_ = 0;
 };

@@ -16,9 +16,11 @@
 #include <vector>
 
 #include "chain_abi.h"
+#include "dsp/beamformer.hpp"
 #include "dsp/cfar_detector.hpp"
 #include "dsp/range_doppler_processor.hpp"
 #include "dsp/reference/cfar_reference.hpp"
+#include "dsp/reference/echo_reference.hpp"
 #include "dsp/threshold_detector.hpp"
 #include "dsp/slot_table.hpp"
 #include "scenario/loader.hpp"
@@ -117,7 +119,7 @@ TEST(KernelBatchStages, PowerCrossOfEverySlotIsItsOwnLaunchBitForBit) {
              cross_all = upload(ctx, cross_in, "cross batch"), status_all = upload(ctx, status_in, "status batch"),
              sum_all = upload(ctx, sum_in, "sum batch");
         dsp::RangeDopplerProcessor batch(ctx, radar, scene.radar, cl::fft::FftBackend::fftw, p, slots, cube_stride);
-        dsp::SlotTable table(ctx, slots, "slot table");
+        dsp::SlotTable table(ctx, static_cast<std::size_t>(slots) * sizeof(slot_entry), "slot table");
         const auto entries = entries_for(slots, cells, cpis);
         dsp::PowerCrossSlots b;
         b.cube = {&cube_all, cube_stride};
@@ -265,7 +267,7 @@ TEST(KernelBatchStages, CfarOfEverySlotIsItsOwnLaunchBitForBit) {
     spare.cfar_prefix = std::move(spare_prefix);
     spare.cfar_noise = std::move(spare_noise);
     dsp::CfarDetector batch(ctx, config, dsp::Precision::single, &spare);
-    dsp::SlotTable table(ctx, slots, "slot table");
+    dsp::SlotTable table(ctx, static_cast<std::size_t>(slots) * sizeof(slot_entry), "slot table");
     const auto entries = entries_for(slots, cells, 1);
     batch.detect_slots({power.strided(), prefix.strided(), noise.strided(), mask.strided(), status.strided()},
                        table.upload(entries), entries.size(), in.mark(), false);
@@ -335,7 +337,7 @@ TEST(KernelBatchStages, ThresholdOfEverySlotIsItsOwnLaunchBitForBit) {
       status.set(ctx, s, &zero);
     }
     dsp::ThresholdDetector batch(ctx, config, dsp::Precision::single);
-    dsp::SlotTable table(ctx, slots, "slot table");
+    dsp::SlotTable table(ctx, static_cast<std::size_t>(slots) * sizeof(slot_entry), "slot table");
     const auto entries = entries_for(slots, cells, 1);
     batch.detect_slots({power.strided(), hist.strided(), mask.strided(), status.strided()}, table.upload(entries),
                        entries.size(), in.mark(), 1);
@@ -369,6 +371,123 @@ TEST(KernelBatchStages, ThresholdOfEverySlotIsItsOwnLaunchBitForBit) {
     EXPECT_TRUE(read_all(ctx, hist.all) == hist_want) << "histograms and floors differ (or a canary moved)";
     EXPECT_TRUE(read_all(ctx, mask.all) == mask_want) << "hit masks differ (or a canary moved)";
     EXPECT_TRUE(read_all(ctx, status.all) == status_want) << "status words differ";
+  }
+}
+
+double relative_l2(const std::vector<std::complex<double>>& a, const std::vector<std::complex<double>>& b) {
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    num += std::norm(a[i] - b[i]);
+    den += std::norm(b[i]);
+  }
+  return std::sqrt(num / den);
+}
+
+std::vector<std::complex<double>> random_complex(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<std::complex<double>> v(n);
+  for (auto& x : v) x = {g(rng), g(rng)};
+  return v;
+}
+
+// beamform_factorised_slots against beamform_factorised per slot: each slot
+// its own gains, beam weights and Philox counter, into its cube region and
+// (sparse path) its difference beams at the CPI's place.
+TEST(KernelBatchStages, FactorisedBeamformingOfEverySlotIsItsOwnLaunchBitForBit) {
+  auto& ctx = test::device_context();
+  const auto scene = scenario::load_default_scene({});
+  const auto radar = sim::derive_radar(scene);
+  const std::size_t align = std::max<std::size_t>(cl::DeviceBuffer::region_alignment(ctx), 64);
+  const auto n_p = static_cast<std::size_t>(radar.n_p), pad = static_cast<std::size_t>(radar.samples_padded),
+             n_fft = static_cast<std::size_t>(radar.n_fft), channels = static_cast<std::size_t>(radar.channels);
+  const int cpi = 2;  // the CPI's place among the frame's difference beams
+  for (const dsp::Precision p : {dsp::Precision::single, dsp::Precision::fp64}) {
+    if (p == dsp::Precision::fp64 && !ctx.device().fp64) continue;
+    const std::size_t cb = dsp::complex_bytes(p), rb = dsp::real_bytes(p);
+    for (const bool sparse : {false, true}) {
+      const std::size_t cube_channels = sparse ? 1 : channels;
+      const std::size_t signal_bytes = n_p * pad * cb, cube_bytes = n_p * cube_channels * n_fft * cb,
+                        diff_bytes = static_cast<std::size_t>(radar.cpi_per_frame) * n_p * pad * cb;
+      const cl_uint diff_offset = static_cast<cl_uint>(static_cast<std::size_t>(cpi) * n_p * pad);
+      dsp::Beamformer bf(ctx, radar, false, false, p);
+      for (int slots = 1; slots <= 4; ++slots) {
+        SCOPED_TRACE(std::string(p == dsp::Precision::fp64 ? "fp64" : "fp32") + (sparse ? ", sparse" : ", full") +
+                     ", B = " + std::to_string(slots));
+        const auto B = static_cast<std::size_t>(slots);
+        const std::size_t signal_stride = round_up(signal_bytes, align), cube_stride = round_up(cube_bytes, align),
+                          diff_stride = round_up(diff_bytes, align);
+        const Bytes signal_in = random_reals(B * signal_stride / rb, p, 31), cube_in = random_reals(B * cube_stride / rb, p, 32),
+                    diff_in = random_reals(B * diff_stride / rb, p, 33);
+        auto signal_all = upload(ctx, signal_in, "signal batch"), cube_all = upload(ctx, cube_in, "cube batch"),
+             diff_all = upload(ctx, diff_in, "difference batch");
+        const auto entries = entries_for(slots, 0, 1);
+        std::vector<beam_slot> table_entries;
+        std::vector<unsigned char> params;
+        struct Slot {
+          std::vector<std::complex<double>> gains;
+          dsp::BeamSet beams;
+          dsp::NoiseCounter noise;
+        };
+        std::vector<Slot> per(B);
+        for (const auto& e : entries) {
+          auto& x = per[e.slot];
+          x.gains = random_complex(n_p * channels, 40 + e.slot);
+          x.beams.sum = random_complex(static_cast<std::size_t>(radar.n_ant), 50 + e.slot);
+          x.beams.difference = random_complex(static_cast<std::size_t>(radar.n_ant), 60 + e.slot);
+          x.noise = {{7u + e.slot, 3u * e.slot}, e.slot, 11u + e.slot};
+          beam_slot b;
+          b.slot = e.slot;
+          b.epoch = x.noise.epoch;
+          b.unit = x.noise.unit;
+          b.seed = x.noise.key.seed;
+          b.trial = x.noise.key.trial;
+          table_entries.push_back(b);
+          bf.pack_factorised(x.gains, x.beams, params);
+        }
+        ASSERT_EQ(params.size(), entries.size() * bf.factorised_params_bytes());
+        dsp::SlotTable table(ctx, B * sizeof(beam_slot), "beam table"), param_table(ctx, params.size(), "params");
+        dsp::BeamformSlots b;
+        b.signal = {&signal_all, signal_stride};
+        b.cube = {&cube_all, cube_stride};
+        if (sparse) b.difference_beam = {&diff_all, diff_stride};
+        b.difference_offset = diff_offset;
+        const auto& params_buffer = param_table.upload(params);
+        bf.form_factorised_slots(b, params_buffer, table.upload(table_entries), table_entries.size());
+        const Bytes cube_out = read_all(ctx, cube_all), diff_out = read_all(ctx, diff_all);
+        Bytes cube_want = cube_in, diff_want = diff_in;
+        for (const auto& e : entries) {
+          const std::size_t s = e.slot;
+          const auto& x = per[s];
+          auto sig1 = upload(ctx, slice(signal_in, s * signal_stride, signal_bytes), "signal");
+          auto cube1 = upload(ctx, slice(cube_in, s * cube_stride, cube_bytes), "cube");
+          auto diff1 = upload(ctx, slice(diff_in, s * diff_stride, diff_bytes), "difference");
+          bf.form_factorised(sig1, x.gains, x.beams, x.noise, cube1, nullptr,
+                             sparse ? dsp::DifferenceDestination{&diff1, diff_offset} : dsp::DifferenceDestination{});
+          const Bytes cube_alone = read_all(ctx, cube1);
+          std::memcpy(cube_want.data() + s * cube_stride, cube_alone.data(), cube_bytes);
+          std::memcpy(diff_want.data() + s * diff_stride, read_all(ctx, diff1).data(), diff_bytes);
+          if (!sparse) {
+            // The fp64 reference on the same signal values (its Box-Muller in
+            // double from the same Philox draws): relative L2 1e-5 in fp32, the
+            // bound of KernelEchoSynthesis' beamforming test; 1e-9 in fp64 (the
+            // kernels' fast sincos/log).
+            std::vector<std::complex<double>> signal(n_p * pad);
+            for (std::size_t i = 0; i < signal.size(); ++i)
+              signal[i] = {real_at(signal_in, s * signal_stride, 2 * i, p), real_at(signal_in, s * signal_stride, 2 * i + 1, p)};
+            sim::CpiEcho echo;
+            echo.channel_gains = x.gains;
+            const auto ref = dsp::reference::beamform(signal, echo, x.beams, radar, x.noise, false);
+            std::vector<std::complex<double>> got(ref.size());
+            for (std::size_t i = 0; i < got.size(); ++i)
+              got[i] = {real_at(cube_out, s * cube_stride, 2 * i, p), real_at(cube_out, s * cube_stride, 2 * i + 1, p)};
+            EXPECT_LT(relative_l2(got, ref), p == dsp::Precision::fp64 ? 1e-9 : 1e-5) << "slot " << s;
+          }
+        }
+        EXPECT_TRUE(cube_out == cube_want) << "cube regions differ from the per-slot launches (or a canary moved)";
+        EXPECT_TRUE(diff_out == diff_want) << "difference beams differ from the per-slot launches (or a canary moved)";
+      }
+    }
   }
 }
 
