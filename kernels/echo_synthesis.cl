@@ -34,8 +34,11 @@
  * with entry m = (t * n_p + p) * n_scat + s.
  * Grid: (n_s_pad / (16 BLOCKS) rounded up, n_p, tables); rows are n_s_pad =
  * n_s rounded up to 16 (the padding is written as zeros).
+ * synthesize_echo_slots: the same for a batch's slots in one launch
+ * (dsp/batched_chain.hpp), grid z = slot entry x table.
  * Compile-time: BLOCKS (default 4).
  */
+#include "chain_abi.h"
 #include "complex16.h"
 #include "fastmath.h"
 
@@ -43,9 +46,11 @@
 #define BLOCKS 4
 #endif
 
-__kernel void synthesize_echo(__global const uchar* table, uint off_first, uint off_end, uint off_window,
-                              uint off_amp, uint off_psi0, uint off_hi, uint off_lo, uint off_wre, uint off_wim,
-                              __global const real* chirp, __global real* signal, int n_s_pad, int n_p, int n_scat) {
+/* Work-item (x, p, t) of one CPI: the body of synthesize_echo and synthesize_echo_slots. */
+inline void synthesize_item(__global const uchar* table, uint off_first, uint off_end, uint off_window, uint off_amp,
+                            uint off_psi0, uint off_hi, uint off_lo, uint off_wre, uint off_wim,
+                            __global const real* chirp, __global real* signal, int n_s_pad, int n_p, int n_scat,
+                            int x, int p, int t) {
   __global const int* first = (__global const int*)(table + off_first);
   __global const int* end = (__global const int*)(table + off_end);
   __global const int2* window = (__global const int2*)(table + off_window);
@@ -56,9 +61,7 @@ __kernel void synthesize_echo(__global const uchar* table, uint off_first, uint 
   __global const real* w_re = (__global const real*)(table + off_wre);
   __global const real* w_im = (__global const real*)(table + off_wim);
 
-  const int p = (int)get_global_id(1);
-  const int t = (int)get_global_id(2);
-  const int start = (int)get_global_id(0) * LANES * BLOCKS;
+  const int start = x * LANES * BLOCKS;
   if (start >= n_s_pad) return;
   const int stop = min(start + LANES * BLOCKS, n_s_pad);
   const int tp = t * n_p + p;
@@ -112,4 +115,27 @@ __kernel void synthesize_echo(__global const uchar* table, uint off_first, uint 
     const size_t out = ((size_t)tp * (size_t)n_s_pad + (size_t)nb) * 2;
     store_complex16(signal + out, re, im);
   }
+}
+
+__kernel void synthesize_echo(__global const uchar* table, uint off_first, uint off_end, uint off_window,
+                              uint off_amp, uint off_psi0, uint off_hi, uint off_lo, uint off_wre, uint off_wim,
+                              __global const real* chirp, __global real* signal, int n_s_pad, int n_p, int n_scat) {
+  synthesize_item(table, off_first, off_end, off_window, off_amp, off_psi0, off_hi, off_lo, off_wre, off_wim, chirp,
+                  signal, n_s_pad, n_p, n_scat, (int)get_global_id(0), (int)get_global_id(1), (int)get_global_id(2));
+}
+
+/* synthesize_echo of every slot in `slots` (chain_abi.h slot_entry): grid z =
+ * entry * tables + t; slot s's packed table at table + s table_stride
+ * (bytes; the same layout, hence the same offsets, for every slot of one
+ * scene shape) and its signal at signal + s signal_stride (reals). */
+__kernel void synthesize_echo_slots(__global const uchar* table, ulong table_stride, uint off_first, uint off_end,
+                                    uint off_window, uint off_amp, uint off_psi0, uint off_hi, uint off_lo,
+                                    uint off_wre, uint off_wim, __global const real* chirp, __global real* signal,
+                                    ulong signal_stride, int n_s_pad, int n_p, int n_scat, int tables,
+                                    __global const slot_entry* slots) {
+  const int z = (int)get_global_id(2);
+  const size_t s = (size_t)slots[z / tables].slot;
+  synthesize_item(table + s * table_stride, off_first, off_end, off_window, off_amp, off_psi0, off_hi, off_lo, off_wre,
+                  off_wim, chirp, signal + s * signal_stride, n_s_pad, n_p, n_scat, (int)get_global_id(0),
+                  (int)get_global_id(1), z % tables);
 }

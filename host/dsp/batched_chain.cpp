@@ -55,6 +55,7 @@ BatchedChain::BatchedChain(cl::ClContext& ctx, const ChainConfig& c, int slots)
       range_doppler_(ctx, DeviceChain::cube_radar(c), c.setup, c.fft, c.precision, slot_count_, slab_bytes_),
       power_table_(ctx, static_cast<std::size_t>(slot_count_) * sizeof(slot_entry), "power/cross slot table"),
       detect_table_(ctx, static_cast<std::size_t>(slot_count_) * sizeof(slot_entry), "detection slot table"),
+      echo_table_(ctx, static_cast<std::size_t>(slot_count_) * sizeof(slot_entry), "echo synthesis slot table"),
       beam_table_(ctx, static_cast<std::size_t>(slot_count_) * sizeof(beam_slot), "beamforming slot table"),
       beam_params_(ctx,
                    static_cast<std::size_t>(slot_count_) *
@@ -97,6 +98,13 @@ BatchedChain::BatchedChain(cl::ClContext& ctx, const ChainConfig& c, int slots)
   }
   for (int s = 0; s < slots; ++s) slots_.push_back(std::make_unique<DeviceChain>(ctx, c, regions(c, s)));
   auto own = regions(c, 0);
+  if (beams_) {
+    // The batch's synthesiser binds the batch's signal; its own is slot 0's region again, never bound.
+    synth_.emplace(ctx, c.radar, c.tables, c.scatterers, c.precision, &own);
+    table_stride_ = round_up(synth_->packed_bytes(), align_);
+    // Two copies: the tables are the batch's largest upload (B packed tables).
+    echo_tables_.emplace(ctx, table_stride_ * static_cast<std::size_t>(slot_count_), "scatterer tables (batch)", 2);
+  }
   if (c.cfar) cfar_.emplace(ctx, DeviceChain::cfar_config(c), c.precision, &own);
   else threshold_.emplace(ctx, DeviceChain::threshold_config(c), c.precision, &own);
 }
@@ -144,16 +152,40 @@ void BatchedChain::process_cpis(std::span<const SlotCpi> cpis) {
   int used = 0;
   for (const auto& c : cpis) {
     used = std::max(used, c.slot + 1);
-    if (beams_) slot(c.slot).synthesize(*c.table);
-    else slot(c.slot).form_beams(*c.echo, *c.table, *c.beams, {}, c.noise, c.cpi);
+    if (!beams_) slot(c.slot).form_beams(*c.echo, *c.table, *c.beams, {}, c.noise, c.cpi);
   }
-  if (beams_) form_beams(cpis);
+  if (beams_) {
+    synthesize(cpis);
+    form_beams(cpis);
+  }
   range_doppler_.use_slabs(used);
   range_doppler_.compress_range(cube_, &timer_);
   range_doppler_.doppler(cube_);
   power_cross(cpis);
   detect(cpis);
   for (const auto& c : cpis) slot(c.slot).count_cpi();
+}
+
+// What DeviceChain::form_beams's echo synthesis launches per slot, for all
+// at once: each slot's table packed as the slot's synthesiser packs it, at
+// its slot's place in one upload (slots 0 .. highest listed; the places of
+// slots without a CPI are not read).
+void BatchedChain::synthesize(std::span<const SlotCpi> cpis) {
+  std::vector<slot_entry> entries;
+  int used = 0;
+  unsigned char* host = echo_tables_->next_host();
+  for (const auto& c : cpis) {
+    if (slot(c.slot).cpis_done() >= config_.radar.cpi_per_frame && config_.sparse_difference)
+      throw Error("more CPIs in a frame than cpi_per_frame: the sparse monopulse keeps one slot per CPI");
+    synth_->pack_into(*c.table, host + static_cast<std::size_t>(c.slot) * table_stride_);
+    slot_entry e;
+    e.slot = static_cast<cl_uint>(c.slot);
+    entries.push_back(e);
+    used = std::max(used, c.slot + 1);
+  }
+  const auto& tables = echo_tables_->upload_next(static_cast<std::size_t>(used) * table_stride_);
+  synth_->synthesize_slots({&tables, table_stride_}, signal_.strided(), echo_table_.upload(entries), entries.size(),
+                           &timer_);
 }
 
 // What DeviceChain::form_beams launches after the synthesis on the

@@ -5,12 +5,13 @@
 // with the cube run once for the whole batch (a batched campaign,
 // engine/batch_run.hpp):
 //
-//   per slot    echo synthesis (into the slot's region of the batch's signal),
-//               beamforming on the per-element path, and per frame the
-//               incoherent detection,
+//   per slot    echo synthesis and beamforming on the per-element path, and
+//               per frame the incoherent detection,
 //               compaction, sparse monopulse and readback (each slot's own
 //               buffers and integration; the frame-end work reads little)
-//   per batch   factorised beamforming + receiver noise (one launch, each
+//   per batch   factorised path: echo synthesis (the slots' packed scatterer
+//               tables in one upload, a slot's at slot x its stride; one
+//               launch), beamforming + receiver noise (one launch, each
 //               slot's gains, beam norms and Philox counter in a small table,
 //               each slot's signal, cube and difference beams regions),
 //               range FFT, matched-filter multiply (one launch, a grid
@@ -84,6 +85,7 @@ class BatchedChain {
   SlotRegions regions(const ChainConfig& c, int s);
   void power_cross(std::span<const SlotCpi> cpis);
   void detect(std::span<const SlotCpi> cpis);
+  void synthesize(std::span<const SlotCpi> cpis);
   void form_beams(std::span<const SlotCpi> cpis);
 
   cl::ClContext& ctx_;
@@ -104,8 +106,11 @@ class BatchedChain {
   // factorised beamforming: each slot's echo signal and (sparse path)
   // difference beams; the per-CPI gains, norms and noise counters
   SlotArray signal_, difference_;
+  std::optional<EchoSynthesizer> synth_;
   std::optional<Beamformer> beams_;
-  SlotTable beam_table_, beam_params_;
+  std::size_t table_stride_ = 0;  // bytes between the slots' packed scatterer tables
+  std::optional<SlotTable> echo_tables_;
+  SlotTable echo_table_, beam_table_, beam_params_;
   std::vector<unsigned char> params_host_;
   // The batch's launcher of the detection kernels; its own buffers are
   // slot 0's regions again (it binds the batch's buffers, never its own).

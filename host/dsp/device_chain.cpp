@@ -193,12 +193,6 @@ void DeviceChain::form_beams(const sim::CpiEcho& echo, const sim::EchoTable& tab
   }
 }
 
-void DeviceChain::synthesize(const sim::EchoTable& table) {
-  if (!synth_) throw Error("echo synthesis asked of a chain built for recorded beams");
-  check_sparse_slot();
-  synth_->synthesize(table, &timer_);
-}
-
 std::size_t DeviceChain::beam_bytes() const {
   const auto& r = config_.radar;
   return static_cast<std::size_t>(r.n_p) * static_cast<std::size_t>(r.channels) *

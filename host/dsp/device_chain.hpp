@@ -118,9 +118,6 @@ class DeviceChain {
   // What process_beams does after the Doppler FFT (power/cross, per-CPI
   // detection): a batch slot's part of a CPI once the batch ran the FFTs.
   void finish_cpi(int cpi, FrameTap* tap = nullptr);
-  // A batch slot's part of form_beams when the batch beamforms all slots at
-  // once: the CPI's echo synthesis into the slot's signal.
-  void synthesize(const sim::EchoTable& table);
   // The rest of finish_cpi once the batch also wrote the slot's power/cross
   // (its power_destination, accumulating after the frame's first CPI):
   // binary frames' per-CPI detection, then the CPI is counted.

@@ -13,8 +13,8 @@ namespace {
 std::size_t align64(std::size_t n) { return (n + 63) / 64 * 64; }
 
 template <typename T>
-void put(std::vector<unsigned char>& out, std::size_t offset, std::size_t i, T v) {
-  std::memcpy(out.data() + offset + i * sizeof(T), &v, sizeof(T));
+void put(unsigned char* out, std::size_t offset, std::size_t i, T v) {
+  std::memcpy(out + offset + i * sizeof(T), &v, sizeof(T));
 }
 
 }  // namespace
@@ -81,15 +81,17 @@ EchoSynthesizer::EchoSynthesizer(cl::ClContext& ctx, const sim::RadarParameters&
   chirp_.write_bytes(ctx.queue(), chirp.data(), chirp.size(), 0, true);
   kernel_ = ctx.create_kernel("echo_synthesis.cl", "synthesize_echo",
                               precision_option(precision) + " -DBLOCKS=" + std::to_string(kBlocksPerItem));
+  slots_kernel_ = ctx.create_kernel("echo_synthesis.cl", "synthesize_echo_slots",
+                                    precision_option(precision) + " -DBLOCKS=" + std::to_string(kBlocksPerItem));
 }
 
-void EchoSynthesizer::pack(const sim::EchoTable& t, std::vector<unsigned char>& out) const {
+void EchoSynthesizer::pack(const sim::EchoTable& t, unsigned char* out) const {
   const std::size_t m = t.first.size();
   if (m > 0) {  // memcpy from an empty vector's null data() is undefined even for 0 bytes
-    std::memcpy(out.data() + layout_.first, t.first.data(), m * 4);
-    std::memcpy(out.data() + layout_.end, t.end.data(), m * 4);
+    std::memcpy(out + layout_.first, t.first.data(), m * 4);
+    std::memcpy(out + layout_.end, t.end.data(), m * 4);
   }
-  if (!t.window.empty()) std::memcpy(out.data() + layout_.window, t.window.data(), t.window.size() * 4);
+  if (!t.window.empty()) std::memcpy(out + layout_.window, t.window.data(), t.window.size() * 4);
   for (std::size_t i = 0; i < m; ++i) {
     // dpsi = hi + lo with hi holding 12 significant bits so hi * k is exact
     // in fp32 (the kernel's Cody-Waite split); fp64 needs no split.
@@ -112,18 +114,42 @@ void EchoSynthesizer::pack(const sim::EchoTable& t, std::vector<unsigned char>& 
   }
 }
 
-void EchoSynthesizer::synthesize(const sim::EchoTable& t, cl::DeviceTimer* timer) {
+void EchoSynthesizer::check_shape(const sim::EchoTable& t) const {
   if (t.tables != tables_ || t.pulses != n_p_ || t.scatterers != scatterers_)
     throw Error("echo table of " + std::to_string(t.tables) + " x " + std::to_string(t.pulses) + " x " +
                 std::to_string(t.scatterers) + " does not match the synthesiser (" + std::to_string(tables_) + " x " +
                 std::to_string(n_p_) + " x " + std::to_string(scatterers_) + ")");
+}
+
+void EchoSynthesizer::pack_into(const sim::EchoTable& t, unsigned char* out) const {
+  check_shape(t);
+  pack(t, out);
+}
+
+void EchoSynthesizer::synthesize_slots(const SlotStrided& tables, const SlotStrided& signal,
+                                       const cl::DeviceBuffer& slots, std::size_t entries, cl::DeviceTimer* timer) {
+  const auto off = [](std::size_t v) { return static_cast<cl_uint>(v); };
+  cl::set_args(slots_kernel_.get(), *tables.buffer, static_cast<cl_ulong>(tables.stride), off(layout_.first),
+               off(layout_.end), off(layout_.window), off(layout_.amp), off(layout_.psi0), off(layout_.hi),
+               off(layout_.lo), off(layout_.wre), off(layout_.wim), chirp_, *signal.buffer,
+               stride_elements(signal.stride, real_bytes(precision_)), n_s_pad_, n_p_, scatterers_, tables_, slots);
+  const std::size_t per_item = 16 * kBlocksPerItem;
+  const std::array<std::size_t, 3> local = {cl::vector_group_width(ctx_.device().is_cpu()), 1, 1};
+  cl::launch(ctx_.queue(), slots_kernel_.get(),
+             {(static_cast<std::size_t>(n_s_pad_) + per_item - 1) / per_item, static_cast<std::size_t>(n_p_),
+              static_cast<std::size_t>(tables_) * entries},
+             3, &local, timer);
+}
+
+void EchoSynthesizer::synthesize(const sim::EchoTable& t, cl::DeviceTimer* timer) {
+  check_shape(t);
   Slot& slot = slots_[static_cast<std::size_t>(next_slot_)];
   next_slot_ ^= 1;
   if (slot.written) {  // the upload from two CPIs ago must be done before its staging is refilled
     cl_event ev = slot.written.get();
     cl::check(clWaitForEvents(1, &ev), "clWaitForEvents", "synthesize_echo table upload");
   }
-  pack(t, slot.staging);
+  pack(t, slot.staging.data());
   auto q = ctx_.queue();
   cl_event written = nullptr;
   cl::check(clEnqueueWriteBuffer(q, slot.buffer.get(), CL_FALSE, 0, layout_.total, slot.staging.data(), 0, nullptr,

@@ -12,6 +12,7 @@
 #include "dsp/buffer_spec.hpp"
 #include "dsp/precision.hpp"
 #include "dsp/slot_regions.hpp"
+#include "dsp/slot_table.hpp"
 #include "sim/echo_table.hpp"
 #include "sim/radar_parameters.hpp"
 
@@ -29,6 +30,16 @@ class EchoSynthesizer {
   // Enqueues the table upload and the synthesis kernel; returns at once.
   void synthesize(const sim::EchoTable& table, cl::DeviceTimer* timer = nullptr);
 
+  // synthesize for every slot of a batch in one launch (dsp/batched_chain.hpp):
+  // slot s's table, packed by pack_into, at s tables.stride in tables.buffer,
+  // its signal at s signal.stride; `slots` a slot_entry table (chain_abi.h).
+  // The same per-sample operations as synthesize on the slot's table alone.
+  void synthesize_slots(const SlotStrided& tables, const SlotStrided& signal, const cl::DeviceBuffer& slots,
+                        std::size_t entries, cl::DeviceTimer* timer = nullptr);
+  // A table packed as synthesize uploads it, into packed_bytes() at `out`.
+  void pack_into(const sim::EchoTable& table, unsigned char* out) const;
+  std::size_t packed_bytes() const { return layout_.total; }
+
   const cl::DeviceBuffer& signal() const { return signal_; }
   int tables() const { return tables_; }
 
@@ -42,7 +53,8 @@ class EchoSynthesizer {
     std::size_t first, end, window, amp, psi0, hi, lo, wre, wim, total;
   };
   static Layout layout(int tables, int n_p, int scatterers, Precision precision);
-  void pack(const sim::EchoTable& t, std::vector<unsigned char>& out) const;
+  void pack(const sim::EchoTable& t, unsigned char* out) const;
+  void check_shape(const sim::EchoTable& t) const;
 
   struct Slot {
     cl::DeviceBuffer buffer;
@@ -54,7 +66,7 @@ class EchoSynthesizer {
   int n_s_, n_s_pad_, n_p_, tables_, scatterers_;
   Precision precision_;
   Layout layout_;
-  cl::KernelHandle kernel_;
+  cl::KernelHandle kernel_, slots_kernel_;
   std::array<Slot, 2> slots_;
   int next_slot_ = 0;
   cl::DeviceBuffer chirp_, signal_;

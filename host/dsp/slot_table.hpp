@@ -28,7 +28,8 @@ cl_ulong stride_elements(std::size_t bytes, std::size_t element_bytes);
 
 class SlotTable {
  public:
-  SlotTable(cl::ClContext& ctx, std::size_t max_bytes, const std::string& label);
+  // copies: host/device pairs in the ring (fewer for large tables).
+  SlotTable(cl::ClContext& ctx, std::size_t max_bytes, const std::string& label, std::size_t copies = 4);
   ~SlotTable();  // waits for uploads still reading the host copies
   SlotTable(const SlotTable&) = delete;
   SlotTable& operator=(const SlotTable&) = delete;
@@ -36,13 +37,16 @@ class SlotTable {
   // Enqueues the upload of `entries` and returns the device copy to bind;
   // the kernels enqueued after it read these entries (in-order queue).
   const cl::DeviceBuffer& upload_bytes(const void* data, std::size_t bytes);
+  // The same without a copy: the next host copy to fill (once its last
+  // upload has finished), then the upload of its first `bytes`.
+  unsigned char* next_host();
+  const cl::DeviceBuffer& upload_next(std::size_t bytes);
   template <typename T>
   const cl::DeviceBuffer& upload(const std::vector<T>& entries) {
     return upload_bytes(entries.data(), entries.size() * sizeof(T));
   }
 
  private:
-  static constexpr std::size_t kCopies = 4;
   struct Copy {
     cl::DeviceBuffer buffer;
     std::vector<unsigned char> host;

@@ -5,8 +5,10 @@
 // form; per frame step every occupied slot begins its own frame (its own
 // steering, mode and integration from its own tracker), then CPI by CPI the
 // host builds each slot's echo and the batch processes the CPIs of all slots
-// whose frame is simulated in one submission; then each slot's frame ends
-// (compaction and readback, clustering, estimation, tracking). A slot whose
+// whose frame is simulated in one submission (one launch per stage for all
+// of them, dsp/batched_chain.hpp says which stages); then each slot's frame
+// ends (its own incoherent detection, compaction and readback, clustering,
+// estimation, tracking). A slot whose
 // unit has finished takes the next (trial, unit), so a partial batch only
 // occurs at the end. The host work of a slot is the same sequence of calls
 // run() makes, and the device work of a slot is its chain's, so the numbers

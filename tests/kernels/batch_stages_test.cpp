@@ -18,12 +18,15 @@
 #include "chain_abi.h"
 #include "dsp/beamformer.hpp"
 #include "dsp/cfar_detector.hpp"
+#include "dsp/echo_synthesizer.hpp"
 #include "dsp/range_doppler_processor.hpp"
 #include "dsp/reference/cfar_reference.hpp"
 #include "dsp/reference/echo_reference.hpp"
 #include "dsp/threshold_detector.hpp"
 #include "dsp/slot_table.hpp"
 #include "scenario/loader.hpp"
+#include "sim/echo_table.hpp"
+#include "sim/geometry.hpp"
 #include "sim/radar_parameters.hpp"
 #include "support/device.hpp"
 
@@ -487,6 +490,61 @@ TEST(KernelBatchStages, FactorisedBeamformingOfEverySlotIsItsOwnLaunchBitForBit)
         EXPECT_TRUE(cube_out == cube_want) << "cube regions differ from the per-slot launches (or a canary moved)";
         EXPECT_TRUE(diff_out == diff_want) << "difference beams differ from the per-slot launches (or a canary moved)";
       }
+    }
+  }
+}
+
+// synthesize_echo_slots against synthesize_echo per slot: each slot the
+// default scene's echo at its own time (its own scatterer table), on the
+// factorised path (one table) and the per-element path (n_ant tables).
+TEST(KernelBatchStages, EchoSynthesisOfEverySlotIsItsOwnLaunchBitForBit) {
+  auto& ctx = test::device_context();
+  const auto scene = scenario::load_default_scene({});
+  const auto radar = sim::derive_radar(scene);
+  const sim::Trajectory traj(scene.trajectory);
+  const sim::TargetRcsModel rcs(scene.rcs, {1, 0});
+  const auto unit = sim::make_units(scene.multi)[0];
+  const std::size_t align = std::max<std::size_t>(cl::DeviceBuffer::region_alignment(ctx), 64);
+  for (const bool per_element : {false, true}) {
+    const sim::EchoModel model(radar, traj, rcs, per_element);
+    for (int slots = 1; slots <= 4; ++slots) {
+      SCOPED_TRACE(std::string(per_element ? "per element" : "factorised") + ", B = " + std::to_string(slots));
+      const auto B = static_cast<std::size_t>(slots);
+      std::vector<sim::CpiEcho> echoes;
+      for (int s = 0; s < slots; ++s) {
+        const double t0 = 1.0 + 0.37 * s;
+        echoes.push_back(model.cpi(unit, t0, sim::line_of_sight(unit, traj.at(t0).position).angle_rad));
+      }
+      const int tables = echoes.front().tables, scatterers = echoes.front().scatterers;
+      dsp::EchoSynthesizer batch(ctx, radar, tables, scatterers, dsp::Precision::single);
+      const std::size_t table_stride = round_up(batch.packed_bytes(), align);
+      const std::size_t signal_bytes = batch.signal().bytes(), signal_stride = round_up(signal_bytes, align);
+      const Bytes signal_in = random_reals(B * signal_stride / 4, dsp::Precision::single, 71);
+      auto signal_all = upload(ctx, signal_in, "signal batch");
+      Bytes packed(B * table_stride, 0);
+      const auto entries = entries_for(slots, 0, 1);
+      for (const auto& e : entries)
+        batch.pack_into(sim::build_echo_table(echoes[e.slot], radar), packed.data() + e.slot * table_stride);
+      auto tables_all = upload(ctx, packed, "tables batch");
+      dsp::SlotTable table(ctx, B * sizeof(slot_entry), "slot table");
+      batch.synthesize_slots({&tables_all, table_stride}, {&signal_all, signal_stride}, table.upload(entries),
+                             entries.size());
+      const Bytes out = read_all(ctx, signal_all);
+      Bytes want = signal_in;
+      for (const auto& e : entries) {
+        dsp::EchoSynthesizer alone(ctx, radar, tables, scatterers, dsp::Precision::single);
+        alone.synthesize(sim::build_echo_table(echoes[e.slot], radar));
+        const Bytes got = read_all(ctx, alone.signal());
+        std::memcpy(want.data() + e.slot * signal_stride, got.data(), signal_bytes);
+        // fp64 reference: relative L2 1e-5, the bound of KernelEchoSynthesis.DefaultSceneMatchesReference.
+        std::vector<std::complex<double>> batched(signal_bytes / 8);
+        for (std::size_t i = 0; i < batched.size(); ++i)
+          batched[i] = {real_at(out, e.slot * signal_stride, 2 * i, dsp::Precision::single),
+                        real_at(out, e.slot * signal_stride, 2 * i + 1, dsp::Precision::single)};
+        EXPECT_LT(relative_l2(batched, dsp::reference::synthesize_signal(echoes[e.slot], radar)), 1e-5)
+            << "slot " << e.slot;
+      }
+      EXPECT_TRUE(out == want) << "signals differ from the per-slot launches (or a canary moved)";
     }
   }
 }
