@@ -1,39 +1,37 @@
 #pragma once
-// B device chains (slots) that share one channel cube with a batch
-// dimension, [slot][pulse][channel][n_fft] with each slot's cube padded to
-// the device's base address alignment, so that the stages whose cost grows
-// with the cube run once for the whole batch (a batched campaign,
-// engine/batch_run.hpp):
+// B device chains (slots) whose per-CPI stages run as one launch for the
+// whole batch (a batched campaign, engine/batch_run.cpp): each per-slot
+// buffer those launches write is one device buffer with a region per slot
+// (cube [slot][pulse][channel][n_fft], echo signal, difference beams, power
+// and cross planes, status word, hit mask, CFAR row sums and noise estimate,
+// threshold histogram, kept sum beams), strides padded to the device's base
+// address alignment; the slot's chain uses its regions as its own buffers
+// (SlotRegions). Per CPI, for the slots that have one:
 //
-//   per slot    echo synthesis and beamforming on the per-element path, and
-//               per frame the incoherent detection,
-//               compaction, sparse monopulse and readback (each slot's own
-//               buffers and integration; the frame-end work reads little)
-//   per batch   factorised path: echo synthesis (the slots' packed scatterer
-//               tables in one upload, a slot's at slot x its stride; one
-//               launch), beamforming + receiver noise (one launch, each
-//               slot's gains, beam norms and Philox counter in a small table,
-//               each slot's signal, cube and difference beams regions),
-//               range FFT, matched-filter multiply (one launch, a grid
-//               dimension per slot), inverse range FFT, Doppler FFT, over the
-//               slots 0..k-1 where k is one past the highest slot with a CPI;
-//               power/cross (one launch over the slots with a CPI, a table of
-//               slot_entry saying each slot's integration: binary frames
-//               write the power plane, incoherent ones add into the sums);
-//               per-CPI detection (CFAR or threshold into each slot's hit
-//               mask) of the slots in binary frames, one launch per kernel
-//               over a table of those slots (incoherent frames detect once at
-//               the frame's end, per slot)
+//   echo synthesis     one launch, the slots' packed tables in one upload (factorised path)
+//   beamforming+noise  one launch, each slot's gains, beam norms and Philox counter
+//                      in a small table (factorised path)
+//   range FFT, filter multiply, inverse FFT, Doppler FFT
+//                      one call each over slots 0..k-1, k one past the highest
+//                      slot with a CPI (FftPlan::run_slabs; multiply grid z = slot)
+//   power/cross        one launch; a slot_entry table says each slot's integration:
+//                      binary frames write their power plane, incoherent ones add
+//                      into their sums after the frame's first CPI
+//   per-CPI detection  one launch per CFAR/threshold kernel over the slots in
+//                      binary frames (the same CPI of the same shape: one
+//                      mark_params, one alpha table)
 //
-// The batched buffers (cube, power and cross planes, status words, the
-// sparse path's kept sum beams, hit masks, CFAR row sums and noise
-// estimates, threshold histograms) are each one device buffer with a region per
-// slot; the slot's chain uses its regions as its own buffers (SlotRegions).
+// Per slot: echo synthesis and beamforming on the per-element path, and the
+// frame-end work (incoherent frames' detection, compaction, sparse
+// monopulse, readback), which runs once per frame and reads the slot's
+// regions.
 //
-// Every slot's numbers are those its chain gives alone (FftPlan::run_slabs:
-// the same plan on every slab; the multiply kernel's slab dimension only
-// offsets its pointer), so a trial's result does not depend on its slot.
-// Only the float chain that synthesises its echoes batches (supports()).
+// Every slot's numbers are those its chain gives alone: each batched kernel
+// is its one-cube kernel's body (an inline function both call) with the
+// slot's pointers offset, and FftPlan::run_slabs runs the same plan on every
+// slab, so a trial's result does not depend on its slot (tests:
+// KernelBatchStages.*, SystemBatchRun.*). Only the float chain that
+// synthesises its echoes batches (supports()).
 #include <memory>
 #include <span>
 #include <vector>

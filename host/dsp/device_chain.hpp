@@ -115,14 +115,12 @@ class DeviceChain {
                   const std::vector<std::complex<double>>& noise_basis, const NoiseCounter& noise, int cpi,
                   FrameTap* tap = nullptr);
   void process_beams(int cpi, FrameTap* tap = nullptr);
-  // What process_beams does after the Doppler FFT (power/cross, per-CPI
-  // detection): a batch slot's part of a CPI once the batch ran the FFTs.
+  // What process_beams does after the Doppler FFT: power/cross, then detect_cpi.
   void finish_cpi(int cpi, FrameTap* tap = nullptr);
-  // The rest of finish_cpi once the batch also wrote the slot's power/cross
-  // (its power_destination, accumulating after the frame's first CPI):
-  // binary frames' per-CPI detection, then the CPI is counted.
+  // Binary frames' per-CPI detection of the power cube, then the CPI is counted.
   void detect_cpi(int cpi);
-  // The CPI's detection ran batched as well: only count the CPI.
+  // A batch slot whose CPI the batch processed (dsp/batched_chain.hpp): only
+  // count the CPI, as detect_cpi would after the stages it ran.
   void count_cpi() { ++cpis_done_; }
   FrameIntegration integration() const { return integration_; }
   int cpis_done() const { return cpis_done_; }

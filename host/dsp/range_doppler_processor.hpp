@@ -29,7 +29,7 @@ class RangeDopplerProcessor {
   // slabs > 1: the cube passed to compress_range/doppler holds `slabs` cubes
   // back to back, slab_bytes apart (a batched campaign, dsp/batched_chain.hpp),
   // each transformed and filtered as a cube alone. slabs = 0: no FFT plans
-  // (a batch slot, whose cube's FFTs the batch runs); power_cross only.
+  // (a batch slot, whose FFTs and power/cross the batch runs).
   RangeDopplerProcessor(cl::ClContext& ctx, const sim::RadarParameters& radar, const scenario::RadarSetup& setup,
                         cl::fft::FftBackend backend, Precision precision, int slabs = 1, std::size_t slab_bytes = 0);
 
