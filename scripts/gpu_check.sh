@@ -4,11 +4,15 @@
 #      driver ships it: platform "NVIDIA CUDA"; any other GPU otherwise),
 #   2. runs the kernel tests on it (SEMTA_TEST_DEVICE),
 #   3. runs the FFT and chain benchmarks on it with VkFFT (SEMTA_BENCH_DEVICE),
+#      and each kernel family's time with the default and the tuned work-group
+#      sizes (BM_KernelFamiliesPerFrame),
 #   4. prints the real-time factor of the default run (per unit: simulated
 #      time / the unit's wall time, from metrics.json) and of a campaign of
 #      single-unit trials (trials x simulated time / campaign wall time),
 #      unbatched and batched (--batch B; their trials.csv must agree), and
-#      BM_CampaignBatch.
+#      BM_CampaignBatch; between them `semta tune` on the GPU and the default
+#      run again with the tuned sizes (its detections and tracks must equal the
+#      untuned run's).
 # Usage: scripts/gpu_check.sh [BUILD_DIR]   (default build/release; build it first)
 #   GPU_CHECK_DEVICE=I   use device I of `semta devices` whatever its type (tests the script on PoCL)
 #   GPU_CHECK_TRIALS=N   campaign trials (default 16)
@@ -62,7 +66,7 @@ else
 fi
 
 echo "== benchmarks (FFT per CPI by backend, the chain per CPI)"
-if "$build/semta_bench" --benchmark_filter='BM_FftCpi/|BM_FftCpiDefault|BM_CpiReceiveToDetections' \
+if "$build/semta_bench" --benchmark_filter='BM_FftCpi/|BM_FftCpiDefault|BM_CpiReceiveToDetections|BM_KernelFamiliesPerFrame' \
   --benchmark_min_time=0.2 >"$out/bench.log" 2>&1; then
   grep -E '^BM_' "$out/bench.log" | sed 's/^/   /'
 else
@@ -81,11 +85,33 @@ print(f"wall {m['wall_s']:.2f} s, real-time factor per unit " + ", ".join(f"{x:.
 EOF
 }
 echo "== default run on the GPU, VkFFT"
-if "$build/semta" run --device "$index" --fft vkfft --out "$out/run" --set simulation.timestampfile=false \
-  >"$out/run.log" 2>&1; then
+# Its own empty cache: untuned whatever `semta tune` left in the user's cache.
+if SEMTA_CACHE_DIR="$out/untuned_cache" "$build/semta" run --device "$index" --fft vkfft --out "$out/run" \
+  --set simulation.timestampfile=false >"$out/run.log" 2>&1; then
   echo "   $(rtf "$out/run/semta/metrics.json")"
 else
   echo "   FAILED: $(tail -1 "$out/run.log")"
+  status=1
+fi
+
+echo "== semta tune on the GPU (work-group sizes per kernel), then the default run with the tuned sizes"
+# A cache of its own, so the check neither reads nor changes the user's tuning.
+tuned_cache="$out/tuned_cache"
+if SEMTA_CACHE_DIR="$tuned_cache" "$build/semta" tune --device "$index" >"$out/tune.log" 2>&1 &&
+  SEMTA_CACHE_DIR="$tuned_cache" "$build/semta" run --device "$index" --fft vkfft --out "$out/run_tuned" \
+    --set simulation.timestampfile=false >"$out/run_tuned.log" 2>&1; then
+  sed -n '/^per family/,/^kernels measured/p' "$out/tune.log" | sed 's/^/   /'
+  echo "   tuned: $(rtf "$out/run_tuned/semta/metrics.json")"
+  # VkFFT does not measure its plans, so the tuned run must repeat the untuned one exactly.
+  if cmp -s "$out/run/semta/detections.csv" "$out/run_tuned/semta/detections.csv" &&
+    cmp -s "$out/run/semta/tracks.csv" "$out/run_tuned/semta/tracks.csv"; then
+    echo "   tuned detections.csv and tracks.csv identical to the untuned run's"
+  else
+    echo "   tuned run DIFFERS from the untuned run"
+    status=1
+  fi
+else
+  echo "   FAILED: $(tail -1 "$out/tune.log") $(tail -1 "$out/run_tuned.log" 2>/dev/null)"
   status=1
 fi
 
