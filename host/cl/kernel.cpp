@@ -1,5 +1,7 @@
 #include "cl/kernel.hpp"
 
+#include <string_view>
+
 namespace semta::cl {
 
 std::string kernel_name(cl_kernel k) {
@@ -12,12 +14,22 @@ std::string kernel_name(cl_kernel k) {
 }
 
 void DeviceTimer::resolve() {
-  for (auto& [name, ev] : pending_) {
+  constexpr std::string_view kSlots = "_slots";
+  for (auto& p : pending_) {
     cl_ulong start = 0, end = 0;
-    if (clGetEventProfilingInfo(ev.get(), CL_PROFILING_COMMAND_START, sizeof start, &start, nullptr) == CL_SUCCESS &&
-        clGetEventProfilingInfo(ev.get(), CL_PROFILING_COMMAND_END, sizeof end, &end, nullptr) == CL_SUCCESS &&
-        end >= start)
-      seconds_[name] += static_cast<double>(end - start) * 1e-9;
+    if (clGetEventProfilingInfo(p.event.get(), CL_PROFILING_COMMAND_START, sizeof start, &start, nullptr) !=
+            CL_SUCCESS ||
+        clGetEventProfilingInfo(p.event.get(), CL_PROFILING_COMMAND_END, sizeof end, &end, nullptr) != CL_SUCCESS ||
+        end < start)
+      continue;
+    const double seconds = static_cast<double>(end - start) * 1e-9;
+    if (p.owners.empty()) {
+      seconds_[p.kernel] += seconds;
+      continue;
+    }
+    const std::string_view name(p.kernel);
+    const std::string one_owner(name.ends_with(kSlots) ? name.substr(0, name.size() - kSlots.size()) : name);
+    for (DeviceTimer* owner : p.owners) owner->seconds_[one_owner] += seconds / static_cast<double>(p.owners.size());
   }
   pending_.clear();
 }

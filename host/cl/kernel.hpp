@@ -48,14 +48,28 @@ void set_args(cl_kernel k, const Args&... args) {
 // (resolve() after a clFinish) so recording never stalls the queue.
 class DeviceTimer {
  public:
-  void record(const std::string& kernel, EventHandle event) { pending_.emplace_back(kernel, std::move(event)); }
+  void record(const std::string& kernel, EventHandle event) { pending_.push_back({kernel, std::move(event), owners_}); }
   void resolve();  // call after the queue is finished
   const std::map<std::string, double>& seconds() const { return seconds_; }
   double total_seconds() const;
   void clear() { seconds_.clear(); }
 
+  // The launches recorded from now on each did the work of several owners
+  // (a batched chain's slots, dsp/batched_chain.hpp): resolve() adds an equal
+  // share of each launch's time to every owner's seconds, under the
+  // one-owner kernel's name (the name without "_slots", so a trial's time
+  // columns are the same batched or not), and nothing to this timer's own.
+  // Empty: this timer's own again.
+  void share_with(std::vector<DeviceTimer*> owners) { owners_ = std::move(owners); }
+
  private:
-  std::vector<std::pair<std::string, EventHandle>> pending_;
+  struct Pending {
+    std::string kernel;
+    EventHandle event;
+    std::vector<DeviceTimer*> owners;
+  };
+  std::vector<Pending> pending_;
+  std::vector<DeviceTimer*> owners_;
   std::map<std::string, double> seconds_;
 };
 

@@ -148,12 +148,16 @@ SlotRegions BatchedChain::regions(const ChainConfig& c, int s) {
 
 void BatchedChain::process_cpis(std::span<const SlotCpi> cpis) {
   if (cpis.empty()) return;
-  if (cpis.front().cpi == 0) timer_.resolve();  // the last frame step's end_frame readbacks drained the queue
   int used = 0;
   for (const auto& c : cpis) {
     used = std::max(used, c.slot + 1);
     if (!beams_) slot(c.slot).form_beams(*c.echo, *c.table, *c.beams, {}, c.noise, c.cpi);
   }
+  // The launches below work for every listed slot: each slot's trial is
+  // charged an equal share of their device time (DeviceTimer::share_with).
+  std::vector<cl::DeviceTimer*> owners;
+  for (const auto& c : cpis) owners.push_back(&slot(c.slot).timer());
+  timer_.share_with(owners);
   if (beams_) {
     synthesize(cpis);
     form_beams(cpis);
@@ -162,8 +166,18 @@ void BatchedChain::process_cpis(std::span<const SlotCpi> cpis) {
   range_doppler_.compress_range(cube_, &timer_);
   range_doppler_.doppler(cube_);
   power_cross(cpis);
-  detect(cpis);
+  detect(cpis);  // shares among the slots it detects
+  timer_.share_with({});
   for (const auto& c : cpis) slot(c.slot).count_cpi();
+}
+
+std::vector<DetectedCell> BatchedChain::end_frame(int s) {
+  auto cells = slot(s).end_frame();
+  // Its readback drained the in-order queue: the batch's launches of this
+  // frame step are complete, so their shares reach the slots' timers now,
+  // before a finished trial reads its slot's timer and the slot takes the next.
+  timer_.resolve();
+  return cells;
 }
 
 // What DeviceChain::form_beams's echo synthesis launches per slot, for all
@@ -238,6 +252,9 @@ void BatchedChain::detect(std::span<const SlotCpi> cpis) {
     entries.push_back(e);
   }
   if (entries.empty()) return;
+  std::vector<cl::DeviceTimer*> owners;
+  for (const auto& e : entries) owners.push_back(&slot(static_cast<int>(e.slot)).timer());
+  timer_.share_with(std::move(owners));
   const auto mark = mark_params_for(config_.radar, cpi, config_.radar.cpi_per_frame, config_.migration_compensation);
   const auto& table = detect_table_.upload(entries);
   // binary_plane_ is 0: the binary power cube is a slot's power region from its start.

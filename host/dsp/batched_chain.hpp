@@ -66,10 +66,11 @@ class BatchedChain {
   };
   void process_cpis(std::span<const SlotCpi> cpis);
 
-  // The batch's own launches (those for all slots at once); the slots keep
-  // theirs. Resolved at the first CPI of each frame step, when the previous
-  // step's end_frame readbacks have drained the queue.
-  cl::DeviceTimer& timer() { return timer_; }
+  // slot(s).end_frame(), and the device time of the batch's launches (those
+  // for all slots at once) shared out to the slots' timers that took part,
+  // so a trial's device seconds per kernel are its share of them plus its
+  // slot's own launches.
+  std::vector<DetectedCell> end_frame(int s);
 
  private:
   // One batch buffer holding every slot's region of a per-slot buffer,

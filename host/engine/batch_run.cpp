@@ -145,7 +145,7 @@ void Session::run_batch(const std::vector<scenario::Scene>& scenes, int slots, c
       std::vector<dsp::DetectedCell> cells;
       if (s.simulated) {
         ScopedStage stage(s.runner->host_seconds(), "device wait + readback (host)");
-        cells = batch.slot(static_cast<int>(k)).end_frame();
+        cells = batch.end_frame(static_cast<int>(k));
       }
       s.runner->end_frame(cells);
       if (!s.runner->done()) continue;

@@ -140,8 +140,19 @@ TEST(SystemCampaign, BatchedAndUnbatchedTrialsAreTheSame) {
   ASSERT_EQ(b1.size(), 1u + 4 * 5);
   r = test::run_cli("campaign " + f + " --out " + d + "/b4 --jobs 1 --batch 4");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(without_times(read_csv(dir / "b4" / "trials.csv")), without_times(b1));
+  const auto b4 = read_csv(dir / "b4" / "trials.csv");
+  EXPECT_EQ(without_times(b4), without_times(b1));
   EXPECT_EQ(test::read_text(dir / "b4" / "campaign.toml"), test::read_text(dir / "b1" / "campaign.toml"));
+  // What a trial cost is reported batched too: the same time columns (each
+  // trial charged its share of the launches made for the whole batch,
+  // DeviceTimer::share_with), with the batched stages' device time in every row.
+  EXPECT_EQ(b4.front(), b1.front());
+  for (const char* batched_stage : {"time_device_synthesize_echo_s", "time_device_beamform_factorised_s",
+                                    "time_device_spectrum_multiply_s", "time_device_power_cross_s"}) {
+    const auto c = column(b4, batched_stage);
+    for (std::size_t row = 1; row < b4.size(); ++row)
+      EXPECT_GT(std::stod(b4[row][c]), 0.0) << batched_stage << ", trial row " << row;
+  }
 
   // The campaign-file key, with two workers each batching its own tasks.
   std::string keyed = text;
