@@ -1,9 +1,11 @@
 #pragma once
 // Wall-clock timing of host stages and accumulation of per-stage seconds
 // (host and device) for metrics.json.
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace semta {
 
@@ -48,5 +50,14 @@ class ScopedStage {
   std::string stage_;
   Stopwatch watch_;
 };
+
+// The median of repeated timings (of a copy: the caller's order is kept); the
+// figure the FFT backend choice and the launch tuner compare, so that one
+// slow repetition under load does not decide. `v` must not be empty.
+inline double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
 
 }  // namespace semta

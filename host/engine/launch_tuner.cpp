@@ -5,17 +5,12 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/timing.hpp"
 #include "engine/run.hpp"
 #include "engine/unit_runner.hpp"
 
 namespace semta::engine {
 namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 cl::LaunchTuning uniform(std::size_t group, bool cpu) {
   cl::LaunchTuning t(cpu);

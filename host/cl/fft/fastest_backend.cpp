@@ -16,6 +16,7 @@
 #include "cl/fft/sanitizer.hpp"
 #include "cl/fft/vkfft_plan.hpp"
 #include "core/errors.hpp"
+#include "core/timing.hpp"
 
 namespace semta::cl::fft {
 namespace {
@@ -39,12 +40,6 @@ std::vector<Real> test_signal(const FftLayout& layout) {
   std::vector<Real> v(2 * layout.rows * layout.cols);
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<Real>(static_cast<double>(i % 17) / 16.0 - 0.5);
   return v;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 // Timing runs of all candidates are interleaved (round r of every backend,
