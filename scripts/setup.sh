@@ -1,19 +1,32 @@
 #!/usr/bin/env bash
-# Installs what semta needs on a Debian machine: the packages of DESIGN.md and
-# the Python plot dependencies. Idempotent; prints nothing when all is present.
+# Installs what semta needs on a Debian machine. Idempotent; prints nothing
+# when all is present. Usage: scripts/setup.sh [run|test]
+#   run   what `semta run` needs: the compiler, OpenCL (ICD + PoCL), the FFT
+#         libraries, the header libraries and what the server and recordings link
+#   test  (default) also the test and benchmark frameworks, OpenMPI, the browser
+#         the dashboard test drives, and the Python packages of the figures and
+#         of the peer tests
 set -euo pipefail
 cd "$(dirname "$0")/.."
+what=${1:-test}
+case "$what" in run|test) ;; *) echo "setup: expected 'run' or 'test', got '$what'" >&2; exit 2 ;; esac
 
 packages=(
   build-essential cmake ninja-build pkg-config git ccache
-  ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
+  ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd
   libvkfft-dev libclfft-dev libfftw3-dev
   libeigen3-dev librandom123-dev libtomlplusplus-dev libcli11-dev
-  libhdf5-dev nlohmann-json3-dev libcpp-httplib-dev libsqlite3-dev libjs-chart.js chromium
-  libgtest-dev libgmock-dev libbenchmark-dev
-  libopenmpi-dev openmpi-bin
-  python3 python3-pip
+  libhdf5-dev nlohmann-json3-dev libcpp-httplib-dev libsqlite3-dev libssl-dev libjs-chart.js
+  python3
 )
+if [ "$what" = test ]; then
+  packages+=(
+    clinfo chromium
+    libgtest-dev libgmock-dev libbenchmark-dev
+    libopenmpi-dev openmpi-bin
+    python3-pip
+  )
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -29,10 +42,13 @@ if [ ${#missing[@]} -gt 0 ]; then
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-# Plot dependencies (scripts/plot.py): numpy, h5py, matplotlib.
-python=$(command -v python3)
-if ! "$python" -c "import numpy, h5py, matplotlib" >/dev/null 2>&1; then
-  echo "setup: installing Python packages from scripts/requirements.txt"
-  "$python" -m pip install -q -r scripts/requirements.txt 2>/dev/null ||
-    "$python" -m pip install -q --break-system-packages -r scripts/requirements.txt
+# The figures (semta plot, save_figs) and the SigMF peer test need numpy, h5py,
+# matplotlib and sigmf; a plain `semta run` draws nothing.
+if [ "$what" = test ]; then
+  python=$(command -v python3)
+  if ! "$python" -c "import numpy, h5py, matplotlib, sigmf" >/dev/null 2>&1; then
+    echo "setup: installing Python packages from scripts/requirements.txt"
+    "$python" -m pip install -q -r scripts/requirements.txt 2>/dev/null ||
+      "$python" -m pip install -q --break-system-packages -r scripts/requirements.txt
+  fi
 fi

@@ -4,6 +4,6 @@
 # the OpenCL device PoCL gives this machine. Usage: scripts/test.sh [ctest args]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
+scripts/setup.sh test
 scripts/build.sh release
 ctest --preset release "$@"

@@ -1,4 +1,5 @@
 #include <iostream>
+#include <memory>
 
 #include "cli/commands.hpp"
 #include "cli/scene_input.hpp"
@@ -16,8 +17,11 @@ int run_plan(const SceneOptions& opts) {
 
 int run_scene(const SceneOptions& opts, bool schema_defaults) {
   if (schema_defaults) {
+    // On the heap: GCC 12 at -O3 warns (-Wmaybe-uninitialized, a false
+    // positive) about the inlined destructor of a Scene on the stack here.
+    const auto defaults = std::make_unique<scenario::Scene>();
     std::cout << scenario::write_scene_toml(
-        scenario::Scene{},
+        *defaults,
         "semta built-in default scene (embedded in the binary; `semta run` with no SCENE runs it).\n"
         "An X-band scene: 10 GHz, 10 MHz LFM, 64 pulses, 8-element array, three units 4 km from the track.\n"
         "Every key of the seed's setup scripts, with unit and meaning; keys marked 'added' are not seed parameters.\n"

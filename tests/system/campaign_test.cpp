@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -288,7 +289,15 @@ TEST(SystemCampaign, MpiRanksGiveTheSameRows) {
   const auto file = write_campaign(dir, kTinyCampaign);
   auto r = test::run_cli("campaign " + file.string() + " --out " + (dir / "one").string());
   ASSERT_EQ(r.status, 0) << r.err;
-  const std::string cmd = "mpirun -n 2 --allow-run-as-root --oversubscribe " + std::string(test::kSemtaBinary) +
+  // Under LeakSanitizer (the asan preset) OpenMPI's allocations at MPI_Init are
+  // never freed, and their call stacks run through MCA plugins that MPI_Finalize
+  // has dlclose'd: the fast unwinder stops at that unknown module, so the
+  // suppressions for libmpi/libopen-pal (scripts/lsan.supp) cannot match. The
+  // slow unwinder walks on to the libmpi frames; it is set for the ranks only,
+  // as it would slow every allocation of the rest of the suite.
+  const char* lsan = std::getenv("LSAN_OPTIONS");
+  const std::string env = lsan ? "LSAN_OPTIONS='" + std::string(lsan) + ":fast_unwind_on_malloc=0' " : "";
+  const std::string cmd = env + "mpirun -n 2 --allow-run-as-root --oversubscribe " + std::string(test::kSemtaBinary) +
                           " campaign " + file.string() + " --out " + (dir / "mpi").string() + " >" +
                           (dir / "mpi.txt").string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << test::read_text(dir / "mpi.txt");
