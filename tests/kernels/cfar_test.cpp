@@ -1,5 +1,6 @@
-// 2D CA-CFAR (kernels/cfar.cl) and the ordered compaction: threshold
-// factors, false-alarm rates, degenerate cubes, exact scaling, fp64 reference.
+// 2D CA-CFAR (kernels/cfar.cl) and the ordered compaction: false-alarm
+// rates, degenerate cubes, exact scaling, fp64 reference (the threshold
+// factors themselves: tests/unit/cfar_threshold_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -50,62 +51,9 @@ class CfarBench {
 
 const dsp::CfarWindow kDefaultWindow{2, 8, 2, 4};  // num_guard [2, 2], num_train [8, 4]
 
-TEST(UnitCfarThreshold, AlphaMatchesTheClosedForm) {
-  for (int n : {1, 8, 56, 248, 1000})
-    for (double pfa : {1e-1, 1e-3, 1e-6, 1e-12, 1e-300}) {
-      const double naive = n * (std::pow(pfa, -1.0 / n) - 1);
-      if (std::isfinite(naive)) EXPECT_NEAR(dsp::cfar_alpha(n, pfa), naive, 1e-12 * naive) << n << " " << pfa;
-      EXPECT_NEAR(dsp::cfar_pfa(n, dsp::cfar_alpha(n, pfa)) / pfa, 1.0, 1e-12) << n << " " << pfa;
-      // The Gamma(K) sum (lgamma terms) at K = 1 against the one-CPI closed
-      // form (log1p): two code paths for the same probability.
-      const double a = dsp::cfar_alpha(n, pfa);
-      if (std::isfinite(a))
-        EXPECT_NEAR(dsp::cfar_pfa_integrated(n, 1, a) / dsp::cfar_pfa(n, a), 1.0, 1e-10) << n << " " << pfa;
-    }
-}
-
 // The incoherent CFAR's false-alarm probability by a different method than
 // cfar_pfa_integrated's binomial sum: conditioning on the training sum
 // S ~ Gamma(N K, 1) instead, Pfa = E_S[Q(K, b S)], b = alpha / N, with
-// Q(K, x) = exp(-x) sum_{i<K} x^i / i! the Gamma(K) tail, integrated over
-// S's density by composite Simpson over NK +- 40 sqrt(NK) (the density
-// beyond is below exp(-700)) with 20000 panels; the integrand is smooth on
-// the scale sqrt(NK), so the quadrature error is far below 1e-10 relative.
-double pfa_by_quadrature(int n, int k, double alpha) {
-  const double nk = static_cast<double>(n) * k, b = alpha / n, half = 40 * std::sqrt(nk);
-  const double lo = std::max(1e-300, nk - half), hi = nk + half;
-  const int panels = 20000;
-  const double h = (hi - lo) / panels;
-  auto f = [&](double s) {
-    double term = 1, tail = 1;
-    for (int i = 1; i < k; ++i) {
-      term *= b * s / i;
-      tail += term;
-    }
-    return std::exp((nk - 1) * std::log(s) - s - std::lgamma(nk) - b * s) * tail;
-  };
-  double sum = f(lo) + f(hi);
-  for (int i = 1; i < panels; ++i) sum += (i % 2 ? 4 : 2) * f(lo + i * h);
-  return sum * h / 3;
-}
-
-TEST(UnitCfarThreshold, IntegratedPfaMatchesAnIndependentQuadrature) {
-  for (int n : {16, 56, 248})
-    for (int k : {1, 2, 4, 8})
-      for (double pfa : {1e-3, 1e-6}) {
-        const double a = dsp::cfar_alpha_integrated(n, k, pfa);
-        EXPECT_NEAR(pfa_by_quadrature(n, k, a) / pfa, 1.0, 1e-8) << "N " << n << " K " << k << " Pfa " << pfa;
-        if (k > 1) EXPECT_LT(a, dsp::cfar_alpha(n, pfa) * k);  // integration lowers the threshold per CPI
-      }
-  EXPECT_NEAR(dsp::gamma_median_over_mean(1), std::log(2.0), 1e-12);
-}
-
-TEST(UnitCfarThreshold, EdgeCellsUseTheirOwnTrainingCount) {
-  EXPECT_EQ(dsp::cfar_training_cells(kDefaultWindow, 100, 2000), 13 * 21 - 5 * 5);
-  EXPECT_EQ(dsp::cfar_training_cells(kDefaultWindow, 0, 2000), 13 * 11 - 5 * 3);
-  EXPECT_EQ(dsp::cfar_training_cells(kDefaultWindow, 1999, 2000), 13 * 11 - 5 * 3);
-}
-
 // False-alarm rate on exponential noise-only cubes: 800 cubes of 64 x 128
 // (6.5e6 cells; 1.0e6 of them within 10 range bins of an edge, where the
 // window is clipped). The count of false alarms in n cells is binomial;

@@ -177,7 +177,7 @@ std::vector<Case> cases() {
   return c;
 }
 
-INSTANTIATE_TEST_SUITE_P(Formats, KernelFixedPoint, ::testing::ValuesIn(cases()));
+INSTANTIATE_TEST_SUITE_P(KernelFixedPointFormats, KernelFixedPoint, ::testing::ValuesIn(cases()));
 
 // The kernels work in lanes of 8 and do the last n_s % 8 range bins (ADC, range output, Doppler
 // FFT, CFAR columns) one by one: n_s = 215 reaches those paths, which n_s = 200 does not. Whole
@@ -256,25 +256,6 @@ TEST(KernelFixedPointEdges, SaturatingInputIsCountedAndZeroStaysZero) {
   fxp::power(out.doppler_input, e, t, false, p, c, sat);
   EXPECT_EQ(std::count(p.begin(), p.end(), 0u), static_cast<long>(p.size()));
   for (auto s : sat) EXPECT_EQ(s, 0u);
-}
-
-// The requantisation rule, worked by hand.
-TEST(UnitFixedPointRequant, RoundsSaturatesAndWrapsAsDocumented) {
-  std::uint64_t n = 0;
-  EXPECT_EQ(fxp::requant(5, 1, 16, 0, n), 3);    // 2.5 -> 3 (half up)
-  EXPECT_EQ(fxp::requant(-5, 1, 16, 0, n), -2);  // -2.5 -> -2 (half up)
-  EXPECT_EQ(fxp::requant(-5, 1, 16, 1, n), -3);  // truncate: floor
-  EXPECT_EQ(fxp::requant(3, -2, 16, 0, n), 12);
-  EXPECT_EQ(n, 0u);
-  EXPECT_EQ(fxp::requant(40000, 0, 16, 0, n), 32767);
-  EXPECT_EQ(fxp::requant(-40000, 0, 16, 0, n), -32768);
-  EXPECT_EQ(fxp::requant(32768, 0, 16, 2, n), -32768);  // wrap
-  EXPECT_EQ(fxp::requant(1, -15, 16, 0, n), 32767);     // 2^15 does not fit
-  EXPECT_EQ(fxp::requant(-1, -15, 16, 0, n), -32768);   // -2^15 does
-  EXPECT_EQ(n, 4u);
-  EXPECT_EQ(fxp::requant_unsigned(70000, 0, 16, 0, n), 65535u);
-  EXPECT_EQ(fxp::requant_unsigned(70000, 0, 16, 2, n), 70000u - 65536u);
-  EXPECT_EQ(n, 6u);
 }
 
 }  // namespace

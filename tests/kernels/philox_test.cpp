@@ -1,5 +1,6 @@
 // Philox4x32-10 known-answer test (Random123 tests/kat_vectors, the three
-// "philox4x32 10" lines) on the host and in a kernel on the OpenCL device.
+// "philox4x32 10" lines) in a kernel on the OpenCL device, and its normal
+// pairs against the host's (the host's answers: tests/unit/philox_test.cpp).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -10,37 +11,19 @@
 #include "core/philox.hpp"
 #include "dsp/precision.hpp"
 #include "support/device.hpp"
+#include "support/philox_known_answers.hpp"
 
 namespace {
-
-struct Kat {
-  std::array<std::uint32_t, 4> counter;
-  std::array<std::uint32_t, 2> key;
-  std::array<std::uint32_t, 4> expected;
-};
-
-const std::vector<Kat> kKat = {
-    {{0, 0, 0, 0}, {0, 0}, {0x6627e8d5, 0xe169c58d, 0xbc57ac4c, 0x9b00dbd8}},
-    {{0xffffffff, 0xffffffff, 0xffffffff, 0xffffffff},
-     {0xffffffff, 0xffffffff},
-     {0x408f276d, 0x41c83b0e, 0xa20bc7c6, 0x6d5451fd}},
-    {{0x243f6a88, 0x85a308d3, 0x13198a2e, 0x03707344},
-     {0xa4093822, 0x299f31d0},
-     {0xd16cfe09, 0x94fdcceb, 0x5001e420, 0x24126ea1}},
-};
-
-TEST(UnitPhilox, KnownAnswersOnHost) {
-  for (const auto& k : kKat) EXPECT_EQ(semta::philox4x32_10(k.counter, k.key), k.expected);
-}
+using semta::test::kPhiloxKnownAnswers;
 
 TEST(KernelPhilox, KnownAnswersOnDevice) {
   auto& ctx = semta::test::device_context();
   std::vector<std::uint32_t> ctr, key;
-  for (const auto& k : kKat) {
+  for (const auto& k : kPhiloxKnownAnswers) {
     ctr.insert(ctr.end(), k.counter.begin(), k.counter.end());
     key.insert(key.end(), k.key.begin(), k.key.end());
   }
-  const auto n = static_cast<cl_uint>(kKat.size());
+  const auto n = static_cast<cl_uint>(kPhiloxKnownAnswers.size());
   semta::cl::DeviceBuffer d_ctr(ctx, ctr.size() * 4, "kat counters"), d_key(ctx, key.size() * 4, "kat keys"),
       d_out(ctx, ctr.size() * 4, "kat out");
   d_ctr.write<std::uint32_t>(ctx.queue(), ctr);
@@ -49,8 +32,8 @@ TEST(KernelPhilox, KnownAnswersOnDevice) {
   semta::cl::set_args(kernel.get(), d_ctr, d_key, d_out, n);
   semta::cl::launch_1d(ctx.queue(), kernel.get(), n);
   auto out = d_out.read_all<std::uint32_t>(ctx.queue());
-  for (std::size_t i = 0; i < kKat.size(); ++i)
-    for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(out[4 * i + j], kKat[i].expected[j]) << "vector " << i << " word " << j;
+  for (std::size_t i = 0; i < kPhiloxKnownAnswers.size(); ++i)
+    for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(out[4 * i + j], kPhiloxKnownAnswers[i].expected[j]) << "vector " << i << " word " << j;
 }
 
 // The Gaussian conversion of kernels/noise.h, the copy the beamforming

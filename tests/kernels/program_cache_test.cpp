@@ -45,11 +45,4 @@ TEST(KernelProgramCache, BuildFailureCarriesTheLog) {
   }
 }
 
-TEST(UnitClError, NamesTheError) {
-  semta::cl::ClError e("clEnqueueNDRangeKernel", CL_INVALID_WORK_GROUP_SIZE, "cfar_detect");
-  EXPECT_NE(std::string(e.what()).find("CL_INVALID_WORK_GROUP_SIZE"), std::string::npos);
-  EXPECT_NE(std::string(e.what()).find("cfar_detect"), std::string::npos);
-  EXPECT_NE(std::string(e.what()).find("clEnqueueNDRangeKernel"), std::string::npos);
-}
-
 }  // namespace

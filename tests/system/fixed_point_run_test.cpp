@@ -1,13 +1,11 @@
 // simulation.fixed_point from the command line: the run reports its overflow
 // counters (metrics.json, the summary) and warns when a stage overflowed; bad
-// word lengths exit 2 naming the key and write nothing; the plan shows the
-// fixed-point stages and the float stages they replace.
+// word lengths exit 2 naming the key and write nothing (the plan's
+// fixed-point stages: tests/unit/fixed_point_plan_test.cpp).
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
-#include "engine/plan.hpp"
-#include "scenario/loader.hpp"
 #include "support/cli.hpp"
 
 namespace {
@@ -71,23 +69,6 @@ TEST(SystemFixedPoint, BadFormatsExit2NamingTheKey) {
     EXPECT_TRUE(fs::is_empty(out)) << set;
     fs::remove_all(out);
   }
-}
-
-TEST(UnitFixedPointPlan, ShowsTheIntegerStagesAndWhatTheyReplace) {
-  const auto p = engine::make_plan(scenario::load_default_scene({"simulation.fixed_point=true"}));
-  for (const char* s : {"fixed-point adc", "fixed-point range compression", "fixed-point doppler fft",
-                        "fixed-point power", "fixed-point cfar"})
-    EXPECT_TRUE(p.includes(s)) << s;
-  for (const char* s : {"range processing", "doppler processing", "cfar"}) {
-    ASSERT_NE(p.stage(s), nullptr) << s;
-    EXPECT_FALSE(p.stage(s)->included) << s;
-    EXPECT_NE(p.stage(s)->reason.find("replaced by fixed-point"), std::string::npos) << p.stage(s)->reason;
-  }
-  EXPECT_EQ(p.buffer("cfar row sums"), nullptr);  // the float CFAR is not built
-  EXPECT_NE(p.buffer("fixed-point cfar row sums"), nullptr);
-  const auto f = engine::make_plan(scenario::load_default_scene({}));
-  EXPECT_EQ(f.stage("fixed-point adc"), nullptr);
-  EXPECT_TRUE(f.includes("range processing"));
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// Issue 14: mono_coeff = "auto" follows the array. The seed's 0.159 is the
+// mono_coeff = "auto" follows the array. The seed's 0.159 is the
 // 8-element lambda/2 slope 2 lambda / (pi N d); with n_ant = 32 (beamwidth
 // 3.2 deg) it measures angles degrees off and the tracker never confirms a
 // track in 2 s, while "auto" (2 / (16 pi) = 0.0398) does.
@@ -7,27 +7,11 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "core/constants.hpp"
-#include "scenario/loader.hpp"
-#include "sim/monopulse_slope.hpp"
 #include "support/cli.hpp"
 
 namespace {
 namespace fs = std::filesystem;
 using semta::test::run_cli;
-
-TEST(UnitMonopulseAuto, SlopeIsTwoLambdaOverPiNdWithoutQuantisation) {
-  for (int n : {8, 32}) {
-    auto scene = semta::scenario::load_default_scene(
-        {"radar.n_ant=" + std::to_string(n), "radar.beamwidth=" + std::to_string(102.0 / n), "radar.phase_bits=0"});
-    const auto radar = semta::sim::derive_radar(scene);
-    // The exact ratio is tan(pi N d (u - u_s) / (2 lambda)): its slope at the axis is the linear one.
-    EXPECT_NEAR(radar.mono_coeff, 2.0 * radar.lambda / (semta::kPi * n * radar.element_spacing), 1e-6) << n;
-  }
-  // 6 phase bits move the slope by well under 1% over the +-45 deg sector.
-  const auto quantised = semta::sim::derive_radar(semta::scenario::load_default_scene());
-  EXPECT_NEAR(quantised.mono_coeff, 2.0 / (4.0 * semta::kPi), 0.01 * 0.159);
-}
 
 TEST(SystemMonopulseAuto, PlanWarnsWhenAGivenValueIsMoreThan20PercentOff) {
   const std::string array = "plan --set radar.n_ant=32 --set radar.beamwidth=3.2";

@@ -3,7 +3,7 @@
 
 #include "engine/plan.hpp"
 #include "scenario/loader.hpp"
-#include "support/cli.hpp"
+#include "support/paths.hpp"
 
 namespace {
 using semta::engine::make_plan;
@@ -87,16 +87,6 @@ TEST(UnitPlan, SaveMatAddsTheElementCubeUnlessReduced) {
   EXPECT_EQ(make_plan(semta::scenario::load_default_scene({"simulation.save_mat=true", "simulation.reduce_mat=true"}))
                 .buffer("element cube"),
             nullptr);
-}
-
-TEST(SystemCliPlan, PlansDifferBetweenScenes) {
-  auto a = semta::test::run_cli("plan");
-  auto b = semta::test::run_cli(std::string("plan ") + semta::test::kSourceDir + "/scenarios/single_unit_threshold.toml");
-  EXPECT_EQ(a.status, 0) << a.err;
-  EXPECT_EQ(b.status, 0) << b.err;
-  EXPECT_NE(a.out, b.out);
-  EXPECT_NE(b.out.find("left out  rcs_model = \"constant\""), std::string::npos) << b.out;
-  EXPECT_NE(b.out.find("total"), std::string::npos);
 }
 
 }  // namespace

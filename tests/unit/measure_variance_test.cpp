@@ -52,7 +52,7 @@ double crb_angle_var(const semta::sim::RadarParameters& r, double snr_db, double
   return var_u / (std::cos(steer_rad) * std::cos(steer_rad));
 }
 
-TEST(UnitDetectVariance, CurveFileIsEmbeddedAndParses) {
+TEST(UnitMeasureVariance, CurveFileIsEmbeddedAndParses) {
   const auto text = semta::embedded::find(ErrorCurves::kCrbName);
   ASSERT_TRUE(text.has_value());
   const auto table = semta::NumericCsv::parse(*text, ErrorCurves::kCrbName);
@@ -61,7 +61,7 @@ TEST(UnitDetectVariance, CurveFileIsEmbeddedAndParses) {
   EXPECT_NO_THROW(ErrorCurves::crb());
 }
 
-TEST(UnitDetectVariance, MatchesCramerRaoBounds) {
+TEST(UnitMeasureVariance, MatchesCramerRaoBounds) {
   const auto radar = default_radar();
   const VarianceModel model(radar, ErrorCurves::crb());
   // Off the 1 dB grid and on it, below the floor's knee (31.8 dB).
@@ -76,7 +76,7 @@ TEST(UnitDetectVariance, MatchesCramerRaoBounds) {
   }
 }
 
-TEST(UnitDetectVariance, MatchesCramerRaoBoundsOfAnotherRadar) {
+TEST(UnitMeasureVariance, MatchesCramerRaoBoundsOfAnotherRadar) {
   auto radar = default_radar();
   radar.bw = 3.7e6;
   radar.n_p = 17;
@@ -92,7 +92,7 @@ TEST(UnitDetectVariance, MatchesCramerRaoBoundsOfAnotherRadar) {
   }
 }
 
-TEST(UnitDetectVariance, MonotoneInSnrWithFloorAndConstantEnds) {
+TEST(UnitMeasureVariance, MonotoneInSnrWithFloorAndConstantEnds) {
   const auto radar = default_radar();
   const VarianceModel model(radar, ErrorCurves::crb());
   double range = INFINITY, velocity = INFINITY, angle = INFINITY;
@@ -114,7 +114,7 @@ TEST(UnitDetectVariance, MonotoneInSnrWithFloorAndConstantEnds) {
   EXPECT_TRUE(std::isfinite(model.range_var(NAN)));
 }
 
-TEST(UnitDetectVariance, UnmeasuredCoordinatesGetUniformVariances) {
+TEST(UnitMeasureVariance, UnmeasuredCoordinatesGetUniformVariances) {
   auto radar = default_radar();
   radar.n_ant = 1;
   radar.n_p = 1;
@@ -126,14 +126,14 @@ TEST(UnitDetectVariance, UnmeasuredCoordinatesGetUniformVariances) {
   EXPECT_NEAR(model.velocity_var(20.0), unambiguous * unambiguous / 12.0, 1e-12 * unambiguous * unambiguous);
 }
 
-TEST(UnitDetectVariance, AngleVarianceStaysFiniteAtEndfire) {
+TEST(UnitMeasureVariance, AngleVarianceStaysFiniteAtEndfire) {
   const VarianceModel model(default_radar(), ErrorCurves::crb());
   EXPECT_TRUE(std::isfinite(model.angle_var(20.0, kPi / 2)));
   EXPECT_TRUE(std::isfinite(model.angle_var(20.0, NAN)));
   EXPECT_GT(model.angle_var(20.0, kPi / 2), model.angle_var(20.0, 0.0));
 }
 
-TEST(UnitDetectVariance, LogLinearInterpolationBetweenSamples) {
+TEST(UnitMeasureVariance, LogLinearInterpolationBetweenSamples) {
   const auto curves = ErrorCurves::parse(
       "# two points\nsnr_db,range_std_res,doppler_std_res,angle_std_res\n0,1,2,4\n10,0.1,0.2,0.4\n", "inline");
   EXPECT_NEAR(curves.range_std_res(5.0), std::sqrt(0.1), 1e-15);
@@ -142,7 +142,7 @@ TEST(UnitDetectVariance, LogLinearInterpolationBetweenSamples) {
   EXPECT_NEAR(curves.angle_std_res(-3.0), 4.0, 1e-15);
 }
 
-TEST(UnitDetectVariance, MalformedCurveFilesAreInputErrors) {
+TEST(UnitMeasureVariance, MalformedCurveFilesAreInputErrors) {
   const char* header = "snr_db,range_std_res,doppler_std_res,angle_std_res\n";
   EXPECT_THROW(ErrorCurves::parse("snr_db,range_std_res\n0,1\n", "x"), semta::InputError);  // missing columns
   EXPECT_THROW(ErrorCurves::parse(std::string(header) + "0,1,1,1\n0,1,1,1\n", "x"), semta::InputError);  // not increasing

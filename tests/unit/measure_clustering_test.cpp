@@ -91,7 +91,7 @@ struct MapCase {
   std::size_t n_doppler, n_range;
 };
 
-TEST(UnitDetectClustering, MatchesFloodFillOnRandomMaps) {
+TEST(UnitMeasureClustering, MatchesFloodFillOnRandomMaps) {
   const MapCase shapes[] = {{64, 2000}, {37, 101}, {3, 513}, {128, 65}, {2, 300}, {5, 7}};
   const double densities[] = {0.001, 0.01, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
   Clusterer clusterer;  // one object across all calls: exercises scratch reuse at varying sizes
@@ -106,7 +106,7 @@ TEST(UnitDetectClustering, MatchesFloodFillOnRandomMaps) {
     }
 }
 
-TEST(UnitDetectClustering, DetectedCellListGivesSameLabelsAsIndexList) {
+TEST(UnitMeasureClustering, DetectedCellListGivesSameLabelsAsIndexList) {
   const auto cells = random_map(64, 2000, 0.3, 99);
   std::vector<semta::dsp::DetectedCell> detected;
   for (auto c : cells) detected.push_back({c, 1.0, 0.0, 0.1});
@@ -117,7 +117,7 @@ TEST(UnitDetectClustering, DetectedCellListGivesSameLabelsAsIndexList) {
   for (std::size_t i = 0; i < cells.size(); ++i) ASSERT_EQ(from_index.label[i], from_cells.label[i]);
 }
 
-TEST(UnitDetectClustering, AllDetectedMapIsOneCluster) {
+TEST(UnitMeasureClustering, AllDetectedMapIsOneCluster) {
   const std::size_t n_doppler = 256, n_range = 4096;
   std::vector<std::uint32_t> cells(n_doppler * n_range);
   for (std::size_t c = 0; c < cells.size(); ++c) cells[c] = static_cast<std::uint32_t>(c);
@@ -128,7 +128,7 @@ TEST(UnitDetectClustering, AllDetectedMapIsOneCluster) {
   for (auto l : got.label) ASSERT_EQ(l, 0u);
 }
 
-TEST(UnitDetectClustering, TargetAcrossDopplerWrapIsOneCluster) {
+TEST(UnitMeasureClustering, TargetAcrossDopplerWrapIsOneCluster) {
   const std::size_t n_doppler = 64, n_range = 100;
   // Rows 0 and 63 at range 40-41, and a diagonal neighbour only across the
   // wrap (row 63, range 43 touches row 0, range 42).
@@ -139,7 +139,7 @@ TEST(UnitDetectClustering, TargetAcrossDopplerWrapIsOneCluster) {
   for (auto l : got.label) EXPECT_EQ(l, 0u);
 }
 
-TEST(UnitDetectClustering, RangeDoesNotWrap) {
+TEST(UnitMeasureClustering, RangeDoesNotWrap) {
   // Last range bin of row 5 and first of row 6 are consecutive indices but
   // not neighbours; neither are range 0 and range n_range-1 of one row.
   const std::size_t n_doppler = 10, n_range = 50;
@@ -149,7 +149,7 @@ TEST(UnitDetectClustering, RangeDoesNotWrap) {
   EXPECT_EQ(got.count, 4u);
 }
 
-TEST(UnitDetectClustering, DiagonalNeighboursJoin) {
+TEST(UnitMeasureClustering, DiagonalNeighboursJoin) {
   std::vector<std::uint32_t> cells = {1 * 10 + 3, 2 * 10 + 4, 3 * 10 + 3, 3 * 10 + 7};
   Clusterer clusterer;
   const auto got = clusterer.label(cells, 10, 10);
@@ -160,7 +160,7 @@ TEST(UnitDetectClustering, DiagonalNeighboursJoin) {
   EXPECT_EQ(got.label[3], 1u);
 }
 
-TEST(UnitDetectClustering, SingleRowAndSingleColumnMaps) {
+TEST(UnitMeasureClustering, SingleRowAndSingleColumnMaps) {
   Clusterer clusterer;
   for (double density : {0.1, 0.5, 0.9}) {
     const auto row = random_map(1, 1000, density, 7);
@@ -179,14 +179,14 @@ TEST(UnitDetectClustering, SingleRowAndSingleColumnMaps) {
   EXPECT_EQ(clusterer.label(ends, 1000, 1).count, 1u);
 }
 
-TEST(UnitDetectClustering, EmptyListHasNoClusters) {
+TEST(UnitMeasureClustering, EmptyListHasNoClusters) {
   Clusterer clusterer;
   const auto got = clusterer.label(std::span<const std::uint32_t>{}, 64, 2000);
   EXPECT_EQ(got.count, 0u);
   EXPECT_TRUE(got.label.empty());
 }
 
-TEST(UnitDetectClustering, RejectsUnsortedDuplicateAndOutsideCells) {
+TEST(UnitMeasureClustering, RejectsUnsortedDuplicateAndOutsideCells) {
   Clusterer clusterer;
   const std::vector<std::uint32_t> unsorted = {5, 3};
   const std::vector<std::uint32_t> duplicate = {3, 4, 4};

@@ -24,7 +24,7 @@ const char* kCurve =
     "  # an indented comment\n"
     "4000,-2\n";
 
-TEST(UnitDetectRangeOffset, InterpolatesLinearlyAndHoldsTheEnds) {
+TEST(UnitMeasureRangeOffset, InterpolatesLinearlyAndHoldsTheEnds) {
   const auto curve = RangeOffsetCurve::parse(kCurve, "inline");
   EXPECT_DOUBLE_EQ(curve.offset_m(1000), 2.0);
   EXPECT_DOUBLE_EQ(curve.offset_m(1500), 3.0);
@@ -37,18 +37,18 @@ TEST(UnitDetectRangeOffset, InterpolatesLinearlyAndHoldsTheEnds) {
   EXPECT_DOUBLE_EQ(curve.corrected_range_m(5000), 5002.0);
 }
 
-TEST(UnitDetectRangeOffset, SinglePointIsConstant) {
+TEST(UnitMeasureRangeOffset, SinglePointIsConstant) {
   const auto curve = RangeOffsetCurve::parse("range_m,offset_m\n500,0.25\n", "inline");
   EXPECT_DOUBLE_EQ(curve.offset_m(0), 0.25);
   EXPECT_DOUBLE_EQ(curve.offset_m(9000), 0.25);
 }
 
-TEST(UnitDetectRangeOffset, ColumnsFoundByName) {
+TEST(UnitMeasureRangeOffset, ColumnsFoundByName) {
   const auto curve = RangeOffsetCurve::parse("offset_m,range_m\n1,100\n3,300\n", "inline");
   EXPECT_DOUBLE_EQ(curve.offset_m(200), 2.0);
 }
 
-TEST(UnitDetectRangeOffset, MalformedFilesAreInputErrors) {
+TEST(UnitMeasureRangeOffset, MalformedFilesAreInputErrors) {
   EXPECT_THROW(RangeOffsetCurve::parse("range,offset_m\n1,2\n", "x"), semta::InputError);
   EXPECT_THROW(RangeOffsetCurve::parse("range_m,offset_m\n", "x"), semta::InputError);
   EXPECT_THROW(RangeOffsetCurve::parse("range_m,offset_m\n2000,1\n1000,1\n", "x"), semta::InputError);
@@ -64,7 +64,7 @@ TEST(UnitDetectRangeOffset, MalformedFilesAreInputErrors) {
   }
 }
 
-TEST(UnitDetectRangeOffset, LoadsFromFile) {
+TEST(UnitMeasureRangeOffset, LoadsFromFile) {
   const auto path = std::filesystem::temp_directory_path() /
                     ("semta_unit_detect_range_offset_" + std::to_string(::getpid()) + ".csv");
   {

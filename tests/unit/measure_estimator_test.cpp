@@ -81,7 +81,7 @@ void expect_finite(const Measurement& m) {
   EXPECT_GT(m.angle_var_rad2, 0);
 }
 
-TEST(UnitDetectEstimator, CentroidUnbiasedOnSymmetricBlobs) {
+TEST(UnitMeasureEstimator, CentroidUnbiasedOnSymmetricBlobs) {
   Fixture f;
   CentroidEstimator estimator(f.radar, VarianceModel(f.radar, ErrorCurves::crb()));
   // Doppler centres include the wrap: 0.3 and -0.4 spread over rows 59..63 and 0..5.
@@ -97,7 +97,7 @@ TEST(UnitDetectEstimator, CentroidUnbiasedOnSymmetricBlobs) {
     }
 }
 
-TEST(UnitDetectEstimator, TwoCellTentGivesExactSubBinCentroid) {
+TEST(UnitMeasureEstimator, TwoCellTentGivesExactSubBinCentroid) {
   // Powers (1 - a, a) on bins k, k + 1: centroid k + a exactly.
   Fixture f;
   CentroidEstimator estimator(f.radar, VarianceModel(f.radar, ErrorCurves::crb()));
@@ -114,7 +114,7 @@ TEST(UnitDetectEstimator, TwoCellTentGivesExactSubBinCentroid) {
   }
 }
 
-TEST(UnitDetectEstimator, MonopulseRatioRecovered) {
+TEST(UnitMeasureEstimator, MonopulseRatioRecovered) {
   Fixture f;
   CentroidEstimator estimator(f.radar, VarianceModel(f.radar, ErrorCurves::crb()));
   for (double steer_deg : {0.0, 20.0, -35.0})
@@ -129,7 +129,7 @@ TEST(UnitDetectEstimator, MonopulseRatioRecovered) {
     }
 }
 
-TEST(UnitDetectEstimator, MonopulseIsPowerWeightedOverDefinedCells) {
+TEST(UnitMeasureEstimator, MonopulseIsPowerWeightedOverDefinedCells) {
   Fixture f;
   CentroidEstimator estimator(f.radar, VarianceModel(f.radar, ErrorCurves::crb()));
   const auto n_s = static_cast<std::uint32_t>(f.radar.samples_per_pri);
@@ -149,7 +149,7 @@ TEST(UnitDetectEstimator, MonopulseIsPowerWeightedOverDefinedCells) {
   EXPECT_DOUBLE_EQ(s[0].angle_rad, semta::kPi / 2);
 }
 
-TEST(UnitDetectEstimator, SumChannelAtZeroGivesInvalidAngleAndFiniteValues) {
+TEST(UnitMeasureEstimator, SumChannelAtZeroGivesInvalidAngleAndFiniteValues) {
   Fixture f;
   CentroidEstimator estimator(f.radar, VarianceModel(f.radar, ErrorCurves::crb()));
   const auto n_s = static_cast<std::uint32_t>(f.radar.samples_per_pri);
@@ -181,7 +181,7 @@ TEST(UnitDetectEstimator, SumChannelAtZeroGivesInvalidAngleAndFiniteValues) {
   expect_finite(z[0]);
 }
 
-TEST(UnitDetectEstimator, HugeCrossTermsNeverGiveNaN) {
+TEST(UnitMeasureEstimator, HugeCrossTermsNeverGiveNaN) {
   Fixture f;
   CentroidEstimator estimator(f.radar, VarianceModel(f.radar, ErrorCurves::crb()));
   const auto n_s = static_cast<std::uint32_t>(f.radar.samples_per_pri);
@@ -192,7 +192,7 @@ TEST(UnitDetectEstimator, HugeCrossTermsNeverGiveNaN) {
   expect_finite(out[0]);
 }
 
-TEST(UnitDetectEstimator, NoMonopulseWithoutDifferenceChannel) {
+TEST(UnitMeasureEstimator, NoMonopulseWithoutDifferenceChannel) {
   Fixture f;
   {
     CentroidEstimator estimator(f.radar, VarianceModel(f.radar, ErrorCurves::crb()));
@@ -209,7 +209,7 @@ TEST(UnitDetectEstimator, NoMonopulseWithoutDifferenceChannel) {
   expect_finite(out[0]);
 }
 
-TEST(UnitDetectEstimator, PowerSnrVariancesAndStamp) {
+TEST(UnitMeasureEstimator, PowerSnrVariancesAndStamp) {
   Fixture f;
   const VarianceModel model(f.radar, ErrorCurves::crb());
   CentroidEstimator estimator(f.radar, model);
@@ -229,7 +229,7 @@ TEST(UnitDetectEstimator, PowerSnrVariancesAndStamp) {
   EXPECT_DOUBLE_EQ(m.angle_var_rad2, model.angle_var(m.snr_db, 0.2));
 }
 
-TEST(UnitDetectEstimator, RangeOffsetCurveIsSubtracted) {
+TEST(UnitMeasureEstimator, RangeOffsetCurveIsSubtracted) {
   Fixture f;
   const auto curve = RangeOffsetCurve::parse("range_m,offset_m\n0,1\n20000,3\n", "inline");
   CentroidEstimator plain(f.radar, VarianceModel(f.radar, ErrorCurves::crb()));
@@ -239,7 +239,7 @@ TEST(UnitDetectEstimator, RangeOffsetCurveIsSubtracted) {
   EXPECT_NEAR(f.run(corrected, blob)[0].range_m, raw - (1 + 2 * raw / 20000), 1e-9);
 }
 
-TEST(UnitDetectEstimator, MeasurementsInClusterOrder) {
+TEST(UnitMeasureEstimator, MeasurementsInClusterOrder) {
   Fixture f;
   CentroidEstimator estimator(f.radar, VarianceModel(f.radar, ErrorCurves::crb()));
   auto cells = gaussian_blob(f.radar, 40, 1500);
@@ -253,13 +253,13 @@ TEST(UnitDetectEstimator, MeasurementsInClusterOrder) {
   EXPECT_NEAR(centroid_bin(out[1], f.radar), 1500, 0.01);
 }
 
-TEST(UnitDetectEstimator, EmptyListGivesNoMeasurements) {
+TEST(UnitMeasureEstimator, EmptyListGivesNoMeasurements) {
   Fixture f;
   CentroidEstimator estimator(f.radar, VarianceModel(f.radar, ErrorCurves::crb()));
   EXPECT_TRUE(f.run(estimator, {}).empty());
 }
 
-TEST(UnitDetectEstimator, RejectsMismatchedInputs) {
+TEST(UnitMeasureEstimator, RejectsMismatchedInputs) {
   Fixture f;
   CentroidEstimator estimator(f.radar, VarianceModel(f.radar, ErrorCurves::crb()));
   const auto cells = gaussian_blob(f.radar, 40, 1500);
