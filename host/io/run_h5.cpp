@@ -282,7 +282,7 @@ void write_run_h5(const std::filesystem::path& path, const RunReport& report) {
   try {
     H5Writer h5(tmp.string());
     h5.attribute("/", "semta_version", std::string("0.1.0"));
-    h5.attribute("/", "layout", std::string("semta run.h5 v1: see README.md, run.h5"));
+    h5.attribute("/", "layout", std::string("semta run.h5 v1: see docs/run-directory.md, run.h5"));
     h5.attribute("/", "scene_source", r.scene.source);
     h5.attribute("/", "scene_toml", scenario::write_scene_toml(r.scene, "resolved scene"));
     h5.attribute("/", "device", r.device);

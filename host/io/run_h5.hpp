@@ -1,7 +1,7 @@
 #pragma once
 // run.h5 (save_mat): the scene, axes, trajectory, RCS tables, truth,
 // measurements, tracks, errors and, unless reduce_mat, the cubes of one
-// frame (simulation.saved_unit, saved_frame). Layout in README.md, "run.h5".
+// frame (simulation.saved_unit, saved_frame). Layout in docs/run-directory.md, "run.h5".
 // Complex data are a compound {r, i} of doubles, which h5py reads as complex
 // and MATLAB's h5read as a struct with fields r and i. Written to a
 // temporary name and renamed when complete.

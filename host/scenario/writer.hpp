@@ -1,7 +1,7 @@
 #pragma once
 // Writing a scene as TOML: every key, each preceded by a comment with its
 // meaning and unit. Used for the resolved scenario.toml of a run directory and
-// to regenerate scenarios/default.toml (`semta plan --write-defaults`).
+// to regenerate scenarios/default.toml (`semta scene --schema-defaults`).
 #include <string>
 
 #include "scenario/scene.hpp"

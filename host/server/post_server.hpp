@@ -1,6 +1,6 @@
 #pragma once
 // `semta serve`: the post-processing HTTP server (the seed's tracking
-// server). The JSON API is in README.md ("Post-processing server"); the
+// server). The JSON API is in docs/server.md; the
 // dashboard is GET /. Uploads are stored and answered at once; the
 // post-processing runs on one worker thread, never on a request thread.
 //
