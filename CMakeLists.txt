@@ -28,7 +28,7 @@ if(SEMTA_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Dependencies: Debian packages, installed by scripts/setup.sh (see DESIGN.md).
+# Dependencies: Debian packages, installed by scripts/setup.sh.
 find_package(OpenCL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)

@@ -19,7 +19,7 @@ inline constexpr double deg_to_rad(double deg) { return deg * (std::numbers::pi 
 inline constexpr double rad_to_deg(double rad) { return rad * (180.0 / std::numbers::pi); }
 
 // Fractional part in [0, 1): used to reduce carrier phases f_c * tau in double
-// before they reach fp32 kernels (DESIGN.md, "Data and numerics").
+// before they reach fp32 kernels (docs/ARCHITECTURE.md, "Numerics and determinism").
 inline double frac(double x) { return x - std::floor(x); }
 
 // Wrap an angle to [-pi, pi).

@@ -2,7 +2,7 @@
 // Philox4x32-10 (Salmon et al., "Parallel random numbers: as easy as 1, 2, 3",
 // SC'11) from Random123, the generator used on the host and in every kernel.
 //
-// Keys and counters (DESIGN.md, "Randomness"):
+// Keys and counters (docs/ARCHITECTURE.md, "Numerics and determinism"):
 //   key     = {seed, trial}
 //   counter = {index, epoch, unit, stream}
 // where `index` enumerates draws within one epoch (e.g. a sample pair of a

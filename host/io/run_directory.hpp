@@ -1,5 +1,5 @@
 #pragma once
-// The run directory of DESIGN.md: <out>/<filename>[_<UTC timestamp>], never
+// The run directory (docs/run-directory.md): <out>/<filename>[_<UTC timestamp>], never
 // an existing directory (a suffix _2, _3, ... is added), so nothing a user
 // made is overwritten. Every file is written atomically (io/atomic_file.hpp).
 #include <filesystem>

@@ -1,5 +1,5 @@
 #pragma once
-// The run directory contract of DESIGN.md: scenario.toml, units.csv,
+// The run directory contract (docs/run-directory.md): scenario.toml, units.csv,
 // truth.csv, detections.csv, tracks.csv, errors.csv, metrics.json (and run.h5, figures/
 // when asked), each written atomically.
 #include <nlohmann/json.hpp>

@@ -2,7 +2,7 @@
 // The scatterer table the echo synthesis kernel reads (kernels/echo_synthesis.cl):
 // each return's sample window, amplitude and phase, with the large phases
 // reduced in double here so the kernel's fp32 arithmetic never sees them
-// (DESIGN.md, "Data and numerics").
+// (docs/ARCHITECTURE.md, "Numerics and determinism").
 //
 // For a return with delay tau and Doppler f_D, sample n (t_n = n / f_s) has phase (cycles)
 //   phi(n) = -f_c tau + f_D t_n + (k/2) (t_n - tau - t_p/2)^2

@@ -55,7 +55,7 @@ Prediction ConstantVelocityPredictor::predict(const GaussianState& prior, double
   }
   p.covariance += process_noise(dt);
   // F P F^T + Q is symmetric in exact arithmetic; the product rounds each
-  // triangle differently, so take the symmetric part (DESIGN.md, numerics).
+  // triangle differently, so take the symmetric part (docs/ARCHITECTURE.md, numerics).
   p.covariance = 0.5 * (p.covariance + p.covariance.transpose()).eval();
   p.time_s = time_s;
   return p;

@@ -82,7 +82,7 @@ MatrixN<N> inverse_from_cholesky(const MatrixN<N>& lower) {
 }
 
 // X = (L L^T)^-1 B by forward and back substitution (the solve, not the
-// inverse, as DESIGN.md asks of a gain).
+// inverse, as docs/ARCHITECTURE.md asks of a gain).
 template <int N, int M>
 Eigen::Matrix<double, N, M> cholesky_solve(const MatrixN<N>& lower, const Eigen::Matrix<double, N, M>& b) {
   Eigen::Matrix<double, N, M> x = b;

@@ -40,7 +40,7 @@ struct TrackRecord {
   PositionMeasurement measurement;
 };
 
-// The columns of tracks.csv (DESIGN.md):
+// The columns of tracks.csv (docs/run-directory.md):
 // unit,track,frame,time_s,x_m,y_m,vx_mps,vy_mps,var_x,var_y,status
 struct TrackRow {
   int unit = 0;

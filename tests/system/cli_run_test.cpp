@@ -1,4 +1,4 @@
-// `semta run` as a user runs it: the run directory of DESIGN.md, never
+// `semta run` as a user runs it: the run directory (docs/run-directory.md), never
 // overwriting, and interruption leaving nothing half-written.
 #include <gtest/gtest.h>
 #include <signal.h>

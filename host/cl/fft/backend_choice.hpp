@@ -1,5 +1,6 @@
 #pragma once
-// How a run's FFT backend is chosen (DESIGN.md, `--fft vkfft|clfft|fftw|auto`):
+// How a run's FFT backend is chosen (`--fft vkfft|clfft|fftw|auto`; README.md,
+// "Devices and FFT backends"):
 //
 //   a name   that backend; nothing measured.
 //   auto     the fastest measured for the run's layouts on this device
