@@ -138,7 +138,7 @@ if(SEMTA_BUILD_TESTS)
   endforeach()
   add_test(NAME figures COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/system/test_outputs.py $<TARGET_FILE:semta_cli>)
   set_tests_properties(figures PROPERTIES LABELS system TIMEOUT 900)
-  # SigMF both ways with the reference Python package (issue 17); 77: sigmf not installed.
+  # SigMF both ways with the reference Python package; 77: sigmf not installed.
   add_test(NAME sigmf_interop COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/system/sigmf_interop.py $<TARGET_FILE:semta_cli>)
   set_tests_properties(sigmf_interop PROPERTIES LABELS system TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()

@@ -1,4 +1,4 @@
-// Campaign runner (issue 13): per-trial overhead against a bare run of the
+// Campaign runner: per-trial overhead against a bare run of the
 // same scene, trials per second against --jobs / --pocl-threads, and peak
 // RSS against the number of trials. Commands and results: bench/README.md.
 #include <benchmark/benchmark.h>

@@ -235,7 +235,7 @@ BENCHMARK(BM_MemcpyFrameCubes)->Unit(benchmark::kMicrosecond)->UseRealTime();
 // factor per unit (simulated time / unit wall time), with and without
 // fast_simulation (min_SNR 27 dB skips part of the frames of the outer units).
 // Args: fast_simulation, difference beam sparse (1) or full (0), concurrent
-// units (1) or one after another (0); {0, 0, 0} is the chain before issue 15,
+// units (1) or one after another (0); {0, 0, 0} is the chain before the throughput switches,
 // the baseline of the same sitting. process_cpu_s (user + system seconds of
 // the whole process) tells work saved from cores filled on a shared machine.
 double process_cpu_seconds() {

@@ -1,4 +1,4 @@
-// Echo synthesis (issue 3): time per default CPI and in-window
+// Echo synthesis: time per default CPI and in-window
 // scatterer-samples per second on the device, next to the fp64 reference
 // loop and the device's measured FMA peak, in the same run.
 #include <benchmark/benchmark.h>

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Time to the first frame (metrics.json setup_s) of `semta run`, for the
-# cases of issue 10, each next to its baseline in the same invocation:
+# cases of bench/README.md ("First run"), each next to its baseline in the same invocation:
 #   cold      fresh SEMTA_CACHE_DIR and POCL_CACHE_DIR (a fresh machine right
 #             after the build), the default scene
 #   new shape warm kernel cache, a scene whose FFT shapes were never seen

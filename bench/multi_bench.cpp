@@ -1,4 +1,4 @@
-// Multistatic fusion and tracking (issue 12): the fusion of 3 units'
+// Multistatic fusion and tracking: the fusion of 3 units'
 // track states at one time, and the whole multistatic pass (primary-track
 // selection, alignment to the common time, fusion, the tracker, and with
 // bi_multi the backward pass and the combination) per fused time step.

@@ -1,4 +1,4 @@
-// Issue 14: a no-simulation trial against a waveform-level trial of the
+// No-simulation mode: a no-simulation trial against a waveform-level trial of the
 // default scene (3 units x 10 s), in the same run. Both on a campaign's
 // footing: the waveform trial is the second run on one device session (the
 // context, programs, FFT plans and buffers were built by the first), the

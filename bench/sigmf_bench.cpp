@@ -1,4 +1,4 @@
-// semta process against the simulated chain (issue 17): one unit of the
+// semta process against the simulated chain: one unit of the
 // default scene, 0.3 s simulated (11 frames x 4 CPIs of 64 x 2000 samples x 2
 // beams), once simulated from the scene (synthesis, beamforming, noise, then
 // the chain) and once processed from its SigMF recording (read, convert,

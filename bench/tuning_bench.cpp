@@ -1,4 +1,4 @@
-// Launch tuning (issue 15): each tuned kernel family's device time per frame
+// Launch tuning: each tuned kernel family's device time per frame
 // of the default scene with the default work-group sizes (the constants of
 // cl/kernel.hpp) and with the sizes `semta tune` picks on this device,
 // measured in the same run on the same chain and the same frame.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The checks to run once on a machine with an OpenCL GPU (issue 15):
+# The checks to run once on a machine with an OpenCL GPU:
 #   1. finds an OpenCL GPU through `semta devices` (the NVIDIA ICD where the
 #      driver ships it: platform "NVIDIA CUDA"; any other GPU otherwise),
 #   2. runs the kernel tests on it (SEMTA_TEST_DEVICE),

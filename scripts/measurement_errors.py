@@ -11,7 +11,7 @@ several), and per unit
                    what a monopulse slope or nonlinearity error leaves
 
 so that the no-simulation draws can be compared with the waveform chain's
-errors (issue 14). Usage: python3 scripts/measurement_errors.py RUN_DIR [RUN_DIR...]
+errors. Usage: python3 scripts/measurement_errors.py RUN_DIR [RUN_DIR...]
 """
 import csv
 import math

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Issue 14's acceptance table from a campaign directory with fidelity points
+"""The no-simulation acceptance table (docs/no-simulation.md) from a campaign directory with fidelity points
 "waveform" and "no_simulation" (scenarios/campaigns/nosim_vs_waveform.toml):
 per unit and multistatic, the track RMSE (pooled over trials: sqrt of the
 sample-weighted mean square), continuity (mean over trials, percent) and false

@@ -1,6 +1,7 @@
 // semta campaign CAMPAIGN.toml: Monte Carlo trials over sweep x fidelity
 // points into a campaign directory (scenarios/campaigns/README.md),
-// resumable, sliced by --shard or MPI ranks; semta campaign merge OUT DIR...: shard outputs -> one campaign.
+// resumable, sliced by --shard or MPI ranks; semta campaign merge OUT
+// DIR...: shard outputs -> one campaign.
 #include <unistd.h>
 
 #include <atomic>

@@ -193,7 +193,7 @@ Plan make_plan(const scenario::Scene& scene) {
                       "tracker takes the beam angle with a beamwidth-wide variance)");
 
   // A given mono_coeff far from the array's own slope measures angles off
-  // (issue 14: n_ant = 32 with the 8-element 0.159 never forms a track).
+  // (measured: n_ant = 32 with the 8-element 0.159 never forms a track).
   if (p.monopulse && r.mono_coeff) {
     const double own = sim::array_mono_coeff(radar, deg_to_rad(r.search_sector_deg[0]), deg_to_rad(r.search_sector_deg[1]));
     if (std::abs(*r.mono_coeff - own) > 0.2 * own)

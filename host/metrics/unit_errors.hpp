@@ -4,7 +4,7 @@
 //
 // Per unit and frame:
 //   * a measurement is "on target" when it is within 3 range bins and 2
-//     Doppler bins of the truth (the issue 5 window); others are false
+//     Doppler bins of the truth (the on-target window); others are false
 //     measurements;
 //   * a confirmed track is "on target" when its position is within
 //     kOnTargetDistance of the true position (ground plane); the nearest

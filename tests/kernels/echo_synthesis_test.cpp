@@ -1,5 +1,5 @@
 // Echo synthesis and beamforming kernels against the fp64 references
-// (host/dsp/reference/echo_reference.cpp), with the tolerances of issue 3.
+// (host/dsp/reference/echo_reference.cpp), with the tolerances stated at each test.
 #include <gtest/gtest.h>
 
 #include <cmath>

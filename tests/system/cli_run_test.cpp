@@ -121,7 +121,7 @@ TEST(SystemCliRun, InterruptionLeavesNoPartialFile) {
 
 namespace {
 
-// Issue 7: save_figs alone makes every figure of the seed's view methods
+// save_figs alone makes every figure of the seed's view methods
 // that a single-unit run can have (run.h5 is written for the cube figures).
 TEST(SystemCliRun, SaveFigsAloneMakesEveryFigure) {
   const auto out = semta::test::fresh_temp_dir("figs");

@@ -1,6 +1,6 @@
 // The whole chain on the built-in default scene (fixed seed): detection
-// quality with the beam on the target (issue 5) and single-unit tracking with
-// the seed's beam-steering feedback (issue 6).
+// quality with the beam on the target and single-unit tracking with the
+// seed's beam-steering feedback.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -22,7 +22,7 @@ const engine::RunReport& tracker_steered() {
   return r;
 }
 
-// Issue 5: with the beam held on the target, >= 90% of frames whose truth
+// Detection quality: with the beam held on the target, >= 90% of frames whose truth
 // SNR is above 15 dB give a measurement within 3 range and 2 Doppler bins of
 // the truth, and there is less than 1 false measurement per 100 frames.
 TEST(SystemEndToEnd, DetectionWithTheBeamOnTheTarget) {
@@ -38,7 +38,7 @@ TEST(SystemEndToEnd, DetectionWithTheBeamOnTheTarget) {
   EXPECT_LT(100.0 * false_measurements / frames, 1.0) << false_measurements << " false in " << frames << " frames";
 }
 
-// Issue 6: each unit confirms a track on the target within the first 2 s,
+// Single-unit tracking: each unit confirms a track on the target within the first 2 s,
 // keeps it for >= 90% of the remaining frames, and its position RMSE is below
 // that of the raw measurements converted to x, y.
 TEST(SystemEndToEnd, EachUnitTracksTheTarget) {
@@ -53,7 +53,7 @@ TEST(SystemEndToEnd, EachUnitTracksTheTarget) {
   }
 }
 
-// Issue 12: the multistatic track of the default scene has a position RMSE
+// Multistatic fusion: the multistatic track of the default scene has a position RMSE
 // of at most 0.3x the best single unit's track (three views 26.6 deg apart:
 // each unit's range, under 1 m, pins the position along its line of sight).
 TEST(SystemEndToEnd, MultistaticTrackIsAFractionOfTheBestUnit) {

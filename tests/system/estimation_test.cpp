@@ -1,4 +1,4 @@
-// Coordinate estimation on simulated CPIs (issue 5): a constant-RCS point
+// Coordinate estimation on simulated CPIs: a constant-RCS point
 // target at high SNR, beam on it; range, radial velocity and angle errors of
 // the measurements against the Cramer-Rao bounds at the measured SNR.
 #include <gtest/gtest.h>

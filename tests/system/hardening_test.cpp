@@ -1,4 +1,4 @@
-// Issue 11, through the program as a user runs it: each class of bad input
+// Hardening, through the program as a user runs it: each class of bad input
 // (file, --set and flag forms) exits 2 with one line and writes nothing;
 // results without samples say n/a; `semta plot` names a corrupt file; and a
 // run interrupted at any moment of its life exits 130 with nothing

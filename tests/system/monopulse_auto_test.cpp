@@ -1,4 +1,4 @@
-// Issue 14: mono_coeff = "auto" follows the array. The seed's 0.159 is the
+// mono_coeff = "auto" follows the array. The seed's 0.159 is the
 // 8-element lambda/2 slope 2 lambda / (pi N d); with n_ant = 32 (beamwidth
 // 3.2 deg) it measures angles degrees off and the tracker never confirms a
 // track in 2 s, while "auto" (2 / (16 pi) = 0.0398) does.

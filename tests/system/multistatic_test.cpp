@@ -1,4 +1,4 @@
-// Multistatic fusion and tracking through the whole chain (issue 12): the
+// Multistatic fusion and tracking through the whole chain: the
 // fused track continues when a unit is out of range or loses its track,
 // time alignment makes the timing jitter harmless, and the NEES of the
 // fused track over 20 seeds of a short scene.
@@ -37,7 +37,7 @@ const engine::RunReport& default_scene_with_jitter(double jitter_s) {
 
 // Time alignment. On the default scene, timing_jitter 0 and 10 ms give
 // fused RMSEs 0.995 and 0.909 m (2026-12-22; 0.92 and 0.86 m with a build of
-// 2026-12-16, another realisation; issue 12's 10%: asserted). Before the unit
+// 2026-12-16, another realisation; the 10% gain is asserted). Before the unit
 // tracks were made consistent they were 1.16 and 0.90 m: the jitter changes
 // the random realisation (the frames see the target at other times and
 // aspects), and overconfident unit tracks made the fused track follow each
@@ -138,8 +138,8 @@ double chi_square_quantile(double k, double z) {
 // the per-frame average of M = 20 runs is chi-square(4 M) / M, whose
 // two-sided 95% bounds [2.86, 5.33] are asserted (the time average is
 // tighter still, so this is the lenient reading). The same figure for each
-// unit's primary track and every fusion method is printed (the report of
-// issue 12 quotes them).
+// unit's primary track and every fusion method is printed (docs/multistatic.md
+// quotes them).
 //
 // The units' tracks were overconfident 4-6x (mean state NEES 16-26) until
 // the tracker weighed the range glint by its frame-to-frame correlation

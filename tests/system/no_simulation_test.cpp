@@ -1,4 +1,4 @@
-// Issue 14, through the program: [simulation] no_simulation = true runs
+// No-simulation mode, through the program: [simulation] no_simulation = true runs
 // without any OpenCL device, replays trial by trial, lists the signal-level
 // stages it leaves out, and refuses bad or stale curve files (exit 2, one
 // line naming the file and line) in the style of hardening_test.cpp.

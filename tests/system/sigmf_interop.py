@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""SigMF interoperability of semta (issue 17), both ways, with the reference
+"""SigMF interoperability of semta, both ways, with the reference
 `sigmf` Python package:
 
 1. A recording written here with sigmf + numpy (an LFM echo at a known range

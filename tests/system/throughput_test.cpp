@@ -1,4 +1,4 @@
-// Issue 15 (throughput): the sparse difference beam measures what the full
+// Throughput switches: the sparse difference beam measures what the full
 // cube measured, and concurrent units write the files sequential units write.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Issue 14: `semta calibrate` measures the monopulse coefficient from its
+// `semta calibrate` measures the monopulse coefficient from its
 // waveform trials (campaign/monopulse_fit.hpp); here the fit on responses
 // whose coefficient is known.
 #include <gtest/gtest.h>

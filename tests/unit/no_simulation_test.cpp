@@ -1,4 +1,4 @@
-// Issue 14: the detection curves' loader and the detection simulator of
+// No-simulation mode: the detection curves' loader and the detection simulator of
 // no-simulation mode, on synthetic curves whose answers are known.
 #include <gtest/gtest.h>
 

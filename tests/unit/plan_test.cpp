@@ -38,7 +38,7 @@ TEST(UnitPlan, SingleUnitThresholdSceneLeavesOutWhatItDoesNotNeed) {
   EXPECT_EQ(small.scatterers, 1);
 }
 
-// Issue 12: fusion and its inputs with several units, left out with one.
+// Multistatic: fusion and its inputs with several units, left out with one.
 TEST(UnitPlan, MultistaticFusionNeedsMoreThanOneUnit) {
   const auto def = make_plan(semta::scenario::load_default_scene());
   EXPECT_TRUE(def.multistatic);

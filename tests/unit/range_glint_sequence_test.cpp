@@ -1,4 +1,4 @@
-// Issue 14: no-simulation's range glint is the Gauss-Markov sequence the
+// No-simulation's range glint is the Gauss-Markov sequence the
 // tracker models (track/glint_correlation.hpp), so that the glint no longer
 // averages out over a track's frames or in the fusion of units.
 #include <gtest/gtest.h>

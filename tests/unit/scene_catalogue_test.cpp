@@ -72,7 +72,7 @@ const std::vector<BadScene>& catalogue() {
       {"override_without_section", "", {"prf=1000"}, {"--set prf=1000", "section.key=value"}},
       {"override_without_value", "", {"radar.prf"}, {"--set radar.prf", "section.key=value"}},
       {"section_not_table", "radar = 5\n", {}, {"[radar] must be a table"}},
-      // Issue 11, by class. Integers are range-checked in 64 bits before narrowing.
+      // Bad input, by class. Integers are range-checked in 64 bits before narrowing.
       {"integer_wraps_32_bits", "[radar]\nn_p = 4294967360\n", {}, {"bad.toml:2", "[radar] n_p", "2147483647", "got 4294967360"}},
       {"integer_wraps_32_bits_override", "", {"radar.n_p=4294967360"}, {"--set radar.n_p=4294967360", "got 4294967360"}},
       {"integer_array_element_wraps", "[radar]\nnum_guard = [2, 4294967298]\n", {}, {"[radar] num_guard", "got 4294967298"}},

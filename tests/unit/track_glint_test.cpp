@@ -1,6 +1,6 @@
 // Range glint correlation (track/glint_correlation.hpp) and the monopulse
 // axis of phase-quantised beams (sim/array.hpp): the two causes of the unit
-// tracks' overconfidence of issue 12.
+// tracks' overconfidence (their NEES was 4-6x its expected value).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -52,7 +52,8 @@ struct VkfftTuning {
 //                       factor above 13). VkFFT 1.2.26 stores the binaries of
 //                       its Bluestein chirp sub-plan with sprintf("%s"),
 //                       which cuts a PoCL binary at its first NUL byte
-//                       (VkFFT issue #110), so those cannot round-trip.
+//                       (reported upstream, github.com/DTolm/VkFFT/issues/110),
+//                       so those cannot round-trip.
 enum class VkfftCacheOutcome { compiled_and_stored, loaded, compiled_uncached };
 
 class VkfftPlan final : public FftPlan {
