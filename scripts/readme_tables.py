@@ -1,9 +1,14 @@
 #!/usr/bin/env python3
-"""The README's campaign tables, printed as Markdown from a campaign
-directory's summary.csv, so that each table and the figure beside it
-(`semta plot DIR`) come from the same run.
+"""The README's tables, printed as Markdown from the directory a run or a
+campaign wrote, so that each table and the figure beside it (`semta plot
+DIR`) come from the same run.
 
-Usage: python3 scripts/campaign_tables.py CAMPAIGN_DIR [--reference POINT]
+Usage: python3 scripts/readme_tables.py RUN_DIR | CAMPAIGN_DIR [--reference POINT]
+
+A run directory (metrics.json) gives the first table of the README: per
+unit the track errors, continuity, time to the first track, the raw
+measurements' and the smoothed track's position RMSE and the real-time
+factor, then the multistatic track.
 
 A campaign with fidelity points (scenarios/campaigns/error_vs_runtime.toml)
 gives the error-against-run-time table: per point the run time per trial
@@ -12,11 +17,12 @@ and, next to each, the paired difference from the reference point (the
 first fidelity point unless --reference names another; common random
 numbers make the pairs). A campaign that sweeps target.rcs.ave_rcs with
 the predictions (scenarios/campaigns/snr_sweep.toml) gives the SNR table.
-Exit status 2 with one line on stderr when DIR has no summary.csv or the
-columns are not there.
+Exit status 2 with one line on stderr when DIR is neither, or the columns
+are not there.
 """
 import argparse
 import csv
+import json
 import math
 import os
 import sys
@@ -74,6 +80,49 @@ def error_vs_runtime(rows, reference):
     return out
 
 
+def sig2(v, unit):
+    """Two significant digits, trailing zeros kept (7.0 m, 0.98 m, 39 m)."""
+    if v is None:
+        return ""
+    decimals = max(0, 1 - math.floor(math.log10(abs(v)))) if v != 0 else 1
+    return f"{v:.{decimals}f} {unit}".rstrip()
+
+
+def percent(v):
+    if v is None:
+        return ""
+    return "100 %" if round(v * 100, 1) == 100.0 else f"{v * 100:.1f} %"
+
+
+def fixed(v, digits, unit):
+    return "" if v is None else f"{v:.{digits}f} {unit}"
+
+
+def run_table(metrics):
+    out = ["| unit | track RMSE position | range | radial velocity | angle | continuity | first track "
+           "| raw measurement RMSE position | smoothed (bi_single) | real time |",
+           "|---|---|---|---|---|---|---|---|---|---|"]
+    for u in metrics["units"]:
+        e = u.get("errors") or {}
+        track, meas, smooth = e.get("track") or {}, e.get("measurement") or {}, e.get("track_smoothed") or {}
+        rt = u.get("real_time_factor")
+        out.append("| " + " | ".join([
+            str(u["unit"]), sig2(track.get("rmse_position_m"), "m"), fixed(track.get("rmse_range_m"), 2, "m"),
+            fixed(track.get("rmse_radial_velocity_mps"), 2, "m/s"), fixed(track.get("rmse_angle_deg"), 3, "deg"),
+            percent(e.get("continuity")), fixed(e.get("first_track_on_target_s"), 2, "s"),
+            sig2(meas.get("rmse_position_m"), "m"), sig2(smooth.get("rmse_position_m"), "m"),
+            "" if rt is None else sig2(rt, "").strip() + "x"]) + " |")
+    m = metrics.get("multistatic")
+    if m:
+        t = m.get("track") or {}
+        v = t.get("rmse_velocity_mps")
+        out.append("| " + " | ".join([
+            "multistatic", sig2(t.get("rmse_position_m"), "m"), "",
+            "" if v is None else fixed(v, 2, "m/s (ground)"), "", percent(m.get("continuity")),
+            fixed(m.get("first_track_on_target_s"), 2, "s"), "", "", ""]) + " |")
+    return out
+
+
 def snr_sweep(rows):
     out = ["| ave_rcs [dBsm] | truth SNR [dB] | detection rate | predicted (1 CPI) | meas. RMSE range [m] | CRB [m] |",
            "|---|---|---|---|---|---|"]
@@ -88,32 +137,54 @@ def snr_sweep(rows):
     return out
 
 
+def tidy(lines):
+    """Empty cells as "| |", the way the README writes them."""
+    out = []
+    for line in lines:
+        while "|  |" in line:
+            line = line.replace("|  |", "| |")
+        out.append(line)
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("campaign_dir")
+    ap.add_argument("campaign_dir", metavar="DIR", help="a run directory or a campaign directory")
     ap.add_argument("--reference", help="fidelity point the paired columns are taken against (default: the first)")
     args = ap.parse_args()
+    metrics_path = os.path.join(args.campaign_dir, "metrics.json")
+    if os.path.isfile(metrics_path):
+        try:
+            with open(metrics_path) as f:
+                metrics = json.load(f)
+            lines = run_table(metrics)
+        except (OSError, ValueError, KeyError, TypeError) as e:
+            print(f"readme_tables: {metrics_path}: not a run's metrics.json ({e})", file=sys.stderr)
+            return 2
+        print("\n".join(tidy(lines)))
+        return 0
     path = os.path.join(args.campaign_dir, "summary.csv")
     try:
         with open(path, newline="") as f:
             rows = list(csv.DictReader(f))
     except OSError as e:
-        print(f"campaign_tables: {path}: {e.strerror}", file=sys.stderr)
+        print(f"readme_tables: {args.campaign_dir}: neither a run directory (metrics.json) nor a campaign "
+              f"directory (summary.csv: {e.strerror})", file=sys.stderr)
         return 2
     if not rows:
-        print(f"campaign_tables: {path}: no points", file=sys.stderr)
+        print(f"readme_tables: {path}: no points", file=sys.stderr)
         return 2
     if "target.rcs.ave_rcs" in rows[0] and "predicted_detection_rate_cpi_mean" in rows[0]:
         lines = snr_sweep(rows)
     elif "fidelity" in rows[0] and "wall_s_median" in rows[0]:
         if args.reference and args.reference not in {r["fidelity"] for r in rows}:
-            print(f"campaign_tables: --reference {args.reference}: no such fidelity point in {path}", file=sys.stderr)
+            print(f"readme_tables: --reference {args.reference}: no such fidelity point in {path}", file=sys.stderr)
             return 2
         lines = error_vs_runtime(rows, args.reference)
     else:
-        print(f"campaign_tables: {path}: neither an SNR sweep nor fidelity points with run times", file=sys.stderr)
+        print(f"readme_tables: {path}: neither an SNR sweep nor fidelity points with run times", file=sys.stderr)
         return 2
-    print("\n".join(lines))
+    print("\n".join(tidy(lines)))
     return 0
 
 
