@@ -66,13 +66,16 @@ set(SEMTA_R123_FILES
   ${RANDOM123_INCLUDE_DIR}/Random123/features/openclfeatures.h
   ${RANDOM123_INCLUDE_DIR}/Random123/features/sse.h)
 file(GLOB SEMTA_CURVE_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/curves/*.csv)
+# The figures' Python package (semta plot runs it as python3 -m semta.plot).
+file(GLOB SEMTA_FIGURE_PACKAGE_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/semta/plot/*.py)
 semta_embed_files(
   OUTPUT ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp
   ENTRIES
     ${SEMTA_KERNEL_FILES}
     ${SEMTA_R123_FILES}
     ${CMAKE_SOURCE_DIR}/scenarios/default.toml
-    ${CMAKE_SOURCE_DIR}/scripts/plot.py
+    ${CMAKE_SOURCE_DIR}/python/semta/__init__.py
+    ${SEMTA_FIGURE_PACKAGE_FILES}
     ${SEMTA_CURVE_FILES}
     ${CMAKE_SOURCE_DIR}/host/server/dashboard.html
   BASES ${CMAKE_SOURCE_DIR}/kernels ${RANDOM123_INCLUDE_DIR} ${CMAKE_SOURCE_DIR})

@@ -13,14 +13,14 @@
 namespace semta::cli {
 
 int run_plot(const std::string& run_dir, const std::vector<std::string>& only, const std::vector<std::string>& formats) {
-  SignalGuard signals;  // SIGINT/SIGTERM: plot.py removes its half-written figure, we exit 130
+  SignalGuard signals;  // SIGINT/SIGTERM: semta.plot removes its half-written figure, we exit 130
   const std::filesystem::path dir(run_dir);
   if (!std::filesystem::is_directory(dir)) throw InputError(run_dir + ": not a directory (expected a run directory)");
   if (!std::filesystem::exists(dir / "scenario.toml") && std::filesystem::exists(dir / "summary.json")) {
     // A campaign directory: error against run time and against each sweep axis.
     const int status = make_figures(dir, only, formats.empty() ? std::vector<std::string>{"png"} : formats, std::cerr);
     if (status == 0 || status == 2) return status;
-    throw IoError("semta plot: scripts/plot.py failed for the campaign " + run_dir + " (exit " + std::to_string(status) + ")");
+    throw IoError("semta plot: the figures failed for the campaign " + run_dir + " (exit " + std::to_string(status) + ")");
   }
   if (!std::filesystem::exists(dir / "scenario.toml"))
     throw InputError(run_dir + ": no scenario.toml (expected a run directory written by `semta run`)");
@@ -33,9 +33,9 @@ int run_plot(const std::string& run_dir, const std::vector<std::string>& only, c
     std::cerr << "semta: " << e.what() << "; the figures written before it are complete, no half-written one is left\n";
     return 130;
   }
-  if (status == 0 || status == 2) return status;  // plot.py said what was wrong in one line
-  if (status == 3) return 1;                      // plot.py named the missing module in one line
-  throw IoError("semta plot: scripts/plot.py failed (exit " + std::to_string(status) + ")");
+  if (status == 0 || status == 2) return status;  // semta.plot said what was wrong in one line
+  if (status == 3) return 1;                      // semta.plot named the missing module in one line
+  throw IoError("semta plot: the figures failed (exit " + std::to_string(status) + ")");
 }
 
 }  // namespace semta::cli

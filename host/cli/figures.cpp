@@ -7,12 +7,12 @@
 
 #include <cerrno>
 #include <cstdio>
-#include <cstdlib>
+#include <string>
+#include <string_view>
+#include <vector>
 
-#include "cl/program_cache.hpp"
-#include "core/embedded_files.hpp"
+#include "cli/figures_package.hpp"
 #include "core/errors.hpp"
-#include "core/hash.hpp"
 #include "io/atomic_file.hpp"
 
 extern char** environ;
@@ -20,18 +20,29 @@ extern char** environ;
 namespace semta::cli {
 namespace {
 
-// plot.py as a file: the source tree's copy for development, else the
-// embedded one written once into the cache directory.
-std::filesystem::path plot_script() {
-  if (const char* dir = std::getenv("SEMTA_SCRIPT_DIR"); dir && *dir) return std::filesystem::path(dir) / "plot.py";
-  const auto text = embedded::find("scripts/plot.py");
-  if (!text) throw Error("scripts/plot.py is not embedded in this binary");
-  auto dir = cl::ProgramCache::default_dir();
-  if (dir.empty()) dir = std::filesystem::temp_directory_path() / "semta";
-  std::filesystem::create_directories(dir);
-  const auto path = dir / ("plot-" + hex64(fnv1a64(*text)) + ".py");
-  if (!std::filesystem::exists(path)) io::write_file_atomic(path, *text);
-  return path;
+// python3's environment: ours, with the package's folder first on PYTHONPATH
+// (before an installed semta, so the figures are this binary's).
+std::vector<std::string> child_environment(const std::filesystem::path& package_root) {
+  constexpr std::string_view kName = "PYTHONPATH=";
+  std::vector<std::string> env;
+  std::string python_path = std::string(kName) + package_root.string();
+  for (char** e = environ; *e; ++e) {
+    const std::string_view entry(*e);
+    if (entry.starts_with(kName)) {
+      if (entry.size() > kName.size()) python_path.append(":").append(entry.substr(kName.size()));
+    } else {
+      env.emplace_back(entry);
+    }
+  }
+  env.push_back(python_path);
+  return env;
+}
+
+std::vector<char*> pointers(std::vector<std::string>& strings) {
+  std::vector<char*> p;
+  for (auto& s : strings) p.push_back(s.data());
+  p.push_back(nullptr);
+  return p;
 }
 
 }  // namespace
@@ -43,27 +54,29 @@ int make_figures(const std::filesystem::path& run_dir, const std::vector<std::st
   // was never seen by semta. Here the child inherits stdout/stderr, keeps
   // the default signal dispositions (exec resets caught ones), and the wait
   // polls the interruption flag: on SIGINT/SIGTERM to semta the child
-  // gets SIGTERM (plot.py removes its half-written figure and exits 130).
-  std::vector<std::string> args = {"python3", plot_script().string(), run_dir.string()};
+  // gets SIGTERM (semta.plot removes its half-written figure and exits 130).
+  // -P: the working directory is not put on sys.path, so a semta/ folder
+  // where the user stands cannot stand in for the package.
+  std::vector<std::string> args = {"python3", "-P", "-m", "semta.plot", run_dir.string()};
   for (const auto& o : only) args.insert(args.end(), {"--only", o});
   for (const auto& f : formats) args.insert(args.end(), {"--format", f});
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  auto env = child_environment(figures_python_path());
+  auto argv = pointers(args);
+  auto envp = pointers(env);
   log.flush();
   std::fflush(nullptr);
   io::throw_if_interrupted("before drawing the figures");
   // The child gets a process group of its own: a Ctrl-C at the terminal (or
   // a SIGINT to semta's group) reaches semta alone, which forwards SIGTERM.
   // Sent to the group, SIGINT would also hit python3 while it is still
-  // starting, before plot.py's handlers exist, and the interpreter would
+  // starting, before semta.plot's handlers exist, and the interpreter would
   // print its own fatal-error lines beside semta's one line.
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
   posix_spawnattr_setpgroup(&attr, 0);
   pid_t child = 0;
-  const int spawned = ::posix_spawnp(&child, "python3", nullptr, &attr, argv.data(), environ);
+  const int spawned = ::posix_spawnp(&child, "python3", nullptr, &attr, argv.data(), envp.data());
   posix_spawnattr_destroy(&attr);
   if (spawned != 0) return 127;
   int raw = 0;
