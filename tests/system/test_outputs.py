@@ -14,14 +14,17 @@ Runs a short scene with save_mat, save_figs and every figure format, then checks
     valid file, and the PNGs are not blank; the others are left out with a reason line;
   - `semta plot RUN --only viewRDCube` on a reduce_mat run: one reason line, exit 0;
   - `semta plot /nonexistent`: exit 2 with one line;
-  - scripts/plot.py directly: unknown --only / --format values and a non-run directory
+  - python3 -m semta.plot directly: unknown --only / --format values and a non-run directory
     exit 2 with one line; the CSV-only figures without run.h5 (and without tracks.csv);
-    byte-identical output when drawn twice.
+    byte-identical output when drawn twice;
+  - the package `semta plot` extracts from the binary: a damaged copy in the cache is
+    replaced, and a `semta` package in the working directory is not the one run.
 A plain script (no pytest): the first failed check prints FAIL and exits 1.
 """
 import csv
 import json
 import math
+import os
 import shutil
 import struct
 import subprocess
@@ -40,7 +43,8 @@ matplotlib.use("Agg")
 import matplotlib.image as mpimg  # noqa: E402
 
 SPEED_OF_LIGHT = 299792458.0
-PLOT_PY = Path(__file__).resolve().parents[2] / "scripts" / "plot.py"
+PYTHON_DIR = Path(__file__).resolve().parents[2] / "python"  # holds the semta package (semta.plot)
+PLOT_ENV = {**os.environ, "PYTHONPATH": str(PYTHON_DIR)}
 FORMATS = ("png", "svg", "pdf")
 
 # The seed's view figures; the multistatic ones need more than one unit.
@@ -103,9 +107,9 @@ def ok(msg):
     print(f"ok [{time.monotonic() - T0:5.1f} s]: {msg}", flush=True)
 
 
-def run(cmd, timeout=600, env=None):
+def run(cmd, timeout=600, env=None, cwd=None):
     t0 = time.monotonic()
-    p = subprocess.run([str(c) for c in cmd], capture_output=True, text=True, timeout=timeout, env=env)
+    p = subprocess.run([str(c) for c in cmd], capture_output=True, text=True, timeout=timeout, env=env, cwd=cwd)
     return p, time.monotonic() - t0
 
 
@@ -482,6 +486,37 @@ def expect_left_out(stdout, name, reason, label):
     check(want in stdout.splitlines(), f"{label}: expected the line '{want}', got:\n{stdout}")
 
 
+def check_embedded_package(semta, rd, tmp):
+    """The package semta plot extracts from the binary into the cache: a damaged copy is replaced (not run), and
+    a `semta` package in the working directory does not stand in for it."""
+    cache = tmp / "cache"
+    env = {k: v for k, v in os.environ.items() if k not in ("SEMTA_PYTHON_DIR", "PYTHONPATH")}
+    env["SEMTA_CACHE_DIR"] = str(cache)
+    want = [f"viewTrackingMulti: left out: {MULTI_LEFT_OUT}"]
+    p, _ = run([semta, "plot", rd, "--only", "viewTrackingMulti"], env=env)
+    check(p.returncode == 0 and lines(p.stdout) == want, f"semta plot (fresh cache): exit {p.returncode}, "
+                                                         f"{p.stdout!r} {p.stderr!r}")
+    copies = [d for d in cache.iterdir() if d.name.startswith("python-")]
+    check(len(copies) == 1 and not [d for d in cache.iterdir() if d.name.startswith(".")],
+          f"cache: expected one python-<hash> folder and no temporaries, found {sorted(cache.iterdir())}")
+    cli_py = copies[0] / "semta" / "plot" / "cli.py"
+    original = cli_py.read_text()
+    cli_py.write_text("raise SystemExit(77)\n")
+    (copies[0] / "semta" / "plot" / "views.py").unlink()
+    fake = tmp / "cwd"
+    (fake / "semta" / "plot").mkdir(parents=True)
+    for init in ("semta/__init__.py", "semta/plot/__init__.py", "semta/plot/__main__.py"):
+        (fake / init).write_text("raise SystemExit(78)\n")
+    p, _ = run([semta, "plot", rd, "--only", "viewTrackingMulti"], env=env, cwd=fake)
+    check(p.returncode == 0 and lines(p.stdout) == want, f"semta plot (damaged cache, a semta package in the "
+                                                         f"working directory): exit {p.returncode}, {p.stdout!r} "
+                                                         f"{p.stderr!r}")
+    check(cli_py.read_text() == original and (copies[0] / "semta" / "plot" / "views.py").is_file(),
+          "semta plot: the damaged package in the cache was not replaced")
+    ok("semta plot: the embedded package, extracted once into the cache; a damaged copy replaced; a semta "
+       "package in the working directory not used")
+
+
 # ---------------------------------------------------------------- the test
 
 def main(argv):
@@ -490,7 +525,7 @@ def main(argv):
         return 2
     semta = Path(argv[1]).resolve()
     check(semta.is_file(), f"{semta}: no such program")
-    check(PLOT_PY.is_file(), f"{PLOT_PY}: missing")
+    check((PYTHON_DIR / "semta" / "plot" / "__main__.py").is_file(), f"{PYTHON_DIR}/semta/plot: missing")
     tmp = Path(tempfile.mkdtemp(prefix="semta_test_outputs_"))
     t_start = time.monotonic()
     try:
@@ -540,39 +575,40 @@ def main(argv):
               f"semta plot /nonexistent: expected one line on stderr, got:\n{p.stderr}{p.stdout}")
         ok(f"semta plot /nonexistent: exit 2, '{lines(p.stderr)[0]}'")
 
-        # 4. scripts/plot.py itself: bad arguments.
-        py = [sys.executable, PLOT_PY]
+        # 4. python3 -m semta.plot itself: bad arguments.
+        py = [sys.executable, "-P", "-m", "semta.plot"]
         for args, needle in (([rd, "--only", "viewBogus"], "viewBogus"), ([rd, "--format", "jpg"], "jpg"),
                              ([tmp, "--only", "viewTraj"], "scenario.toml")):
-            p, _ = run(py + args)
-            check(p.returncode == 2, f"plot.py {args[1:]}: exit {p.returncode}, expected 2")
+            p, _ = run(py + args, env=PLOT_ENV)
+            check(p.returncode == 2, f"semta.plot {args[1:]}: exit {p.returncode}, expected 2")
             err = lines(p.stderr)
-            check(len(err) == 1 and needle in err[0], f"plot.py {args[1:]}: expected one line naming {needle}, "
+            check(len(err) == 1 and needle in err[0], f"semta.plot {args[1:]}: expected one line naming {needle}, "
                                                        f"got {err}")
             if needle == "viewBogus":
-                check("viewRDCube" in err[0], "plot.py: the unknown --only line does not list the valid names")
-        p, _ = run(py + [rd, "--only", "viewTrackingMulti"])
+                check("viewRDCube" in err[0], "semta.plot: the unknown --only line does not list the valid names")
+        p, _ = run(py + [rd, "--only", "viewTrackingMulti"], env=PLOT_ENV)
         check(p.returncode == 0 and lines(p.stdout) == [f"viewTrackingMulti: left out: {MULTI_LEFT_OUT}"],
-              f"plot.py --only viewTrackingMulti (one unit): expected one 'left out' line, got {p.stdout!r}")
-        ok("plot.py: unknown names and formats, non-run directories exit 2 with one line")
+              f"semta.plot --only viewTrackingMulti (one unit): expected one 'left out' line, got {p.stdout!r}")
+        ok("semta.plot: unknown names and formats, non-run directories exit 2 with one line")
 
         # 5. The CSV-only figures without run.h5, then without tracks.csv.
         bare = tmp / "bare"
         shutil.copytree(rd, bare, ignore=shutil.ignore_patterns("figures", "run.h5"))
-        p, _ = run(py + [bare, "--format", "png"])
-        check(p.returncode == 0, f"plot.py without run.h5 exited {p.returncode}:\n{p.stderr}")
-        check_figures(bare, CSV_VIEWS, ("png",), p.stdout, "plot.py without run.h5")
+        p, _ = run(py + [bare, "--format", "png"], env=PLOT_ENV)
+        check(p.returncode == 0, f"semta.plot without run.h5 exited {p.returncode}:\n{p.stderr}")
+        check_figures(bare, CSV_VIEWS, ("png",), p.stdout, "semta.plot without run.h5")
         for name in H5_VIEWS:
-            expect_left_out(p.stdout, name, "no run.h5 (save_mat = false)", "plot.py without run.h5")
-        check(len(lines(p.stdout)) == len(VIEWS), f"plot.py without run.h5: expected {len(VIEWS)} lines, got\n"
+            expect_left_out(p.stdout, name, "no run.h5 (save_mat = false)", "semta.plot without run.h5")
+        check(len(lines(p.stdout)) == len(VIEWS), f"semta.plot without run.h5: expected {len(VIEWS)} lines, got\n"
                                                   f"{p.stdout}")
         (bare / "tracks.csv").unlink()
         shutil.rmtree(bare / "figures")
-        p, _ = run(py + [bare, "--format", "png", "--only", "viewTrackingSingle", "--only", "viewErrorsSingle"])
-        check(p.returncode == 0, f"plot.py without tracks.csv exited {p.returncode}:\n{p.stderr}")
+        p, _ = run(py + [bare, "--format", "png", "--only", "viewTrackingSingle", "--only", "viewErrorsSingle"],
+                   env=PLOT_ENV)
+        check(p.returncode == 0, f"semta.plot without tracks.csv exited {p.returncode}:\n{p.stderr}")
         expect_left_out(p.stdout, "viewTrackingSingle", "no tracks.csv (save_track_single = false)",
-                        "plot.py without tracks.csv")
-        check_figures(bare, ["viewErrorsSingle"], ("png",), p.stdout, "plot.py without tracks.csv")
+                        "semta.plot without tracks.csv")
+        check_figures(bare, ["viewErrorsSingle"], ("png",), p.stdout, "semta.plot without tracks.csv")
         ok("CSV-only figures without run.h5 and without tracks.csv")
 
         # 6. Three units: tracks_multi.csv, the multistatic block of metrics.json, run.h5 /tracks_multi,
@@ -621,11 +657,14 @@ def main(argv):
         for k in range(2):
             d = tmp / f"again{k}"
             shutil.copytree(rd, d, ignore=shutil.ignore_patterns("figures"))
-            p, _ = run(py + [d, "--only", "viewRDCube", "--format", "png", "--format", "svg"])
-            check(p.returncode == 0, f"plot.py --only viewRDCube exited {p.returncode}:\n{p.stderr}")
+            p, _ = run(py + [d, "--only", "viewRDCube", "--format", "png", "--format", "svg"], env=PLOT_ENV)
+            check(p.returncode == 0, f"semta.plot --only viewRDCube exited {p.returncode}:\n{p.stderr}")
             twice.append([(d / "figures" / f"viewRDCube.{x}").read_bytes() for x in ("png", "svg")])
-        check(twice[0] == twice[1], "plot.py: two drawings of viewRDCube differ (output not deterministic)")
+        check(twice[0] == twice[1], "semta.plot: two drawings of viewRDCube differ (output not deterministic)")
         ok("figures are byte-identical when drawn twice")
+
+        # 8. The package semta plot extracts from the binary.
+        check_embedded_package(semta, rd, tmp)
     except Failed as e:
         print(f"FAIL: {e}", file=sys.stderr)
         print(f"(files kept in {tmp})", file=sys.stderr)
