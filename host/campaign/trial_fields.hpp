@@ -1,7 +1,7 @@
 #pragma once
 // One row of trials.csv: the fields of a finished trial, by column name.
 //
-// Column families (the names are the contract; scripts/plot.py reads them):
+// Column families (the names are the contract; scripts and figures read them):
 //   point, fidelity, <sweep key>..., trial, seed     which trial
 //   wall_s, time_setup_s, time_<stage>_s              measured times: only these names start with
 //                                                     wall_ or time_, and only these differ between

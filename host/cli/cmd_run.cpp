@@ -147,7 +147,7 @@ int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::
     io::write_run(*dir, report);
     if (recordings) recordings->commit();
     if (report.result.plan.figures && make_figures(dir->path(), {}, format_words(scene.simulation.save_format), std::cerr) != 0)
-      throw IoError("save_figs: scripts/plot.py failed for " + dir->path().string() +
+      throw IoError("save_figs: the figures (semta.plot) failed for " + dir->path().string() +
                     " (the run's other files are complete; it said why above)");
     std::ostringstream summary;
     print_summary(report, *dir, summary);

@@ -77,7 +77,7 @@ void Commands::register_all(CLI::App& app) {
   post->add_option("--token-file", token_file_, "bearer token (default: $SEMTA_POST_TOKEN)");
   post->callback([this] { selected_ = [this] { return run_post(post_run_dir_, post_url_, token_file_); }; });
 
-  auto* plot = app.add_subcommand("plot", "make the figures of a run directory (scripts/plot.py)");
+  auto* plot = app.add_subcommand("plot", "make the figures of a run or campaign directory (semta.plot)");
   plot->add_option("run_dir", plot_run_dir_, "run directory")->required();
   plot->add_option("--only", plot_only_, "figure names (viewRDCube, viewTrackingSingle, ...)");
   plot->add_option("--format", plot_formats_, "png, svg or pdf (default: the run's save_format)");

@@ -9,7 +9,7 @@
 namespace semta::io {
 namespace {
 
-// The temporaries of io/atomic_file ("<name>.tmp-<pid>") and of plot.py's
+// The temporaries of io/atomic_file ("<name>.tmp-<pid>") and of semta.plot's
 // save_atomic (".<name>.<random>.<fmt>.tmp").
 bool is_temporary(const std::filesystem::path& p) {
   const auto name = p.filename().string();

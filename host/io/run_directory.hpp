@@ -21,7 +21,7 @@ class RunDirectory {
 
   // Files present under final names (for the interruption message).
   std::vector<std::string> kept_files() const;
-  // Removes temporary files left by an interrupted writer (semta's or plot.py's).
+  // Removes temporary files left by an interrupted writer (semta's or semta.plot's).
   void remove_temporaries() const;
 
  private:

@@ -148,7 +148,7 @@ std::vector<KeySpec> bind_schema(Scene& s) {
   add("simulation", "timestampfile", "bool", "append a timestamp to the run directory name", &m.timestampfile);
   add("simulation", "save_format", "-", "figure formats written when save_figs, any of png, svg, pdf",
       choice_list_field(&m.save_format));
-  add("simulation", "save_figs", "bool", "write the figures (scripts/plot.py) into figures/ (run.h5 is written for them)",
+  add("simulation", "save_figs", "bool", "write the figures (semta.plot) into figures/ (run.h5 is written for them)",
       &m.save_figs);
   add("simulation", "save_mat", "bool", "write run.h5 with cubes and intermediate data", &m.save_mat);
   add("simulation", "reduce_mat", "bool", "leave the large cubes out of run.h5", &m.reduce_mat);

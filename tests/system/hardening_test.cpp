@@ -135,7 +135,7 @@ TEST(SystemHardening, NoTrackReportsNotAvailableNotZero) {
   fs::remove_all(out);
 }
 
-// plot.py checks every file before the first figure: a truncated one is
+// semta.plot checks every file before the first figure: a truncated one is
 // named, exit 2, one line, no traceback, no "install" hint.
 TEST(SystemHardening, PlotNamesATruncatedFileAndStops) {
   const auto out = semta::test::fresh_temp_dir("corrupt");
