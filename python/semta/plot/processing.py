@@ -118,7 +118,7 @@ def view_range_time_domain(run):
     ax0.set_ylim(max(top - DYNAMIC_RANGE_DB, float(np.percentile(p0, 0.5)) - 3), top + 5)
     ax1.set_ylim(max(top - DYNAMIC_RANGE_DB, float(np.percentile(p0[rs], 5)) - 3), top + 5)
     ax0.set_title("all range bins", fontsize=10)
-    ax1.set_title(f"about the truth (range bin {r[1] - r[0]:.2f} m)", fontsize=10)
+    ax1.set_title(f"about the truth (range bin {run.range_bin_m:.2f} m)", fontsize=10)
     ax0.set_xlabel("range (km)")
     ax1.set_xlabel("range (km)")
     d_win = run.get("radar", "d_win", default="?")
