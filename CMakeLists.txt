@@ -160,8 +160,8 @@ if(SEMTA_BUILD_BENCH)
   target_link_libraries(semta_bench PRIVATE semta benchmark::benchmark)
 endif()
 
-# libFuzzer targets (tests/fuzz/*_fuzzer.cpp) for the scene parser and the
-# SigMF metadata reader, over the few sources they reach, with ASan + UBSan.
+# libFuzzer targets (tests/fuzz/*_fuzzer.cpp) for the scene parser, the
+# SigMF metadata reader and the campaign file parser, over the few sources they reach, with ASan + UBSan.
 # cmake --preset fuzz && cmake --build --preset fuzz (tests/fuzz/README.md).
 if(SEMTA_FUZZ)
   file(GLOB SEMTA_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/core/*.cpp ${CMAKE_SOURCE_DIR}/host/scenario/*.cpp)
@@ -169,6 +169,7 @@ if(SEMTA_FUZZ)
     ${CMAKE_SOURCE_DIR}/host/sim/monopulse_slope.cpp ${CMAKE_SOURCE_DIR}/host/sim/array.cpp
     ${CMAKE_SOURCE_DIR}/host/dsp/adc_model.cpp ${CMAKE_SOURCE_DIR}/host/dsp/fixed_point_format.cpp
     ${CMAKE_SOURCE_DIR}/host/io/sigmf_reader.cpp ${CMAKE_SOURCE_DIR}/host/io/sigmf_scene.cpp
+    ${CMAKE_SOURCE_DIR}/host/campaign/campaign_file.cpp
     ${CMAKE_SOURCE_DIR}/host/io/sigmf_writer.cpp ${CMAKE_SOURCE_DIR}/host/io/atomic_file.cpp
     ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp)
   # The preset builds -O2 with line tables only (a sanitizer report names file and line).
@@ -180,7 +181,7 @@ if(SEMTA_FUZZ)
   target_compile_options(semta_fuzz_core PUBLIC ${SEMTA_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
   target_link_libraries(semta_fuzz_core PUBLIC OpenCL::OpenCL Eigen3::Eigen tomlplusplus::tomlplusplus
     nlohmann_json::nlohmann_json)
-  foreach(target scene sigmf_meta)
+  foreach(target scene sigmf_meta campaign)
     add_executable(${target}_fuzzer ${CMAKE_SOURCE_DIR}/tests/fuzz/${target}_fuzzer.cpp)
     target_link_libraries(${target}_fuzzer PRIVATE semta_fuzz_core)
     target_link_options(${target}_fuzzer PRIVATE ${SEMTA_FUZZ_FLAGS} -fsanitize=fuzzer)

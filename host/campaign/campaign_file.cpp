@@ -1,11 +1,13 @@
 #include "campaign/campaign_file.hpp"
 
-#include <fstream>
+#include <algorithm>
+#include <cstdio>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
 
 #include "core/errors.hpp"
+#include "core/small_file.hpp"
 #include "scenario/loader.hpp"
 
 namespace semta::campaign {
@@ -85,11 +87,22 @@ std::string value_text(const toml::node& n) {
   return os.str();
 }
 
+// TOML basic-string escapes: a control character written raw would make the
+// resolved campaign.toml unreadable to the resume that parses it back.
 std::string quote(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7f) {
+      char esc[8];
+      std::snprintf(esc, sizeof esc, "\\u%04X", u);
+      out += esc;
+    } else {
+      out += c;
+    }
   }
   return out + "\"";
 }
@@ -104,6 +117,42 @@ std::string shell_quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
+}
+
+// At most 60 bytes of `s`, control characters as '?': safe inside one error line.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (char ch : s.substr(0, 60)) out += static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f ? '?' : ch;
+  return s.size() > 60 ? out + "..." : out;
+}
+
+// The bounds of campaign_file.hpp, in integers that cannot overflow: each
+// factor is at most kMaxCampaignPoints before it is multiplied.
+void check_size(const Campaign& c, const Reader& r, const toml::table& root, const toml::table& ct) {
+  long long points = static_cast<long long>(c.fidelity.size());
+  for (const auto& a : c.sweep) {
+    points *= static_cast<long long>(a.values.size());
+    if (points > kMaxCampaignPoints)
+      r.fail(root.get("sweep"), "sweep",
+             "the sweep axes and fidelity points make more than " + std::to_string(kMaxCampaignPoints) +
+                 " points (expected at most that many)");
+  }
+  if (points > kMaxCampaignPoints)
+    r.fail(root.get("fidelity"), "fidelity",
+           std::to_string(points) + " points: expected at most " + std::to_string(kMaxCampaignPoints));
+  std::size_t per_point = c.overrides.size() + c.sweep.size() + kTrialOwned.size();
+  std::size_t most_fidelity = 0;
+  for (const auto& f : c.fidelity) most_fidelity = std::max(most_fidelity, f.overrides.size());
+  per_point += most_fidelity;  // each <= the file's size in bytes
+  if (points * static_cast<long long>(per_point) > kMaxCampaignOverrides)
+    r.fail(&ct, "campaign",
+           std::to_string(points) + " point(s) x " + std::to_string(per_point) +
+               " overrides each: expected at most " + std::to_string(kMaxCampaignOverrides) + " in all");
+  const long long tasks = points * c.trials;  // <= 1e5 * 1e7
+  if (tasks > kMaxCampaignTasks)
+    r.fail(ct.get("trials"), "campaign.trials",
+           std::to_string(points) + " point(s) x " + std::to_string(c.trials) + " trials = " + std::to_string(tasks) +
+               " trials: expected at most " + std::to_string(kMaxCampaignTasks) + " in one campaign");
 }
 
 }  // namespace
@@ -123,6 +172,15 @@ Campaign parse_campaign(const std::string& text, const std::string& source, cons
 
   Campaign c;
   c.name = r.string(*ct, "campaign", "name", std::filesystem::path(source).stem().string());
+  // The name is the folder results/NAME: one plain path component, or the
+  // campaign would write outside results/ (or into it, as "." does).
+  if (c.name.empty() || c.name == "." || c.name == ".." || c.name.size() > kMaxCampaignNameBytes ||
+      std::any_of(c.name.begin(), c.name.end(),
+                  [](char ch) { return ch == '/' || ch == '\\' || static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f; }))
+    r.fail(ct->get("name"), "campaign.name",
+           "expected a folder name of 1 to " + std::to_string(kMaxCampaignNameBytes) +
+               " characters without '/', '\\' or control characters, and not \".\" or \"..\" (got \"" +
+               printable(c.name) + "\")");
   c.scene = r.string(*ct, "campaign", "scene", "default");
   if (c.scene.empty()) r.fail(ct->get("scene"), "campaign.scene", "expected \"default\" or a scene file");
   if (c.scene != "default") {
@@ -183,15 +241,13 @@ Campaign parse_campaign(const std::string& text, const std::string& source, cons
     }
   }
   if (c.fidelity.empty()) c.fidelity.push_back({"base", {}});
+  check_size(c, r, root, *ct);
   return c;
 }
 
 Campaign load_campaign_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot read the campaign file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_campaign(ss.str(), file.string(), std::filesystem::absolute(file).parent_path());
+  const auto text = read_small_file(file, {"campaign file", kMaxCampaignFileBytes});
+  return parse_campaign(text, file.string(), std::filesystem::absolute(file).parent_path());
 }
 
 std::string write_campaign_toml(const Campaign& c) {

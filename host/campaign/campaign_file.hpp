@@ -45,6 +45,19 @@ struct Campaign {
   int batch = 1;
 };
 inline constexpr int kMaxCampaignBatch = 256;
+// Bounds a campaign must fit, checked when the file is parsed (before any
+// folder or file is written): points = product of the sweep axes' lengths
+// times the fidelity points; tasks = points x trials. The task bound keeps
+// every record name nine digits (records/000000000.csv) and the per-task
+// bookkeeping of a run or merge within a few hundred MB; at the fastest
+// trial seen (~1 ms) it is already hours of device time.
+inline constexpr long long kMaxCampaignPoints = 100'000;
+inline constexpr long long kMaxCampaignTasks = 10'000'000;
+// Every point holds its own list of --set overrides (campaign_points), so
+// points x overrides per point is bounded as well.
+inline constexpr long long kMaxCampaignOverrides = 2'000'000;
+inline constexpr std::size_t kMaxCampaignFileBytes = 1 << 20;
+inline constexpr std::size_t kMaxCampaignNameBytes = 128;
 
 struct Point {
   int index = 0;

@@ -1,7 +1,6 @@
 #include "io/sigmf_reader.hpp"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -420,23 +419,34 @@ SigmfRecording::SigmfRecording(const std::filesystem::path& meta, const std::vec
                            " samples (truncated?)");
       }
   }
-  const int fd = ::open(data_path_.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw InputError(data_path_.string() + ": cannot open the SigMF dataset: " + std::strerror(errno));
-  if (data_size > 0) {
-    void* p = ::mmap(nullptr, data_size, PROT_READ, MAP_PRIVATE, fd, 0);
-    const int err = errno;
-    ::close(fd);
-    if (p == MAP_FAILED) throw InputError(data_path_.string() + ": cannot map the SigMF dataset: " + std::strerror(err));
-    (void)::madvise(p, data_size, MADV_SEQUENTIAL);
-    map_.data = static_cast<const unsigned char*>(p);
-    map_.bytes = data_size;
-  } else {
-    ::close(fd);
-  }
+  data_.fd = ::open(data_path_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (data_.fd < 0) throw InputError(data_path_.string() + ": cannot open the SigMF dataset: " + std::strerror(errno));
+  data_.bytes = data_size;
+  if (data_size > 0) (void)::posix_fadvise(data_.fd, 0, 0, POSIX_FADV_SEQUENTIAL);
 }
 
-SigmfRecording::Mapping::~Mapping() {
-  if (data) ::munmap(const_cast<unsigned char*>(data), bytes);
+SigmfRecording::Dataset::~Dataset() {
+  if (fd >= 0) ::close(fd);
+}
+
+void SigmfRecording::read_exact(std::uint64_t offset, std::size_t bytes, unsigned char* out, std::size_t index,
+                                int cpi) const {
+  std::size_t got = 0;
+  while (got < bytes) {
+    const auto n = ::pread(data_.fd, out + got, bytes - got, static_cast<off_t>(offset + got));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0)
+      throw IoError(data_path_.string() + ": cannot read the samples of semta:frame " +
+                    std::to_string(meta_.frames[index].frame) + " CPI " + std::to_string(cpi) + ": " +
+                    std::strerror(errno));
+    if (n == 0)
+      throw InputError(data_path_.string() + ": ended at byte " + std::to_string(offset + got) +
+                       " while reading semta:frame " + std::to_string(meta_.frames[index].frame) + " CPI " +
+                       std::to_string(cpi) + " (bytes " + std::to_string(offset) + " to " +
+                       std::to_string(offset + bytes) + "): the file changed while it was read (it held " +
+                       std::to_string(data_.bytes) + " bytes when opened)");
+    got += static_cast<std::size_t>(n);
+  }
 }
 
 void SigmfRecording::read_cpi(std::size_t index, int cpi, std::vector<unsigned char>& beams) {
@@ -445,15 +455,25 @@ void SigmfRecording::read_cpi(std::size_t index, int cpi, std::vector<unsigned c
                     n_p = static_cast<std::size_t>(r.n_p), cb = 2 * meta_.datatype.component_bytes;
   const std::uint64_t start = meta_.starts.at(index).at(static_cast<std::size_t>(cpi));
   const std::uint64_t first = start * cb * channels, bytes = n_p * n_s * channels * cb;
-  if (first + bytes > map_.bytes)  // checked at opening; a file that shrank since is caught here
+  if (first + bytes > data_.bytes)  // checked at opening
     throw InputError(data_path_.string() + ": cannot read the samples of semta:frame " +
                      std::to_string(meta_.frames[index].frame) + " CPI " + std::to_string(cpi) + " (file changed?)");
-  const unsigned char* raw = map_.data + first;
   const auto precision = meta_.scene.simulation.precision;
   const std::size_t out_real = dsp::real_bytes(precision);
   beams.resize(n_p * n_s * channels * 2 * out_real);
-  if (meta_.datatype.component == SigmfDatatype::Component::f32 && precision == dsp::Precision::single &&
-      finite_f32(raw, bytes)) {
+  const bool recorded_layout =
+      meta_.datatype.component == SigmfDatatype::Component::f32 && precision == dsp::Precision::single;
+  if (recorded_layout && channels == 1) {
+    // One channel in the chain's own type: the recording's bytes are the chain's layout, read in place.
+    read_exact(first, bytes, beams.data(), index, cpi);
+    if (finite_f32(beams.data(), bytes)) return;
+    cpi_bytes_.assign(beams.begin(), beams.begin() + static_cast<std::ptrdiff_t>(bytes));  // to name the sample below
+  } else {
+    cpi_bytes_.resize(bytes);
+    read_exact(first, bytes, cpi_bytes_.data(), index, cpi);
+  }
+  const unsigned char* raw = cpi_bytes_.data();
+  if (recorded_layout && finite_f32(raw, bytes)) {
     // The recording's own layout and type: only the channels to separate, row by row, in
     // straight copies the compiler vectorises (the checked loop below runs only to name
     // the first non-finite sample).

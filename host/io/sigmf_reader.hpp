@@ -68,14 +68,22 @@ class SigmfRecording : public engine::RecordedUnit {
  private:
   std::filesystem::path meta_path_, data_path_;
   SigmfMetadata meta_;
-  // The dataset mapped read-only: each CPI is converted straight from the
-  // page cache into the chain's layout (no read copy).
-  struct Mapping {
-    const unsigned char* data = nullptr;
-    std::size_t bytes = 0;
-    ~Mapping();
+  // The dataset, read CPI by CPI with pread (not mapped: a mapping of a file
+  // that another process truncates kills the reader with SIGBUS, where a
+  // read that comes back short is an error naming the file).
+  struct Dataset {
+    int fd = -1;
+    std::uint64_t bytes = 0;  // the size when opened
+    Dataset() = default;
+    Dataset(const Dataset&) = delete;
+    Dataset& operator=(const Dataset&) = delete;
+    ~Dataset();
   };
-  Mapping map_;
+  Dataset data_;
+  std::vector<unsigned char> cpi_bytes_;  // one CPI as recorded, reused across CPIs
+  // Reads `bytes` bytes at `offset` into `out`; InputError naming the file
+  // when the file ends first (it shrank since it was opened).
+  void read_exact(std::uint64_t offset, std::size_t bytes, unsigned char* out, std::size_t index, int cpi) const;
 };
 
 }  // namespace semta::io

@@ -10,6 +10,7 @@
 
 #include "core/embedded_files.hpp"
 #include "core/errors.hpp"
+#include "core/small_file.hpp"
 #include "scenario/limits_text.hpp"
 #include "scenario/locations.hpp"
 #include "scenario/schema.hpp"
@@ -332,23 +333,12 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
 }
 
 Scene load_scene_file(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  // Only a regular file (symlinks followed): a directory would read as an
-  // empty scene (the defaults), /dev/zero never ends and a FIFO blocks.
-  std::error_code ec;
-  const auto status = std::filesystem::status(file, ec);
-  if (ec || !std::filesystem::exists(status)) throw ConfigError(file.string() + ": cannot open the scene file (no such file)");
-  if (!std::filesystem::is_regular_file(status))
-    throw ConfigError(file.string() + ": not a regular file (expected a scene file, TOML)");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ConfigError(file.string() + ": cannot open the scene file");
-  // Read at most one byte past the cap, so a file that grows while read is caught too.
-  std::string text(kMaxSceneFileBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (in.bad()) throw ConfigError(file.string() + ": cannot read the scene file");
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > kMaxSceneFileBytes)
-    throw ConfigError(file.string() + ": larger than " + std::to_string(kMaxSceneFileBytes / 1024) +
-                      " KiB (a scene file is a few KiB of TOML)");
+  std::string text;
+  try {
+    text = read_small_file(file, {"scene file", kMaxSceneFileBytes});
+  } catch (const InputError& e) {
+    throw ConfigError(e.what());
+  }
   return parse_scene(text, file.string(), overrides);
 }
 
