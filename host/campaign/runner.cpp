@@ -118,19 +118,18 @@ void write_task(int fd, long long task) {
 }  // namespace
 
 Shard parse_shard(const std::string& text) {
-  Shard s;
+  // Digits only on both sides (std::stoi would take " 2", "+2" and "2x").
+  const auto number = [](const std::string& t) {
+    if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos) return -1;
+    return std::stoi(t);
+  };
   const auto slash = text.find('/');
-  try {
-    if (slash == std::string::npos) throw std::invalid_argument("no slash");
-    std::size_t a = 0, b = 0;
-    s.index = std::stoi(text.substr(0, slash), &a);
-    s.count = std::stoi(text.substr(slash + 1), &b);
-    if (a != slash || b != text.size() - slash - 1) throw std::invalid_argument("trailing");
-  } catch (const std::exception&) {
-    throw InputError("--shard " + text + ": expected K/N with 1 <= K <= N, e.g. 2/4");
-  }
-  if (s.count < 1 || s.index < 1 || s.index > s.count)
-    throw InputError("--shard " + text + ": expected K/N with 1 <= K <= N, e.g. 2/4");
+  Shard s;
+  s.index = slash == std::string::npos ? -1 : number(text.substr(0, slash));
+  s.count = slash == std::string::npos ? -1 : number(text.substr(slash + 1));
+  if (s.count < 1 || s.index < 1 || s.index > s.count || s.count > kMaxCampaignTasks)
+    throw InputError("--shard " + text.substr(0, 40) + ": expected K/N with 1 <= K <= N <= " +
+                     std::to_string(kMaxCampaignTasks) + ", e.g. 2/4");
   return s;
 }
 

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <map>
+#include <set>
 
 #include "core/constants.hpp"
 
@@ -107,10 +109,9 @@ std::vector<std::string> id_columns(const Campaign& c) {
   return cols;
 }
 
-Fields trial_fields(const Campaign& c, const Point& p, int trial, const engine::RunReport& report) {
+Fields id_fields(const Campaign& c, const Point& p, int trial) {
   Fields f;
   Row row(f);
-  const auto& res = report.result;
   row.count("point", p.index);
   row.text("fidelity", p.fidelity);
   for (std::size_t a = 0; a < c.sweep.size(); ++a) {
@@ -120,6 +121,52 @@ Fields trial_fields(const Campaign& c, const Point& p, int trial, const engine::
   }
   row.count("trial", trial);
   row.count("seed", c.seed);
+  return f;
+}
+
+bool is_trial_column(const std::string& name) {
+  static const std::set<std::string> fixed = {
+      "wall_s", "time_setup_s", "units", "continuity", "detection_rate_high_snr", "false_per_100_frames",
+      "first_track_sim_s", "truth_snr_db_mean", "detection_rate", "predicted_detection_rate_cpi",
+      "predicted_crb_range_std_m", "multi_continuity", "multi_first_track_sim_s", "multi_frames_without_fused_point"};
+  static const std::set<std::string> per_unit = {
+      "continuity", "detection_rate_high_snr", "false_per_100_frames", "first_track_sim_s", "measurements",
+      "frames_skipped"};
+  const auto is_word = [](const std::string& w) {
+    return !w.empty() && std::all_of(w.begin(), w.end(), [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_';
+    });
+  };
+  const auto error_family = [](const std::string& n) {  // Row::errors
+    for (const char* prefix : {"track_smoothed", "track", "meas"})
+      for (const char* q : {"_samples", "_rmse_position_m", "_rmse_range_m", "_rmse_velocity_mps", "_rmse_angle_deg"})
+        if (n == std::string(prefix) + q) return true;
+    return false;
+  };
+  if (fixed.count(name) || error_family(name)) return true;
+  for (const char* prefix : {"multi_track", "multi_fused"})
+    for (const char* q : {"_samples", "_rmse_position_m", "_rmse_velocity_mps", "_nees_position", "_nees_state"})
+      if (name == std::string(prefix) + q) return true;
+  for (const char* prefix : {"time_host_", "time_device_"})
+    if (name.rfind(prefix, 0) == 0 && name.size() > std::strlen(prefix) + 2 && name.ends_with("_s") &&
+        is_word(name.substr(std::strlen(prefix), name.size() - std::strlen(prefix) - 2)))
+      return true;
+  // u<N>_...: a unit's own families.
+  if (name.size() > 2 && name[0] == 'u' && std::isdigit(static_cast<unsigned char>(name[1]))) {
+    std::size_t i = 1;
+    while (i < name.size() && i < 6 && std::isdigit(static_cast<unsigned char>(name[i]))) ++i;
+    if (i < name.size() && name[i] == '_') {
+      const auto rest = name.substr(i + 1);
+      return per_unit.count(rest) || error_family(rest);
+    }
+  }
+  return false;
+}
+
+Fields trial_fields(const Campaign& c, const Point& p, int trial, const engine::RunReport& report) {
+  Fields f = id_fields(c, p, trial);
+  Row row(f);
+  const auto& res = report.result;
 
   // Measured times.
   row.num("wall_s", res.wall_s);

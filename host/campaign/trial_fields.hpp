@@ -32,6 +32,10 @@ Fields trial_fields(const Campaign& c, const Point& p, int trial, const engine::
 
 // The identifying columns, in order (point, fidelity, sweep keys, trial, seed).
 std::vector<std::string> id_columns(const Campaign& c);
+// Their values for one trial: the first fields of its row.
+Fields id_fields(const Campaign& c, const Point& p, int trial);
+// Whether trial_fields writes a column of this name (the families above).
+bool is_trial_column(const std::string& name);
 
 // Measured-time columns (wall_*, time_*): the only ones that vary between runs.
 inline bool is_measured_time(const std::string& column) {

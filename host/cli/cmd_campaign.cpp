@@ -4,7 +4,10 @@
 // DIR...: shard outputs -> one campaign.
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -23,6 +26,8 @@
 #include "cli/alert.hpp"
 #include "cli/commands.hpp"
 #include "core/errors.hpp"
+#include "core/small_file.hpp"
+#include "io/run_directory.hpp"
 #include "scenario/loader.hpp"
 
 namespace semta::cli {
@@ -53,13 +58,8 @@ class CampaignSignals {
   struct sigaction old_int_ {}, old_term_ {};
 };
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw InputError(p.string() + ": cannot read");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+// campaign.toml, summary.json and records: files of a campaign directory, each small.
+std::string read_text(const fs::path& p) { return read_small_file(p, {"campaign directory's file", 64u << 20}); }
 
 // Points and trials done, trials per second and ETA, redrawn in place on a terminal.
 class CampaignProgress {
@@ -164,7 +164,8 @@ int run_campaign(const CampaignCliOptions& o) {
   const auto points = campaign_points(c);
   const auto scenes = validate_points(c, points);  // a bad point fails here, before any trial
   const fs::path dir = !o.resume.empty() ? fs::path(o.resume) : !o.out.empty() ? fs::path(o.out) : fs::path("results") / c.name;
-  const TrialStore store(dir);
+  io::check_output_folder(dir, !o.out.empty() ? "--out" : !o.resume.empty() ? "--resume" : "campaign.name");
+  const TrialStore folder(dir);
 
   // A campaign killed before it wrote campaign.toml has nothing to resume: with the file given, it starts anew.
   const bool resuming = !o.resume.empty() && (fs::exists(dir / "campaign.toml") || o.campaign_file.empty());
@@ -178,18 +179,27 @@ int run_campaign(const CampaignCliOptions& o) {
       throw InputError(file.string() + ": not the campaign in " + (dir / "campaign.toml").string() +
                        " (resume with the same campaign file, or without one)");
     if (mpi.rank() == 0) {
-      store.create();
-      store.remove_temporaries();
+      folder.create();
+      folder.remove_temporaries();
     }
   } else if (mpi.rank() == 0) {
     if (fs::exists(dir / "campaign.toml"))
       throw InputError(dir.string() + ": already holds a campaign (--resume " + dir.string() +
                        " continues it; or choose another --out)");
     c.fft = resolve_fft(c, scenes.front(), mpi.size() > 1);
-    store.create();
+    folder.create();
     write_file_durable(dir / "campaign.toml", write_campaign_toml(c));
   }
   c.fft = mpi.broadcast(c.fft);
+  const TrialStore store(dir, campaign_identity(c));
+  // What is on disk proves itself before it counts as done: a record that is
+  // not its task's (copied, foreign, cut short) is set aside and run again.
+  if (resuming && mpi.rank() == 0)
+    for (const auto& r : store.audit(c, points)) {
+      const auto dest = store.set_aside(r.file);
+      std::cerr << "semta campaign: warning: " << r.file.string() << ": " << r.reason << "; set aside as "
+                << dest.string() << " and run again\n";
+    }
   mpi.barrier();
 
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
@@ -234,7 +244,20 @@ int run_campaign(const CampaignCliOptions& o) {
 int run_campaign_merge(const std::string& out, const std::vector<std::string>& dirs) {
   if (dirs.empty()) throw InputError("semta campaign merge: expected OUT and at least one shard directory");
   const fs::path out_dir(out);
-  if (fs::exists(out_dir / "campaign.toml")) throw InputError(out + ": already holds a campaign (choose a new OUT)");
+  std::error_code ec;
+  if (fs::exists(out_dir) && !(fs::is_directory(out_dir) && fs::is_empty(out_dir, ec)))
+    throw InputError(out + ": already exists (choose a new OUT; merge writes a campaign directory of its own)");
+  // Everything is checked before anything is written: the folders, their
+  // campaign.toml, every record and the cover of the tasks.
+  std::vector<fs::path> seen;
+  const auto out_canonical = fs::weakly_canonical(out_dir);
+  for (const auto& d : dirs) {
+    const auto canonical = fs::weakly_canonical(d);
+    if (canonical == out_canonical) throw InputError(d + ": is OUT as well (merge into a new directory)");
+    if (std::find(seen.begin(), seen.end(), canonical) != seen.end())
+      throw InputError(d + ": given twice (each shard directory once)");
+    seen.push_back(canonical);
+  }
   std::string text;
   for (const auto& d : dirs) {
     const fs::path p = fs::path(d) / "campaign.toml";
@@ -246,26 +269,57 @@ int run_campaign_merge(const std::string& out, const std::vector<std::string>& d
   const Campaign c = parse_campaign(text, (fs::path(dirs.front()) / "campaign.toml").string(), dirs.front());
   const auto points = campaign_points(c);
   const long long total = task_count(c, points.size());
-  const TrialStore merged(out_dir);
-  merged.create();
-  std::vector<std::string> from(static_cast<std::size_t>(total));
-  for (const auto& d : dirs) {
-    const TrialStore shard(d);
-    for (const long long t : shard.done()) {
-      if (t >= total) throw InputError(shard.path(t).string() + ": task outside the campaign");
-      auto& owner = from[static_cast<std::size_t>(t)];
-      if (!owner.empty()) throw InputError("task " + std::to_string(t) + " is in both " + owner + " and " + d);
-      owner = d;
-      write_file_durable(merged.path(t), read_text(shard.path(t)));
+  const auto id = campaign_identity(c);
+  std::vector<int> owner(static_cast<std::size_t>(total), -1);  // index into dirs
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    const TrialStore shard(dirs[i], id);
+    for (const auto& f : shard.record_files()) {
+      const long long t = record_task(f.filename().string());
+      if (t < 0 || t >= total)
+        throw InputError(f.string() + ": not a record of this campaign (expected records/000000000.csv to " +
+                         shard.path(total - 1).filename().string() + ")");
+      if (const auto why = shard.check(t, c, points); !why.empty()) throw InputError(f.string() + ": " + why);
+      auto& o = owner[static_cast<std::size_t>(t)];
+      if (o >= 0)
+        throw InputError("task " + std::to_string(t) + " is in both " + dirs[static_cast<std::size_t>(o)] + " and " +
+                         dirs[i] + " (overlapping shards)");
+      o = static_cast<int>(i);
     }
   }
-  long long missing = 0;
-  for (const auto& f : from) missing += f.empty();
+  long long missing = 0, first_missing = -1;
+  for (long long t = 0; t < total; ++t)
+    if (owner[static_cast<std::size_t>(t)] < 0) {
+      if (first_missing < 0) first_missing = t;
+      ++missing;
+    }
   if (missing > 0)
     throw InputError("semta campaign merge: " + std::to_string(missing) + " of " + std::to_string(total) +
-                     " trials are in none of the directories (a shard is missing or unfinished: --resume it)");
-  write_file_durable(out_dir / "campaign.toml", text);
-  write_tables(out_dir, c, points, merged, shard_tasks(total, Shard{}));
+                     " trials are in none of the directories (the first: task " + std::to_string(first_missing) +
+                     "; a shard is missing or unfinished: --resume it)");
+
+  // Written beside OUT under a temporary name and renamed into place, so an
+  // OUT that exists is a whole merge.
+  const auto parent = out_dir.has_parent_path() ? out_dir.parent_path() : fs::path(".");
+  const auto staging = parent / ("." + out_dir.filename().string() + ".merge-tmp-" + std::to_string(::getpid()));
+  try {
+    fs::remove_all(staging);
+    const TrialStore merged(staging, id);
+    merged.create();
+    for (long long t = 0; t < total; ++t) {
+      const TrialStore shard(dirs[static_cast<std::size_t>(owner[static_cast<std::size_t>(t)])], id);
+      write_file_durable(merged.path(t), read_text(shard.path(t)));
+    }
+    write_file_durable(staging / "campaign.toml", text);
+    write_tables(staging, c, points, merged, shard_tasks(total, Shard{}));
+    if (fs::exists(out_dir)) fs::remove(out_dir);  // the empty folder checked above
+    fs::rename(staging, out_dir);
+  } catch (const fs::filesystem_error& e) {
+    fs::remove_all(staging, ec);
+    throw IoError(out + ": cannot write the merged campaign: " + e.code().message());
+  } catch (...) {
+    fs::remove_all(staging, ec);
+    throw;
+  }
   std::cout << "semta campaign merge: " << dirs.size() << " directories -> " << out << "\n" << summary_text(out_dir);
   return 0;
 }

@@ -1,6 +1,10 @@
 #include "io/run_directory.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <chrono>
 #include <ctime>
 
@@ -27,7 +31,24 @@ std::string utc_timestamp() {
   return buf;
 }
 
+void check_output_folder(const std::filesystem::path& dir, const std::string& named_by) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError(named_by + " " + dir.string() + ": not a directory (expected a folder for the output)");
+  // The nearest folder that exists is where the output folder is made.
+  fs::path existing = fs::absolute(dir, ec);
+  while (!fs::exists(existing, ec) && existing.has_parent_path() && existing != existing.parent_path())
+    existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec))
+    throw InputError(named_by + " " + dir.string() + ": " + existing.string() + " is not a directory");
+  if (::access(existing.c_str(), W_OK | X_OK) != 0)
+    throw InputError(named_by + " " + dir.string() + ": cannot write into " + existing.string() + " (" +
+                     std::strerror(errno) + ")");
+}
+
 RunDirectory::RunDirectory(const std::filesystem::path& parent, const std::string& prefix, const std::string& stamp) {
+  check_output_folder(parent, "--out");
   std::error_code ec;
   std::filesystem::create_directories(parent, ec);
   if (ec) throw IoError(parent.string() + ": cannot create the output directory: " + ec.message());

@@ -31,4 +31,10 @@ class RunDirectory {
 
 std::string utc_timestamp();
 
+// An output folder semta can make or use, checked before anything is
+// written: InputError naming `named_by` ("--out") and the path when a file
+// is in its place, it lies under a file, or the folder it would be made in
+// cannot be written (read-only mount, no permission).
+void check_output_folder(const std::filesystem::path& dir, const std::string& named_by);
+
 }  // namespace semta::io
