@@ -20,7 +20,8 @@ int run_post(const std::string& run_dir, const std::string& url, const std::stri
   }
   const auto report = server::flush_spool(dir, client, std::cerr);
   std::cout << "semta post: " << report.delivered << " delivered, " << report.kept << " kept in "
-            << (dir / "spool").string() << "\n";
+            << (dir / "spool").string()
+            << (report.rejected ? ", " + std::to_string(report.rejected) + " set aside (not spool entries)" : "") << "\n";
   if (report.kept > 0) throw IoError(std::to_string(report.kept) + " upload(s) not delivered to " + url);
   return 0;
 }

@@ -76,7 +76,7 @@ void Commands::register_all(CLI::App& app) {
   serve->add_option("--data", data_dir_, "directory of the database and stored files (default semta-data)");
   serve->add_option("--token-file", token_file_, "file whose first line is the bearer token uploads need");
   serve->add_option("--max-body-mb", max_body_mb_, "largest request body in MiB (default 64)")
-      ->check(real_flag(0.001, 4096.0));
+      ->check(real_flag("--max-body-mb", 0.001, 4096.0));
   serve->callback([this] {
     selected_ = [this] { return run_serve(listen_, data_dir_, token_file_, max_body_mb_); };
   });
@@ -98,13 +98,13 @@ void Commands::register_all(CLI::App& app) {
   campaign->add_option("--out", campaign_.out, "campaign directory (default: results/<campaign name>)");
   campaign->add_option("--jobs", campaign_.jobs, "trials at once, each worker its own device session")
       ->capture_default_str()
-      ->check(integer_flag(1, kMaxJobs));
+      ->check(integer_flag("--jobs", 1, kMaxJobs));
   campaign->add_option("--pocl-threads", campaign_.pocl_threads,
                        "POCL_MAX_PTHREAD_COUNT of each worker (0: PoCL's own choice)")
-      ->check(integer_flag(0, kMaxPoclThreads));
+      ->check(integer_flag("--pocl-threads", 0, kMaxPoclThreads));
   campaign->add_option("--batch", campaign_.batch,
                        "trials of a point advanced together, their CPIs one device batch (default: campaign.batch, 1)")
-      ->check(integer_flag(1, campaign::kMaxCampaignBatch));
+      ->check(integer_flag("--batch", 1, campaign::kMaxCampaignBatch));
   campaign->add_option("--shard", campaign_.shard, "run the K-th of N deterministic slices: K/N");
   campaign->add_option("--resume", campaign_.resume, "continue the campaign in DIR: run only the missing trials");
   campaign->callback([this, campaign] {
@@ -117,15 +117,15 @@ void Commands::register_all(CLI::App& app) {
   calibrate->add_option("--out", calibrate_.out, "directory of the curve files (simulation.curves reads it)")->required();
   calibrate->add_option("--trials", calibrate_.trials, "trials per point")
       ->capture_default_str()
-      ->check(integer_flag(1, campaign::kMaxCampaignTasks));
+      ->check(integer_flag("--trials", 1, campaign::kMaxCampaignTasks));
   calibrate->add_option("--seed", calibrate_.seed, "campaign seed")
       ->capture_default_str()
-      ->check(integer_flag(0, 4294967295LL));
+      ->check(integer_flag("--seed", 0, 4294967295LL));
   calibrate->add_option("--seconds", calibrate_.seconds, "simulation_time of each trial")
       ->capture_default_str()
-      ->check(real_flag(1e-3, 1e6));
+      ->check(real_flag("--seconds", 1e-3, 1e6));
   calibrate->add_option("--ranges", calibrate_.ranges_m, "unit distances from the track, m (default 2000 ... 13000)")
-      ->check(real_flag(1e-3, 1e9));
+      ->check(real_flag("--ranges", 1e-3, 1e9));
   calibrate->callback([this] { selected_ = [this] { return run_calibrate(calibrate_, command_line_); }; });
 
   auto* merge = campaign->add_subcommand("merge", "join shard directories into one campaign directory");

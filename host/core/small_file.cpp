@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -45,14 +46,24 @@ std::string read_small_file(const std::filesystem::path& file, const SmallFile& 
   if (!S_ISREG(st.st_mode)) refuse(kind, name + "not a regular file (expected a " + kind.what + ")");
   if (static_cast<unsigned long long>(st.st_size) > kind.max_bytes)
     refuse(kind, name + "larger than " + size_text(kind.max_bytes) + " (a " + kind.what + " is smaller)");
-  std::string text(kind.max_bytes + 1, '\0');
+  // One byte past the size fstat gave (or past the bound): a file that grew
+  // since is seen to, without zero-filling the whole bound first.
+  std::string text(std::min<std::size_t>(static_cast<std::size_t>(st.st_size), kind.max_bytes) + 1, '\0');
   std::size_t got = 0;
-  while (got < text.size()) {
-    const auto n = ::read(f.fd, text.data() + got, text.size() - got);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) refuse(kind, name + "cannot read the " + kind.what + " (" + std::strerror(errno) + ")");
-    if (n == 0) break;
-    got += static_cast<std::size_t>(n);
+  const auto read_on = [&] {  // until the end of the file or of `text`
+    while (got < text.size()) {
+      const auto n = ::read(f.fd, text.data() + got, text.size() - got);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) refuse(kind, name + "cannot read the " + kind.what + " (" + std::strerror(errno) + ")");
+      if (n == 0) break;
+      got += static_cast<std::size_t>(n);
+    }
+  };
+  read_on();
+  if (got == text.size() && got <= kind.max_bytes) {
+    // It grew while read: read on, within the bound.
+    text.resize(kind.max_bytes + 1);
+    read_on();
   }
   if (got > kind.max_bytes)
     refuse(kind, name + "larger than " + size_text(kind.max_bytes) + " (a " + kind.what + " is smaller; it grew while read)");

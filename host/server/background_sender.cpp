@@ -25,9 +25,9 @@ void BackgroundSender::loop() {
       entry = queue_.front();
       queue_.pop_front();
     }
-    const bool ok = send_spooled(entry, client_, log_);
+    const auto outcome = send_spooled(entry, client_, log_);
     std::lock_guard lock(mutex_);
-    (ok ? report_.delivered : report_.kept)++;
+    count(report_, outcome);
   }
 }
 

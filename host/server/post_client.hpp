@@ -79,10 +79,27 @@ class Spool {
 
 struct FlushReport {
   int delivered = 0, kept = 0;
+  int rejected = 0;  // not spool entries: set aside in spool/rejected/, never sent
 };
+enum class SpoolOutcome { delivered, kept, rejected };
 
-// Sends one spooled upload; on 2xx moves it to sent/. Log lines go to `log`.
-bool send_spooled(const std::filesystem::path& entry, const PostClient& client, std::ostream& log);
+// A spool entry as read back: checked to be what Spool::add writes.
+struct SpoolEntry {
+  std::string run;
+  int unit = 0;
+  UploadFiles files;
+};
+// Spool entries hold one unit's files; the server takes at most 4096 MiB.
+inline constexpr std::size_t kMaxSpoolEntryBytes = std::size_t{4096} << 20;
+// Throws InputError naming the file and what is wrong with it (not JSON,
+// not an object of run, unit and files, a unit that is not its name's).
+SpoolEntry read_spool_entry(const std::filesystem::path& entry);
+
+// Sends one spooled upload; on 2xx moves it to sent/. An entry that is not
+// one (read_spool_entry) is moved to spool/rejected/ with a warning and
+// never sent. Log lines go to `log`.
+SpoolOutcome send_spooled(const std::filesystem::path& entry, const PostClient& client, std::ostream& log);
+void count(FlushReport& report, SpoolOutcome outcome);
 
 // Everything pending in a run directory's spool.
 FlushReport flush_spool(const std::filesystem::path& run_dir, const PostClient& client, std::ostream& log);

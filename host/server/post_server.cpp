@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/embedded_files.hpp"
+#include "core/small_file.hpp"
 #include "server/post_processing.hpp"
 
 namespace semta::server {
@@ -60,10 +61,11 @@ const char* content_type(const std::string& file) {
 }  // namespace
 
 std::string read_token_file(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot read the token file");
-  std::string line;
-  std::getline(in, line);
+  const auto text = read_small_file(file, {"token file", kMaxTokenFileBytes});
+  if (readable_by_others(file))
+    std::cerr << "semta: warning: " << file.string()
+              << ": the token file can be read by other users (chmod 600 " << file.string() << ")\n";
+  const std::string line = text.substr(0, text.find('\n'));
   const auto b = line.find_first_not_of(" \t\r");
   const auto e = line.find_last_not_of(" \t\r");
   if (b == std::string::npos) throw InputError(file.string() + ": the token file's first line is empty");

@@ -37,6 +37,9 @@ struct ServerOptions {
 
 // The bearer token in a token file: its first line, trimmed. Throws
 // InputError when the file cannot be read or the token is empty.
+// A token is a line; 64 KiB holds any and keeps /dev/zero out. A file that
+// others can read earns a warning on stderr.
+inline constexpr std::size_t kMaxTokenFileBytes = 64 * 1024;
 std::string read_token_file(const std::filesystem::path& file);
 
 class PostServer {
