@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/small_file.hpp"
 #include "dsp/precision.hpp"
 #include "io/sigmf_format.hpp"
 #include "io/sigmf_scene.hpp"
@@ -384,19 +385,9 @@ SigmfMetadata parse_sigmf_meta(std::string_view text_in, const std::string& sour
 
 SigmfRecording::SigmfRecording(const std::filesystem::path& meta, const std::vector<std::string>& overrides)
     : meta_path_(meta), data_path_(sigmf_data_path(meta)) {
-  std::error_code ec;
-  const auto meta_size = std::filesystem::file_size(meta, ec);
-  if (ec) throw InputError(meta.string() + ": cannot read the SigMF metadata: " + ec.message());
-  if (meta_size > kMaxMetaBytes)
-    throw InputError(meta.string() + ": " + std::to_string(meta_size) + " bytes: expected SigMF metadata of at most " +
-                     std::to_string(kMaxMetaBytes) + " bytes");
-  std::string text(meta_size, '\0');
-  {
-    std::ifstream in(meta, std::ios::binary);
-    if (!in || !in.read(text.data(), static_cast<std::streamsize>(text.size())))
-      throw InputError(meta.string() + ": cannot read the SigMF metadata");
-  }
+  const auto text = read_small_file(meta, {"SigMF metadata", kMaxMetaBytes});
   meta_ = parse_sigmf_meta(text, meta.string(), overrides);
+  std::error_code ec;
   const auto data_size = std::filesystem::file_size(data_path_, ec);
   if (ec) throw InputError(data_path_.string() + ": cannot read the SigMF dataset: " + ec.message());
   const std::uint64_t sample_bytes = 2 * meta_.datatype.component_bytes * static_cast<std::uint64_t>(meta_.channels);

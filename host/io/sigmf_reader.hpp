@@ -80,7 +80,9 @@ class SigmfRecording : public engine::RecordedUnit {
     ~Dataset();
   };
   Dataset data_;
-  std::vector<unsigned char> cpi_bytes_;  // one CPI as recorded, reused across CPIs
+  // One CPI as recorded, reused across CPIs: read_cpi is called one CPI at
+  // a time (engine::replay's read-ahead keeps one read in flight).
+  std::vector<unsigned char> cpi_bytes_;
   // Reads `bytes` bytes at `offset` into `out`; InputError naming the file
   // when the file ends first (it shrank since it was opened).
   void read_exact(std::uint64_t offset, std::size_t bytes, unsigned char* out, std::size_t index, int cpi) const;

@@ -1,6 +1,7 @@
 // The fuzz corpus and crash reproducers (tests/fuzz/corpus/*) in the default
 // suite: each input through the fuzz targets' own bodies ends in a result or a
-// semta::Error, never in another exception or a crash.
+// semta::Error, never in another exception or a crash (for campaign files:
+// nor in a campaign that breaks its bounds or does not survive campaign.toml).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -41,6 +42,15 @@ TEST(UnitFuzzCorpus, SigmfMetaInputsEndInMetadataOrATypedError) {
   for (const auto& f : files) {
     const auto b = bytes(f);
     EXPECT_NO_THROW(semta::fuzz::sigmf_meta_input(b.data(), b.size())) << f;
+  }
+}
+
+TEST(UnitFuzzCorpus, CampaignInputsEndInACampaignOrATypedError) {
+  const auto files = inputs("campaign");
+  ASSERT_GE(files.size(), 5u);
+  for (const auto& f : files) {
+    const auto b = bytes(f);
+    EXPECT_NO_THROW(semta::fuzz::campaign_input(b.data(), b.size())) << f;
   }
 }
 
