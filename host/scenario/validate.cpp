@@ -249,7 +249,9 @@ void validate_scene(const Scene& s, const Locations& where) {
     bool ok = colon != std::string::npos && colon > 0 && colon + 1 < m.server_IP.size();
     for (std::size_t i = colon + 1; ok && i < m.server_IP.size(); ++i)
       ok = std::isdigit(static_cast<unsigned char>(m.server_IP[i])) != 0;
-    c.require(ok, "simulation", "server_IP", "host:port", "\"" + m.server_IP + "\"");
+    ok = ok && m.server_IP.size() - colon - 1 <= 5 && std::stoi(m.server_IP.substr(colon + 1)) >= 1 &&
+         std::stoi(m.server_IP.substr(colon + 1)) <= 65535;
+    c.require(ok, "simulation", "server_IP", "host:port with a port of 1 to 65535", "\"" + m.server_IP + "\"");
   }
   validate_fixed_point(s, where);
 }

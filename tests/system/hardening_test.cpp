@@ -91,6 +91,10 @@ TEST(SystemHardening, EveryInputClassIsRefusedBeforeAnythingIsWritten) {
       {"[radar]\nEKF = true\n", "", {"scene.toml:2", "OBSOLETE"}},
       {"", "--set 'radar.num_guard=" + big_array + "'", {"[radar] num_guard", "(500 elements)"}},
       {"[radar]\nnum_guard = " + big_array + "\n", "", {"[radar] num_guard", "(500 elements)"}},
+      {"", "--post http://127.0.0.1:99999", {"post URL http://127.0.0.1:99999", "expected 1 to 65535"}},
+      {"", "--post 'http://a b:8470'", {"post URL http://a b:8470", "no spaces"}},
+      {"", "--post http://:8470", {"post URL http://:8470", "expected a host"}},
+      {"[simulation]\nserver_IP = \"127.0.0.1:0\"\n", "", {"scene.toml:2", "[simulation] server_IP", "1 to 65535"}},
   };
   const auto dir = semta::test::fresh_temp_dir("inputs");
   for (const auto& c : cases) {

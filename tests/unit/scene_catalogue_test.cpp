@@ -63,6 +63,8 @@ const std::vector<BadScene>& catalogue() {
       {"alert_without_address", "[simulation]\nsend_alert = true\n", {}, {"[simulation] alert_address", "e-mail address"}},
       {"bad_filename", "[simulation]\nfilename = \"a/b\"\n", {}, {"[simulation] filename", "letters, digits"}},
       {"bad_server", "[simulation]\nserver_IP = \"localhost\"\n", {}, {"[simulation] server_IP", "host:port"}},
+      {"server_port_zero", "[simulation]\nserver_IP = \"127.0.0.1:0\"\n", {}, {"[simulation] server_IP", "1 to 65535"}},
+      {"server_port_too_large", "", {"simulation.server_IP=\"h:99999\""}, {"[simulation] server_IP", "1 to 65535"}},
       {"saved_unit_out_of_range", "[simulation]\nsaved_unit = 3\n", {}, {"[simulation] saved_unit", "< num_receivers = 3"}},
       {"frame_time_too_short", "[simulation]\nframe_time = 0.001\n", {}, {"[simulation] frame_time", ">= cpi_per_frame"}},
       {"unsupported_mode", "[simulation]\nmode = \"no_simulation\"\n", {}, {"[simulation] mode", "one of full"}},
