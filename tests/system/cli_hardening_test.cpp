@@ -89,17 +89,26 @@ TEST(SystemCliHardening, PostUrlsThatCannotWorkAreRefusedBeforeTheRun) {
   fs::remove_all(out);
 }
 
-// A recording of a short one-unit run, shared by the tests below.
-const fs::path& recording() {
-  static const fs::path meta = [] {
-    const auto out = test::fresh_temp_dir("cli-hardening-rec");
-    const auto r = run_cli("run --out " + out.string() +
+// A recording of a short one-unit run (90 MB), shared by the tests below
+// and removed when the test program ends.
+struct SharedRecording {
+  fs::path dir = test::fresh_temp_dir("cli-hardening-rec");
+  fs::path meta = dir / "semta" / "semta_unit0.sigmf-meta";
+  SharedRecording() {
+    const auto r = run_cli("run --out " + dir.string() +
                            " --set multi.simulation_time=0.3 --set simulation.timestampfile=false"
                            " --set multi.num_receivers=1 --set simulation.save_sigmf=true");
     EXPECT_EQ(r.status, 0) << r.err;
-    return out / "semta" / "semta_unit0.sigmf-meta";
-  }();
-  return meta;
+  }
+  ~SharedRecording() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+};
+
+const fs::path& recording() {
+  static const SharedRecording shared;
+  return shared.meta;
 }
 
 TEST(SystemCliHardening, OutputFolderThatCannotBeMadeIsAUserError) {
@@ -133,6 +142,28 @@ TEST(SystemCliHardening, RecordingThatShrinksWhileReadIsAnErrorNamingTheFile) {
     const std::string m = e.what();
     EXPECT_NE(m.find(io::sigmf_data_path(meta).string()), std::string::npos) << m;
     EXPECT_NE(m.find("changed while it was read"), std::string::npos) << m;
+  }
+  fs::remove_all(dir);
+}
+
+// The same through the program: truncated at whatever moment of `semta
+// process` (before the dataset is opened or while its CPIs are read), the
+// answer is exit 2 and a line naming the dataset, never a signal.
+TEST(SystemCliHardening, ProcessOfARecordingTruncatedMidwayExitsTwo) {
+  const auto dir = test::fresh_temp_dir("shrink-cli");
+  const auto meta = dir / recording().filename();
+  for (const char* delay : {"0.05", "0.3", "0.8"}) {
+    fs::copy_file(recording(), meta, fs::copy_options::overwrite_existing);
+    fs::copy_file(io::sigmf_data_path(recording()), io::sigmf_data_path(meta), fs::copy_options::overwrite_existing);
+    fs::remove_all(dir / "out");
+    // In a subshell, so that run_cli's redirections take the background process's output.
+    const auto r = run_cli("process " + meta.string() + " --out " + (dir / "out").string() + " & sleep " + delay +
+                               "; truncate -s 0 " + io::sigmf_data_path(meta).string() + "; wait $! )",
+                           "(");
+    if (r.status == 0) continue;  // finished before the truncation: nothing to see at this delay
+    EXPECT_EQ(r.status, 2) << delay << "\n" << r.err;
+    EXPECT_EQ(r.err_lines(), 1) << r.err;
+    EXPECT_NE(r.err.find(io::sigmf_data_path(meta).filename().string()), std::string::npos) << r.err;
   }
   fs::remove_all(dir);
 }
