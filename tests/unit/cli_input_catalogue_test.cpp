@@ -83,7 +83,7 @@ TEST_P(UnitCampaignFileCatalogue, RefusedWithOneClearLine) {
   for (const auto& e : bad.expected) EXPECT_NE(msg.find(e), std::string::npos) << msg << "\n  expected: " << e;
 }
 
-INSTANTIATE_TEST_SUITE_P(, UnitCampaignFileCatalogue,
+INSTANTIATE_TEST_SUITE_P(Unit, UnitCampaignFileCatalogue,
                          ::testing::Range<std::size_t>(0, campaign_catalogue().size()),
                          [](const auto& info) { return std::string(campaign_catalogue()[info.param].name); });
 
