@@ -84,6 +84,16 @@ file(GLOB_RECURSE SEMTA_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/*
 list(FILTER SEMTA_LIB_SOURCES EXCLUDE REGEX ".*/host/cli/.*")
 
 add_library(semta STATIC ${SEMTA_LIB_SOURCES} ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp)
+# Unity builds of the library and the program: the heavy headers (Eigen,
+# nlohmann-json, cpp-httplib, CLI11) are parsed once per batch instead of once
+# per file, about a third of the compile CPU (bench/README.md, "Build").
+# SEMTA_UNITY_BUILD=OFF compiles file by file (clangd, finding a collision).
+option(SEMTA_UNITY_BUILD "Compile the library and the program in batches of sources" ON)
+if(SEMTA_UNITY_BUILD)
+  set_target_properties(semta PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
+  # Its pimpl holds types of an anonymous namespace: a file of its own.
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/host/cl/fft/fftw_host_plan.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 target_include_directories(semta PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels
   PRIVATE ${VKFFT_INCLUDE_DIR})
 target_include_directories(semta SYSTEM PUBLIC ${RANDOM123_INCLUDE_DIR} ${HDF5_C_INCLUDE_DIRS})
@@ -107,6 +117,9 @@ endif()
 file(GLOB SEMTA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/cli/*.cpp)
 add_executable(semta_cli ${SEMTA_CLI_SOURCES})
 set_target_properties(semta_cli PROPERTIES OUTPUT_NAME semta)
+if(SEMTA_UNITY_BUILD)
+  set_target_properties(semta_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
+endif()
 target_compile_options(semta_cli PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(semta_cli PRIVATE semta CLI11::CLI11)
 

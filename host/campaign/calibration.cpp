@@ -32,7 +32,7 @@ constexpr double kMonopulseMinSnrDb = 15;  // monopulse.csv: measurements above 
 constexpr double kMonopulseFitSpan = 0.5;  // beamwidths each side of the axis: the slope fit's region
 constexpr int kMinMonopulseSamples = 100;  // for the fit
 
-std::string num(double v, int digits = 6) {
+std::string curve_number(double v, int digits = 6) {
   std::ostringstream os;
   os.precision(digits);
   os << v;
@@ -48,7 +48,7 @@ double wilson_half_width(int k, int n) {
 
 double crb_std_res(double snr_db) { return std::sqrt(12.0 / (8.0 * kPi * kPi * std::pow(10.0, snr_db / 10.0))); }
 
-struct Moments {
+struct BinMoments {
   int n = 0;
   double sum = 0, sum2 = 0;
   void add(double x) { ++n, sum += x, sum2 += x * x; }
@@ -58,22 +58,22 @@ struct Moments {
 
 struct DetectionBin {
   int frames = 0, detected = 0, false_count = 0;
-  Moments gain, cells;
+  BinMoments gain, cells;
 };
 
 struct Samples {
   std::map<int, DetectionBin> detection[2];  // key: floor(effective SNR dB)
   int frames[2] = {0, 0}, false_count[2] = {0, 0};
-  Moments false_snr[2], noise_db[2];
-  std::map<int, Moments> range_res, doppler_res, sine_res;  // key: 2 dB bin of the measured SNR (beam on target)
-  std::map<int, Moments> sine_res_by[2];                     // the same per integration (angle_integration.csv)
-  std::map<int, Moments> range_offset;                       // key: 500 m bin of the true range (beam on target)
-  std::map<int, Moments> angle_ratio;                        // key: steering offset bin; du^2 / predicted var
+  BinMoments false_snr[2], noise_db[2];
+  std::map<int, BinMoments> range_res, doppler_res, sine_res;  // key: 2 dB bin of the measured SNR (beam on target)
+  std::map<int, BinMoments> sine_res_by[2];                     // the same per integration (angle_integration.csv)
+  std::map<int, BinMoments> range_offset;                       // key: 500 m bin of the true range (beam on target)
+  std::map<int, BinMoments> angle_ratio;                        // key: steering offset bin; du^2 / predicted var
   // Monopulse response, every steering: q = sin(angle estimate) - u_0 against x = sin(truth) - u_0,
   // u_0 the quantised beams' null (the estimator's axis). Sums of the odd cubic fit q = k x + k3 x^3
   // over |offset| <= kMonopulseFitSpan, and the signed angle error per offset bin.
   MonopulseSlopeFit mono_fit;
-  std::map<int, Moments> mono_bias;  // key: signed offset bin (kAngleOffsetBin beamwidths); angle error, rad
+  std::map<int, BinMoments> mono_bias;  // key: signed offset bin (kAngleOffsetBin beamwidths); angle error, rad
   std::size_t on_target = 0;
 };
 
@@ -213,9 +213,9 @@ Campaign calibration_campaign(const CalibrationRequest& r) {
   for (const char* o : {"multi.num_receivers=1", "radar.range_off=false", "simulation.no_simulation=false",
                         "simulation.fast_simulation=false", "simulation.save_mat=false", "simulation.save_figs=false"})
     c.overrides.emplace_back(o);
-  c.overrides.push_back("multi.simulation_time=" + num(r.seconds, 17));
+  c.overrides.push_back("multi.simulation_time=" + curve_number(r.seconds, 17));
   SweepAxis ranges{"multi.dist_from_center", {}};
-  for (double d : r.ranges_m) ranges.values.push_back(num(d, 17));
+  for (double d : r.ranges_m) ranges.values.push_back(curve_number(d, 17));
   c.sweep.push_back(ranges);
   c.sweep.push_back({"radar.int_type", {"\"binary\"", "\"incoherent\""}});
   c.fidelity = {{"beam_on_target", {"simulation.steering=truth"}},
@@ -258,7 +258,7 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
 
   // Provenance, shared by every file.
   std::string ranges;
-  for (double d : r.ranges_m) ranges += (ranges.empty() ? "" : ", ") + num(d);
+  for (double d : r.ranges_m) ranges += (ranges.empty() ? "" : ", ") + curve_number(d);
   const std::string scene_text = scenario::write_scene_toml(scenes.front(), "");
   std::string prov = "# Made by: " + r.command + "  (" + today() + ")\n" +
                      "# Campaign (semta calibrate, through the campaign runner): scene " + scenes.front().source +
@@ -266,7 +266,7 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
                      " m, int_type binary and incoherent, steering truth / fixed at 0 deg / tracker; " +
                      std::to_string(r.trials) + " trial(s) per point, seed " + std::to_string(r.seed) +
                      " + point index (each point its own noise), " +
-                     num(r.seconds) + " s each; " + std::to_string(s.frames[0] + s.frames[1]) + " frames, " +
+                     curve_number(r.seconds) + " s each; " + std::to_string(s.frames[0] + s.frames[1]) + " frames, " +
                      std::to_string(s.on_target) + " on-target measurements.\n" + identity.header();
   std::map<std::string, std::string> files;
 
@@ -281,10 +281,10 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
       int rows = 0;
       for (const auto& [k, b] : s.detection[i])
         if (b.frames >= kMinFramesPerBin) {
-          t += std::to_string(i) + "," + num(k + 0.5) + "," + num(static_cast<double>(b.detected) / b.frames) + "," +
-               num(wilson_half_width(b.detected, b.frames), 4) + "," + std::to_string(b.frames) + "," +
-               num(static_cast<double>(b.false_count) / b.frames) + "," +
-               num(1.96 * std::sqrt(static_cast<double>(b.false_count)) / b.frames, 4) + "\n";
+          t += std::to_string(i) + "," + curve_number(k + 0.5) + "," + curve_number(static_cast<double>(b.detected) / b.frames) + "," +
+               curve_number(wilson_half_width(b.detected, b.frames), 4) + "," + std::to_string(b.frames) + "," +
+               curve_number(static_cast<double>(b.false_count) / b.frames) + "," +
+               curve_number(1.96 * std::sqrt(static_cast<double>(b.false_count)) / b.frames, 4) + "\n";
           ++rows;
         }
       if (rows == 0) throw InputError("semta calibrate: no SNR bin of integration " + std::to_string(i) + " has " +
@@ -302,8 +302,8 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
       int rows = 0;
       for (const auto& [k, b] : s.detection[i])
         if (b.gain.n >= kMinDetectionsPerBin) {
-          t += std::to_string(i) + "," + num(k + 0.5) + "," + num(b.gain.mean()) + "," + num(std::sqrt(b.gain.var())) +
-               "," + num(std::max(1.0, b.cells.mean())) + "," + std::to_string(b.gain.n) + "\n";
+          t += std::to_string(i) + "," + curve_number(k + 0.5) + "," + curve_number(b.gain.mean()) + "," + curve_number(std::sqrt(b.gain.var())) +
+               "," + curve_number(std::max(1.0, b.cells.mean())) + "," + std::to_string(b.gain.n) + "\n";
           ++rows;
         }
       if (rows == 0) throw InputError("semta calibrate: integration " + std::to_string(i) +
@@ -317,22 +317,22 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
                     "integration,per_frame,per_frame_ci95,frames,snr_db,noise_db\n";
     for (int i = 0; i < 2; ++i) {
       const double n = std::max(1, s.frames[i]);
-      t += std::to_string(i) + "," + num(s.false_count[i] / n) + "," + num(1.96 * std::sqrt(s.false_count[i]) / n, 4) +
-           "," + std::to_string(s.frames[i]) + "," + num(s.false_snr[i].n ? s.false_snr[i].mean() : 0.0) + "," +
-           num(s.noise_db[i].mean()) + "\n";
+      t += std::to_string(i) + "," + curve_number(s.false_count[i] / n) + "," + curve_number(1.96 * std::sqrt(s.false_count[i]) / n, 4) +
+           "," + std::to_string(s.frames[i]) + "," + curve_number(s.false_snr[i].n ? s.false_snr[i].mean() : 0.0) + "," +
+           curve_number(s.noise_db[i].mean()) + "\n";
     }
     files["false_measurements.csv"] = t;
   }
   {
     std::string t = "# Angle error against the steering offset |angle - steer| / beamwidth: std_ratio = rms(angle error) /\n"
                     "# the variance model's std (Cramer-Rao curves at the measurement's SNR), bins of " +
-                    num(kAngleOffsetBin) + " beamwidth with >= " + std::to_string(kMinOffsetSamples) +
+                    curve_number(kAngleOffsetBin) + " beamwidth with >= " + std::to_string(kMinOffsetSamples) +
                     " samples; std_ratio_ci95 ~ 1.96 std_ratio / sqrt(2 samples).\n" + prov +
                     "offset_beamwidths,std_ratio,std_ratio_ci95,samples\n";
     for (const auto& [k, m] : s.angle_ratio)
       if (m.n >= kMinOffsetSamples) {
         const double ratio = std::sqrt(m.mean());
-        t += num((k + 0.5) * kAngleOffsetBin) + "," + num(ratio) + "," + num(1.96 * ratio / std::sqrt(2.0 * m.n), 4) +
+        t += curve_number((k + 0.5) * kAngleOffsetBin) + "," + curve_number(ratio) + "," + curve_number(1.96 * ratio / std::sqrt(2.0 * m.n), 4) +
              "," + std::to_string(m.n) + "\n";
       }
     files["angle_offset.csv"] = t;
@@ -342,7 +342,7 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
     const auto& f = s.mono_fit;
     if (radar_monopulse(scenes.front()) && f.samples() < kMinMonopulseSamples)
       throw InputError("semta calibrate: " + std::to_string(f.samples()) + " monopulse measurements above " +
-                       num(kMonopulseMinSnrDb) + " dB within " + num(kMonopulseFitSpan) + " beamwidth of the axis (" +
+                       curve_number(kMonopulseMinSnrDb) + " dB within " + curve_number(kMonopulseFitSpan) + " beamwidth of the axis (" +
                        std::to_string(kMinMonopulseSamples) + " needed for the slope); run longer (--seconds, --trials)");
     std::string fit_line = "# no monopulse (n_ant < 2)\n";
     if (f.samples() >= kMinMonopulseSamples) {
@@ -353,24 +353,24 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
       const double derived = sim::array_mono_coeff(params, deg_to_rad(scene.radar.search_sector_deg[0]),
                                                    deg_to_rad(scene.radar.search_sector_deg[1]));
       const double measured = slope.coefficient(used), measured_ci = slope.coefficient_ci95(used);
-      fit_line = "# mono_coeff_measured = " + num(measured) + "  (95% +- " + num(measured_ci, 3) +
+      fit_line = "# mono_coeff_measured = " + curve_number(measured) + "  (95% +- " + curve_number(measured_ci, 3) +
                  "; odd cubic fit q = k x + k3 x^3 of " + std::to_string(slope.samples) +
-                 " measurements: k = " + num(slope.k) + ", k3 = " + num(slope.k3) + ")\n# mono_coeff_derived = " + num(derived) +
+                 " measurements: k = " + curve_number(slope.k) + ", k3 = " + curve_number(slope.k3) + ")\n# mono_coeff_derived = " + curve_number(derived) +
                  "  (sim::array_mono_coeff: the quantised beams' slope over the search sector; measured - derived = " +
-                 num(100 * (measured - derived) / derived, 3) + "%)\n# mono_coeff_used = " + num(used) +
+                 curve_number(100 * (measured - derived) / derived, 3) + "%)\n# mono_coeff_used = " + curve_number(used) +
                  "  (radar.mono_coeff of the runs)\n";
     }
     std::string t = "# Monopulse response (the estimator's angle about the quantised beams' null u_0): the slope fitted\n"
-                    "# over |offset| <= " + num(kMonopulseFitSpan) + " beamwidth of measurements above " +
-                    num(kMonopulseMinSnrDb) + " dB, q = sin(estimate) - u_0 against x = sin(truth) - u_0,\n"
+                    "# over |offset| <= " + curve_number(kMonopulseFitSpan) + " beamwidth of measurements above " +
+                    curve_number(kMonopulseMinSnrDb) + " dB, q = sin(estimate) - u_0 against x = sin(truth) - u_0,\n"
                     "# gives the inverse slope mono_coeff_measured = mono_coeff_used / k; bias_deg: the mean angle error\n"
-                    "# (estimate - truth) per signed offset bin (truth - axis) / beamwidth of " + num(kAngleOffsetBin) +
+                    "# (estimate - truth) per signed offset bin (truth - axis) / beamwidth of " + curve_number(kAngleOffsetBin) +
                     " with >= " + std::to_string(kMinOffsetSamples) + " samples; bias_ci95_deg: 1.96 std / sqrt(samples).\n" +
                     prov + fit_line + "offset_beamwidths,bias_deg,bias_ci95_deg,samples\n";
     for (const auto& [k, m] : s.mono_bias)
       if (m.n >= kMinOffsetSamples)
-        t += num((k + 0.5) * kAngleOffsetBin) + "," + num(rad_to_deg(m.mean())) + "," +
-             num(rad_to_deg(1.96 * std::sqrt(m.var() / m.n)), 3) + "," + std::to_string(m.n) + "\n";
+        t += curve_number((k + 0.5) * kAngleOffsetBin) + "," + curve_number(rad_to_deg(m.mean())) + "," +
+             curve_number(rad_to_deg(1.96 * std::sqrt(m.var() / m.n)), 3) + "," + std::to_string(m.n) + "\n";
     files["monopulse.csv"] = t;
   }
   {
@@ -380,7 +380,7 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
                     "# Fitted per coordinate: std^2 = (a std_crb)^2 + floor^2, std_crb = sqrt(12 / (8 pi^2 SNR)):\n";
     std::vector<std::pair<double, double>> fits;
     std::string bins_text;
-    const std::pair<const char*, const std::map<int, Moments>*> columns[] = {
+    const std::pair<const char*, const std::map<int, BinMoments>*> columns[] = {
         {"range", &s.range_res}, {"doppler", &s.doppler_res}, {"angle", &s.sine_res}};
     for (const auto& [name, table] : columns) {
       std::vector<std::tuple<double, double, int>> bins;
@@ -389,22 +389,22 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
         if (m.n >= kMinVarianceSamples && m.var() > 0) {
           bins.emplace_back(k, m.var(), m.n);
           // 95% interval of a std from n samples: std (1 +- 1.96 / sqrt(2 (n - 1))).
-          line += " " + std::to_string(k) + ": " + num(std::sqrt(m.var()), 4) + " +- " +
-                  num(1.96 * std::sqrt(m.var()) / std::sqrt(2.0 * (m.n - 1)), 2) + " (" + std::to_string(m.n) + ");";
+          line += " " + std::to_string(k) + ": " + curve_number(std::sqrt(m.var()), 4) + " +- " +
+                  curve_number(1.96 * std::sqrt(m.var()) / std::sqrt(2.0 * (m.n - 1)), 2) + " (" + std::to_string(m.n) + ");";
         }
       if (bins.size() < 2)
         throw InputError(std::string("semta calibrate: fewer than two SNR bins of ") + name +
                          " errors with enough samples; run longer (--seconds, --trials)");
       fits.push_back(fit(bins));
-      t += "#   " + std::string(name) + ": a = " + num(fits.back().first, 4) + ", floor = " +
-           num(fits.back().second, 4) + " resolution\n";
+      t += "#   " + std::string(name) + ": a = " + curve_number(fits.back().first, 4) + ", floor = " +
+           curve_number(fits.back().second, 4) + " resolution\n";
       bins_text += line + "\n";
     }
     t += "# Measured 2 dB bins (centre dB: std/resolution +- 95% half-width (samples)):\n" + bins_text +
          "snr_db,range_std_res,doppler_std_res,angle_std_res\n";
     for (int snr = -20; snr <= 60; ++snr) {
       t += std::to_string(snr);
-      for (const auto& [a, floor] : fits) t += "," + num(std::hypot(a * crb_std_res(snr), floor));
+      for (const auto& [a, floor] : fits) t += "," + curve_number(std::hypot(a * crb_std_res(snr), floor));
       t += "\n";
     }
     files["measured_variance.csv"] = t;
@@ -431,7 +431,7 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
         throw InputError("semta calibrate: no SNR bin of integration " + std::to_string(i) + " has " +
                          std::to_string(kMinVarianceSamples) + " angle errors; run longer (--seconds, --trials)");
       const double ratio = std::sqrt(measured / model);
-      r += std::to_string(i) + "," + num(ratio) + "," + num(1.96 * ratio / std::sqrt(2.0 * n), 4) + "," +
+      r += std::to_string(i) + "," + curve_number(ratio) + "," + curve_number(1.96 * ratio / std::sqrt(2.0 * n), 4) + "," +
            std::to_string(n) + "\n";
     }
     files["angle_integration.csv"] = r;
@@ -444,9 +444,9 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
     std::string rows;
     for (const auto& [k, m] : s.range_offset)
       if (m.n >= kMinOffsetSamples) {
-        t += "#   " + std::to_string(k) + " m: " + num(m.mean(), 4) + " +- " + num(1.96 * std::sqrt(m.var() / m.n), 3) +
+        t += "#   " + std::to_string(k) + " m: " + curve_number(m.mean(), 4) + " +- " + curve_number(1.96 * std::sqrt(m.var() / m.n), 3) +
              " m (" + std::to_string(m.n) + ")\n";
-        rows += std::to_string(k) + "," + num(m.mean(), 5) + "\n";
+        rows += std::to_string(k) + "," + curve_number(m.mean(), 5) + "\n";
       }
     if (rows.empty()) throw InputError("semta calibrate: no range bin has enough measurements for range_offset.csv");
     files["range_offset.csv"] = t + "range_m,offset_m\n" + rows;

@@ -23,6 +23,7 @@
 #include "campaign/runner.hpp"
 #include "campaign/summary.hpp"
 #include "campaign/trial_store.hpp"
+#include "cli/text_format.hpp"
 #include "cli/alert.hpp"
 #include "cli/commands.hpp"
 #include "core/errors.hpp"
@@ -92,12 +93,8 @@ class CampaignProgress {
   bool terminal_, drawn_ = false;
 };
 
-std::string fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "-";
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(digits) << v;
-  return os.str();
-}
+// "-" where a figure has no samples (an RMSE of no trial).
+std::string fixed_or_dash(double v, int digits) { return std::isfinite(v) ? fixed_decimals(v, digits) : "-"; }
 
 // Per point: run time per trial and the pooled track RMSE with its CI, from summary.json.
 std::string summary_text(const fs::path& dir) {
@@ -112,8 +109,8 @@ std::string summary_text(const fs::path& dir) {
     const auto rmse_text = [&m](const char* column) -> std::string {
       if (!m.contains(column)) return "-";
       const auto& r = m[column];
-      return fixed(r["mean"].get<double>(), 2) + " +- " +
-             (r["ci95"].is_null() ? std::string("-") : fixed(r["ci95"].get<double>(), 2)) + " m";
+      return fixed_or_dash(r["mean"].get<double>(), 2) + " +- " +
+             (r["ci95"].is_null() ? std::string("-") : fixed_or_dash(r["ci95"].get<double>(), 2)) + " m";
     };
     const std::string rmse = rmse_text("track_rmse_position_m");
     // The multistatic track, where the point has more than one unit.
@@ -125,8 +122,8 @@ std::string summary_text(const fs::path& dir) {
     os << std::setw(5) << p["point"].get<int>() << "  " << std::left << std::setw(16)
        << p["fidelity"].get<std::string>() << "  " << std::setw(25) << (sweep.empty() ? "-" : sweep) << std::right
        << std::setw(8) << p["trials"].get<long long>() << std::setw(19)
-       << (w.is_null() ? std::string("-") : fixed(w.get<double>(), 3) + " s") << std::setw(13)
-       << (setup.is_null() ? std::string("-") : fixed(setup.get<double>(), 4) + " s") << "  " << rmse << multi << "\n";
+       << (w.is_null() ? std::string("-") : fixed_or_dash(w.get<double>(), 3) + " s") << std::setw(13)
+       << (setup.is_null() ? std::string("-") : fixed_or_dash(setup.get<double>(), 4) + " s") << "  " << rmse << multi << "\n";
   }
   return os.str();
 }

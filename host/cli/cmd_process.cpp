@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cl/fft/fft_plan.hpp"
+#include "cli/text_format.hpp"
 #include "cli/commands.hpp"
 #include "cli/signals.hpp"
 #include "core/errors.hpp"
@@ -19,15 +20,6 @@
 #include "io/sigmf_reader.hpp"
 
 namespace semta::cli {
-namespace {
-
-std::string fixed(double v, int digits) {
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(digits) << v;
-  return os.str();
-}
-
-}  // namespace
 
 int run_process(const std::vector<std::string>& recordings, const std::vector<std::string>& overrides,
                 const std::string& out_dir, const std::string& device, const std::string& fft, bool plan_only) {
@@ -94,17 +86,17 @@ int run_process(const std::vector<std::string>& recordings, const std::vector<st
       if (truth) {
         const auto& e = report.errors[i];
         if (e.track.samples > 0)
-          std::cout << ", track RMSE position " << fixed(e.track.rmse_position_m, 2) << " m, range "
-                    << fixed(e.track.rmse_range_m, 2) << " m, velocity " << fixed(e.track.rmse_radial_velocity_mps, 2)
-                    << " m/s, angle " << fixed(e.track.rmse_angle_deg, 3) << " deg";
+          std::cout << ", track RMSE position " << fixed_decimals(e.track.rmse_position_m, 2) << " m, range "
+                    << fixed_decimals(e.track.rmse_range_m, 2) << " m, velocity " << fixed_decimals(e.track.rmse_radial_velocity_mps, 2)
+                    << " m/s, angle " << fixed_decimals(e.track.rmse_angle_deg, 3) << " deg";
         else
           std::cout << ", no track on target";
       } else {
         std::cout << " (no truth annotations: no errors)";
       }
-      std::cout << ", " << fixed(u.wall_s, 2) << " s\n";
+      std::cout << ", " << fixed_decimals(u.wall_s, 2) << " s\n";
     }
-    std::cout << "device " << r.device << ", FFT " << r.fft_backend << ", wall " << fixed(r.wall_s, 2) << " s\n";
+    std::cout << "device " << r.device << ", FFT " << r.fft_backend << ", wall " << fixed_decimals(r.wall_s, 2) << " s\n";
     return 0;
   } catch (const Interrupted& e) {
     if (dir) dir->remove_temporaries();

@@ -13,6 +13,7 @@
 
 #include "cl/device.hpp"
 #include "cl/fft/fft_plan.hpp"
+#include "cli/text_format.hpp"
 #include "cli/alert.hpp"
 #include "cli/commands.hpp"
 #include "cli/figures.hpp"
@@ -35,19 +36,13 @@
 namespace semta::cli {
 namespace {
 
-std::string fixed(double v, int digits) {
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(digits) << v;
-  return os.str();
-}
-
 void print_summary(const engine::RunReport& report, const io::RunDirectory& dir, std::ostream& out) {
   const auto& r = report.result;
   out << "semta run: " << r.scene.source << " -> " << dir.path().string() << "\n";
   out << "device " << r.device << ", FFT " << r.fft_backend << " (" << r.fft_choice << "), setup "
-      << fixed(r.setup_s, 2) << " s, " << r.units.size() << " unit(s), "
+      << fixed_decimals(r.setup_s, 2) << " s, " << r.units.size() << " unit(s), "
             << (r.units.empty() ? 0 : r.units.front().frames.size()) << " frames each, wall "
-            << fixed(r.wall_s, 2) << " s\n";
+            << fixed_decimals(r.wall_s, 2) << " s\n";
   out << "unit  track RMSE: position   range  velocity  angle    continuity  first track  measurements  "
                "false/100fr  real-time\n";
   for (std::size_t i = 0; i < r.units.size(); ++i) {
@@ -55,23 +50,23 @@ void print_summary(const engine::RunReport& report, const io::RunDirectory& dir,
     const auto& e = report.errors[i];
     // No sample (no track on target): "n/a", never an RMSE of 0.
     const bool any = e.track.samples > 0;
-    auto rmse = [any](double v, int digits, const char* unit) { return any ? fixed(v, digits) + unit : std::string("n/a"); };
+    auto rmse = [any](double v, int digits, const char* unit) { return any ? fixed_decimals(v, digits) + unit : std::string("n/a"); };
     out << std::setw(4) << u.unit.index << "  " << std::setw(21) << rmse(e.track.rmse_position_m, 2, " m")
               << std::setw(8) << rmse(e.track.rmse_range_m, 2, " m") << std::setw(11)
               << rmse(e.track.rmse_radial_velocity_mps, 2, " m/s") << std::setw(10)
-              << rmse(e.track.rmse_angle_deg, 3, " deg") << std::setw(9) << fixed(100 * e.continuity, 1) << " %"
+              << rmse(e.track.rmse_angle_deg, 3, " deg") << std::setw(9) << fixed_decimals(100 * e.continuity, 1) << " %"
               << std::setw(10)
-              << (e.first_track_on_target_s ? fixed(*e.first_track_on_target_s, 2) + " s" : std::string("none"))
-              << std::setw(14) << u.measurements.size() << std::setw(13) << fixed(e.false_per_100_frames, 2)
-              << std::setw(10) << fixed(u.wall_s > 0 ? r.scene.multi.simulation_time / u.wall_s : 0, 2) << "x\n";
+              << (e.first_track_on_target_s ? fixed_decimals(*e.first_track_on_target_s, 2) + " s" : std::string("none"))
+              << std::setw(14) << u.measurements.size() << std::setw(13) << fixed_decimals(e.false_per_100_frames, 2)
+              << std::setw(10) << fixed_decimals(u.wall_s > 0 ? r.scene.multi.simulation_time / u.wall_s : 0, 2) << "x\n";
   }
   if (report.multistatic_errors) {
     const auto& m = *report.multistatic_errors;
-    out << "multi " << std::setw(18) << fixed(m.track.rmse_position_m, 2) << " m" << std::setw(17)
-        << fixed(m.track.rmse_velocity_mps, 2) << " m/s" << std::setw(19) << fixed(100 * m.continuity, 1) << " %"
-        << std::setw(10) << (m.first_track_on_target_s ? fixed(*m.first_track_on_target_s, 2) + " s" : std::string("none"))
+    out << "multi " << std::setw(18) << fixed_decimals(m.track.rmse_position_m, 2) << " m" << std::setw(17)
+        << fixed_decimals(m.track.rmse_velocity_mps, 2) << " m/s" << std::setw(19) << fixed_decimals(100 * m.continuity, 1) << " %"
+        << std::setw(10) << (m.first_track_on_target_s ? fixed_decimals(*m.first_track_on_target_s, 2) + " s" : std::string("none"))
         << "   fusion " << multi::to_string(report.multistatic->fusion)
-        << (report.multistatic->bidirectional ? ", bidirectional" : "") << ", NEES " << fixed(m.track.nees.mean_state, 2)
+        << (report.multistatic->bidirectional ? ", bidirectional" : "") << ", NEES " << fixed_decimals(m.track.nees.mean_state, 2)
         << " (4 expected), " << m.frames_without_fused_point << " frame(s) without a fused point\n";
   }
 }

@@ -1,5 +1,7 @@
 #include "cli/commands.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include "campaign/campaign_file.hpp"
 #include "cli/numeric_flags.hpp"
 

@@ -1,11 +1,17 @@
 #pragma once
 // The subcommands of `semta` and their options.
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
+
+// CLI11 is a heavy header (seconds per file): only the files that build the
+// command line (commands.cpp, main.cpp, numeric_flags.cpp) include it.
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
 
 namespace semta::cli {
 

@@ -17,7 +17,9 @@ std::string real(double v) {
   return s;
 }
 
-std::string quoted(const std::string& v) {
+// A TOML basic string (named so that argument-dependent lookup never
+// prefers std::quoted, whose overload for a non-const string binds better).
+std::string toml_quoted(const std::string& v) {
   std::string s = "\"";
   for (char c : v) {
     if (c == '"' || c == '\\') s += '\\';
@@ -28,11 +30,11 @@ std::string quoted(const std::string& v) {
 
 struct ValueText {
   std::string operator()(double* f) const { return real(*f); }
-  std::string operator()(std::optional<double>* f) const { return *f ? real(**f) : quoted("auto"); }
+  std::string operator()(std::optional<double>* f) const { return *f ? real(**f) : toml_quoted("auto"); }
   std::string operator()(int* f) const { return std::to_string(*f); }
   std::string operator()(std::int64_t* f) const { return std::to_string(*f); }
   std::string operator()(bool* f) const { return *f ? "true" : "false"; }
-  std::string operator()(std::string* f) const { return quoted(*f); }
+  std::string operator()(std::string* f) const { return toml_quoted(*f); }
   std::string operator()(std::span<double> f) const {
     std::string s = "[";
     for (std::size_t i = 0; i < f.size(); ++i) s += (i ? ", " : "") + real(f[i]);
@@ -43,11 +45,11 @@ struct ValueText {
     for (std::size_t i = 0; i < f.size(); ++i) s += (i ? ", " : "") + std::to_string(f[i]);
     return s + "]";
   }
-  std::string operator()(const ChoiceRef& f) const { return quoted(std::string(f.names[f.get()])); }
+  std::string operator()(const ChoiceRef& f) const { return toml_quoted(std::string(f.names[f.get()])); }
   std::string operator()(const ChoiceListRef& f) const {
     const auto picked = f.get();
     std::string s = "[";
-    for (std::size_t i = 0; i < picked.size(); ++i) s += (i ? ", " : "") + quoted(std::string(f.names[picked[i]]));
+    for (std::size_t i = 0; i < picked.size(); ++i) s += (i ? ", " : "") + toml_quoted(std::string(f.names[picked[i]]));
     return s + "]";
   }
 };
