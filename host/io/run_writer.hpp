@@ -1,8 +1,9 @@
 #pragma once
 // The run directory contract (docs/run-directory.md): scenario.toml, units.csv,
 // truth.csv, detections.csv, tracks.csv, errors.csv, metrics.json (and run.h5, figures/
-// when asked), each written atomically.
+// when asked), each written atomically; the CSV columns are core/run_columns.hpp's.
 #include <nlohmann/json.hpp>
+#include <span>
 
 #include "engine/run.hpp"
 #include "io/csv.hpp"
@@ -15,6 +16,9 @@ void write_units(const RunDirectory& dir, const engine::RunResult& result);
 void write_truth(const RunDirectory& dir, const engine::RunResult& result);
 void write_detections(const RunDirectory& dir, const engine::RunResult& result);
 void write_tracks(const RunDirectory& dir, const engine::RunResult& result);
+// The rows of tracks.csv (run_columns::kTracksCsv) of these records, for this
+// writer and for the server's tracks of an upload.
+void add_track_rows(NumericCsv& table, std::span<const track::TrackRecord> records);
 // errors.csv: metrics::ErrorRow per unit and frame (what the RMSEs of
 // metrics.json are taken over, and what viewErrorsSingle draws).
 void write_errors(const RunDirectory& dir, const engine::RunReport& report);

@@ -4,6 +4,7 @@
 
 #include "core/constants.hpp"
 #include "core/errors.hpp"
+#include "core/run_columns.hpp"
 #include "engine/plan.hpp"
 #include "io/csv.hpp"
 #include "io/run_writer.hpp"
@@ -40,11 +41,8 @@ bool same_rows(const std::vector<track::TrackRow>& a, const std::vector<track::T
 }
 
 std::string track_csv(const std::vector<UnitPost>& units, bool smoothed) {
-  io::NumericCsv t({"unit", "track", "frame", "time_s", "x_m", "y_m", "vx_mps", "vy_mps", "var_x", "var_y", "status"});
-  for (const auto& u : units)
-    for (const auto& row : track::track_rows(smoothed ? u.smoothed : u.forward))
-      t.row().add(row.unit).add(row.track).add(row.frame).add(row.time_s).add(row.x_m).add(row.y_m).add(row.vx_mps)
-          .add(row.vy_mps).add(row.var_x).add(row.var_y).add(std::string(row.status));
+  io::NumericCsv t(run_columns::kTracksCsv);
+  for (const auto& u : units) io::add_track_rows(t, smoothed ? u.smoothed : u.forward);
   return t.text();
 }
 

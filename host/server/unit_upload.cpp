@@ -6,6 +6,7 @@
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "core/numeric_csv.hpp"
+#include "core/run_columns.hpp"
 #include "io/csv.hpp"
 #include "scenario/loader.hpp"
 #include "scenario/writer.hpp"
@@ -14,17 +15,12 @@
 namespace semta::server {
 namespace {
 
-const std::vector<std::string> kUnitsColumns = {"unit", "x_m", "y_m", "z_m", "boresight_deg"};
-const std::vector<std::string> kTruthColumns = {"unit",   "frame", "time_s", "x_m",     "y_m",
-                                                "z_m",    "vx_mps", "vy_mps", "range_m", "radial_velocity_mps",
-                                                "angle_rad", "snr_db"};
-const std::vector<std::string> kFramesColumns = {"unit", "frame", "time_s", "simulated"};
-const std::vector<std::string> kMeasurementColumns = {
-    "unit",   "frame",  "time_s", "range_m",      "radial_velocity_mps", "angle_rad",     "angle_valid",
-    "power_db", "snr_db", "cells", "range_var_m2", "radial_velocity_var", "angle_var_rad2",
-    "range_glint_var_m2"};
-const std::vector<std::string> kTrackColumns = {"unit", "track", "frame", "time_s", "x_m",   "y_m",
-                                                "vx_mps", "vy_mps", "var_x", "var_y", "status_code"};
+// The upload's columns (core/run_columns.hpp, which says why its angles are in radians).
+const auto& kUnitsColumns = run_columns::kUploadUnitsCsv;
+const auto& kTruthColumns = run_columns::kUploadTruthCsv;
+const auto& kFramesColumns = run_columns::kUploadFramesCsv;
+const auto& kMeasurementColumns = run_columns::kUploadMeasurementsCsv;
+const auto& kTrackColumns = run_columns::kUploadTracksCsv;
 
 int status_code(std::string_view status) {
   if (status == "tentative") return 0;

@@ -40,7 +40,8 @@ struct TrackRecord {
   PositionMeasurement measurement;
 };
 
-// The columns of tracks.csv (docs/run-directory.md):
+// One row of tracks.csv (docs/run-directory.md), its fields in the order of
+// run_columns::kTracksCsv (core/run_columns.hpp):
 // unit,track,frame,time_s,x_m,y_m,vx_mps,vy_mps,var_x,var_y,status
 struct TrackRow {
   int unit = 0;
