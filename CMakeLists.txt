@@ -167,7 +167,7 @@ if(SEMTA_FUZZ)
   file(GLOB SEMTA_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/host/core/*.cpp ${CMAKE_SOURCE_DIR}/host/scenario/*.cpp)
   list(APPEND SEMTA_FUZZ_SOURCES ${CMAKE_SOURCE_DIR}/host/sim/radar_parameters.cpp
     ${CMAKE_SOURCE_DIR}/host/sim/monopulse_slope.cpp ${CMAKE_SOURCE_DIR}/host/sim/array.cpp
-    ${CMAKE_SOURCE_DIR}/host/dsp/adc_model.cpp ${CMAKE_SOURCE_DIR}/host/dsp/fixed_point_format.cpp
+    ${CMAKE_SOURCE_DIR}/host/dsp/adc_model.cpp
     ${CMAKE_SOURCE_DIR}/host/io/sigmf_reader.cpp ${CMAKE_SOURCE_DIR}/host/io/sigmf_scene.cpp
     ${CMAKE_SOURCE_DIR}/host/io/sigmf_writer.cpp ${CMAKE_SOURCE_DIR}/host/io/atomic_file.cpp
     ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp)

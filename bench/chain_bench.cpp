@@ -18,6 +18,7 @@
 #include "engine/run_setup.hpp"
 #include "scenario/loader.hpp"
 #include "sim/echo_table.hpp"
+#include "engine/plan.hpp"
 
 namespace {
 using namespace semta;
@@ -39,7 +40,7 @@ void BM_CpiReceiveToDetections(benchmark::State& state) {
   auto& ctx = bench::context();
   const auto& r = d.setup.radar;
   const auto cfg = engine::chain_config(d.setup, backend);
-  dsp::RangeDopplerProcessor rd(ctx, r, d.scene.radar, backend, dsp::Precision::single);
+  dsp::RangeDopplerProcessor rd(ctx, r, engine::processing_setup(d.scene.radar), backend, dsp::Precision::single);
   dsp::CfarConfig cc{{d.scene.radar.num_guard[0], d.scene.radar.num_train[0], d.scene.radar.num_guard[1],
                       d.scene.radar.num_train[1]},
                      d.scene.radar.Pfa, r.samples_per_pri, r.n_p, r.range_gate_first, r.range_gate_last, 4};
@@ -192,7 +193,7 @@ void BM_FrameIntegration(benchmark::State& state) {
   DefaultScene d;
   auto& ctx = bench::context();
   const auto& r = d.setup.radar;
-  dsp::RangeDopplerProcessor rd(ctx, r, d.scene.radar, cl::fft::FftBackend::fftw, dsp::Precision::single);
+  dsp::RangeDopplerProcessor rd(ctx, r, engine::processing_setup(d.scene.radar), cl::fft::FftBackend::fftw, dsp::Precision::single);
   dsp::DetectionCompactor compactor(ctx, r.samples_per_pri, r.n_p, r.range_gate_first, r.range_gate_last,
                                     dsp::Precision::single);
   const std::size_t cells = r.cells();

@@ -27,6 +27,7 @@
 #include "dsp/windows.hpp"
 #include "scenario/loader.hpp"
 #include "sim/radar_parameters.hpp"
+#include "engine/plan.hpp"
 
 namespace {
 using namespace semta;
@@ -84,7 +85,7 @@ void sqnr_case(benchmark::State& state, const std::vector<std::string>& override
   const auto& in = default_cpi();
   auto scene = scenario::load_default_scene(overrides);
   const auto& r = in.radar;
-  const auto t = dsp::make_fixed_point_tables(dsp::fixed_point_config(scene.fixed_point), r, scene.radar);
+  const auto t = dsp::make_fixed_point_tables(engine::fixed_point_config(scene.fixed_point), r, engine::processing_setup(scene.radar));
   const auto& c = t.config;
   const int N = t.n_range, n_p = t.n_p, n_s = t.n_s, ch = t.channels;
   const std::size_t rows = static_cast<std::size_t>(n_p) * ch, src = static_cast<std::size_t>(t.source_row);
@@ -99,7 +100,7 @@ void sqnr_case(benchmark::State& state, const std::vector<std::string>& override
   double max_h = 0;
   for (auto v : H) max_h = std::max(max_h, std::abs(v));
   for (auto& v : H) v = std::conj(v) / max_h;
-  auto wd = dsp::doppler_window(r, scene.radar);
+  auto wd = dsp::doppler_window(r, engine::processing_setup(scene.radar));
   const double max_w = *std::max_element(wd.begin(), wd.end());
   std::vector<cd> adc_ref(rows * n_s), range_ref(rows * n_s), dop_ref(rows * n_s);
   for (std::size_t row = 0; row < rows; ++row) {
@@ -207,7 +208,7 @@ void BM_FixedPointCpiKernels(benchmark::State& state) {
   const auto& in = default_cpi();
   auto& ctx = bench::context();
   const auto& r = in.radar;
-  const auto t = dsp::make_fixed_point_tables(dsp::fixed_point_config(in.scene.fixed_point), r, in.scene.radar);
+  const auto t = dsp::make_fixed_point_tables(engine::fixed_point_config(in.scene.fixed_point), r, engine::processing_setup(in.scene.radar));
   dsp::FixedPointProcessor proc(ctx, t, dsp::Precision::single, true);
   const auto x = cpi_as_float();
   cl::DeviceBuffer cube(ctx, x.size() * 4, "channel cube"), status(ctx, 4, "status"),
@@ -238,7 +239,7 @@ void BM_FloatCpiKernels(benchmark::State& state) {
   auto& ctx = bench::context();
   const auto& r = in.radar;
   const auto backend = cl::fft::fastest_backend(ctx, dsp::RangeDopplerProcessor::fft_layouts(r, dsp::Precision::single));
-  dsp::RangeDopplerProcessor rd(ctx, r, in.scene.radar, backend, dsp::Precision::single);
+  dsp::RangeDopplerProcessor rd(ctx, r, engine::processing_setup(in.scene.radar), backend, dsp::Precision::single);
   const auto& s = in.scene.radar;
   dsp::CfarDetector cfar(ctx,
                          {{s.num_guard[0], s.num_train[0], s.num_guard[1], s.num_train[1]}, s.Pfa, r.samples_per_pri,

@@ -43,7 +43,7 @@ struct TunedDefaultScene {
   std::unique_ptr<engine::TuningFrame> frame;
 
   TunedDefaultScene()
-      : backend(cl::fft::choose_backend(bench::context(), engine::chain_fft_layouts(setup.plan, setup.radar, scene), "")
+      : backend(cl::fft::choose_backend(bench::context(), engine::chain_fft_layouts(setup.plan, setup.radar), "")
                     .backend),
         config(engine::chain_config(setup, backend)),
         defaults(bench::context().device().is_cpu()),

@@ -22,6 +22,17 @@
 #define SEMTA_ABI_DEFAULT(v) = v
 #endif
 
+/* Lanes of the chain's vector kernels (float16 / double16 rows in
+ * fastmath.h, complex16.h, philox_v16.h, cfar.cl): the host sizes every grid
+ * that covers a row in units of this many samples, pads the echo rows to a
+ * multiple of it (sim/radar_parameters.cpp samples_padded) and keeps the range
+ * FFT length one (sim::smooth_fft_length). */
+#define SEMTA_LANES 16
+
+/* Blocks of SEMTA_LANES samples that one work-item of the echo synthesis
+ * makes (echo_synthesis.cl BLOCKS; dsp/echo_synthesizer.hpp kBlocksPerItem). */
+#define SEMTA_SYNTHESIS_BLOCKS 4
+
 /* Bits of the chain's status word (one uint per chain, OR-ed by the kernels
  * with atomic_or, read and cleared by the host once per frame). */
 #define SEMTA_STATUS_NONFINITE_POWER 1u /* range_doppler.cl power_cross: |sum|^2 not finite */

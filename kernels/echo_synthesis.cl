@@ -36,14 +36,14 @@
  * n_s rounded up to 16 (the padding is written as zeros).
  * synthesize_echo_slots: the same for a batch's slots in one launch
  * (dsp/batched_chain.hpp), grid z = slot entry x table.
- * Compile-time: BLOCKS (default 4).
+ * Compile-time: BLOCKS (default SEMTA_SYNTHESIS_BLOCKS of chain_abi.h, 4).
  */
 #include "chain_abi.h"
 #include "complex16.h"
 #include "fastmath.h"
 
 #ifndef BLOCKS
-#define BLOCKS 4
+#define BLOCKS SEMTA_SYNTHESIS_BLOCKS
 #endif
 
 /* Work-item (x, p, t) of one CPI: the body of synthesize_echo and synthesize_echo_slots. */

@@ -16,6 +16,7 @@
  */
 #ifndef SEMTA_FASTMATH_H
 #define SEMTA_FASTMATH_H
+#include "chain_abi.h"
 #include "precision.h"
 
 #if defined(SEMTA_DOUBLE) && SEMTA_DOUBLE
@@ -33,7 +34,7 @@ typedef int16 maskv;
 #define VLOAD vload16
 #define VSTORE vstore16
 #endif
-#define LANES 16
+#define LANES SEMTA_LANES /* chain_abi.h: the width the host sizes grids by */
 #define LANE_INDEX ((int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))
 
 /* r - rint(r) without a library call: round-to-nearest-even conversion. */

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Per-frame measurement errors against truth of one or more run directories
-(truth.csv, detections.csv, run.h5 /frames: run with simulation.save_mat = true): the on-target measurement of
-each frame (metrics' window: 3 range bins, 2 Doppler bins; the nearest when
-several), and per unit
+(truth.csv, detections.csv, metrics.json, run.h5 /frames: run with simulation.save_mat = true): the on-target
+measurement of each frame (the window metrics.json defines, measurement_range_bins and measurement_doppler_bins;
+the nearest when several), and per unit
 
   range error      mean, std, lag-k correlation of consecutive frames
   angle error      mean, std and lag-k correlation; mean and rms by steering
@@ -11,16 +11,17 @@ several), and per unit
                    what a monopulse slope or nonlinearity error leaves
 
 so that the no-simulation draws can be compared with the waveform chain's
-errors. Usage: python3 scripts/measurement_errors.py RUN_DIR [RUN_DIR...]
+errors. The bins come from metrics.json's `radar` block (the run's derived
+radar), never from the scene again.
+Usage: python3 scripts/measurement_errors.py RUN_DIR [RUN_DIR...]
 """
 import csv
+import json
 import math
 import sys
 
 import h5py
 import numpy as np
-
-RANGE_BINS, DOPPLER_BINS = 3, 2
 
 
 def load(run):
@@ -32,7 +33,9 @@ def load(run):
         steer = {(int(u), int(k)): (s, m.decode() if isinstance(m, bytes) else m)
                  for u, k, s, m in zip(f["unit"][:], f["frame"][:], f["steer_angle_deg"][:], f["mode"][:])}
     scen = open(run + "/scenario.toml").read()
-    return truth, steer, list(csv.DictReader(open(run + "/detections.csv"))), scen
+    with open(run + "/metrics.json") as f:
+        metrics = json.load(f)
+    return truth, steer, list(csv.DictReader(open(run + "/detections.csv"))), scen, metrics
 
 
 def key_value(text, section, key):
@@ -71,24 +74,22 @@ def block_factor(x, frames, n):
 
 def main():
     for run in sys.argv[1:]:
-        truth, steer, dets, scen = load(run)
-        f_s = float(key_value(scen, "radar", "f_s"))
-        prf = float(key_value(scen, "radar", "prf"))
-        n_p = float(key_value(scen, "radar", "n_p"))
-        f_c = float(key_value(scen, "radar", "f_c"))
+        truth, steer, dets, scen, metrics = load(run)
         bw_deg = float(key_value(scen, "radar", "beamwidth"))
-        range_bin = 299792458.0 / (2 * f_s)
-        lam = 299792458.0 / f_c
-        v_bin = lam * prf / (2 * n_p)
+        radar = metrics["radar"]
+        range_bin = radar["range_bin_m"]
+        v_bin = radar["velocity_bin_mps"]
+        span = 2 * radar["unambiguous_velocity_mps"]  # the Doppler axis: +- unambiguous_velocity_mps
+        window = metrics["units"][0]["errors"]["definitions"]
+        range_bins, doppler_bins = window["measurement_range_bins"], window["measurement_doppler_bins"]
         best = {}
         false = []
         for m in dets:
             k = (int(m["unit"]), int(m["frame"]))
             t = truth[k]
             dr = float(m["range_m"]) - float(t["range_m"])
-            span = n_p * v_bin
             dv = (float(m["radial_velocity_mps"]) - float(t["radial_velocity_mps"]) + span / 2) % span - span / 2
-            if abs(dr) > RANGE_BINS * range_bin or abs(dv) > DOPPLER_BINS * v_bin:
+            if abs(dr) > range_bins * range_bin or abs(dv) > doppler_bins * v_bin:
                 false.append((k, dr / range_bin, dv / v_bin, float(m["snr_db"]), float(t["snr_db"]), int(m["cells"])))
                 continue
             d = abs(dr) / range_bin + abs(dv) / v_bin

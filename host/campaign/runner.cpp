@@ -31,7 +31,7 @@ namespace {
 std::string measure_fft(const Campaign& c, const scenario::Scene& scene) {
   cl::ClContext ctx(cl::select_device(c.device));
   const auto plan = engine::make_plan(scene);
-  const auto layouts = engine::chain_fft_layouts(plan, sim::derive_radar(scene), scene);
+  const auto layouts = engine::chain_fft_layouts(plan, sim::derive_radar(scene));
   return std::string(cl::fft::backend_name(cl::fft::select_fastest_backend(ctx, layouts).backend));
 }
 

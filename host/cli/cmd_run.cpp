@@ -121,7 +121,8 @@ int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::
 
     // Bad flags, and anything the scene makes impossible (the plan's
     // closest approach), fail before anything is written.
-    if (scene.simulation.no_simulation) (void)engine::no_simulation_curves(scene);  // no device: the curves instead
+    if (engine::chain_variant(scene.simulation) == engine::ChainVariant::no_simulation)
+      (void)engine::no_simulation_curves(scene);  // no device: the curves instead
     else (void)cl::select_device(device);
     if (!fft.empty() && fft != "auto") (void)cl::fft::parse_backend(fft);
     (void)engine::make_plan(scene);

@@ -77,7 +77,7 @@ int run_tune(const SceneOptions& opts, const std::string& device) {
   Stopwatch watch;
   cl::ClContext ctx(cl::select_device(device));
   dsp::require_precision(precision, ctx.device());
-  const auto layouts = engine::chain_fft_layouts(plan, radar, scene);
+  const auto layouts = engine::chain_fft_layouts(plan, radar);
   cl::fft::BackendSelectionOptions options;
   options.remeasure = true;
   if (::isatty(STDERR_FILENO))

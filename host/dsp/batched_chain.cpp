@@ -52,7 +52,7 @@ BatchedChain::BatchedChain(cl::ClContext& ctx, const ChainConfig& c, int slots)
       slab_bytes_(round_up(cube_bytes(c), align_)),
       cube_(ctx, slab_bytes_ * static_cast<std::size_t>(slot_count_),
             std::string(buffer_names::kChannelCube) + " (batch of " + std::to_string(slots) + ")"),
-      range_doppler_(ctx, DeviceChain::cube_radar(c), c.setup, c.fft, c.precision, slot_count_, slab_bytes_),
+      range_doppler_(ctx, DeviceChain::cube_radar(c), c.processing, c.fft, c.precision, slot_count_, slab_bytes_),
       power_table_(ctx, static_cast<std::size_t>(slot_count_) * sizeof(slot_entry), "power/cross slot table"),
       detect_table_(ctx, static_cast<std::size_t>(slot_count_) * sizeof(slot_entry), "detection slot table"),
       echo_table_(ctx, static_cast<std::size_t>(slot_count_) * sizeof(slot_entry), "echo synthesis slot table"),

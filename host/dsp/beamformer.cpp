@@ -85,7 +85,7 @@ void Beamformer::form_factorised(const cl::DeviceBuffer& signal, std::span<const
   set_difference_args(factorised_.get(), 14, cube, difference);
   const auto local = ctx_.launch_tuning().local(cl::TunedKernel::beamform_factorised);
   cl::launch(ctx_.queue(), factorised_.get(),
-             {static_cast<std::size_t>(n_fft_ / 16), static_cast<std::size_t>(n_p_), 1}, 2, &local, timer);
+             {static_cast<std::size_t>(n_fft_ / SEMTA_LANES), static_cast<std::size_t>(n_p_), 1}, 2, &local, timer);
 }
 
 std::size_t Beamformer::factorised_params_bytes() const {
@@ -124,7 +124,7 @@ void Beamformer::form_factorised_slots(const BeamformSlots& b, const cl::DeviceB
                  difference_stride, b.difference_offset, cube_channels, slots);
   const auto local = ctx_.launch_tuning().local(cl::TunedKernel::beamform_factorised);
   cl::launch(ctx_.queue(), factorised_slots_.get(),
-             {static_cast<std::size_t>(n_fft_ / 16), static_cast<std::size_t>(n_p_), entries}, 3, &local, timer);
+             {static_cast<std::size_t>(n_fft_ / SEMTA_LANES), static_cast<std::size_t>(n_p_), entries}, 3, &local, timer);
 }
 
 void Beamformer::form_elements(const cl::DeviceBuffer& signal, const BeamSet& beams, const NoiseCounter& noise,
@@ -143,7 +143,7 @@ void Beamformer::form_elements(const cl::DeviceBuffer& signal, const BeamSet& be
                  noise.epoch, noise.unit, noise.key.seed, noise.key.trial);
   set_difference_args(elements_.get(), 16, cube, difference);
   const auto local = ctx_.launch_tuning().local(cl::TunedKernel::beamform_elements);
-  cl::launch(ctx_.queue(), elements_.get(), {static_cast<std::size_t>(n_fft_ / 16), static_cast<std::size_t>(n_p_), 1},
+  cl::launch(ctx_.queue(), elements_.get(), {static_cast<std::size_t>(n_fft_ / SEMTA_LANES), static_cast<std::size_t>(n_p_), 1},
              2, &local, timer);
 }
 

@@ -51,7 +51,7 @@ void CfarDetector::detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& mask,
   cl::set_args(detect_kernel_.get(), power, prefix_, integrated ? alpha_k_buf_ : alpha_1_buf_, noise_, mask, status,
                c.n_s, c.n_p, c.window.guard_range, c.window.train_range, c.window.guard_doppler,
                c.window.train_doppler, c.gate_first, c.gate_last, mark);
-  cl::launch_1d(q, detect_kernel_.get(), static_cast<std::size_t>((c.n_s + 15) / 16),
+  cl::launch_1d(q, detect_kernel_.get(), static_cast<std::size_t>((c.n_s + SEMTA_LANES - 1) / SEMTA_LANES),
                 tuning.local(cl::TunedKernel::cfar_detect), timer);
 }
 
@@ -74,7 +74,7 @@ void CfarDetector::detect_slots(const CfarSlots& b, const cl::DeviceBuffer& slot
                integrated ? alpha_k_buf_ : alpha_1_buf_, *b.noise.buffer, noise, *b.mask.buffer, mask,
                *b.status.buffer, status, c.n_s, c.n_p, c.window.guard_range, c.window.train_range,
                c.window.guard_doppler, c.window.train_doppler, c.gate_first, c.gate_last, mark, slots);
-  cl::launch(q, detect_slots_.get(), {static_cast<std::size_t>((c.n_s + 15) / 16), entries, 1}, 2, &detect_local, timer);
+  cl::launch(q, detect_slots_.get(), {static_cast<std::size_t>((c.n_s + SEMTA_LANES - 1) / SEMTA_LANES), entries, 1}, 2, &detect_local, timer);
 }
 
 }  // namespace semta::dsp

@@ -47,8 +47,8 @@ BufferList own_buffers(const ChainConfig& c) {
 
 CfarConfig DeviceChain::cfar_config(const ChainConfig& c) {
   CfarConfig f;
-  f.window = {c.setup.num_guard[0], c.setup.num_train[0], c.setup.num_guard[1], c.setup.num_train[1]};
-  f.pfa = c.setup.Pfa;
+  f.window = c.processing.cfar_window;
+  f.pfa = c.processing.pfa;
   f.n_s = c.radar.samples_per_pri;
   f.n_p = c.radar.n_p;
   f.gate_first = c.radar.range_gate_first;
@@ -59,7 +59,7 @@ CfarConfig DeviceChain::cfar_config(const ChainConfig& c) {
 
 ThresholdConfig DeviceChain::threshold_config(const ChainConfig& c) {
   const auto& r = c.radar;
-  return {c.setup.thresh_db, r.samples_per_pri, r.n_p, r.range_gate_first, r.range_gate_last};
+  return {c.processing.threshold_db, r.samples_per_pri, r.n_p, r.range_gate_first, r.range_gate_last};
 }
 
 sim::RadarParameters DeviceChain::cube_radar(const ChainConfig& c) {
@@ -95,7 +95,7 @@ DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c, SlotRegions r
 DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c, SlotRegions* slot)
     : ctx_(ctx),
       config_(c),
-      range_doppler_(ctx, cube_radar(c), c.setup, c.fft, c.precision, slot ? 0 : 1),
+      range_doppler_(ctx, cube_radar(c), c.processing, c.fft, c.precision, slot ? 0 : 1),
       compactor_(ctx, c.radar.samples_per_pri, c.radar.n_p, c.radar.range_gate_first, c.radar.range_gate_last,
                  c.precision) {
   using namespace buffer_names;
@@ -107,7 +107,7 @@ DeviceChain::DeviceChain(cl::ClContext& ctx, const ChainConfig& c, SlotRegions* 
   if (c.fixed_point) fixed_ = std::make_unique<FixedPointProcessor>(ctx, *c.fixed_point, c.precision, c.cfar);
   if (c.sparse_difference) {
     if (c.fixed_point || r.channels < 2) throw Error("sparse difference beam asked of a chain without a float difference channel");
-    sparse_.emplace(ctx, r, c.setup, c.precision, slot);
+    sparse_.emplace(ctx, r, c.processing, c.precision, slot);
   }
   if (c.cfar && !c.fixed_point) cfar_.emplace(ctx, cfar_config(c), c.precision, slot);
   else if (!c.cfar) threshold_.emplace(ctx, threshold_config(c), c.precision, slot);
@@ -328,7 +328,7 @@ std::vector<DetectedCell> DeviceChain::end_frame(FrameTap* tap) {
   if (fixed_ && config_.cfar) in.noise = &fixed_->noise_estimate();
   else if (cfar_) in.noise = &cfar_->noise_estimate();
   else in.scalar_noise = &threshold_->histogram();
-  in.min_hits = incoherent ? 1 : config_.setup.det_m;
+  in.min_hits = incoherent ? 1 : config_.processing.det_m;
   in.scale = incoherent ? 1.0 / std::max(cpis_done_, 1) : 1.0;
   auto cells = compactor_.compact(mask_, in, &timer_);
   // Binary frames report the last CPI's power and cross, incoherent frames the sums over the frame.

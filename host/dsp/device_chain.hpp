@@ -35,11 +35,11 @@
 #include "dsp/echo_synthesizer.hpp"
 #include "dsp/fixed_point_processor.hpp"
 #include "dsp/precision.hpp"
+#include "dsp/processing_setup.hpp"
 #include "dsp/range_doppler_processor.hpp"
 #include "dsp/slot_regions.hpp"
 #include "dsp/sparse_monopulse.hpp"
 #include "dsp/threshold_detector.hpp"
-#include "scenario/scene.hpp"
 #include "sim/echo_model.hpp"
 #include "sim/radar_parameters.hpp"
 
@@ -47,9 +47,11 @@ namespace semta::dsp {
 
 enum class FrameIntegration { binary, incoherent };
 
+// Built by engine::chain_config from the Plan's decisions and the derived
+// radar: the chain is told what to run, it never reads a scene.
 struct ChainConfig {
   sim::RadarParameters radar;
-  scenario::RadarSetup setup;
+  ProcessingSetup processing;  // windows and detector settings
   int tables = 1;  // n_ant on the per-element path
   int scatterers = 0;
   bool per_element = false;
@@ -60,7 +62,8 @@ struct ChainConfig {
   bool migration_compensation = true;
   Precision precision = Precision::single;
   cl::fft::FftBackend fft = cl::fft::FftBackend::vkfft;
-  // simulation.fixed_point: the integer ADC, range, Doppler, power and CFAR kernels replace
+  // The fixed-point chain (engine::ChainVariant::fixed_point, or the replay of its
+  // recording): the integer ADC, range, Doppler, power and CFAR kernels replace
   // the float range/Doppler processing, power/cross and CFAR (dsp/fixed_point_processor.hpp).
   std::optional<FixedPointTables> fixed_point;
   // simulation.difference_beam = "sparse" (float chain with monopulse): the difference beam's

@@ -104,7 +104,7 @@ void EchoSynthesizer::pack(const sim::EchoTable& t, unsigned char* out) const {
       lo = step - hi;
     }
     // Block-to-block rotation of the kernel's recurrence, in double.
-    const double block_turn = kTwoPi * 16.0 * step;
+    const double block_turn = kTwoPi * static_cast<double>(SEMTA_LANES) * step;
     const double values[6] = {t.amplitude[i], t.psi0_cycles[i], hi, lo, std::cos(block_turn), std::sin(block_turn)};
     const std::size_t offsets[6] = {layout_.amp, layout_.psi0, layout_.hi, layout_.lo, layout_.wre, layout_.wim};
     for (int k = 0; k < 6; ++k) {
@@ -133,7 +133,7 @@ void EchoSynthesizer::synthesize_slots(const SlotStrided& tables, const SlotStri
                off(layout_.end), off(layout_.window), off(layout_.amp), off(layout_.psi0), off(layout_.hi),
                off(layout_.lo), off(layout_.wre), off(layout_.wim), chirp_, *signal.buffer,
                stride_elements(signal.stride, real_bytes(precision_)), n_s_pad_, n_p_, scatterers_, tables_, slots);
-  const std::size_t per_item = 16 * kBlocksPerItem;
+  const std::size_t per_item = SEMTA_LANES * kBlocksPerItem;
   const auto local = ctx_.launch_tuning().local(cl::TunedKernel::synthesize_echo);
   cl::launch(ctx_.queue(), slots_kernel_.get(),
              {(static_cast<std::size_t>(n_s_pad_) + per_item - 1) / per_item, static_cast<std::size_t>(n_p_),
@@ -160,7 +160,7 @@ void EchoSynthesizer::synthesize(const sim::EchoTable& t, cl::DeviceTimer* timer
   cl::set_args(kernel_.get(), slot.buffer, off(layout_.first), off(layout_.end), off(layout_.window), off(layout_.amp),
                off(layout_.psi0), off(layout_.hi), off(layout_.lo), off(layout_.wre), off(layout_.wim), chirp_,
                signal_, n_s_pad_, n_p_, scatterers_);
-  const std::size_t per_item = 16 * kBlocksPerItem;
+  const std::size_t per_item = SEMTA_LANES * kBlocksPerItem;
   const auto local = ctx_.launch_tuning().local(cl::TunedKernel::synthesize_echo);
   cl::launch(q, kernel_.get(),
              {(static_cast<std::size_t>(n_s_pad_) + per_item - 1) / per_item, static_cast<std::size_t>(n_p_),

@@ -3,9 +3,10 @@
 // one buffer, uploads it without blocking (two table slots alternate, so the
 // host fills the next CPI's table while the device synthesises this one) and
 // synthesises the noise-free echo signal [table][pulse][n_s_pad] (rows padded
-// to 16 samples, host/core/cube_layout.hpp).
+// to SEMTA_LANES samples, host/core/cube_layout.hpp).
 #include <array>
 
+#include "chain_abi.h"
 #include "cl/buffer.hpp"
 #include "cl/context.hpp"
 #include "cl/kernel.hpp"
@@ -20,8 +21,8 @@ namespace semta::dsp {
 
 class EchoSynthesizer {
  public:
-  // Blocks of 16 samples per work-item (the BLOCKS option of the kernel).
-  static constexpr int kBlocksPerItem = 4;
+  // Blocks of SEMTA_LANES samples per work-item (the BLOCKS option of the kernel).
+  static constexpr int kBlocksPerItem = SEMTA_SYNTHESIS_BLOCKS;
 
   // slot: a batch slot's signal region, used in place of its own (dsp/slot_regions.hpp).
   EchoSynthesizer(cl::ClContext& ctx, const sim::RadarParameters& radar, int tables, int scatterers, Precision precision,

@@ -1,7 +1,7 @@
 #pragma once
-// The fixed-point chain's number formats and options (simulation.fixed_point,
-// the [fixed_point] table), resolved once from the scene: strings become
-// enums here and nowhere below.
+// The fixed-point chain's number formats and options (the [fixed_point]
+// table of the scene, resolved once by engine::fixed_point_config into the
+// Plan: the chain reads them from there, never from the scene).
 //
 // A format (word W, fraction F) holds a signed W-bit integer q worth
 // q 2^-F (the power cube and the CFAR sums are unsigned W-bit integers).
@@ -10,8 +10,6 @@
 #include <array>
 #include <cstdint>
 #include <string_view>
-
-#include "scenario/scene.hpp"
 
 namespace semta::dsp {
 
@@ -37,8 +35,6 @@ struct FixedPointConfig {
     return (rounding == FxpRounding::truncate ? 1 : 0) | (overflow == FxpOverflow::wrap ? 2 : 0);
   }
 };
-
-FixedPointConfig fixed_point_config(const scenario::FixedPointSetup& setup);
 
 // Fraction bits of the CFAR scale factor alpha / N (unsigned 32-bit word): at
 // 2^-20 the factor (about 0.08 for the default window and Pfa) is held to

@@ -47,7 +47,7 @@ int bit_reverse(int v, int bits) {
 }
 
 FixedPointTables make_fixed_point_tables(const FixedPointConfig& c, const sim::RadarParameters& radar,
-                                         const scenario::RadarSetup& setup) {
+                                         const ProcessingSetup& setup) {
   FixedPointTables t;
   t.config = c;
   t.n_s = radar.samples_per_pri;
@@ -65,7 +65,7 @@ FixedPointTables make_fixed_point_tables(const FixedPointConfig& c, const sim::R
   t.doppler_twiddle = twiddles(t.n_p, c.twiddle);
 
   const auto h = transmit_pulse(radar);
-  const auto w = make_window(setup.r_win, h.size(), setup.r_win_sll_db, setup.taylor_nbar);
+  const auto w = make_window(setup.range_window, h.size());
   std::vector<std::complex<double>> spectrum(static_cast<std::size_t>(t.n_range), 0.0);
   for (std::size_t n = 0; n < h.size(); ++n) spectrum[n] = w[n] * h[n];
   reference::fft(spectrum, false);
@@ -83,12 +83,12 @@ FixedPointTables make_fixed_point_tables(const FixedPointConfig& c, const sim::R
   const double max_w = *std::max_element(wd.begin(), wd.end());
   for (double v : wd) t.doppler_window.push_back(quantise_constant(v / max_w, c.twiddle.word, c.twiddle.fraction));
 
-  t.window = {setup.num_guard[0], setup.num_train[0], setup.num_guard[1], setup.num_train[1]};
+  t.window = setup.cfar_window;
   t.gate_first = radar.range_gate_first;
   t.gate_last = radar.range_gate_last;
   for (int r = 0; r < t.n_s; ++r) t.training_cells.push_back(cfar_training_cells(t.window, r, t.n_s));
-  t.cfar_scale_1 = cfar_scales(cfar_alpha_table(t.window, t.n_s, setup.Pfa, 1), t.training_cells);
-  t.cfar_scale_k = cfar_scales(cfar_alpha_table(t.window, t.n_s, setup.Pfa, radar.cpi_per_frame), t.training_cells);
+  t.cfar_scale_1 = cfar_scales(cfar_alpha_table(t.window, t.n_s, setup.pfa, 1), t.training_cells);
+  t.cfar_scale_k = cfar_scales(cfar_alpha_table(t.window, t.n_s, setup.pfa, radar.cpi_per_frame), t.training_cells);
 
   const double amplitude = std::ldexp(1.0, c.adc_bits - 1) * max_h * max_w / t.adc_gain;
   t.power_scale = std::ldexp(amplitude * amplitude, -c.power.fraction);

@@ -18,7 +18,7 @@
 
 #include "dsp/cfar_threshold.hpp"
 #include "dsp/fixed_point_format.hpp"
-#include "scenario/scene.hpp"
+#include "dsp/processing_setup.hpp"
 #include "sim/radar_parameters.hpp"
 
 namespace semta::dsp {
@@ -42,7 +42,7 @@ struct FixedPointTables {
 };
 
 FixedPointTables make_fixed_point_tables(const FixedPointConfig& config, const sim::RadarParameters& radar,
-                                         const scenario::RadarSetup& setup);
+                                         const ProcessingSetup& setup);
 
 // Round-to-nearest quantisation of a constant to a signed (word, fraction) format, clamped to the word.
 std::int32_t quantise_constant(double v, int word, int fraction);

@@ -10,12 +10,12 @@
 #include "cl/buffer.hpp"
 #include "cl/device.hpp"
 #include "core/errors.hpp"
-#include "scenario/choices.hpp"
+#include "core/signal_choices.hpp"
 
 namespace semta::dsp {
 
-// The scene's [simulation] precision (scenario/choices.hpp).
-using Precision = scenario::Precision;
+// The kernels' real type (core/signal_choices.hpp; the scene's [simulation] precision).
+using Precision = ::semta::Precision;
 
 inline std::size_t real_bytes(Precision p) { return p == Precision::fp64 ? 8 : 4; }
 inline std::size_t complex_bytes(Precision p) { return 2 * real_bytes(p); }

@@ -23,7 +23,7 @@ BufferList RangeDopplerProcessor::buffers(const sim::RadarParameters& radar, Pre
 }
 
 RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::RadarParameters& radar,
-                                             const scenario::RadarSetup& setup, cl::fft::FftBackend backend,
+                                             const ProcessingSetup& setup, cl::fft::FftBackend backend,
                                              Precision precision, int slabs, std::size_t slab_bytes)
     : ctx_(ctx),
       n_s_(radar.samples_per_pri),
@@ -67,7 +67,7 @@ void RangeDopplerProcessor::correlate_spectrum(cl::DeviceBuffer& cube, cl::Devic
   cl::set_args(multiply_.get(), cube, filter_, window_, n_fft_, channels_, slab_reals);
   const auto local = ctx_.launch_tuning().local(cl::TunedKernel::spectrum_multiply);
   cl::launch(ctx_.queue(), multiply_.get(),
-             {static_cast<std::size_t>(n_fft_ / 16), static_cast<std::size_t>(n_p_) * channels_,
+             {static_cast<std::size_t>(n_fft_ / SEMTA_LANES), static_cast<std::size_t>(n_p_) * channels_,
               static_cast<std::size_t>(slabs_)},
              slabs_ > 1 ? 3 : 2, &local, timer);
 }

@@ -14,7 +14,7 @@
 #include "dsp/buffer_spec.hpp"
 #include "dsp/precision.hpp"
 #include "dsp/slot_table.hpp"
-#include "scenario/scene.hpp"
+#include "dsp/processing_setup.hpp"
 #include "sim/radar_parameters.hpp"
 
 namespace semta::dsp {
@@ -30,7 +30,7 @@ class RangeDopplerProcessor {
   // back to back, slab_bytes apart (a batched campaign, dsp/batched_chain.hpp),
   // each transformed and filtered as a cube alone. slabs = 0: no FFT plans
   // (a batch slot, whose FFTs and power/cross the batch runs).
-  RangeDopplerProcessor(cl::ClContext& ctx, const sim::RadarParameters& radar, const scenario::RadarSetup& setup,
+  RangeDopplerProcessor(cl::ClContext& ctx, const sim::RadarParameters& radar, const ProcessingSetup& setup,
                         cl::fft::FftBackend backend, Precision precision, int slabs = 1, std::size_t slab_bytes = 0);
 
   // The two FFT layouts (range, Doppler) of a radar, for backend selection.

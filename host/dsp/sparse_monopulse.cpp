@@ -17,9 +17,9 @@ constexpr std::size_t kPartialCapacity = std::size_t{1} << 20;
 }  // namespace
 
 std::vector<std::complex<double>> SparseMonopulse::matched_taps(const sim::RadarParameters& radar,
-                                                                const scenario::RadarSetup& setup) {
+                                                                const ProcessingSetup& setup) {
   const auto h = transmit_pulse(radar);
-  const auto w = make_window(setup.r_win, h.size(), setup.r_win_sll_db, setup.taylor_nbar);
+  const auto w = make_window(setup.range_window, h.size());
   std::vector<std::complex<double>> g(h.size());
   for (std::size_t n = 0; n < h.size(); ++n) g[n] = std::conj(w[n] * h[n]);
   return g;
@@ -47,7 +47,7 @@ BufferList SparseMonopulse::buffers(const sim::RadarParameters& radar, Precision
 }
 
 SparseMonopulse::SparseMonopulse(cl::ClContext& ctx, const sim::RadarParameters& radar,
-                                 const scenario::RadarSetup& setup, Precision precision, SlotRegions* slot)
+                                 const ProcessingSetup& setup, Precision precision, SlotRegions* slot)
     : ctx_(ctx), n_s_(radar.samples_per_pri), n_s_pad_(radar.samples_padded), n_p_(radar.n_p),
       taps_len_(radar.pulse_samples), max_cells_(cells_per_launch(radar)), precision_(precision) {
   using namespace buffer_names;

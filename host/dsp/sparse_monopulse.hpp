@@ -17,7 +17,7 @@
 #include "dsp/detected_cell.hpp"
 #include "dsp/precision.hpp"
 #include "dsp/slot_regions.hpp"
-#include "scenario/scene.hpp"
+#include "dsp/processing_setup.hpp"
 #include "sim/radar_parameters.hpp"
 
 namespace semta::dsp {
@@ -25,14 +25,14 @@ namespace semta::dsp {
 class SparseMonopulse {
  public:
   // slot: a batch slot's difference_beam and sum_spectra regions, used in place of its own (dsp/slot_regions.hpp).
-  SparseMonopulse(cl::ClContext& ctx, const sim::RadarParameters& radar, const scenario::RadarSetup& setup,
+  SparseMonopulse(cl::ClContext& ctx, const sim::RadarParameters& radar, const ProcessingSetup& setup,
                   Precision precision, SlotRegions* slot = nullptr);
 
   // The device buffers the constructor allocates (engine::Plan lists them).
   static BufferList buffers(const sim::RadarParameters& radar, Precision precision);
   // g[n] = conj(w_r[n] h[n]), n < L: the matched filter in the time domain.
   static std::vector<std::complex<double>> matched_taps(const sim::RadarParameters& radar,
-                                                        const scenario::RadarSetup& setup);
+                                                        const ProcessingSetup& setup);
   // Cells evaluated per launch: bounds the partial sums' buffer.
   static int cells_per_launch(const sim::RadarParameters& radar);
 

@@ -15,9 +15,9 @@ std::vector<std::complex<double>> transmit_pulse(const sim::RadarParameters& r) 
   return h;
 }
 
-std::vector<std::complex<double>> range_filter_spectrum(const sim::RadarParameters& r, const scenario::RadarSetup& s) {
+std::vector<std::complex<double>> range_filter_spectrum(const sim::RadarParameters& r, const ProcessingSetup& s) {
   const auto h = transmit_pulse(r);
-  const auto w = make_window(s.r_win, h.size(), s.r_win_sll_db, s.taylor_nbar);
+  const auto w = make_window(s.range_window, h.size());
   std::vector<std::complex<double>> spectrum(static_cast<std::size_t>(r.n_fft), 0.0);
   for (std::size_t n = 0; n < h.size(); ++n) spectrum[n] = w[n] * h[n];
   reference::fft(spectrum, false);
@@ -25,8 +25,8 @@ std::vector<std::complex<double>> range_filter_spectrum(const sim::RadarParamete
   return spectrum;
 }
 
-std::vector<double> doppler_window(const sim::RadarParameters& r, const scenario::RadarSetup& s) {
-  return make_window(s.d_win, static_cast<std::size_t>(r.n_p), s.d_win_sll_db, s.taylor_nbar);
+std::vector<double> doppler_window(const sim::RadarParameters& r, const ProcessingSetup& s) {
+  return make_window(s.doppler_window, static_cast<std::size_t>(r.n_p));
 }
 
 }  // namespace semta::dsp

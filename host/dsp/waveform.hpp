@@ -10,7 +10,7 @@
 #include <complex>
 #include <vector>
 
-#include "scenario/scene.hpp"
+#include "dsp/processing_setup.hpp"
 #include "sim/radar_parameters.hpp"
 
 namespace semta::dsp {
@@ -20,9 +20,9 @@ std::vector<std::complex<double>> transmit_pulse(const sim::RadarParameters& rad
 // conj(FFT_nfft(w_r h)) / n_fft: the spectrum the range kernel multiplies by
 // (the inverse FFT's 1/n_fft folded in).
 std::vector<std::complex<double>> range_filter_spectrum(const sim::RadarParameters& radar,
-                                                        const scenario::RadarSetup& setup);
+                                                        const ProcessingSetup& setup);
 
 // The d_win weights of the n_p pulses.
-std::vector<double> doppler_window(const sim::RadarParameters& radar, const scenario::RadarSetup& setup);
+std::vector<double> doppler_window(const sim::RadarParameters& radar, const ProcessingSetup& setup);
 
 }  // namespace semta::dsp

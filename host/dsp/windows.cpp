@@ -1,5 +1,7 @@
 #include "dsp/windows.hpp"
 
+#include "dsp/processing_setup.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -108,13 +110,17 @@ std::vector<double> make_window(Window window, std::size_t n, double sidelobe_db
     case Window::chebyshev: break;
   }
   if (!(sll > 0.0) || !std::isfinite(sll))
-    throw ConfigError("window " + std::string(scenario::to_string(window)) +
+    throw ConfigError(std::string("window ") + (window == Window::taylor ? "taylor" : "chebyshev") +
                       ": sidelobe level must be a finite non-zero dB value, got " + std::to_string(sidelobe_db));
   if (n == 0) return {};
   if (window == Window::chebyshev) return chebyshev(n, sll);
   if (taylor_nbar < 1)
     throw ConfigError("window taylor: nbar must be at least 1, got " + std::to_string(taylor_nbar));
   return taylor(n, sll, taylor_nbar);
+}
+
+std::vector<double> make_window(const WindowSpec& spec, std::size_t n) {
+  return make_window(spec.window, n, spec.sidelobe_db, spec.taylor_nbar);
 }
 
 WindowGains window_gains(const std::vector<double>& w) {

@@ -38,16 +38,19 @@
 #include <string_view>
 #include <vector>
 
-#include "scenario/choices.hpp"
+#include "core/signal_choices.hpp"
 
 namespace semta::dsp {
 
-using scenario::Window;
+using ::semta::Window;
+struct WindowSpec;  // dsp/processing_setup.hpp
 
 // Throws ConfigError naming the window for a taylor_nbar < 1 or a
 // taylor/chebyshev sidelobe level of zero (the scene schema's limits keep
 // both out of a loaded scene).
 std::vector<double> make_window(Window window, std::size_t n, double sidelobe_db = 30.0, int taylor_nbar = 4);
+// The same for a weighting of the chain's configuration.
+std::vector<double> make_window(const WindowSpec& spec, std::size_t n);
 
 // Gains of a window for SNR accounting (Harris 1978, sec. IV: coherent gain,
 // equivalent noise bandwidth, processing gain):

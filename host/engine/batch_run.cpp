@@ -30,7 +30,7 @@ namespace {
 // What a batch cannot do: no device (no_simulation), a chain that does not
 // batch, the saved frame's cubes (run.h5) or a recording (save_sigmf).
 bool batchable(const RunSetup& setup, const RunOptions& options) {
-  if (setup.scene.simulation.no_simulation || setup.plan.write_h5 || setup.plan.sigmf || options.recorder) return false;
+  if (setup.plan.no_simulation() || setup.plan.write_h5 || setup.plan.sigmf || options.recorder) return false;
   return dsp::BatchedChain::supports(chain_config(setup, cl::fft::FftBackend::fftw));
 }
 

@@ -89,12 +89,12 @@ std::vector<std::vector<dsp::DetectedCell>> TuningFrame::process(dsp::DeviceChai
 
 std::string launch_shape(const dsp::ChainConfig& c) {
   const auto& r = c.radar;
-  const auto& s = c.setup;
+  const auto& w = c.processing.cfar_window;
   std::ostringstream out;
   out << "n_s=" << r.samples_per_pri << " n_s_pad=" << r.samples_padded << " n_fft=" << r.n_fft << " n_p=" << r.n_p
       << " channels=" << r.channels << " n_ant=" << r.n_ant << " pulse=" << r.pulse_samples
       << " cpis=" << r.cpi_per_frame << " gates=" << r.range_gate_first << ".." << r.range_gate_last
-      << " guard=" << s.num_guard[0] << "," << s.num_guard[1] << " train=" << s.num_train[0] << "," << s.num_train[1]
+      << " guard=" << w.guard_range << "," << w.guard_doppler << " train=" << w.train_range << "," << w.train_doppler
       << " cfar=" << c.cfar << " binary=" << c.binary
       << " incoherent=" << c.incoherent << " fp64=" << (c.precision == dsp::Precision::fp64)
       << " fixed_point=" << c.fixed_point.has_value() << " sparse_difference=" << c.sparse_difference;

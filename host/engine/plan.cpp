@@ -64,10 +64,41 @@ bool Plan::includes(const std::string& name) const {
   return s && s->included;
 }
 
-dsp::ChainConfig chain_config(const Plan& p, const sim::RadarParameters& radar, const scenario::Scene& scene) {
+std::string_view to_string(ChainVariant chain) {
+  switch (chain) {
+    case ChainVariant::float_chain: return "float";
+    case ChainVariant::fixed_point: return "fixed point";
+    case ChainVariant::recorded_replay: return "recorded replay";
+    case ChainVariant::no_simulation: return "no simulation";
+  }
+  return "float";
+}
+
+ChainVariant chain_variant(const scenario::SimulationSetup& s) {
+  if (s.no_simulation) {
+    if (s.fixed_point)
+      throw ConfigError("[simulation] no_simulation = true and fixed_point = true: the fixed-point chain is a "
+                        "signal-level stage that no_simulation leaves out; expected at most one of them");
+    return ChainVariant::no_simulation;
+  }
+  return s.fixed_point ? ChainVariant::fixed_point : ChainVariant::float_chain;
+}
+
+dsp::ProcessingSetup processing_setup(const scenario::RadarSetup& r) {
+  dsp::ProcessingSetup s;
+  s.range_window = {r.r_win, r.r_win_sll_db, r.taylor_nbar};
+  s.doppler_window = {r.d_win, r.d_win_sll_db, r.taylor_nbar};
+  s.cfar_window = {r.num_guard[0], r.num_train[0], r.num_guard[1], r.num_train[1]};
+  s.pfa = r.Pfa;
+  s.threshold_db = r.thresh_db;
+  s.det_m = r.det_m;
+  return s;
+}
+
+dsp::ChainConfig chain_config(const Plan& p, const sim::RadarParameters& radar) {
   dsp::ChainConfig c;
   c.radar = radar;
-  c.setup = scene.radar;
+  c.processing = p.processing;
   c.tables = p.per_element_synthesis ? radar.n_ant : 1;
   c.scatterers = p.scatterers;
   c.per_element = p.per_element_synthesis;
@@ -76,18 +107,14 @@ dsp::ChainConfig chain_config(const Plan& p, const sim::RadarParameters& radar, 
   c.binary = p.binary_integration;
   c.incoherent = p.incoherent_integration;
   c.precision = p.precision;
-  c.sparse_difference = p.monopulse && !scene.simulation.fixed_point &&
-                        scene.simulation.difference_beam == scenario::DifferenceBeam::sparse;
-  c.recorded = p.recorded;
-  if (scene.simulation.fixed_point)
-    c.fixed_point = dsp::make_fixed_point_tables(dsp::fixed_point_config(scene.fixed_point), radar, scene.radar);
+  c.sparse_difference = p.sparse_difference;
+  c.recorded = p.recorded();
+  if (p.fixed_point) c.fixed_point = dsp::make_fixed_point_tables(*p.fixed_point, radar, p.processing);
   return c;
 }
 
-std::vector<cl::fft::FftLayout> chain_fft_layouts(const Plan& p, const sim::RadarParameters& radar,
-                                                  const scenario::Scene& scene) {
-  return dsp::RangeDopplerProcessor::fft_layouts(dsp::DeviceChain::cube_radar(chain_config(p, radar, scene)),
-                                                 p.precision);
+std::vector<cl::fft::FftLayout> chain_fft_layouts(const Plan& p, const sim::RadarParameters& radar) {
+  return dsp::RangeDopplerProcessor::fft_layouts(dsp::DeviceChain::cube_radar(chain_config(p, radar)), p.precision);
 }
 
 Plan make_plan(const scenario::Scene& scene) {
@@ -96,6 +123,9 @@ Plan make_plan(const scenario::Scene& scene) {
   const auto& sim_setup = scene.simulation;
   const auto& rcs = scene.rcs;
   Plan p;
+  p.chain = chain_variant(sim_setup);
+  if (p.chain == ChainVariant::fixed_point) p.fixed_point = fixed_point_config(scene.fixed_point);
+  p.processing = processing_setup(r);
   auto stage = [&](std::string name, bool in, std::string reason) {
     p.stages.push_back({std::move(name), in, std::move(reason)});
   };
@@ -123,7 +153,7 @@ Plan make_plan(const scenario::Scene& scene) {
   // the echo is NaN. Found here, before the first frame.
   {
     const double closest_allowed_m =
-        std::max(kSpeedOfLight / (2 * r.f_s), rcs.rcs_model == scenario::RcsModelType::model ? 0.5 * rcs.dim : 0.0);
+        std::max(radar.range_bin_m, rcs.rcs_model == scenario::RcsModelType::model ? 0.5 * rcs.dim : 0.0);
     if (!(min_range >= closest_allowed_m))
       throw ConfigError("[target.trajectory] / [multi]: the target comes within " + fmt(min_range) + " m of unit " +
                         std::to_string(closest_unit) + " at t = " + fmt(closest_time_s) +
@@ -183,10 +213,12 @@ Plan make_plan(const scenario::Scene& scene) {
             "-sample pulse");
   stage("doppler processing", true, "d_win = " + quoted(r.d_win) + ", n_p = " + std::to_string(radar.n_p));
   p.monopulse = radar.n_ant >= 2;
+  p.sparse_difference =
+      p.monopulse && !p.fixed_point && sim_setup.difference_beam == scenario::DifferenceBeam::sparse;
   stage("monopulse", p.monopulse,
         p.monopulse ? "n_ant = " + std::to_string(radar.n_ant) + ": difference channel, mono_coeff = " + fmt(radar.mono_coeff) +
                           (r.mono_coeff ? std::string() : " (auto: the array's sum/difference slope)") +
-                          (sim_setup.difference_beam == scenario::DifferenceBeam::sparse && !sim_setup.fixed_point
+                          (p.sparse_difference
                                ? ", difference beam sparse (direct transform at the declared cells only)"
                                : ", difference beam full (whole cube through the FFTs)")
                     : "n_ant = 1: no difference channel, so no measured angle (detections.csv angle_deg = nan; the "
@@ -308,7 +340,7 @@ Plan make_plan(const scenario::Scene& scene) {
   // Device buffers of the stages that run: the chain's classes report what
   // they will allocate for this configuration, and allocate exactly that.
   p.precision = sim_setup.precision;
-  for (auto& b : dsp::DeviceChain::buffers(chain_config(p, radar, scene)))
+  for (auto& b : dsp::DeviceChain::buffers(chain_config(p, radar)))
     p.buffers.push_back({std::move(b.name), std::move(b.stage), std::move(b.shape), b.bytes});
   add_fixed_point_stages(p, scene, radar);
   apply_no_simulation(p, scene, radar);

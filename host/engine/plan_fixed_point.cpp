@@ -22,10 +22,26 @@ void replace(Plan& p, const std::string& float_stage, const std::string& by) {
 
 }  // namespace
 
+dsp::FixedPointConfig fixed_point_config(const scenario::FixedPointSetup& s) {
+  dsp::FixedPointConfig c;
+  c.adc_bits = s.adc_bits;
+  c.adc_noise_dbfs = s.adc_noise_dbfs;
+  c.filter = {s.range_filter_word, s.range_filter_fraction};
+  c.data = {s.fft_data_word, s.fft_data_fraction};
+  c.twiddle = {s.fft_twiddle_word, s.fft_twiddle_fraction};
+  c.power = {s.power_word, s.power_fraction};
+  c.cfar_sum = {s.cfar_sum_word, s.cfar_sum_fraction};
+  c.rounding = s.rounding == scenario::FxpRoundingChoice::truncate ? dsp::FxpRounding::truncate : dsp::FxpRounding::nearest;
+  c.overflow = s.overflow == scenario::FxpOverflowChoice::wrap ? dsp::FxpOverflow::wrap : dsp::FxpOverflow::saturate;
+  c.scaling = s.fft_scaling == scenario::FxpScalingChoice::per_stage ? dsp::FftScaling::per_stage
+                                                                     : dsp::FftScaling::block_floating_point;
+  return c;
+}
+
 void add_fixed_point_stages(Plan& p, const scenario::Scene& scene, const sim::RadarParameters& radar) {
-  if (!scene.simulation.fixed_point) return;
+  if (p.chain != ChainVariant::fixed_point) return;
   const auto& f = scene.fixed_point;
-  const auto tables = dsp::make_fixed_point_tables(dsp::fixed_point_config(f), radar, scene.radar);
+  const auto tables = dsp::make_fixed_point_tables(*p.fixed_point, radar, p.processing);
   const std::string options = "rounding = \"" + std::string(scenario::to_string(f.rounding)) + "\", overflow = \"" + std::string(scenario::to_string(f.overflow)) + "\"";
   std::vector<PlanStage> stages = {
       {"fixed-point adc", true,

@@ -1,5 +1,5 @@
 #pragma once
-// The fixed-point part of engine::Plan (simulation.fixed_point): the integer
+// The fixed-point part of engine::Plan (ChainVariant::fixed_point): the integer
 // stages, the float stages they replace (kept in the plan, marked left out
 // with the reason), and the buffers FixedPointProcessor allocates in place of
 // the float CFAR's.

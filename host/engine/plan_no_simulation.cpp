@@ -31,10 +31,7 @@ constexpr LeftOut kSignalLevel[] = {
 }  // namespace
 
 void apply_no_simulation(Plan& p, const scenario::Scene& scene, const sim::RadarParameters& radar) {
-  if (!scene.simulation.no_simulation) return;
-  if (scene.simulation.fixed_point)
-    throw ConfigError("[simulation] no_simulation = true and fixed_point = true: the fixed-point chain is a "
-                      "signal-level stage that no_simulation leaves out; expected at most one of them");
+  if (p.chain != ChainVariant::no_simulation) return;
   for (auto& s : p.stages)
     for (const auto& l : kSignalLevel)
       if (s.name == l.stage) {

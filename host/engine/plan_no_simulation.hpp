@@ -1,5 +1,5 @@
 #pragma once
-// The no-simulation part of engine::Plan (simulation.no_simulation): every
+// The no-simulation part of engine::Plan (ChainVariant::no_simulation): every
 // signal-level stage is kept in the plan, marked left out with the reason,
 // the detection simulator is added, and no device buffer is listed (so none
 // is allocated, and no OpenCL context or program is made).

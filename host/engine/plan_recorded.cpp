@@ -15,7 +15,7 @@ std::size_t recording_bytes(const sim::RadarParameters& radar, const scenario::S
 
 Plan make_recorded_plan(const scenario::Scene& scene, int frames, bool truth) {
   Plan p = make_plan(scene);
-  p.recorded = true;
+  p.chain = ChainVariant::recorded_replay;  // p.fixed_point stays: a fixed-point recording holds ADC codes
   p.frames = frames;
   p.fast_simulation = false;
   p.skipped_frames = 0;
@@ -44,7 +44,7 @@ Plan make_recorded_plan(const scenario::Scene& scene, int frames, bool truth) {
   p.stages.insert(p.stages.begin(), PlanStage{"recorded beams", true,
                                               "SigMF recordings uploaded at the beamformer's output, one CPI at a time"});
   p.buffers.clear();
-  for (auto& b : dsp::DeviceChain::buffers(chain_config(p, sim::derive_radar(scene), scene)))
+  for (auto& b : dsp::DeviceChain::buffers(chain_config(p, sim::derive_radar(scene))))
     p.buffers.push_back({std::move(b.name), std::move(b.stage), std::move(b.shape), b.bytes});
   return p;
 }

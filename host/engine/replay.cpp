@@ -168,7 +168,7 @@ RunReport replay(const scenario::Scene& scene, std::span<RecordedUnit* const> un
   result.fft_backend = std::string(cl::fft::backend_name(choice.backend));
   result.fft_measured = choice.reason == cl::fft::BackendChoiceReason::measured;
   result.fft_choice = std::string(cl::fft::describe(choice.reason));
-  auto config = chain_config(result.plan, result.radar, scene);
+  auto config = chain_config(result.plan, result.radar);
   config.fft = choice.backend;
   const auto tuning = cached_launch_tuning(ctx, config);
   if (!tuning.warning.empty()) std::cerr << tuning.warning << "\n";

@@ -54,13 +54,14 @@ void finish_report(RunReport& report, const RunSetup& setup) {
 }
 
 dsp::ChainConfig chain_config(const RunSetup& s, cl::fft::FftBackend fft) {
-  auto c = chain_config(s.plan, s.radar, s.scene);
+  auto c = chain_config(s.plan, s.radar);
   c.fft = fft;
   return c;
 }
 
 RunReport run_scene(const scenario::Scene& scene, const RunOptions& options) {
-  if (scene.simulation.no_simulation) return run_no_simulation(scene, options);  // no device session
+  if (chain_variant(scene.simulation) == ChainVariant::no_simulation)
+    return run_no_simulation(scene, options);  // no device session
   Session session(options.device, options.fft);
   return session.run(scene, options);
 }
@@ -85,7 +86,8 @@ void Session::begin_report(RunResult& result, const RunSetup& setup, ShapeChain&
 }
 
 RunReport Session::run(const scenario::Scene& scene, const RunOptions& options) {
-  if (scene.simulation.no_simulation) return run_no_simulation(scene, options);  // never touches the device
+  if (chain_variant(scene.simulation) == ChainVariant::no_simulation)
+    return run_no_simulation(scene, options);  // never touches the device
   (void)context();  // before the wall clock: its creation is charged below, once
   Stopwatch wall;
   const RunSetup setup(scene);

@@ -16,10 +16,10 @@ namespace semta::engine {
 std::string Session::shape_key(const RunSetup& setup) {
   scenario::Scene radar_only;
   radar_only.radar = setup.scene.radar;
-  radar_only.simulation.fixed_point = setup.scene.simulation.fixed_point;  // the integer chain is another shape
   radar_only.fixed_point = setup.scene.fixed_point;
   const auto c = chain_config(setup, cl::fft::FftBackend::vkfft);
-  return scenario::write_scene_toml(radar_only, "") + "tables=" + std::to_string(c.tables) +
+  // The chain variant: the integer chain is another shape.
+  return scenario::write_scene_toml(radar_only, "") + "chain=" + std::string(to_string(setup.plan.chain)) + " tables=" + std::to_string(c.tables) +
          " scatterers=" + std::to_string(c.scatterers) + " per_element=" + std::to_string(c.per_element) +
          " element_cube=" + std::to_string(c.element_cube) + " cfar=" + std::to_string(c.cfar) +
          " binary=" + std::to_string(c.binary) + " incoherent=" + std::to_string(c.incoherent) +
@@ -81,7 +81,7 @@ Session::ShapeChain& Session::chain_for(const RunSetup& setup, const RunOptions&
     fft_options.before_measuring = [&] {
       options.progress->setup_step("measuring the FFT backends for this FFT shape, once (--fft fftw skips it)");
     };
-  const auto layouts = chain_fft_layouts(setup.plan, setup.radar, setup.scene);
+  const auto layouts = chain_fft_layouts(setup.plan, setup.radar);
   const auto choice = cl::fft::choose_backend(ctx, layouts, fft_request_, fft_options);
   made.backend = choice.backend;
   made.fft_measured = choice.reason == cl::fft::BackendChoiceReason::measured;

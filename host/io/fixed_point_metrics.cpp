@@ -18,7 +18,7 @@ dsp::SaturationCounts totals(const engine::RunResult& r) {
 }  // namespace
 
 std::optional<std::string> fixed_point_summary(const engine::RunResult& r) {
-  if (!r.scene.simulation.fixed_point) return std::nullopt;
+  if (!r.plan.fixed_point) return std::nullopt;
   const auto total = totals(r);
   std::string s = "fixed point (" + std::to_string(r.scene.fixed_point.adc_bits) + "-bit ADC, " +
                   std::to_string(r.scene.fixed_point.fft_data_word) + "-bit data, " + std::string(scenario::to_string(r.scene.fixed_point.fft_scaling)) +
@@ -29,7 +29,7 @@ std::optional<std::string> fixed_point_summary(const engine::RunResult& r) {
 }
 
 std::optional<std::string> fixed_point_warning(const engine::RunResult& r) {
-  if (!r.scene.simulation.fixed_point) return std::nullopt;
+  if (!r.plan.fixed_point) return std::nullopt;
   const auto total = totals(r);
   std::string list;
   for (int i = 0; i < dsp::kFxpStages; ++i)

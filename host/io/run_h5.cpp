@@ -23,7 +23,7 @@ void write_axes(H5Writer& h5, const engine::RunResult& r) {
   std::vector<double> velocity(static_cast<std::size_t>(radar.n_p)), doppler(velocity.size());
   for (std::size_t d = 0; d < velocity.size(); ++d) {
     velocity[d] = radar.velocity_of_bin(static_cast<double>(d));
-    doppler[d] = (static_cast<double>(d) - radar.n_p / 2) * radar.prf / radar.n_p;
+    doppler[d] = radar.doppler_of_bin(static_cast<double>(d));
   }
   std::vector<double> freq(static_cast<std::size_t>(radar.n_fft));
   for (std::size_t k = 0; k < freq.size(); ++k) {

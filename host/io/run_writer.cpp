@@ -2,6 +2,7 @@
 #include "io/fixed_point_metrics.hpp"
 
 #include "core/constants.hpp"
+#include "core/run_columns.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv.hpp"
 #include "io/run_h5.hpp"
@@ -68,7 +69,7 @@ void write_scenario(const RunDirectory& dir, const scenario::Scene& scene) {
 }
 
 void write_units(const RunDirectory& dir, const engine::RunResult& r) {
-  NumericCsv t({"unit", "x_m", "y_m", "z_m", "boresight_deg"});
+  NumericCsv t(run_columns::kUnitsCsv);
   for (const auto& u : r.units)
     t.row().add(u.unit.index).add(u.unit.position.x()).add(u.unit.position.y()).add(u.unit.position.z())
         .add(rad_to_deg(u.unit.boresight_rad));
@@ -76,8 +77,7 @@ void write_units(const RunDirectory& dir, const engine::RunResult& r) {
 }
 
 void write_truth(const RunDirectory& dir, const engine::RunResult& r) {
-  NumericCsv t({"unit", "frame", "time_s", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "range_m", "radial_velocity_mps",
-              "angle_deg", "snr_db"});
+  NumericCsv t(run_columns::kTruthCsv);
   for (const auto& u : r.units)
     for (const auto& v : u.truth)
       t.row().add(v.unit).add(v.frame).add(v.time_s).add(v.x_m).add(v.y_m).add(v.z_m).add(v.vx_mps).add(v.vy_mps)
@@ -86,7 +86,7 @@ void write_truth(const RunDirectory& dir, const engine::RunResult& r) {
 }
 
 void write_detections(const RunDirectory& dir, const engine::RunResult& r) {
-  NumericCsv t({"unit", "frame", "time_s", "range_m", "radial_velocity_mps", "angle_deg", "power_db", "snr_db", "cells"});
+  NumericCsv t(run_columns::kDetectionsCsv);
   for (const auto& u : r.units)
     for (const auto& m : u.measurements)
       t.row().add(m.unit).add(m.frame).add(m.time_s).add(m.range_m).add(m.radial_velocity_mps)
@@ -95,19 +95,22 @@ void write_detections(const RunDirectory& dir, const engine::RunResult& r) {
   t.write(dir.file("detections.csv"));
 }
 
+void add_track_rows(NumericCsv& t, std::span<const track::TrackRecord> records) {
+  for (const auto& row : track::track_rows(records))
+    t.row().add(row.unit).add(row.track).add(row.frame).add(row.time_s).add(row.x_m).add(row.y_m).add(row.vx_mps)
+        .add(row.vy_mps).add(row.var_x).add(row.var_y).add(std::string(row.status));
+}
+
 namespace {
 NumericCsv track_table(const std::vector<engine::UnitResult>& units, bool smoothed) {
-  NumericCsv t({"unit", "track", "frame", "time_s", "x_m", "y_m", "vx_mps", "vy_mps", "var_x", "var_y", "status"});
-  for (const auto& u : units)
-    for (const auto& row : track::track_rows(smoothed ? u.smoothed : u.tracks))
-      t.row().add(row.unit).add(row.track).add(row.frame).add(row.time_s).add(row.x_m).add(row.y_m).add(row.vx_mps)
-          .add(row.vy_mps).add(row.var_x).add(row.var_y).add(std::string(row.status));
+  NumericCsv t(run_columns::kTracksCsv);
+  for (const auto& u : units) add_track_rows(t, smoothed ? u.smoothed : u.tracks);
   return t;
 }
 }  // namespace
 
 NumericCsv tracks_multi_table(const engine::RunReport& report) {
-  NumericCsv t({"time_s", "x_m", "y_m", "vx_mps", "vy_mps", "var_x", "var_y", "cov_xy", "units", "status"});
+  NumericCsv t(run_columns::kTracksMultiCsv);
   if (report.multistatic)
     for (const auto& p : report.multistatic->track()) {
       const auto& x = p.state.mean;
@@ -128,8 +131,7 @@ void write_tracks(const RunDirectory& dir, const engine::RunResult& r) {
 }
 
 void write_errors(const RunDirectory& dir, const engine::RunReport& report) {
-  NumericCsv t({"unit", "frame", "time_s", "source", "id", "on_target", "range_error_m", "radial_velocity_error_mps",
-              "angle_error_deg", "position_error_m"});
+  NumericCsv t(run_columns::kErrorsCsv);
   for (const auto& e : report.errors)
     for (const auto& row : e.rows)
       t.row().add(row.unit).add(row.frame).add(row.time_s).add(std::string(metrics::to_string(row.source)))
@@ -206,17 +208,21 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
                        {"false_per_100_frames", e.false_per_100_frames}};
     je["definitions"] = {{"track_on_target", "nearest confirmed track within " +
                                                  format_double(metrics::kOnTargetDistanceM) + " m of the truth"},
-                         {"measurement_on_target", "within 3 range bins and 2 Doppler bins of the truth"},
-                         {"high_snr", "truth snr_db above 15 dB"},
+                         {"measurement_on_target", "within " + format_double(metrics::kMeasurementRangeBins) +
+                                                       " range bins and " +
+                                                       format_double(metrics::kMeasurementDopplerBins) +
+                                                       " Doppler bins of the truth"},
+                         {"high_snr", "truth snr_db above " + format_double(metrics::kHighSnrDb) + " dB"},
                          {"on_target_distance_m", metrics::kOnTargetDistanceM},
                          {"measurement_range_bins", metrics::kMeasurementRangeBins},
-                         {"measurement_doppler_bins", metrics::kMeasurementDopplerBins}};
+                         {"measurement_doppler_bins", metrics::kMeasurementDopplerBins},
+                         {"high_snr_db", metrics::kHighSnrDb}};
     ju["errors"] = je;
     nlohmann::json stages;
     stages["host"] = u.host_seconds.all();
     stages["device"] = u.device_seconds;
     ju["stages_s"] = stages;
-    if (r.scene.simulation.fixed_point) ju["fixed_point_overflows"] = fixed_point_overflows_json(u.saturations);
+    if (r.plan.fixed_point) ju["fixed_point_overflows"] = fixed_point_overflows_json(u.saturations);
     units.push_back(ju);
   }
   j["frames_per_unit"] = r.units.empty() ? 0 : r.units.front().frames.size();
@@ -225,7 +231,7 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
   j["detections"] = {{"cells", cells}, {"measurements", measurements}};
   j["stages_s"] = {{"host", host}, {"device", device}};
   j["units"] = units;
-  if (r.scene.simulation.fixed_point) {
+  if (r.plan.fixed_point) {
     dsp::SaturationCounts total{};
     for (const auto& u : r.units)
       for (int i = 0; i < dsp::kFxpStages; ++i) total[i] += u.saturations[i];

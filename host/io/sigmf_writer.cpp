@@ -64,11 +64,11 @@ class SigmfUnitWriter {
     const bool fp64 = precision_ == dsp::Precision::fp64;
     auto& g = meta_json_["global"];
     g["core:datatype"] = fp64 ? "cf64_le" : "cf32_le";
-    if (s.scene.simulation.fixed_point) {
+    if (s.plan.fixed_point) {
       // The fixed-point chain digitises the beams: the recording holds its ADC's codes, worth
       // semta:adc_scale = 1/g each; `semta process` presents each code at the centre of its
       // quantisation cell, so the chain's ADC makes the same code again (io/sigmf_format.hpp).
-      adc_ = dsp::fixed_point_config(s.scene.fixed_point);
+      adc_ = *s.plan.fixed_point;
       adc_gain_ = dsp::adc_gain(*adc_, r);
       code_bytes_ = adc_->adc_bits <= 16 ? 2 : 4;
       g["core:datatype"] = code_bytes_ == 2 ? "ci16_le" : "ci32_le";
@@ -198,7 +198,7 @@ class SigmfUnitWriter {
 
   std::filesystem::path meta_, data_, data_tmp_;
   sim::RadarParameters radar_;
-  std::optional<dsp::FixedPointConfig> adc_;  // simulation.fixed_point: the ADC whose codes are recorded
+  std::optional<dsp::FixedPointConfig> adc_;  // the fixed-point chain: the ADC whose codes are recorded
   double adc_gain_ = 0;
   std::size_t code_bytes_ = 0, in_bytes_ = 0;
   double epoch_s_;

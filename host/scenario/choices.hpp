@@ -14,10 +14,12 @@
 #include <span>
 #include <string_view>
 
+#include "core/signal_choices.hpp"
+
 namespace semta::scenario {
 
-// [radar] r_win, d_win.
-enum class Window { none, hamming, hann, blackman, taylor, chebyshev };
+// [radar] r_win, d_win (the enum is shared with dsp/: core/signal_choices.hpp).
+using ::semta::Window;
 // [radar] detect_type.
 enum class Detector { cfar, threshold };
 // [radar] int_type: per frame, automatic follows the tracker's mode
@@ -25,8 +27,8 @@ enum class Detector { cfar, threshold };
 enum class IntegrationType { automatic, binary, incoherent };
 // [simulation] mode: the seed's FullSystem variant.
 enum class SystemMode { full };
-// [simulation] precision of the kernels.
-enum class Precision { single, fp64 };
+// [simulation] precision of the kernels (shared with dsp/ too).
+using ::semta::Precision;
 // [simulation] steering: who points the beam.
 enum class Steering { tracker, truth, fixed };
 // [simulation] save_format: figure files.

@@ -31,6 +31,7 @@ RadarGrid radar_grid(const Scene& scene) {
   g.samples_per_pri = saturated_int(std::floor(r.f_s / r.prf + 1e-9));
   g.pulse_samples = saturated_int(std::ceil(r.t_p * r.f_s - 1e-9));
   g.range_bin_m = kSpeedOfLight / (2 * r.f_s);
+  g.velocity_bin_mps = g.lambda_m * r.prf / (2 * r.n_p);
   g.cpi_s = r.n_p / r.prf;
   g.unambiguous_range_m = kSpeedOfLight / (2 * r.prf);
   g.window_end_m = (g.samples_per_pri - 1) * kSpeedOfLight / (2 * r.f_s);

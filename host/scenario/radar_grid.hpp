@@ -1,7 +1,7 @@
 #pragma once
 // The sampling grid a scene's keys imply: wavelength, element spacing,
-// samples per PRI and per pulse, range bin, CPI and frame length, frames per
-// unit and the unambiguous intervals. Computed here once, from the keys
+// samples per PRI and per pulse, range and velocity bins, CPI and frame
+// length, frames per unit and the unambiguous intervals. Computed here once, from the keys
 // alone, because two modules need it: the scene validation (this module
 // checks the scene against it) and sim::derive_radar / sim::FrameClock
 // (which pass it on to every stage). Nothing else computes these.
@@ -15,6 +15,7 @@ struct RadarGrid {
   int samples_per_pri = 0;              // n_s = floor(f_s / prf): fast-time samples of the receive window
   int pulse_samples = 0;                // ceil(t_p f_s): samples of the transmitted pulse
   double range_bin_m = 0;               // c / (2 f_s)
+  double velocity_bin_mps = 0;          // lambda prf / (2 n_p): one Doppler bin as a radial velocity
   double cpi_s = 0;                     // n_p / prf
   double unambiguous_range_m = 0;       // c / (2 prf)
   double window_end_m = 0;              // range of the last sample of the receive window, (n_s - 1) range_bin

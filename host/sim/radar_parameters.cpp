@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "chain_abi.h"
 #include "core/constants.hpp"
 #include "scenario/radar_grid.hpp"
 #include "sim/monopulse_slope.hpp"
@@ -9,7 +10,7 @@
 namespace semta::sim {
 
 int smooth_fft_length(int min_length) {
-  for (int n = (std::max(min_length, 1) + 15) / 16 * 16;; n += 16) {
+  for (int n = (std::max(min_length, 1) + SEMTA_LANES - 1) / SEMTA_LANES * SEMTA_LANES;; n += SEMTA_LANES) {
     int m = n;
     for (int p : {2, 3, 5, 7})
       while (m % p == 0) m /= p;
@@ -31,7 +32,7 @@ RadarParameters derive_radar(const scenario::Scene& scene) {
   p.pri = 1.0 / r.prf;
   p.n_p = r.n_p;
   p.samples_per_pri = grid.samples_per_pri;
-  p.samples_padded = (p.samples_per_pri + 15) / 16 * 16;
+  p.samples_padded = (p.samples_per_pri + SEMTA_LANES - 1) / SEMTA_LANES * SEMTA_LANES;
   p.pulse_samples = grid.pulse_samples;
   p.n_fft = smooth_fft_length(p.samples_per_pri + p.pulse_samples - 1);
 
@@ -55,7 +56,7 @@ RadarParameters derive_radar(const scenario::Scene& scene) {
 
   p.range_bin_m = grid.range_bin_m;
   p.unambiguous_velocity_mps = grid.unambiguous_velocity_mps;
-  p.velocity_bin_mps = p.lambda * r.prf / (2 * r.n_p);
+  p.velocity_bin_mps = grid.velocity_bin_mps;
   p.range_gate_first = static_cast<int>(std::ceil(r.rng_limits[0] / p.range_bin_m));
   p.range_gate_last = std::min(p.samples_per_pri - 1, static_cast<int>(std::floor(r.rng_limits[1] / p.range_bin_m)));
   return p;

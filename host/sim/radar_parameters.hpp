@@ -14,9 +14,9 @@ struct RadarParameters {
   double f_c = 0, lambda = 0, f_s = 0, t_p = 0, bw = 0, chirp_rate = 0, prf = 0, pri = 0;
   int n_p = 0;              // pulses per CPI = Doppler bins
   int samples_per_pri = 0;  // fast-time samples of the receive window, n_s = floor(f_s / prf)
-  int samples_padded = 0;   // n_s rounded up to 16: row length of the echo signal (16-lane kernels)
+  int samples_padded = 0;   // n_s rounded up to SEMTA_LANES (16, kernels/chain_abi.h): row length of the echo signal
   int pulse_samples = 0;    // samples of the transmitted pulse, ceil(t_p f_s)
-  int n_fft = 0;            // range FFT length: smallest multiple of 16 >= n_s + pulse_samples - 1 that is 2,3,5,7-smooth
+  int n_fft = 0;            // range FFT length: smallest multiple of SEMTA_LANES >= n_s + pulse_samples - 1 that is 2,3,5,7-smooth
 
   // Array.
   int n_ant = 0;
@@ -47,14 +47,16 @@ struct RadarParameters {
   // Doppler bin d of the fftshifted axis (d = n_p/2 is zero Doppler) as a
   // radial velocity (range rate, positive receding): v = -f_D lambda / 2.
   double velocity_of_bin(double d) const { return -(d - n_p / 2) * velocity_bin_mps; }
+  // The same bin as a Doppler frequency, f_D = (d - n_p/2) prf / n_p.
+  double doppler_of_bin(double d) const { return (d - n_p / 2) * prf / n_p; }
   std::size_t cells() const { return static_cast<std::size_t>(n_p) * static_cast<std::size_t>(samples_per_pri); }
 };
 
 RadarParameters derive_radar(const scenario::Scene& scene);
 
-// Smallest multiple of 16 >= min_length whose prime factors are all in
-// {2, 3, 5, 7}: every FFT backend does such lengths, and 16-sample blocks
-// of the beamforming kernels tile the rows exactly.
+// Smallest multiple of SEMTA_LANES (16) >= min_length whose prime factors
+// are all in {2, 3, 5, 7}: every FFT backend does such lengths, and the
+// lane-wide blocks of the beamforming kernels tile the rows exactly.
 int smooth_fft_length(int min_length);
 
 }  // namespace semta::sim

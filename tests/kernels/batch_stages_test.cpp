@@ -30,6 +30,7 @@
 #include "sim/geometry.hpp"
 #include "sim/radar_parameters.hpp"
 #include "support/device.hpp"
+#include "engine/plan.hpp"
 
 namespace {
 using namespace semta;
@@ -137,7 +138,7 @@ TEST_P(KernelBatchStages, PowerCrossOfEverySlotIsItsOwnLaunchBitForBit) {
       const std::size_t plane_bytes = cells * rb, plane = round_up(plane_bytes, align);
       const int cpis = radar.cpi_per_frame;
       const std::size_t sum_bytes = static_cast<std::size_t>(cpis) * cells * cb;
-      dsp::RangeDopplerProcessor alone(ctx, radar, scene.radar, cl::fft::FftBackend::fftw, p, 1);
+      dsp::RangeDopplerProcessor alone(ctx, radar, engine::processing_setup(scene.radar), cl::fft::FftBackend::fftw, p, 1);
       for (int slots = 1; slots <= 4; ++slots) {
         SCOPED_TRACE(std::string(p == dsp::Precision::fp64 ? "fp64" : "fp32") + (sparse ? ", sparse" : ", full") +
                      ", B = " + std::to_string(slots));
@@ -151,7 +152,7 @@ TEST_P(KernelBatchStages, PowerCrossOfEverySlotIsItsOwnLaunchBitForBit) {
         auto cube_all = upload(ctx, cube_in, "cube batch"), power_all = upload(ctx, power_in, "power batch"),
              cross_all = upload(ctx, cross_in, "cross batch"), status_all = upload(ctx, status_in, "status batch"),
              sum_all = upload(ctx, sum_in, "sum batch");
-        dsp::RangeDopplerProcessor batch(ctx, radar, scene.radar, cl::fft::FftBackend::fftw, p, slots, cube_stride);
+        dsp::RangeDopplerProcessor batch(ctx, radar, engine::processing_setup(scene.radar), cl::fft::FftBackend::fftw, p, slots, cube_stride);
         dsp::SlotTable table(ctx, static_cast<std::size_t>(slots) * sizeof(slot_entry), "slot table");
         const auto entries = entries_for(slots, cells, cpis);
         dsp::PowerCrossSlots b;

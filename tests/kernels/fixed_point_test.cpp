@@ -14,6 +14,7 @@
 #include "scenario/loader.hpp"
 #include "sim/radar_parameters.hpp"
 #include "support/device.hpp"
+#include "engine/plan.hpp"
 
 namespace {
 using namespace semta;
@@ -82,7 +83,7 @@ TEST_P(KernelFixedPoint, EveryStageMatchesTheModelBitForBit) {
   for (const auto& o : GetParam().options) overrides.push_back("fixed_point." + o);
   const auto scene = scenario::load_default_scene(overrides);
   const auto radar = sim::derive_radar(scene);
-  const auto tables = dsp::make_fixed_point_tables(dsp::fixed_point_config(scene.fixed_point), radar, scene.radar);
+  const auto tables = dsp::make_fixed_point_tables(engine::fixed_point_config(scene.fixed_point), radar, engine::processing_setup(scene.radar));
   ASSERT_EQ(tables.n_range, 256);
   const std::string what = ::testing::PrintToString(GetParam().options) + ", " + name(GetParam().input);
 
@@ -195,7 +196,7 @@ TEST(KernelFixedPointTails, RangeBinsBeyondTheLastFullLaneMatchTheModel) {
       overrides.insert(overrides.end(), formats.begin(), formats.end());
       const auto scene = scenario::load_default_scene(overrides);
       const auto radar = sim::derive_radar(scene);
-      const auto t = dsp::make_fixed_point_tables(dsp::fixed_point_config(scene.fixed_point), radar, scene.radar);
+      const auto t = dsp::make_fixed_point_tables(engine::fixed_point_config(scene.fixed_point), radar, engine::processing_setup(scene.radar));
       ASSERT_NE(t.n_s % 8, 0);
       const std::string what = ::testing::PrintToString(formats) + ", " + name(input);
       dsp::FixedPointProcessor proc(ctx, t, dsp::Precision::single, true);
@@ -240,7 +241,7 @@ TEST(KernelFixedPointTails, RangeBinsBeyondTheLastFullLaneMatchTheModel) {
 TEST(KernelFixedPointEdges, SaturatingInputIsCountedAndZeroStaysZero) {
   const auto scene = scenario::load_default_scene(kSmall);
   const auto radar = sim::derive_radar(scene);
-  const auto t = dsp::make_fixed_point_tables(dsp::fixed_point_config(scene.fixed_point), radar, scene.radar);
+  const auto t = dsp::make_fixed_point_tables(engine::fixed_point_config(scene.fixed_point), radar, engine::processing_setup(scene.radar));
   dsp::SaturationCounts sat{};
   const auto big = make_input(t, Input::saturating, 3);
   fxp::adc(std::span<const float>(big), t, sat);

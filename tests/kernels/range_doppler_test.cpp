@@ -13,6 +13,7 @@
 #include "scenario/loader.hpp"
 #include "sim/echo_table.hpp"
 #include "support/device.hpp"
+#include "engine/plan.hpp"
 
 namespace {
 using namespace semta;
@@ -47,7 +48,7 @@ struct Pipeline {
     bf.form_factorised(synth.signal(), echo.channel_gains, beams, {{3, 0}, 0, 0}, cube);
     Out out;
     out.channel_cube = dsp::read_complex(ctx.queue(), cube, dsp::Precision::single);
-    dsp::RangeDopplerProcessor rd(ctx, radar, scene.radar, backend, dsp::Precision::single);
+    dsp::RangeDopplerProcessor rd(ctx, radar, engine::processing_setup(scene.radar), backend, dsp::Precision::single);
     rd.compress_range(cube);
     out.range_cube = dsp::read_complex(ctx.queue(), cube, dsp::Precision::single);
     rd.doppler(cube);
@@ -194,7 +195,7 @@ TEST(KernelRangeDoppler, DefaultSceneMatchesTheReference) {
   auto echo = model.cpi(unit, 2.0, 0.0);
   for (auto backend : {cl::fft::FftBackend::vkfft, cl::fft::FftBackend::clfft, cl::fft::FftBackend::fftw}) {
     const auto out = pl.run(echo, backend);
-    const auto ref = dsp::reference::range_doppler(out.channel_cube, r, pl.scene.radar);
+    const auto ref = dsp::reference::range_doppler(out.channel_cube, r, engine::processing_setup(pl.scene.radar));
     auto rel = [](const auto& a, const auto& b) {
       double num = 0, den = 0;
       for (std::size_t i = 0; i < a.size(); ++i) {

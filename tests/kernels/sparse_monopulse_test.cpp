@@ -16,6 +16,7 @@
 #include "sim/array.hpp"
 #include "sim/echo_table.hpp"
 #include "support/device.hpp"
+#include "engine/plan.hpp"
 
 namespace {
 using namespace semta;
@@ -92,9 +93,9 @@ TEST(KernelSparseMonopulse, CrossAtCellsEqualsTheFullCubeAndTheFp64Reference) {
   synth.synthesize(sim::build_echo_table(echo, radar));
   dsp::Beamformer bf(f.ctx, radar, false, false, dsp::Precision::single);
   const auto fft = cl::fft::FftBackend::fftw;
-  dsp::RangeDopplerProcessor full(f.ctx, radar, f.scene.radar, fft, dsp::Precision::single);
-  dsp::RangeDopplerProcessor sum_only(f.ctx, f.sum_only, f.scene.radar, fft, dsp::Precision::single);
-  dsp::SparseMonopulse sparse(f.ctx, radar, f.scene.radar, dsp::Precision::single);
+  dsp::RangeDopplerProcessor full(f.ctx, radar, engine::processing_setup(f.scene.radar), fft, dsp::Precision::single);
+  dsp::RangeDopplerProcessor sum_only(f.ctx, f.sum_only, engine::processing_setup(f.scene.radar), fft, dsp::Precision::single);
+  dsp::SparseMonopulse sparse(f.ctx, radar, engine::processing_setup(f.scene.radar), dsp::Precision::single);
   const std::size_t n_p = radar.n_p, n_s = radar.samples_per_pri, n_fft = radar.n_fft;
   cl::DeviceBuffer cube2(f.ctx, n_p * 2 * n_fft * 8, "channel cube"), cube1(f.ctx, n_p * n_fft * 8, "channel cube"),
       power(f.ctx, f.cells * 4, "power"), cross(f.ctx, f.cells * 4, "cross"), power1(f.ctx, f.cells * 4, "power"),
@@ -153,8 +154,8 @@ TEST(KernelSparseMonopulse, CrossAtCellsEqualsTheFullCubeAndTheFp64Reference) {
   std::vector<double> rms_s(cpis, 0.0), rms_d(cpis, 0.0);
   for (std::size_t i = 0; i < cells.size(); ++i)
     for (int k = 0; k < cpis; ++k) {
-      S[i].push_back(dsp::reference::beam_value_at_cell(sum_beams[k], radar, f.scene.radar, cells[i].cell));
-      D[i].push_back(dsp::reference::beam_value_at_cell(difference_beams[k], radar, f.scene.radar, cells[i].cell));
+      S[i].push_back(dsp::reference::beam_value_at_cell(sum_beams[k], radar, engine::processing_setup(f.scene.radar), cells[i].cell));
+      D[i].push_back(dsp::reference::beam_value_at_cell(difference_beams[k], radar, engine::processing_setup(f.scene.radar), cells[i].cell));
       rms_s[k] += std::norm(S[i][k]) / cells.size();
       rms_d[k] += std::norm(D[i][k]) / cells.size();
     }
@@ -191,11 +192,11 @@ TEST(KernelSparseMonopulse, DirectTransformEqualsTheFftChainInFp64) {
       s[p * n_s + n] = cube[p * 2 * n_fft + n] = cd(g(rng), g(rng));
       d[p * n_s + n] = cube[p * 2 * n_fft + n_fft + n] = cd(g(rng), g(rng));
     }
-  const auto full = dsp::reference::range_doppler(cube, radar, f.scene.radar);
+  const auto full = dsp::reference::range_doppler(cube, radar, engine::processing_setup(f.scene.radar));
   std::vector<std::uint32_t> ids = f.test_cells(full.power);
   for (auto id : ids) {
-    const cd S = dsp::reference::beam_value_at_cell(s, radar, f.scene.radar, id);
-    const cd D = dsp::reference::beam_value_at_cell(d, radar, f.scene.radar, id);
+    const cd S = dsp::reference::beam_value_at_cell(s, radar, engine::processing_setup(f.scene.radar), id);
+    const cd D = dsp::reference::beam_value_at_cell(d, radar, engine::processing_setup(f.scene.radar), id);
     EXPECT_NEAR((D * std::conj(S)).real(), full.cross[id], 1e-9 * std::abs(S) * std::abs(D)) << "cell " << id;
     EXPECT_NEAR(std::norm(S), full.power[id], 1e-9 * std::norm(S)) << "cell " << id;
   }

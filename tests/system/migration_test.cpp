@@ -9,6 +9,7 @@
 #include "scenario/loader.hpp"
 #include "sim/echo_table.hpp"
 #include "support/device.hpp"
+#include "engine/plan.hpp"
 
 namespace {
 using namespace semta;
@@ -26,7 +27,7 @@ std::vector<dsp::DetectedCell> one_frame(bool compensate, const sim::RadarParame
   if (radar_out) *radar_out = &setup.radar;
   dsp::ChainConfig c;
   c.radar = setup.radar;
-  c.setup = scene.radar;
+  c.processing = engine::processing_setup(scene.radar);
   c.scatterers = setup.plan.scatterers;
   c.cfar = true;
   c.binary = true;

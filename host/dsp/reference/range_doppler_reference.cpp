@@ -6,7 +6,7 @@
 namespace semta::dsp::reference {
 
 RangeDopplerResult range_doppler(const std::vector<std::complex<double>>& cube, const sim::RadarParameters& r,
-                                 const scenario::RadarSetup& setup) {
+                                 const ProcessingSetup& setup) {
   const std::size_t n_p = static_cast<std::size_t>(r.n_p), ch = static_cast<std::size_t>(r.channels);
   const std::size_t n_fft = static_cast<std::size_t>(r.n_fft), n_s = static_cast<std::size_t>(r.samples_per_pri);
   const auto filter = range_filter_spectrum(r, setup);

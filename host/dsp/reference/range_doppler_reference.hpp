@@ -5,7 +5,7 @@
 #include <complex>
 #include <vector>
 
-#include "scenario/scene.hpp"
+#include "dsp/processing_setup.hpp"
 #include "sim/radar_parameters.hpp"
 
 namespace semta::dsp::reference {
@@ -18,6 +18,6 @@ struct RangeDopplerResult {
 
 // channel_cube: [pulse][channel][n_fft] as the beamformer writes it.
 RangeDopplerResult range_doppler(const std::vector<std::complex<double>>& channel_cube,
-                                 const sim::RadarParameters& radar, const scenario::RadarSetup& setup);
+                                 const sim::RadarParameters& radar, const ProcessingSetup& setup);
 
 }  // namespace semta::dsp::reference

@@ -9,14 +9,14 @@
 namespace semta::dsp::reference {
 
 std::complex<double> beam_value_at_cell(const std::vector<std::complex<double>>& beam,
-                                        const sim::RadarParameters& radar, const scenario::RadarSetup& setup,
+                                        const sim::RadarParameters& radar, const ProcessingSetup& setup,
                                         std::size_t cell) {
   const auto n_s = static_cast<std::size_t>(radar.samples_per_pri), n_p = static_cast<std::size_t>(radar.n_p);
   const std::size_t r = cell % n_s, dd = cell / n_s;
   const std::size_t d = (dd + n_p - n_p / 2) % n_p;
   const auto h = transmit_pulse(radar);
-  const auto w_r = make_window(setup.r_win, h.size(), setup.r_win_sll_db, setup.taylor_nbar);
-  const auto w_d = make_window(setup.d_win, n_p, setup.d_win_sll_db, setup.taylor_nbar);
+  const auto w_r = make_window(setup.range_window, h.size());
+  const auto w_d = make_window(setup.doppler_window, n_p);
   std::complex<double> value = 0;
   for (std::size_t p = 0; p < n_p; ++p) {
     std::complex<double> y = 0;

@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "scenario/scene.hpp"
+#include "dsp/processing_setup.hpp"
 #include "sim/radar_parameters.hpp"
 
 namespace semta::dsp::reference {
@@ -17,7 +17,7 @@ namespace semta::dsp::reference {
 //   y[p] = w_d[p] sum_{n < L, r + n < n_s} beam[p][r + n] conj(w_r[n] h[n])
 //   value = sum_p y[p] exp(-j 2 pi p d / n_p),  d = (dd + n_p - n_p/2) mod n_p
 std::complex<double> beam_value_at_cell(const std::vector<std::complex<double>>& beam,
-                                        const sim::RadarParameters& radar, const scenario::RadarSetup& setup,
+                                        const sim::RadarParameters& radar, const ProcessingSetup& setup,
                                         std::size_t cell);
 
 }  // namespace semta::dsp::reference

@@ -1,0 +1,14 @@
+#pragma once
+// The two choices of the signal processing that both the scene and the
+// device chain name: the window of a weighting and the precision of the
+// kernels. They live here, below both, so that dsp/ takes its configuration
+// in its own terms (dsp::ProcessingSetup) and never includes a scenario
+// header; scenario/choices.hpp gives them their scene-file words.
+namespace semta {
+
+// [radar] r_win, d_win (dsp/windows.hpp has the equations).
+enum class Window { none, hamming, hann, blackman, taylor, chebyshev };
+// [simulation] precision of the kernels: fp32, or fp64 where the device has it.
+enum class Precision { single, fp64 };
+
+}  // namespace semta
