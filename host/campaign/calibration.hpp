@@ -13,7 +13,7 @@
 // counted at every point (with one seed, common random numbers repeat them).
 //
 // Per frame: the effective SNR (sim::EffectiveSnr), whether an on-target
-// measurement came (metrics' criterion: 3 range bins, 2 Doppler bins), its
+// measurement came (metrics' on-target window, kMeasurementRangeBins x kMeasurementDopplerBins), its
 // SNR, cells and errors; the other measurements are false. Written:
 //   detection.csv, measured_snr.csv, false_measurements.csv (sim/detection_curves.hpp),
 //   angle_offset.csv   angle std against steering offset, relative to the variance model

@@ -350,6 +350,8 @@ Plan make_plan(const scenario::Scene& scene) {
 std::string describe_plan(const Plan& p, const scenario::Scene& scene) {
   std::ostringstream os;
   os << "semta plan: " << scene.source << "\n\n";
+  os << "chain: " << to_string(p.chain) << (p.chain == ChainVariant::float_chain && p.precision == Precision::fp64 ? " (fp64)" : "")
+     << "\n\n";
   std::size_t width = 0;
   for (const auto& s : p.stages) width = std::max(width, s.name.size());
   os << "stages\n";

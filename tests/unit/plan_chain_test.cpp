@@ -26,6 +26,7 @@ TEST(UnitPlanChain, VariantFollowsTheSimulationKeys) {
   ASSERT_TRUE(fixed.fixed_point.has_value());
   EXPECT_EQ(fixed.fixed_point->adc_bits, scenario::FixedPointSetup{}.adc_bits);
   EXPECT_FALSE(fixed.sparse_difference);  // the integer chain transforms the whole difference beam
+  EXPECT_NE(engine::describe_plan(fixed, scenario::load_default_scene()).find("chain: fixed point\n"), std::string::npos);
 
   const auto nosim = engine::make_plan(scenario::load_default_scene({"simulation.no_simulation=true"}));
   EXPECT_EQ(nosim.chain, ChainVariant::no_simulation);
@@ -76,14 +77,14 @@ TEST(UnitPlanChain, ChainConfigTakesTheRadarKeysFromThePlan) {
 }
 
 TEST(UnitPlanChain, DerivedBinsComeFromTheRadarGrid) {
-  const auto scene = scenario::load_default_scene({"radar.prf=12000.0", "radar.n_p=32"});
+  const auto scene = scenario::load_default_scene({"radar.prf=8000.0", "radar.n_p=32"});
   const auto grid = scenario::radar_grid(scene);
   const auto radar = sim::derive_radar(scene);
   EXPECT_EQ(radar.velocity_bin_mps, grid.velocity_bin_mps);
   EXPECT_EQ(radar.range_bin_m, grid.range_bin_m);
-  EXPECT_DOUBLE_EQ(grid.velocity_bin_mps, grid.lambda_m * 12000.0 / 64);
+  EXPECT_DOUBLE_EQ(grid.velocity_bin_mps, grid.lambda_m * 8000.0 / 64);
   EXPECT_EQ(radar.doppler_of_bin(16), 0.0);  // the fftshifted axis: zero Doppler at n_p / 2
-  EXPECT_DOUBLE_EQ(radar.doppler_of_bin(17), 12000.0 / 32);
+  EXPECT_DOUBLE_EQ(radar.doppler_of_bin(17), 8000.0 / 32);
 }
 
 }  // namespace

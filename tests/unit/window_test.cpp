@@ -13,6 +13,7 @@
 #include "dsp/reference/fft_reference.hpp"
 #include "core/errors.hpp"
 #include "dsp/windows.hpp"
+#include "scenario/choices.hpp"
 
 namespace {
 
