@@ -57,9 +57,9 @@ std::vector<const track::TrackRecord*> primary_records(std::span<const track::Tr
   return out;
 }
 
-MultistaticTracker::MultistaticTracker(const track::ConstantVelocityPredictor& predictor,
+MultistaticTracker::MultistaticTracker(const track::Predictor& predictor,
                                        const track::BidirectionalSmoother& two_filter, MultistaticConfig config)
-    : predictor_(predictor),
+    : predictor_(predictor.clone()),
       two_filter_(two_filter.with_fusion_options(fixed_size_factor(two_filter.fusion_options()))),
       fuser_(config.fusion, two_filter),
       config_(config) {
@@ -100,7 +100,7 @@ std::vector<FusedPoint> MultistaticTracker::fuse_frames(std::span<const UnitTrac
         p.refused.push_back({units[i].unit, TrackFuser::unusable(s).value_or("state is not finite")});
         continue;
       }
-      estimates.push_back({units[i].unit, predictor_.predict(s, p.time_s)});
+      estimates.push_back({units[i].unit, predictor_->predict(s, p.time_s)});
     }
     auto fused = fuser_.fuse(estimates);
     p.state = fused.state;
@@ -130,11 +130,11 @@ std::vector<MultiTrackPoint> MultistaticTracker::filter(std::span<const FusedPoi
   for (std::size_t k = 0; k < n; ++k) {
     const FusedPoint& p = fused[backward ? n - 1 - k : k];
     if (p.state) {
-      state = state ? update(predictor_.predict(*state, p.time_s), *p.state) : *p.state;
+      state = state ? update(predictor_->predict(*state, p.time_s), *p.state) : *p.state;
       misses = 0;
       out.push_back({p.frame, p.time_s, *state, static_cast<int>(p.units.size()), MultiTrackStatus::fused});
     } else if (state && misses < config_.miss_max) {
-      state = track::GaussianState(predictor_.predict(*state, p.time_s));
+      state = track::GaussianState(predictor_->predict(*state, p.time_s));
       ++misses;
       out.push_back({p.frame, p.time_s, *state, 0, MultiTrackStatus::coasted});
     } else {
@@ -176,7 +176,7 @@ std::vector<MultiTrackPoint> MultistaticTracker::combine(std::span<const MultiTr
     // takes it), so the point of this frame enters once with the Kalman rule.
     if (frame + 1 < frames) {
       if (const MultiTrackPoint* later = bwd[static_cast<std::size_t>(frame + 1)]) {
-        const track::GaussianState b = predictor_.predict(later->state, f->time_s);
+        const track::GaussianState b = predictor_->predict(later->state, f->time_s);
         c.state = update(f->state, b);
       }
     }

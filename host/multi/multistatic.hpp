@@ -11,7 +11,7 @@
 // 2. The contributions are brought to a common time, the mean of their
 //    measurement times (the units' frames differ by [multi] timing_jitter
 //    and by the integration mode's reference time), with the units'
-//    ConstantVelocityPredictor, and fused (TrackFuser, [multi] fusion).
+//    predictor (radar.motion_model), and fused (TrackFuser, [multi] fusion).
 // 3. The multistatic tracker runs over the fused sequence: predict with the
 //    same predictor, then combine the prediction with the fused point. The
 //    fused points are not independent measurements: each summarises its
@@ -33,6 +33,7 @@
 // A frame where no unit contributes has no fused point; the multistatic
 // track coasts (prediction only) for up to miss_max such frames and is then
 // dropped until the next fused point starts it again.
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -98,7 +99,8 @@ std::vector<const track::TrackRecord*> primary_records(std::span<const track::Tr
 
 class MultistaticTracker {
  public:
-  MultistaticTracker(const track::ConstantVelocityPredictor& predictor, const track::BidirectionalSmoother& two_filter,
+  // predictor: the units' (track::make_predictor of their config); a copy is kept.
+  MultistaticTracker(const track::Predictor& predictor, const track::BidirectionalSmoother& two_filter,
                      MultistaticConfig config);
 
   // Step 1-2: one fused point per frame.
@@ -117,7 +119,7 @@ class MultistaticTracker {
  private:
   track::GaussianState update(const track::GaussianState& prediction, const track::GaussianState& fused) const;
 
-  track::ConstantVelocityPredictor predictor_;
+  std::shared_ptr<const track::Predictor> predictor_;
   track::BidirectionalSmoother two_filter_;
   TrackFuser fuser_;
   MultistaticConfig config_;

@@ -39,6 +39,14 @@ enum class Synthesis { automatic, per_element };
 enum class DifferenceBeam { sparse, full };
 // [multi] fusion: track-to-track fusion of the units' tracks.
 enum class FusionMethod { information, diagonal, covariance_intersection };
+// [radar] motion_model, gating, association, update, initiation, deletion:
+// the parts the single-unit tracker is composed of (host/track).
+enum class MotionModel { constant_velocity };
+enum class GatingMethod { range_mahalanobis, mahalanobis };
+enum class AssociationMethod { nearest };
+enum class UpdateMethod { position_radial_velocity, position };
+enum class InitiationMethod { single_point };
+enum class DeletionMethod { miss_count };
 // [fixed_point] rounding, overflow, fft_scaling.
 enum class FxpRoundingChoice { nearest, truncate };
 enum class FxpOverflowChoice { saturate, wrap };
@@ -91,6 +99,30 @@ struct Choices<DifferenceBeam> {
 template <>
 struct Choices<FusionMethod> {
   static constexpr std::array<std::string_view, 3> names = {"information", "diagonal", "covariance_intersection"};
+};
+template <>
+struct Choices<MotionModel> {
+  static constexpr std::array<std::string_view, 1> names = {"constant_velocity"};
+};
+template <>
+struct Choices<GatingMethod> {
+  static constexpr std::array<std::string_view, 2> names = {"range_mahalanobis", "mahalanobis"};
+};
+template <>
+struct Choices<AssociationMethod> {
+  static constexpr std::array<std::string_view, 1> names = {"nearest"};
+};
+template <>
+struct Choices<UpdateMethod> {
+  static constexpr std::array<std::string_view, 2> names = {"position_radial_velocity", "position"};
+};
+template <>
+struct Choices<InitiationMethod> {
+  static constexpr std::array<std::string_view, 1> names = {"single_point"};
+};
+template <>
+struct Choices<DeletionMethod> {
+  static constexpr std::array<std::string_view, 1> names = {"miss_count"};
 };
 template <>
 struct Choices<FxpRoundingChoice> {

@@ -59,6 +59,13 @@ struct RadarSetup {  // [radar], SetupRadarScenario.m
   bool bi_single = true;
   std::array<double, 2> search_sector_deg = {-45.0, 45.0};
   int confirm_hits = 3;
+  // The tracker's parts (host/track); each word names one implementation.
+  MotionModel motion_model = MotionModel::constant_velocity;
+  GatingMethod gating = GatingMethod::range_mahalanobis;
+  AssociationMethod association = AssociationMethod::nearest;
+  UpdateMethod update = UpdateMethod::position_radial_velocity;
+  InitiationMethod initiation = InitiationMethod::single_point;
+  DeletionMethod deletion = DeletionMethod::miss_count;
 };
 
 struct SimulationSetup {  // [simulation], SetupSimulation.m

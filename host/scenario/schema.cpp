@@ -132,6 +132,31 @@ std::vector<KeySpec> bind_schema(Scene& s) {
         std::span<double>(r.search_sector_deg), open_between(-90, 90));
   added("radar", "confirm_hits", "#", "associated updates that confirm a tentative track", &r.confirm_hits,
         at_least(1));
+  // The tracker's parts, one word each (host/track composes them per frame).
+  added("radar", "motion_model", "-",
+        "the tracker's predictor: \"constant_velocity\" (state x, y, vx, vy in the ground plane at the known "
+        "altitude; continuous white-noise acceleration of spectral density sigma_v^2)",
+        choice_field(&r.motion_model));
+  added("radar", "gating", "-",
+        "which measurements a track may take: \"range_mahalanobis\" (a range change of at most max_vel per second "
+        "plus 3 sigma of range noise, then the Mahalanobis distance <= dist_thresh) or \"mahalanobis\" (the "
+        "Mahalanobis distance alone)",
+        choice_field(&r.gating));
+  added("radar", "association", "-",
+        "which gated measurement updates which track: \"nearest\" (gated pairs taken in order of Mahalanobis "
+        "distance; each track and each measurement used at most once)",
+        choice_field(&r.association));
+  added("radar", "update", "-",
+        "the track update: \"position_radial_velocity\" (Kalman update with the converted position, then the "
+        "measured radial velocity as a second EKF row) or \"position\" (the converted position only)",
+        choice_field(&r.update));
+  added("radar", "initiation", "-",
+        "how a measurement no track takes starts one: \"single_point\" (a tentative track at the converted "
+        "position, zero velocity of variance max_vel^2/3; confirmed after confirm_hits updates)",
+        choice_field(&r.initiation));
+  added("radar", "deletion", "-",
+        "when a track is dropped: \"miss_count\" (after miss_max consecutive frames without an update)",
+        choice_field(&r.deletion));
 
   // [simulation]: SetupSimulation.m, options of the run.
   add("simulation", "readout", "bool", "print one line per frame with the unit's measurement and track",

@@ -5,9 +5,8 @@
 
 namespace semta::track {
 
-std::vector<int> NearestNeighbourAssociator::associate(std::span<const Hypothesis> hypotheses,
-                                                       std::size_t track_count,
-                                                       std::size_t measurement_count) const {
+void NearestNeighbourAssociator::associate(const FrameHypotheses& frame, Association& out) const {
+  const std::span<const Hypothesis> hypotheses = frame.hypotheses;
   std::vector<int> order(hypotheses.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) {
@@ -17,15 +16,21 @@ std::vector<int> NearestNeighbourAssociator::associate(std::span<const Hypothesi
     if (ha.track != hb.track) return ha.track < hb.track;
     return ha.measurement < hb.measurement;
   });
-  std::vector<int> chosen(track_count, -1);
-  std::vector<bool> used(measurement_count, false);
+  std::vector<int> chosen(frame.track_count, WeightedHypothesis::kMissedDetection);
+  std::vector<bool> used(frame.measurement_count, false);
   for (int i : order) {
     const Hypothesis& h = hypotheses[i];
     if (chosen[h.track] >= 0 || used[h.measurement]) continue;
     chosen[h.track] = i;
     used[h.measurement] = true;
   }
-  return chosen;
+  out.clear();
+  for (int c : chosen) {
+    if (c >= 0)
+      out.add_hard(c);
+    else
+      out.add_missed();
+  }
 }
 
 }  // namespace semta::track

@@ -17,22 +17,37 @@ bool CoarseRangeGate::admits(const ConvertedMeasurementModel& model, const Gauss
   return std::abs(measurement.range_m - track_range) <= max_vel_mps_ * dt + n_sigmas_ * sigma;
 }
 
-Gater::Gater(const GateParameters& p, const KalmanUpdater& updater)
-    : coarse_(p.max_vel_mps, p.coarse_gate_sigmas), fine_(p.dist_thresh), updater_(updater) {}
+bool MahalanobisGater::admit(std::size_t track, int index, const Prediction& prediction,
+                             const ConvertedMeasurement& m, double glint_factor, Hypothesis& h) const {
+  h.track = track;
+  h.measurement = index;
+  h.measurement_prediction = updater_.predict_measurement(prediction, with_glint_factor(m, glint_factor).covariance);
+  h.distance = mahalanobis_distance<kMeasurementSize>(m.position.value - h.measurement_prediction.mean,
+                                                      h.measurement_prediction.innovation_cholesky);
+  return fine_.admits(h.distance);
+}
 
-void Gater::gate(std::size_t track, const GaussianState& last_state, const Prediction& prediction,
-                 const ConvertedMeasurementModel& model, std::span<const ConvertedMeasurement> measurements,
-                 std::vector<Hypothesis>& out, double glint_factor) const {
+void MahalanobisGater::gate(std::size_t track, const GaussianState&, const Prediction& prediction,
+                            const ConvertedMeasurementModel&, std::span<const ConvertedMeasurement> measurements,
+                            std::vector<Hypothesis>& out, double glint_factor) const {
+  for (std::size_t i = 0; i < measurements.size(); ++i) {
+    Hypothesis h;
+    if (admit(track, static_cast<int>(i), prediction, measurements[i], glint_factor, h)) out.push_back(std::move(h));
+  }
+}
+
+RangeMahalanobisGater::RangeMahalanobisGater(const GateParameters& p, const KalmanUpdater& updater)
+    : coarse_(p.max_vel_mps, p.coarse_gate_sigmas), fine_(p.dist_thresh, updater) {}
+
+void RangeMahalanobisGater::gate(std::size_t track, const GaussianState& last_state, const Prediction& prediction,
+                                 const ConvertedMeasurementModel& model,
+                                 std::span<const ConvertedMeasurement> measurements, std::vector<Hypothesis>& out,
+                                 double glint_factor) const {
   for (std::size_t i = 0; i < measurements.size(); ++i) {
     const ConvertedMeasurement& m = measurements[i];
     if (!coarse_.admits(model, last_state, m, glint_factor)) continue;
     Hypothesis h;
-    h.track = track;
-    h.measurement = static_cast<int>(i);
-    h.measurement_prediction = updater_.predict_measurement(prediction, with_glint_factor(m, glint_factor).covariance);
-    h.distance = mahalanobis_distance<kMeasurementSize>(m.position.value - h.measurement_prediction.mean,
-                                                        h.measurement_prediction.innovation_cholesky);
-    if (fine_.admits(h.distance)) out.push_back(std::move(h));
+    if (fine_.admit(track, static_cast<int>(i), prediction, m, glint_factor, h)) out.push_back(std::move(h));
   }
 }
 

@@ -1,6 +1,9 @@
 #pragma once
 // Gating: which measurements are plausible for a track (the seed's
-// Tracking_SingleUnit and MahanalobisDistance).
+// Tracking_SingleUnit and MahanalobisDistance), the tracking part that makes
+// the frame's hypotheses (Stone Soup's hypothesiser with a gate), chosen by
+// the scene's radar.gating: range_mahalanobis (the coarse gate, then the
+// fine one) or mahalanobis (the fine gate alone).
 //
 // Coarse gate: "eliminates all detections which have a larger change in
 // range than is possible during the frame time, based on a maximum target
@@ -55,21 +58,49 @@ class MahalanobisGate {
 
 class Gater {
  public:
-  Gater(const GateParameters& parameters, const KalmanUpdater& updater);
+  virtual ~Gater() = default;
 
-  // Appends to `out` one hypothesis per measurement that passes both gates
+  // Appends to `out` one hypothesis per measurement that passes the gate
   // for this track, in measurement order. last_state: the track's state
-  // before prediction (coarse gate); prediction: at the frame's time (fine
-  // gate). glint_factor: the track's weight of the measurements' correlated
-  // range glint (with_glint_factor; 1 weighs it as white noise).
+  // before prediction; prediction: at the frame's time. glint_factor: the
+  // track's weight of the measurements' correlated range glint
+  // (with_glint_factor; 1 weighs it as white noise). One call per track and
+  // frame, so the dispatch is not paid per measurement.
+  virtual void gate(std::size_t track, const GaussianState& last_state, const Prediction& prediction,
+                    const ConvertedMeasurementModel& model, std::span<const ConvertedMeasurement> measurements,
+                    std::vector<Hypothesis>& out, double glint_factor) const = 0;
+};
+
+// The fine gate alone: every measurement within dist_thresh.
+class MahalanobisGater final : public Gater {
+ public:
+  MahalanobisGater(double dist_thresh, const KalmanUpdater& updater) : fine_(dist_thresh), updater_(updater) {}
+
   void gate(std::size_t track, const GaussianState& last_state, const Prediction& prediction,
             const ConvertedMeasurementModel& model, std::span<const ConvertedMeasurement> measurements,
-            std::vector<Hypothesis>& out, double glint_factor = 1.0) const;
+            std::vector<Hypothesis>& out, double glint_factor) const override;
+
+  // The hypothesis of one measurement, or nothing when outside the gate.
+  bool admit(std::size_t track, int index, const Prediction& prediction, const ConvertedMeasurement& measurement,
+             double glint_factor, Hypothesis& out) const;
+
+ private:
+  MahalanobisGate fine_;
+  KalmanUpdater updater_;  // the position filter's: H and the factorisation of S
+};
+
+// The coarse range gate, then the fine gate on what it admits (the seed's order).
+class RangeMahalanobisGater final : public Gater {
+ public:
+  RangeMahalanobisGater(const GateParameters& parameters, const KalmanUpdater& updater);
+
+  void gate(std::size_t track, const GaussianState& last_state, const Prediction& prediction,
+            const ConvertedMeasurementModel& model, std::span<const ConvertedMeasurement> measurements,
+            std::vector<Hypothesis>& out, double glint_factor) const override;
 
  private:
   CoarseRangeGate coarse_;
-  MahalanobisGate fine_;
-  KalmanUpdater updater_;
+  MahalanobisGater fine_;
 };
 
 }  // namespace semta::track

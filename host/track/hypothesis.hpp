@@ -3,7 +3,7 @@
 // (Stone Soup's SingleHypothesis): the track's prediction, the measurement,
 // the measurement predicted for it and their Mahalanobis distance. Made by
 // the gater for every measurement inside a track's gate; the associator
-// picks at most one per track and per measurement; the updater consumes it.
+// picks what updates each track (association.hpp); the updater consumes it.
 #include <cstddef>
 
 #include "track/state.hpp"
@@ -15,6 +15,15 @@ struct Hypothesis {
   int measurement = -1;    // index into the frame's converted measurements
   double distance = 0;     // Mahalanobis distance, >= 0
   MeasurementPrediction measurement_prediction;
+};
+
+// One term of a track's association (Stone Soup's MultipleHypothesis of
+// probability-weighted SingleHypothesis): a hypothesis of the frame, or the
+// missed detection (the track's prediction stands), with its probability.
+struct WeightedHypothesis {
+  static constexpr int kMissedDetection = -1;
+  int hypothesis = kMissedDetection;  // index into the frame's hypotheses, or kMissedDetection
+  double weight = 1.0;                // >= 0; a track's weights are normalised by their sum
 };
 
 }  // namespace semta::track

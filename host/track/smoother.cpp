@@ -7,10 +7,10 @@
 
 namespace semta::track {
 
-BidirectionalSmoother::BidirectionalSmoother(const ConstantVelocityPredictor& predictor,
-                                             const TentativeTrackInitiator& initiator, KalmanUpdaterOptions options)
-    : predictor_(predictor),
-      initiator_(initiator),
+BidirectionalSmoother::BidirectionalSmoother(const Predictor& predictor, const Initiator& initiator,
+                                             KalmanUpdaterOptions options)
+    : predictor_(predictor.clone()),
+      initiator_(initiator.clone()),
       filter_updater_(ConvertedMeasurementModel::measurement_matrix(), options),
       fusion_updater_(MatrixN<kStateSize>::Identity(), options) {}
 
@@ -49,7 +49,7 @@ std::vector<SmoothedState> BidirectionalSmoother::smooth(std::span<const TrackRe
     s.forward.time_s = r.time_s;
     std::optional<Prediction> backward_here;
     if (backward) {
-      backward_here = predictor_.predict(*backward, r.time_s);
+      backward_here = predictor_->predict(*backward, r.time_s);
       s.backward = *backward_here;
       s.combined = fuse(s.forward, *s.backward);
     } else {
@@ -61,7 +61,7 @@ std::vector<SmoothedState> BidirectionalSmoother::smooth(std::span<const TrackRe
       if (backward_here)
         backward = filter_updater_.update(*backward_here, z);
       else
-        backward = initiator_.initial_state(z);
+        backward = initiator_->initial_state(z);
     } else if (backward_here) {
       backward = *backward_here;
     }

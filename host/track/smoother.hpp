@@ -26,6 +26,7 @@
 // information both passes share, and it is weak (max_vel bounds the speed).
 // Where there is no later measurement (the last measurement and the coasting
 // records after it) the combined estimate is the forward one.
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -47,8 +48,8 @@ struct SmoothedState {
 
 class BidirectionalSmoother {
  public:
-  BidirectionalSmoother(const ConstantVelocityPredictor& predictor, const TentativeTrackInitiator& initiator,
-                        KalmanUpdaterOptions options = {});
+  // The tracker's own predictor and initiator (copies are kept).
+  BidirectionalSmoother(const Predictor& predictor, const Initiator& initiator, KalmanUpdaterOptions options = {});
 
   // The records of one track, in time order (as TrackManager::history
   // holds them). Throws InternalError for records of several tracks
@@ -64,8 +65,8 @@ class BidirectionalSmoother {
   BidirectionalSmoother with_fusion_options(const KalmanUpdaterOptions& options) const;
 
  private:
-  ConstantVelocityPredictor predictor_;
-  TentativeTrackInitiator initiator_;
+  std::shared_ptr<const Predictor> predictor_;
+  std::shared_ptr<const Initiator> initiator_;
   KalmanUpdater filter_updater_;
   KalmanUpdaterT<kStateSize, kStateSize> fusion_updater_;
 };

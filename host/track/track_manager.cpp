@@ -5,26 +5,29 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "track/mixture_reduction.hpp"
 
 namespace semta::track {
 
-int TrackManager::validated_miss_max(const TrackerConfig& config) {
+const TrackerConfig& TrackManager::validated(const TrackerConfig& config) {
   validate(config);
-  return config.miss_max;
+  return config;
 }
 
 TrackManager::TrackManager(const sim::RadarUnit& unit, const TrackerConfig& config)
-    : config_(config),
+    : TrackManager(unit, config, make_tracking_parts(unit, config)) {}
+
+TrackManager::TrackManager(const sim::RadarUnit& unit, const TrackerConfig& config, TrackingParts parts)
+    : config_(validated(config)),
       unit_index_(unit.index),
-      deleter_(validated_miss_max(config)),
       model_(unit, config.target_altitude_m),
-      predictor_(config.sigma_v),
-      updater_(ConvertedMeasurementModel::measurement_matrix(), config.updater),
-      radial_updater_(unit, config.target_altitude_m, config.unambiguous_velocity_mps, config.updater),
-      gater_(GateParameters{config.max_vel_mps, config.dist_thresh, config.coarse_gate_sigmas}, updater_),
-      initiator_(config.max_vel_mps),
+      parts_(std::move(parts)),
       confirmer_(config.confirm_hits),
-      glint_(config.target_extent_m, config.wavelength_m) {}
+      glint_(config.target_extent_m, config.wavelength_m) {
+  if (!parts_.predictor || !parts_.gater || !parts_.associator || !parts_.updater || !parts_.initiator ||
+      !parts_.deleter)
+    throw InternalError("track: a tracker needs every part (predictor, gater, associator, updater, initiator, deleter)");
+}
 
 double TrackManager::glint_factor(const Track& track, const Prediction& prediction, double time_s) const {
   if (!glint_.enabled()) return 1.0;
@@ -62,13 +65,17 @@ void TrackManager::step(int frame, double time_s, std::span<const measure::Measu
   glint_factors_.resize(tracks_.size());
   hypotheses_.clear();
   for (std::size_t k = 0; k < tracks_.size(); ++k) {
-    predictions_[k] = predictor_.predict(tracks_[k].state, time_s);
+    predictions_[k] = parts_.predictor->predict(tracks_[k].state, time_s);
     glint_factors_[k] = glint_factor(tracks_[k], predictions_[k], time_s);
-    gater_.gate(k, tracks_[k].state, predictions_[k], model_, converted_, hypotheses_, glint_factors_[k]);
+    parts_.gater->gate(k, tracks_[k].state, predictions_[k], model_, converted_, hypotheses_, glint_factors_[k]);
   }
 
-  // Associate. claimed_: 0 free, 1 inside some gate, 2 used by an update.
-  const std::vector<int> chosen = associator_.associate(hypotheses_, tracks_.size(), converted_.size());
+  // Associate, the whole frame at once. claimed_: 0 free, 1 inside some
+  // gate, 2 used by an update.
+  parts_.associator->associate({hypotheses_, tracks_.size(), converted_.size()}, association_);
+  if (association_.track_count() != tracks_.size())
+    throw InternalError("track: the association has " + std::to_string(association_.track_count()) +
+                        " entries for " + std::to_string(tracks_.size()) + " tracks");
   claimed_.assign(converted_.size(), 0);
   if (!config_.initiate_from_gated)
     for (const Hypothesis& h : hypotheses_) claimed_[h.measurement] = 1;
@@ -76,39 +83,88 @@ void TrackManager::step(int frame, double time_s, std::span<const measure::Measu
   // Update or coast, confirm, delete.
   for (std::size_t k = 0; k < tracks_.size(); ++k) {
     Track& t = tracks_[k];
-    if (chosen[k] >= 0) {
-      const Hypothesis& h = hypotheses_[chosen[k]];
-      const ConvertedMeasurement& m = converted_[h.measurement];
+    check_association(k);
+    const int hard = association_.hard(k);
+    const Hypothesis* used = nullptr;  // the hypothesis recorded for the update
+    PositionMeasurement weighed;       // its measurement as the gate weighed it
+    if (hard >= 0) {
+      used = &hypotheses_[static_cast<std::size_t>(hard)];
+      const ConvertedMeasurement& m = converted_[used->measurement];
       // As the gate weighed it; recorded so, the backward pass refilters it the same way.
-      const PositionMeasurement weighed = with_glint_factor(m, glint_factors_[k]);
-      t.state = updater_.update(predictions_[k], h.measurement_prediction, weighed);
-      const auto& raw = measurements[static_cast<std::size_t>(m.index)];
-      if (config_.use_radial_velocity && raw.radial_velocity_var > 0 && std::isfinite(raw.radial_velocity_mps))
-        t.state = radial_updater_.update(Update(t.state), raw.radial_velocity_mps, raw.radial_velocity_var);
+      weighed = with_glint_factor(m, glint_factors_[k]);
+      t.state = parts_.updater->update(predictions_[k], used->measurement_prediction, weighed,
+                                       measurements[static_cast<std::size_t>(m.index)]);
+    } else if (!association_.terms(k).empty()) {
+      used = update_weighted(k, measurements);
+      if (used) weighed = with_glint_factor(converted_[used->measurement], glint_factors_[k]);
+    }
+    if (used) {
       ++t.updates;
       t.consecutive_misses = 0;
       t.associated_this_frame = true;
-      claimed_[h.measurement] = 2;
+      for (const WeightedHypothesis& term : association_.terms(k))
+        if (term.hypothesis >= 0) claimed_[hypotheses_[term.hypothesis].measurement] = 2;
       confirmer_.confirm(t);
-      record(t, frame, true, m.index, h.distance, &weighed);
     } else {
       t.state = predictions_[k];
       ++t.consecutive_misses;
       t.associated_this_frame = false;
-      deleter_.delete_if_lost(t);
-      record(t, frame, false, -1, 0.0, nullptr);
     }
+    if (parts_.deleter->should_delete(t)) t.status = TrackStatus::deleted;
+    if (used)
+      record(t, frame, true, converted_[used->measurement].index, used->distance, &weighed);
+    else
+      record(t, frame, false, -1, 0.0, nullptr);
   }
   std::erase_if(tracks_, [](const Track& t) { return t.status == TrackStatus::deleted; });
 
   // Initiate from what no track claimed.
   for (std::size_t j = 0; j < converted_.size(); ++j) {
     if (claimed_[j] != 0) continue;
-    Track t = initiator_.initiate(converted_[j], next_id_++, frame);
+    Track t = parts_.initiator->initiate(converted_[j], next_id_++, frame);
     confirmer_.confirm(t);
     record(t, frame, true, converted_[j].index, 0.0, &converted_[j].position);
     tracks_.push_back(std::move(t));
   }
+}
+
+void TrackManager::check_association(std::size_t k) const {
+  for (const WeightedHypothesis& term : association_.terms(k)) {
+    if (!(term.weight >= 0) || !std::isfinite(term.weight))
+      throw InternalError("track: an association weight of track index " + std::to_string(k) +
+                          " is not finite and >= 0");
+    if (term.hypothesis == WeightedHypothesis::kMissedDetection) continue;
+    if (term.hypothesis < 0 || static_cast<std::size_t>(term.hypothesis) >= hypotheses_.size() ||
+        hypotheses_[static_cast<std::size_t>(term.hypothesis)].track != k)
+      throw InternalError("track: the association gives track index " + std::to_string(k) +
+                          " a hypothesis that is not one of its own");
+  }
+}
+
+const Hypothesis* TrackManager::update_weighted(std::size_t k, std::span<const measure::Measurement> measurements) {
+  mixture_.clear();
+  mixture_weights_.clear();
+  const Hypothesis* dominant = nullptr;
+  double dominant_weight = -1;
+  for (const WeightedHypothesis& term : association_.terms(k)) {
+    if (term.hypothesis == WeightedHypothesis::kMissedDetection) {
+      mixture_.push_back(predictions_[k]);
+    } else {
+      const Hypothesis& h = hypotheses_[static_cast<std::size_t>(term.hypothesis)];
+      const ConvertedMeasurement& m = converted_[h.measurement];
+      mixture_.push_back(parts_.updater->update(predictions_[k], h.measurement_prediction,
+                                                with_glint_factor(m, glint_factors_[k]),
+                                                measurements[static_cast<std::size_t>(m.index)]));
+      if (term.weight > dominant_weight) {  // ties to the first, so the order of the terms decides
+        dominant = &h;
+        dominant_weight = term.weight;
+      }
+    }
+    mixture_weights_.push_back(term.weight);
+  }
+  if (!dominant) return nullptr;  // the missed detection alone: the track coasts
+  tracks_[k].state = reduce_mixture(mixture_, mixture_weights_);
+  return dominant;
 }
 
 void TrackManager::record(const Track& t, int frame, bool associated, int measurement_index, double distance,
@@ -155,7 +211,7 @@ bool TrackManager::primary_updated() const {
 }
 
 double TrackManager::predicted_angle(const Track& track, double time_s) const {
-  const Eigen::Vector4d x = ConstantVelocityPredictor::transition(time_s - track.state.time_s) * track.state.mean;
+  const Eigen::Vector4d x = parts_.predictor->predict_mean(track.state.mean, time_s - track.state.time_s);
   return model_.cone_angle_to(x.head<2>());
 }
 
@@ -172,7 +228,7 @@ std::vector<TrackRecord> TrackManager::take_history() {
 }
 
 BidirectionalSmoother TrackManager::smoother() const {
-  return BidirectionalSmoother(predictor_, initiator_, config_.updater);
+  return BidirectionalSmoother(*parts_.predictor, *parts_.initiator, config_.updater);
 }
 
 std::vector<TrackRecord> TrackManager::smoothed_history() const { return smooth_history(history_, smoother()); }

@@ -1,17 +1,20 @@
 #pragma once
 // Single-unit tracking: the short loop that composes the parts for one
 // radar unit, frame by frame (the seed's Tracking_SingleUnit; Stone Soup's
-// MultiTargetTracker in stonesoup/tracker/simple.py):
+// MultiTargetTracker in stonesoup/tracker/simple.py). The parts are the
+// interfaces of track/tracking_parts.hpp, made from the scene's words or
+// handed in:
 //
-//   predict    every active track to the frame's time        ConstantVelocityPredictor
-//   gate       coarse (range rate) then fine (Mahalanobis)   Gater
-//   associate  nearest neighbour, one-to-one                 NearestNeighbourAssociator
-//              the range glint weighed by its correlation   GlintCorrelation
-//   update     Joseph-form Kalman update                     KalmanUpdater
-//              then the measured radial velocity             RadialVelocityUpdater (use_radial_velocity)
+//   predict    every active track to the frame's time        Predictor      radar.motion_model
+//   gate       the measurements each track may take          Gater          radar.gating
+//              (the range glint weighed by its correlation: GlintCorrelation)
+//   associate  the whole frame's hypotheses at once          Associator     radar.association
+//   update     per track: missed (coast), one hypothesis,    TrackUpdater   radar.update
+//              or weighted ones (each updated, the mixture
+//              reduced by moment matching)
 //   confirm    tentative -> confirmed after confirm_hits     HitCountConfirmer
-//   delete     after miss_max consecutive misses             MissCountDeleter
-//   initiate   a tentative track per unclaimed measurement   TentativeTrackInitiator
+//   delete     every track the deleter calls lost            Deleter        radar.deletion
+//   initiate   a tentative track per unclaimed measurement   Initiator      radar.initiation
 //   record     one TrackRecord per track and frame
 #include <optional>
 #include <span>
@@ -19,32 +22,35 @@
 
 #include "measure/measurement.hpp"
 #include "sim/geometry.hpp"
-#include "track/associator.hpp"
-#include "track/deleter.hpp"
-#include "track/gater.hpp"
+#include "track/association.hpp"
 #include "track/glint_correlation.hpp"
 #include "track/initiator.hpp"
 #include "track/measurement_model.hpp"
-#include "track/predictor.hpp"
-#include "track/radial_velocity_updater.hpp"
 #include "track/smoother.hpp"
 #include "track/track.hpp"
 #include "track/tracker_config.hpp"
-#include "track/updater.hpp"
+#include "track/tracking_parts.hpp"
 
 namespace semta::track {
 
 class TrackManager {
  public:
-  // Throws ConfigError for an out-of-range config (validate()).
+  // The parts the config's choices name (make_tracking_parts). Throws
+  // ConfigError for an out-of-range config (validate()).
   TrackManager(const sim::RadarUnit& unit, const TrackerConfig& config);
+  // The given parts; the config still sets confirm_hits, the glint model,
+  // initiate_from_gated and the smoother's options. Throws InternalError
+  // for a missing part.
+  TrackManager(const sim::RadarUnit& unit, const TrackerConfig& config, TrackingParts parts);
 
   // One frame. time_s is the time the frame's measurements refer to
   // (FrameClock::measurement_time); every measurement of the frame is taken
   // at that time. Measurements with angle_valid == false carry no angle and
   // are not used (the converted-position filter needs one). Times must not
   // decrease from frame to frame (InputError). Throws NumericalError for a
-  // corrupt measurement (see ConvertedMeasurementModel::convert).
+  // corrupt measurement (see ConvertedMeasurementModel::convert), and
+  // InternalError for an association that breaks its contract (a track
+  // count or hypothesis index out of range, weights not finite and >= 0).
   void step(int frame, double time_s, std::span<const measure::Measurement> measurements);
 
   // Tracks not deleted, in id order.
@@ -76,29 +82,32 @@ class TrackManager {
 
   const TrackerConfig& config() const { return config_; }
   const ConvertedMeasurementModel& measurement_model() const { return model_; }
-  const ConstantVelocityPredictor& predictor() const { return predictor_; }
-  const TentativeTrackInitiator& initiator() const { return initiator_; }
+  const TrackingParts& parts() const { return parts_; }
+  const Predictor& predictor() const { return *parts_.predictor; }
+  const Initiator& initiator() const { return *parts_.initiator; }
   BidirectionalSmoother smoother() const;
 
  private:
-  static int validated_miss_max(const TrackerConfig& config);
+  static const TrackerConfig& validated(const TrackerConfig& config);
   // The track's weight g_N of a measurement's range glint at time_s
   // (glint_correlation.hpp (1)-(2)): the aspect rate from its prediction, N
   // the measurements it has taken, this one included.
   double glint_factor(const Track& track, const Prediction& prediction, double time_s) const;
+  // The association's entry for track k checked against the frame.
+  void check_association(std::size_t k) const;
+  // Track k updated by weighted hypotheses: each term's posterior (the
+  // prediction for the missed detection), reduced to one Gaussian; the
+  // dominant measurement term is the one recorded (the bidirectional pass
+  // re-filters it). Returns that term's hypothesis, or nullptr when the
+  // terms hold no measurement (the track coasts).
+  const Hypothesis* update_weighted(std::size_t k, std::span<const measure::Measurement> measurements);
   void record(const Track& track, int frame, bool associated, int measurement_index, double distance,
               const PositionMeasurement* measurement);
 
-  TrackerConfig config_;
+  TrackerConfig config_;  // first: its initialiser validates the config
   int unit_index_;
-  MissCountDeleter deleter_;  // first: its initialiser validates the config
   ConvertedMeasurementModel model_;
-  ConstantVelocityPredictor predictor_;
-  KalmanUpdater updater_;
-  RadialVelocityUpdater radial_updater_;
-  Gater gater_;
-  NearestNeighbourAssociator associator_;
-  TentativeTrackInitiator initiator_;
+  TrackingParts parts_;
   HitCountConfirmer confirmer_;
   GlintCorrelation glint_;
 
@@ -113,7 +122,10 @@ class TrackManager {
   std::vector<Prediction> predictions_;
   std::vector<double> glint_factors_;
   std::vector<Hypothesis> hypotheses_;
+  Association association_;
   std::vector<char> claimed_;
+  std::vector<GaussianState> mixture_;
+  std::vector<double> mixture_weights_;
 };
 
 }  // namespace semta::track

@@ -20,6 +20,12 @@ TrackerConfig tracker_config(const scenario::Scene& scene, const sim::RadarParam
   c.dist_thresh = scene.radar.dist_thresh;
   c.miss_max = scene.radar.miss_max;
   c.confirm_hits = scene.radar.confirm_hits;
+  c.motion_model = scene.radar.motion_model;
+  c.gating = scene.radar.gating;
+  c.association = scene.radar.association;
+  c.update = scene.radar.update;
+  c.initiation = scene.radar.initiation;
+  c.deletion = scene.radar.deletion;
   c.unambiguous_velocity_mps = radar.unambiguous_velocity_mps;
   c.target_extent_m = scene.rcs.rcs_model == scenario::RcsModelType::model ? scene.rcs.dim : 0.0;
   c.wavelength_m = radar.lambda;

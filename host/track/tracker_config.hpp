@@ -22,16 +22,24 @@ struct TrackerConfig {
   // likely a second return of a tracked target, e.g. a split cluster);
   // true: every measurement that updated no track starts one.
   bool initiate_from_gated = false;
-  // The measured radial velocity as a second update after the position
-  // (RadialVelocityUpdater); its Doppler axis is unambiguous to +-lambda prf / 4.
-  bool use_radial_velocity = true;
+  // The parts the tracker is composed of (track/tracking_parts.hpp), one
+  // scene word each.
+  scenario::MotionModel motion_model = scenario::MotionModel::constant_velocity;
+  scenario::GatingMethod gating = scenario::GatingMethod::range_mahalanobis;
+  scenario::AssociationMethod association = scenario::AssociationMethod::nearest;
+  // position_radial_velocity: the measured radial velocity as a second update
+  // after the position (RadialVelocityUpdater); its Doppler axis is
+  // unambiguous to +-lambda prf / 4.
+  scenario::UpdateMethod update = scenario::UpdateMethod::position_radial_velocity;
+  scenario::InitiationMethod initiation = scenario::InitiationMethod::single_point;
+  scenario::DeletionMethod deletion = scenario::DeletionMethod::miss_count;
   double unambiguous_velocity_mps = 0;  // sim::RadarParameters::unambiguous_velocity_mps
   // Range glint correlation (track/glint_correlation.hpp): the target's
   // cross-range extent L (target.rcs.dim for the scatterer-ensemble model,
   // 0 for a constant-RCS point target) and the wavelength.
   double target_extent_m = 0;
   double wavelength_m = 0;
-  KalmanUpdaterOptions updater;
+  KalmanUpdaterOptions updater;  // the numerical options of every Kalman update
 };
 
 // From the scene's keys and the radar derived from it (sim::derive_radar).
