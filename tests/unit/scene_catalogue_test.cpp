@@ -115,6 +115,13 @@ const std::vector<BadScene>& catalogue() {
       {"saved_frame_past_last_figs", "", {"simulation.save_figs=true", "simulation.saved_frame=390"}, {"--set simulation.saved_frame=390", "< the 390 frames"}},
       {"filename_too_long", "[simulation]\nfilename = \"" + std::string(300, 'a') + "\"\n", {}, {"[simulation] filename", "at most 200 characters", "got 300 characters"}},
       // The bound the rng_limits message names is the one that applies.
+      // The tracker's parts: one word each, from a fixed list.
+      {"unknown_motion_model", "[radar]\nmotion_model = \"kinematic\"\n", {}, {"bad.toml:2", "[radar] motion_model", "one of constant_velocity", "\"kinematic\""}},
+      {"unknown_gating", "[radar]\ngating = \"euclidean\"\n", {}, {"[radar] gating", "one of range_mahalanobis, mahalanobis", "\"euclidean\""}},
+      {"unknown_association", "", {"radar.association=mht"}, {"--set radar.association=mht", "[radar] association", "one of nearest"}},
+      {"unknown_update", "[radar]\nupdate = \"doppler_only\"\n", {}, {"[radar] update", "one of position_radial_velocity, position", "\"doppler_only\""}},
+      {"unknown_initiation", "[radar]\ninitiation = 2\n", {}, {"[radar] initiation", "one of single_point"}},
+      {"unknown_deletion", "[radar]\ndeletion = \"never\"\n", {}, {"[radar] deletion", "one of miss_count", "\"never\""}},
       {"range_one_bin_short", "[radar]\nrng_limits = [500.0, 14985.0]\n", {}, {"[radar] rng_limits", "last range bin of a PRI", "less one bin", "got 14985"}},
   };
   return c;

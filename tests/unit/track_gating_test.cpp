@@ -45,6 +45,15 @@ GaussianState state_at(double x, double y, double vx, double vy, Eigen::Vector4d
   return s;
 }
 
+// The nearest-neighbour association as one hypothesis index per track (-1: missed).
+std::vector<int> nearest(std::span<const Hypothesis> hs, std::size_t tracks, std::size_t measurements) {
+  Association a;
+  NearestNeighbourAssociator().associate({hs, tracks, measurements}, a);
+  std::vector<int> chosen;
+  for (std::size_t k = 0; k < a.track_count(); ++k) chosen.push_back(a.hard(k));
+  return chosen;
+}
+
 // Track at (4000, 0) moving +y at 30 m/s, predicted 1 s on to (4000, 30).
 // Measurement 0 at (4003, 28): inside. Measurement 1 at (4000, 530): its
 // range differs by only sqrt(4000^2 + 530^2 + 500^2) - sqrt(4000^2 + 30^2 + 500^2)
@@ -55,9 +64,9 @@ TEST(UnitTrackGating, OneMeasurementInsideOneOutside) {
   const GaussianState last = state_at(4000, 0, 0, 30, {100, 100, 25, 25}, 0);
   const Prediction p = f.predictor.predict(last, 1.0);
   const std::vector<ConvertedMeasurement> ms = {f.at(4003, 28, 1.0, 0), f.at(4000, 530, 1.0, 1)};
-  const Gater gater({.max_vel_mps = 100, .dist_thresh = 4}, f.updater);
+  const RangeMahalanobisGater gater({.max_vel_mps = 100, .dist_thresh = 4}, f.updater);
   std::vector<Hypothesis> hs;
-  gater.gate(7, last, p, f.model, ms, hs);
+  gater.gate(7, last, p, f.model, ms, hs, 1.0);
   ASSERT_EQ(hs.size(), 1u);
   EXPECT_EQ(hs[0].track, 7u);
   EXPECT_EQ(hs[0].measurement, 0);
@@ -96,12 +105,32 @@ TEST(UnitTrackGating, CoarseGateRejectsARangeJumpBeyondMaxVelocity) {
   EXPECT_LT(d, 4.0);
   EXPECT_TRUE(MahalanobisGate(4).admits(d));
 
-  const Gater gater({.max_vel_mps = 100, .dist_thresh = 4}, f.updater);
+  const RangeMahalanobisGater gater({.max_vel_mps = 100, .dist_thresh = 4}, f.updater);
   std::vector<Hypothesis> hs;
   const std::vector<ConvertedMeasurement> ms = {jump, step};
-  gater.gate(0, last, p, f.model, ms, hs);
+  gater.gate(0, last, p, f.model, ms, hs, 1.0);
   ASSERT_EQ(hs.size(), 1u);
   EXPECT_EQ(hs[0].measurement, 1);
+}
+
+// radar.gating = "mahalanobis": the fine gate alone keeps the range jump
+// the coarse gate refuses above, with the same distance and prediction.
+TEST(UnitTrackGating, MahalanobisGaterKeepsWhatOnlyTheCoarseGateRefuses) {
+  const Fixture f;
+  const GaussianState last = state_at(4000, 0, 0, 0, {25, 25, 1e4, 1e4}, 0);
+  const Prediction p = f.predictor.predict(last, 0.1);
+  const double r0 = f.model.range_to({4000, 0});
+  const double ground = std::sqrt((r0 + 40) * (r0 + 40) - kAlt * kAlt);
+  const std::vector<ConvertedMeasurement> ms = {f.at(ground, 0, 0.1, 0), f.at(4000, 530, 0.1, 1)};
+  std::vector<Hypothesis> fine_only, both;
+  MahalanobisGater(4, f.updater).gate(3, last, p, f.model, ms, fine_only, 1.0);
+  RangeMahalanobisGater({.max_vel_mps = 100, .dist_thresh = 4}, f.updater).gate(3, last, p, f.model, ms, both, 1.0);
+  EXPECT_TRUE(both.empty());
+  ASSERT_EQ(fine_only.size(), 1u);  // the 500 m cross-range point is outside either way
+  EXPECT_EQ(fine_only[0].track, 3u);
+  EXPECT_EQ(fine_only[0].measurement, 0);
+  const MeasurementPrediction mp = f.updater.predict_measurement(p, ms[0].position.covariance);
+  EXPECT_EQ(fine_only[0].distance, mahalanobis_distance<2>(ms[0].position.value - mp.mean, mp.innovation_cholesky));
 }
 
 // The gate's margin scales with the noise: with no margin (0 sigmas) a
@@ -123,11 +152,11 @@ TEST(UnitTrackAssociation, NearestOfTwoCandidatesWins) {
   const GaussianState last = state_at(4000, 0, 0, 30, {100, 100, 25, 25}, 0);
   const Prediction p = f.predictor.predict(last, 1.0);
   const std::vector<ConvertedMeasurement> ms = {f.at(4012, 36, 1.0, 0), f.at(4002, 31, 1.0, 1)};
-  const Gater gater({.max_vel_mps = 100, .dist_thresh = 4}, f.updater);
+  const RangeMahalanobisGater gater({.max_vel_mps = 100, .dist_thresh = 4}, f.updater);
   std::vector<Hypothesis> hs;
-  gater.gate(0, last, p, f.model, ms, hs);
+  gater.gate(0, last, p, f.model, ms, hs, 1.0);
   ASSERT_EQ(hs.size(), 2u);
-  const std::vector<int> chosen = NearestNeighbourAssociator().associate(hs, 1, ms.size());
+  const std::vector<int> chosen = nearest(hs, 1, ms.size());
   ASSERT_GE(chosen[0], 0);
   EXPECT_EQ(hs[chosen[0]].measurement, 1);
 }
@@ -145,7 +174,7 @@ Hypothesis fake(std::size_t track, int measurement, double distance) {
 // pair), track 0 falls back to measurement 1, track 2 gated nothing.
 TEST(UnitTrackAssociation, ConflictGoesToTheBestDistanceAndEachMeasurementIsUsedOnce) {
   std::vector<Hypothesis> hs = {fake(0, 0, 1.0), fake(0, 1, 2.0), fake(1, 0, 0.5), fake(1, 1, 3.0)};
-  const std::vector<int> chosen = NearestNeighbourAssociator().associate(hs, 3, 3);
+  const std::vector<int> chosen = nearest(hs, 3, 3);
   ASSERT_EQ(chosen.size(), 3u);
   EXPECT_EQ(hs[chosen[1]].measurement, 0);
   EXPECT_EQ(hs[chosen[0]].measurement, 1);
@@ -157,7 +186,7 @@ TEST(UnitTrackAssociation, ConflictGoesToTheBestDistanceAndEachMeasurementIsUsed
 TEST(UnitTrackAssociation, TiesBreakDeterministically) {
   std::vector<Hypothesis> hs = {fake(1, 0, 1.0), fake(0, 1, 1.0), fake(0, 0, 1.0), fake(1, 1, 1.0)};
   for (int permutation = 0; permutation < 24; ++permutation) {
-    const std::vector<int> chosen = NearestNeighbourAssociator().associate(hs, 2, 2);
+    const std::vector<int> chosen = nearest(hs, 2, 2);
     EXPECT_EQ(hs[chosen[0]].measurement, 0);
     EXPECT_EQ(hs[chosen[1]].measurement, 1);
     std::next_permutation(hs.begin(), hs.end(), [](const Hypothesis& a, const Hypothesis& b) {

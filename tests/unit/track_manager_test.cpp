@@ -30,7 +30,7 @@ semta::sim::RadarUnit unit_west() {
 
 TrackerConfig config() {
   TrackerConfig c;
-  c.use_radial_velocity = false;  // these synthetic measurements carry no Doppler
+  c.update = semta::scenario::UpdateMethod::position;  // these synthetic measurements carry no Doppler
   c.target_altitude_m = kAlt;
   c.sigma_v = 2;
   c.max_vel_mps = 100;
@@ -248,6 +248,8 @@ TEST(UnitTrackManager, ConfigFromTheScene) {
   scene.radar.dist_thresh = 3.5;
   scene.radar.miss_max = 4;
   scene.radar.confirm_hits = 2;
+  scene.radar.gating = semta::scenario::GatingMethod::mahalanobis;
+  scene.radar.update = semta::scenario::UpdateMethod::position;
   const auto radar = semta::sim::derive_radar(scene);
   const TrackerConfig c = tracker_config(scene, radar);
   EXPECT_EQ(c.target_altitude_m, 750);
@@ -256,6 +258,9 @@ TEST(UnitTrackManager, ConfigFromTheScene) {
   EXPECT_EQ(c.dist_thresh, 3.5);
   EXPECT_EQ(c.miss_max, 4);
   EXPECT_EQ(c.confirm_hits, 2);
+  EXPECT_EQ(c.gating, semta::scenario::GatingMethod::mahalanobis);
+  EXPECT_EQ(c.update, semta::scenario::UpdateMethod::position);
+  EXPECT_EQ(c.association, semta::scenario::AssociationMethod::nearest);
   // The Doppler axis of the derived radar: +-lambda prf / 4 (10 GHz, 10 kHz: 74.9 m/s).
   EXPECT_EQ(c.unambiguous_velocity_mps, radar.unambiguous_velocity_mps);
   EXPECT_NEAR(c.unambiguous_velocity_mps, semta::kSpeedOfLight / 10e9 * 10e3 / 4, 1e-9);

@@ -26,7 +26,7 @@ semta::sim::RadarUnit unit_west() {
 
 TrackerConfig config() {
   TrackerConfig c;
-  c.use_radial_velocity = false;  // these synthetic measurements carry no Doppler
+  c.update = semta::scenario::UpdateMethod::position;  // these synthetic measurements carry no Doppler
   c.target_altitude_m = kAlt;
   c.sigma_v = 2;
   c.max_vel_mps = 100;

@@ -158,7 +158,7 @@ TEST(StabilityTrackSmoother, CombinedVarianceNeverExceedsEitherPass) {
     unit.position = {-4000 + 2000 * u01(rng), 4000 * (u01(rng) - 0.5), 10 * u01(rng)};
     unit.boresight_rad = 0.4 * (u01(rng) - 0.5);
     TrackerConfig c;
-    c.use_radial_velocity = false;  // these synthetic measurements carry no Doppler
+    c.update = semta::scenario::UpdateMethod::position;  // these synthetic measurements carry no Doppler
     c.target_altitude_m = 200 + 800 * u01(rng);
     c.sigma_v = scenario % 4 == 0 ? 0.0 : 5 * u01(rng);
     c.max_vel_mps = 100;
