@@ -1,5 +1,7 @@
 // Single-unit tracking: one Kalman predict + update (4 states, 2 measured),
-// one measurement conversion, and a whole TrackManager::step.
+// one measurement conversion, and a whole TrackManager::step (the parts of
+// track/tracking_parts.hpp composed by the manager's loop), with the
+// default gating and with the Mahalanobis gate alone.
 //
 // Baseline for the filter: a published Eigen figure for the same sizes is
 // about 0.23 us per predict + update; the target here is <= 0.5 us on one core.
@@ -75,7 +77,7 @@ BENCHMARK(BM_TrackConvertMeasurement);
 // 1 deg. 256 frames are precomputed; the manager starts afresh every 256
 // frames (outside the timing), so the track population (one confirmed track
 // plus tentative clutter tracks living miss_max frames) is steady.
-void BM_TrackManagerStep(benchmark::State& state) {
+void run_manager_steps(benchmark::State& state, semta::scenario::GatingMethod gating) {
   const int clutter = static_cast<int>(state.range(0));
   const semta::sim::RadarUnit unit = bench_unit();
   TrackerConfig config;
@@ -85,6 +87,7 @@ void BM_TrackManagerStep(benchmark::State& state) {
   config.dist_thresh = 4;
   config.miss_max = 5;
   config.confirm_hits = 3;
+  config.gating = gating;
   std::mt19937 rng(11);
   std::normal_distribution<double> n01;
   std::uniform_real_distribution<double> u01(0, 1);
@@ -126,6 +129,18 @@ void BM_TrackManagerStep(benchmark::State& state) {
   state.counters["measurements/s"] = benchmark::Counter(static_cast<double>(measurements), benchmark::Counter::kIsRate);
   state.counters["active_tracks"] = static_cast<double>(tm.active_tracks().size());
 }
+
+// The default parts (radar.gating = range_mahalanobis: the coarse range
+// gate throws most clutter pairs away before the 2x2 factorisation).
+void BM_TrackManagerStep(benchmark::State& state) {
+  run_manager_steps(state, semta::scenario::GatingMethod::range_mahalanobis);
+}
 BENCHMARK(BM_TrackManagerStep)->Arg(0)->Arg(3)->Arg(8);
+
+// radar.gating = mahalanobis: every pair factored; what the coarse gate saves.
+void BM_TrackManagerStepMahalanobisGating(benchmark::State& state) {
+  run_manager_steps(state, semta::scenario::GatingMethod::mahalanobis);
+}
+BENCHMARK(BM_TrackManagerStepMahalanobisGating)->Arg(0)->Arg(3)->Arg(8);
 
 }  // namespace

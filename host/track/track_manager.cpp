@@ -69,6 +69,10 @@ void TrackManager::step(int frame, double time_s, std::span<const measure::Measu
     glint_factors_[k] = glint_factor(tracks_[k], predictions_[k], time_s);
     parts_.gater->gate(k, tracks_[k].state, predictions_[k], model_, converted_, hypotheses_, glint_factors_[k]);
   }
+  for (const Hypothesis& h : hypotheses_)
+    if (h.track >= tracks_.size() || h.measurement < 0 || static_cast<std::size_t>(h.measurement) >= converted_.size())
+      throw InternalError("track: the gater made a hypothesis of track index " + std::to_string(h.track) +
+                          " and measurement " + std::to_string(h.measurement) + " outside the frame");
 
   // Associate, the whole frame at once. claimed_: 0 free, 1 inside some
   // gate, 2 used by an update.

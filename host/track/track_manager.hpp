@@ -49,8 +49,9 @@ class TrackManager {
   // are not used (the converted-position filter needs one). Times must not
   // decrease from frame to frame (InputError). Throws NumericalError for a
   // corrupt measurement (see ConvertedMeasurementModel::convert), and
-  // InternalError for an association that breaks its contract (a track
-  // count or hypothesis index out of range, weights not finite and >= 0).
+  // InternalError for a part that breaks its contract (a hypothesis outside
+  // the frame; an association with the wrong track count, another track's
+  // hypothesis, or a weight not finite and >= 0).
   void step(int frame, double time_s, std::span<const measure::Measurement> measurements);
 
   // Tracks not deleted, in id order.

@@ -70,6 +70,18 @@ class AdmitAllGater final : public Gater {
   KalmanUpdater filter_;
 };
 
+// Claims a measurement the frame does not have.
+class OutOfFrameGater final : public Gater {
+ public:
+  void gate(std::size_t track, const GaussianState&, const Prediction&, const ConvertedMeasurementModel&,
+            std::span<const ConvertedMeasurement> measurements, std::vector<Hypothesis>& out, double) const override {
+    Hypothesis h;
+    h.track = track;
+    h.measurement = static_cast<int>(measurements.size());
+    out.push_back(h);
+  }
+};
+
 class AdmitNoneGater final : public Gater {
  public:
   void gate(std::size_t, const GaussianState&, const Prediction&, const ConvertedMeasurementModel&,
@@ -258,6 +270,14 @@ TEST(UnitTrackParts, BrokenAssociationIsAnInternalError) {
   EXPECT_THROW(run_with(std::make_shared<const FixedAssociator>(
                    std::vector<WeightedHypothesis>{{0, -0.5}, {WeightedHypothesis::kMissedDetection, 1.0}})),
                semta::InternalError);
+}
+
+TEST(UnitTrackParts, HypothesisOutsideTheFrameIsAnInternalError) {
+  TrackManager tm(unit_west(), config(),
+                  default_parts_with([](TrackingParts& p) { p.gater = std::make_shared<const OutOfFrameGater>(); }));
+  const Measurement m0 = at(0, 0, 0, 0);
+  tm.step(0, 0, std::span(&m0, 1));
+  EXPECT_THROW(tm.step(1, kDt, std::span(&m0, 1)), semta::InternalError);
 }
 
 TEST(UnitTrackParts, MissingPartIsAnInternalError) {
