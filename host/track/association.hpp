@@ -44,7 +44,19 @@ class Association {
     return t.size() == 1 ? t[0].hypothesis : WeightedHypothesis::kMissedDetection;
   }
 
+  // Working storage for the associator while it decides, kept from frame to
+  // frame with the association so that the associator itself stays
+  // immutable (shareable) and a warm frame allocates nothing. Its contents
+  // mean nothing outside Associator::associate.
+  struct Workspace {
+    std::vector<int> order;         // hypothesis indices, e.g. ranked
+    std::vector<int> per_track;     // one entry per track
+    std::vector<char> per_measurement;  // one flag per measurement
+  };
+  Workspace& workspace() { return workspace_; }
+
  private:
+  Workspace workspace_;
   std::vector<WeightedHypothesis> terms_;
   std::vector<std::size_t> first_ = {0};  // track k's terms: [first_[k], first_[k + 1])
 };

@@ -80,10 +80,6 @@ class MahalanobisGater final : public Gater {
             const ConvertedMeasurementModel& model, std::span<const ConvertedMeasurement> measurements,
             std::vector<Hypothesis>& out, double glint_factor) const override;
 
-  // The hypothesis of one measurement, or nothing when outside the gate.
-  bool admit(std::size_t track, int index, const Prediction& prediction, const ConvertedMeasurement& measurement,
-             double glint_factor, Hypothesis& out) const;
-
  private:
   MahalanobisGate fine_;
   KalmanUpdater updater_;  // the position filter's: H and the factorisation of S
@@ -100,7 +96,8 @@ class RangeMahalanobisGater final : public Gater {
 
  private:
   CoarseRangeGate coarse_;
-  MahalanobisGater fine_;
+  MahalanobisGate fine_;
+  KalmanUpdater updater_;
 };
 
 }  // namespace semta::track
