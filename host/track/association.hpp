@@ -38,7 +38,8 @@ class Association {
   std::span<const WeightedHypothesis> terms(std::size_t track) const {
     return std::span(terms_).subspan(first_[track], first_[track + 1] - first_[track]);
   }
-  // The one hypothesis of a hard association, or -1 (missed or weighted).
+  // The hypothesis of a track with exactly one term (its normalised weight
+  // is 1: a hard association), or -1 (missed, or several terms).
   int hard(std::size_t track) const {
     const auto t = terms(track);
     return t.size() == 1 ? t[0].hypothesis : WeightedHypothesis::kMissedDetection;
@@ -49,8 +50,8 @@ class Association {
   // immutable (shareable) and a warm frame allocates nothing. Its contents
   // mean nothing outside Associator::associate.
   struct Workspace {
-    std::vector<int> order;         // hypothesis indices, e.g. ranked
-    std::vector<int> per_track;     // one entry per track
+    std::vector<int> order;             // hypothesis indices, e.g. ranked
+    std::vector<int> per_track;         // one entry per track
     std::vector<char> per_measurement;  // one flag per measurement
   };
   Workspace& workspace() { return workspace_; }
