@@ -27,7 +27,7 @@
 // the velocity on the line of sight, a nonlinear function of the whole
 // state. The tracker uses it in a second, sequential EKF update after this
 // linear position update (track/radial_velocity_updater.hpp,
-// TrackerConfig::use_radial_velocity).
+// TrackerConfig::update, radar.update = "position_radial_velocity").
 #include <Eigen/Core>
 
 #include "measure/measurement.hpp"
