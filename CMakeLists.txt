@@ -168,4 +168,16 @@ if(SEMTA_FUZZ)
     target_link_libraries(${target}_fuzzer PRIVATE semta_fuzz_core)
     target_link_options(${target}_fuzzer PRIVATE ${SEMTA_FUZZ_FLAGS} -fsanitize=fuzzer)
   endforeach()
+  # The server's upload parser: httplib's request and multipart parsing (the
+  # system library, not instrumented) in front of the parts and tables it checks.
+  add_executable(upload_fuzzer ${CMAKE_SOURCE_DIR}/tests/fuzz/upload_fuzzer.cpp
+    ${CMAKE_SOURCE_DIR}/host/server/unit_upload.cpp ${CMAKE_SOURCE_DIR}/host/server/upload_request.cpp
+    ${CMAKE_SOURCE_DIR}/host/server/content_hash.cpp ${CMAKE_SOURCE_DIR}/host/io/csv.cpp
+    ${CMAKE_SOURCE_DIR}/host/track/track.cpp ${CMAKE_SOURCE_DIR}/host/sim/geometry.cpp
+    ${CMAKE_SOURCE_DIR}/host/sim/trajectory.cpp ${CMAKE_SOURCE_DIR}/host/sim/truth.cpp
+    ${CMAKE_SOURCE_DIR}/host/sim/radar_equation.cpp ${CMAKE_SOURCE_DIR}/host/sim/rcs_model.cpp
+    ${CMAKE_SOURCE_DIR}/host/sim/frame_clock.cpp)
+  target_compile_options(upload_fuzzer PRIVATE ${SEMTA_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
+  target_link_libraries(upload_fuzzer PRIVATE semta_fuzz_core PkgConfig::HTTPLIB OpenSSL::Crypto)
+  target_link_options(upload_fuzzer PRIVATE ${SEMTA_FUZZ_FLAGS} -fsanitize=fuzzer)
 endif()

@@ -1,8 +1,5 @@
 #include "server/post_server.hpp"
 
-#include <httplib.h>
-#include <sys/socket.h>
-
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -10,6 +7,9 @@
 
 #include "core/embedded_files.hpp"
 #include "server/post_processing.hpp"
+// After post_processing.hpp (Eigen): see server/http_router.hpp.
+#include "server/http_router.hpp"
+#include "server/upload_request.hpp"
 
 namespace semta::server {
 namespace {
@@ -32,6 +32,19 @@ bool same_token(const std::string& a, const std::string& b) {
   unsigned char d = 0;
   for (std::size_t i = 0; i < a.size(); ++i) d |= static_cast<unsigned char>(a[i] ^ b[i]);
   return d == 0;
+}
+
+// The credentials of an Authorization header in the Bearer scheme, or
+// nullopt. RFC 7235: the scheme is case-insensitive and one or more spaces
+// separate it from the credentials.
+std::optional<std::string> bearer_credentials(const std::string& header) {
+  constexpr std::string_view scheme = "bearer";
+  if (header.size() <= scheme.size() || header[scheme.size()] != ' ') return std::nullopt;
+  for (std::size_t i = 0; i < scheme.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(header[i])) != scheme[i]) return std::nullopt;
+  const auto start = header.find_first_not_of(' ', scheme.size());
+  if (start == std::string::npos) return std::nullopt;
+  return header.substr(start);
 }
 
 json run_json(const RunInfo& r) {
@@ -71,34 +84,28 @@ std::string read_token_file(const std::filesystem::path& file) {
 }
 
 PostServer::PostServer(const ServerOptions& options)
-    : options_(options), store_(options.data_dir), http_(std::make_unique<httplib::Server>()) {
+    : options_(options),
+      data_lock_(options.data_dir),
+      store_(options.data_dir),
+      router_(std::make_unique<HttpRouter>()) {
   if (std::ifstream js(SEMTA_CHARTJS, std::ios::binary); js) {
     std::ostringstream s;
     s << js.rdbuf();
     chart_js_ = s.str();
   }
-  const int threads = options_.threads;
-  http_->new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
-  http_->set_payload_max_length(options_.max_body_bytes);
-  // httplib listens with a backlog of 5: a burst of clients overflows it and
-  // their handshakes are dropped. The socket is taken here (before bind) and
-  // listened on again below with the system's maximum.
-  int listen_fd = -1;
-  http_->set_socket_options([&listen_fd](int sock) {
-    httplib::default_socket_options(sock);
-    listen_fd = sock;
-  });
+  router_->set_payload_max_length(options_.max_body_bytes);
+  // What the Keep-Alive response header announces: the listener's limits.
+  router_->set_keep_alive_max_count(static_cast<std::size_t>(options_.limits.max_requests_per_connection));
+  router_->set_keep_alive_timeout(
+      std::chrono::duration_cast<std::chrono::seconds>(options_.limits.idle_timeout).count());
   routes();
-  if (options_.port == 0) {
-    port_ = http_->bind_to_any_port(options_.host);
-    if (port_ < 0) throw InputError("--listen " + options_.host + ":0: cannot bind");
-  } else {
-    if (!http_->bind_to_port(options_.host, options_.port))
-      throw InputError("--listen " + options_.host + ":" + std::to_string(options_.port) +
-                       ": cannot bind (in use, or not an address of this machine)");
-    port_ = options_.port;
+  try {
+    listener_ = std::make_unique<HttpListener>(options_.host, options_.port, options_.limits,
+                                               [this](httplib::Stream& c, bool last) { return serve_request(c, last); });
+  } catch (const InputError& e) {
+    throw InputError("--listen: " + std::string(e.what()));
   }
-  if (listen_fd >= 0) ::listen(listen_fd, SOMAXCONN);
+  port_ = listener_->port();
   worker_ = std::thread([this] { worker_loop(); });
   for (const auto& run : store_.runs_processing()) enqueue(run);  // resume what a crash cut off
 }
@@ -113,18 +120,33 @@ PostServer::~PostServer() {
   if (worker_.joinable()) worker_.join();
 }
 
-void PostServer::serve() { http_->listen_after_bind(); }
+void PostServer::serve() { listener_->serve(); }
 
 void PostServer::stop() {
-  if (http_) http_->stop();
+  if (listener_) listener_->stop();
+}
+
+bool PostServer::serve_request(httplib::Stream& connection, bool last) {
+  bool client_closes = false;
+  const bool sent = router_->serve_request(connection, last, client_closes);
+  return sent && !client_closes && !last;
 }
 
 void PostServer::enqueue(const std::string& run) {
   {
     std::lock_guard lock(queue_mutex_);
+    if (!queued_.insert(run).second) return;  // queued already: one processing covers both
     queue_.push_back(run);
   }
   queue_cv_.notify_one();
+}
+
+void PostServer::ensure_scheduled(const std::string& run) {
+  {
+    std::lock_guard lock(queue_mutex_);
+    if (in_hand_ == run || queued_.count(run)) return;
+  }
+  enqueue(run);
 }
 
 void PostServer::worker_loop() {
@@ -132,45 +154,53 @@ void PostServer::worker_loop() {
     std::string run;
     {
       std::unique_lock lock(queue_mutex_);
+      if (!in_hand_.empty()) in_hand_.clear();
       queue_cv_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
       if (stopping_) return;
       run = queue_.front();
       queue_.pop_front();
+      queued_.erase(run);
+      in_hand_ = run;
     }
-    try {
-      process(run);
-    } catch (const std::exception& e) {
-      std::cerr << "semta serve: run " << run << ": " << e.what() << "\n";
-    }
+    process(run);
   }
 }
 
 void PostServer::process(const std::string& run) {
-  const auto uploads = store_.uploads(run);
-  std::map<std::string, std::string> files;
-  bool ok = true;
-  std::string message;
+  // Every way out of here records the outcome: results, or `failed` with the
+  // reason, whether the units, the post-processing or the store failed.
+  int units_in = 0;
+  std::string failure;
   try {
+    const auto uploads = store_.uploads(run);
+    units_in = static_cast<int>(uploads.size());
     std::vector<UnitData> units;
     for (const auto& [unit, f] : uploads) units.push_back(parse_upload(f, unit));
     const auto post = post_process(units);
-    files = post.files;
+    auto files = post.files;
     files["dashboard.json"] = dashboard_json(run, units, &post).dump() + "\n";
-    message = "processed " + std::to_string(units.size()) + " unit(s)";
+    if (store_.finish_processing(run, units_in, files, true, "processed " + std::to_string(units.size()) + " unit(s)"))
+      enqueue(run);
+    return;
   } catch (const std::exception& e) {
-    ok = false;
-    message = e.what();
-    files.clear();
+    failure = e.what();
   }
-  if (store_.finish_processing(run, static_cast<int>(uploads.size()), files, ok, message)) enqueue(run);
+  try {
+    if (store_.finish_processing(run, units_in, {}, false, failure)) enqueue(run);
+  } catch (const std::exception& e) {
+    // The database itself cannot be written: the run stays `processing` on
+    // disk, and POST .../process (ensure_scheduled) or a restart retries it.
+    std::cerr << "semta serve: run " << run << ": processing failed (" << failure
+              << ") and the failure could not be recorded: " << e.what() << "\n";
+  }
 }
 
 void PostServer::routes() {
-  auto& s = *http_;
+  auto& s = *router_;
   const auto authorized = [this](const httplib::Request& req, httplib::Response& res) {
     if (!options_.token) return true;
-    const auto h = req.get_header_value("Authorization");
-    if (h.rfind("Bearer ", 0) == 0 && same_token(h.substr(7), *options_.token)) return true;
+    const auto credentials = bearer_credentials(req.get_header_value("Authorization"));
+    if (credentials && same_token(*credentials, *options_.token)) return true;
     res.set_header("WWW-Authenticate", "Bearer");
     error(res, 401, "this server needs \"Authorization: Bearer <token>\" for uploads (the token of --token-file)");
     return false;
@@ -260,15 +290,8 @@ void PostServer::routes() {
     if (unit_text.empty() || unit_text.size() > 2 || unit_text.find_first_not_of("0123456789") != std::string::npos)
       return error(res, 400, "unit: expected a unit index 0 to 63 in the URL");
     const int unit = std::stoi(unit_text);
-    if (!req.is_multipart_form_data())
-      return error(res, 400, "body: expected multipart/form-data with the parts scenario.toml, units.csv, "
-                             "truth.csv, frames.csv, measurements.csv, tracks.csv");
-    UploadFiles files;
-    for (const auto& [field, part] : req.files) {
-      if (files.count(field)) return error(res, 400, "part " + field.substr(0, 64) + " appears twice");
-      files[field] = part.content;
-    }
     try {
+      const auto files = upload_parts(req);
       const auto data = parse_upload(files, unit);
       const auto out = store_.put_upload(name, unit, data.scene.multi.num_receivers, files);
       if (out.start_processing) enqueue(name);
@@ -289,7 +312,10 @@ void PostServer::routes() {
     if (!valid_run(name, res)) return;
     if (!store_.run(name)) return error(res, 404, "run " + name + ": no such run");
     try {
+      // Already `processing`: queued, in hand, or cut off by a failure that
+      // could not be recorded; only the last needs queueing again.
       if (store_.request_processing(name)) enqueue(name);
+      else ensure_scheduled(name);
     } catch (const InputError& e) {
       return error(res, 409, e.what());
     }

@@ -126,13 +126,39 @@ PutOutcome RunStore::put_upload(const std::string& run, int unit, int expected_u
     ins.bind(1, run).bind(2, std::int64_t{expected_units}).bind(3, t).bind(4, t).run();
     id = db_.last_insert_id();
   }
-  Statement existing(db_, "SELECT digest FROM uploads WHERE run_id = ? AND unit = ?");
+  Statement run_row(db_, "SELECT expected_units, status FROM runs WHERE id = ?");
+  run_row.bind(1, *id);
+  run_row.step();
+  const bool failed = run_row.text(1) == "failed";
+  if (run_row.integer(0) != expected_units)
+    throw Conflict("run " + run + " expects " + std::to_string(run_row.integer(0)) + " units, but unit " +
+                   std::to_string(unit) + "'s scenario.toml has " + std::to_string(expected_units) +
+                   " ([multi] num_receivers)");
+  Statement existing(db_, "SELECT id, digest FROM uploads WHERE run_id = ? AND unit = ?");
   existing.bind(1, *id).bind(2, std::int64_t{unit});
-  if (existing.step()) {
-    if (existing.text(0) != digest)
+  const bool replaces = existing.step();
+  if (replaces) {
+    if (existing.text(1) == digest) return {false, false};
+    // A failed run takes a corrected upload in place of the one it failed
+    // on; a run that is receiving, processing or processed keeps what it has.
+    if (!failed)
       throw Conflict("run " + run + ", unit " + std::to_string(unit) +
-                     ": this unit already sent different results (digest " + existing.text(0).substr(0, 12) + ")");
-    return {false, false};
+                     ": this unit already sent different results (digest " + existing.text(1).substr(0, 12) + ")");
+  }
+  // Every unit of a run comes from the one scene: fusing units of two scenes is meaningless.
+  Statement scene(db_,
+                  "SELECT u.unit, f.sha256 FROM uploads u JOIN upload_files f ON f.upload_id = u.id "
+                  "WHERE u.run_id = ? AND u.unit != ? AND f.name = 'scenario.toml' ORDER BY u.unit LIMIT 1");
+  scene.bind(1, *id).bind(2, std::int64_t{unit});
+  if (scene.step() && scene.text(1) != shas.at("scenario.toml"))
+    throw Conflict("run " + run + ", unit " + std::to_string(unit) + ": scenario.toml differs from unit " +
+                   std::to_string(scene.integer(0)) + "'s (every unit of a run sends the same scene)");
+  if (replaces) {
+    const auto old_id = existing.integer(0);
+    Statement drop_files(db_, "DELETE FROM upload_files WHERE upload_id = ?");
+    drop_files.bind(1, old_id).run();
+    Statement drop(db_, "DELETE FROM uploads WHERE id = ?");
+    drop.bind(1, old_id).run();
   }
   Statement ins(db_, "INSERT INTO uploads(run_id, unit, digest, bytes, received) VALUES(?, ?, ?, ?, ?)");
   ins.bind(1, *id).bind(2, std::int64_t{unit}).bind(3, digest).bind(4, bytes).bind(5, t).run();
@@ -156,8 +182,9 @@ PutOutcome RunStore::put_upload(const std::string& run, int unit, int expected_u
     up.bind(1, t).bind(2, *id).run();
     start = true;
   } else {
-    Statement up(db_, "UPDATE runs SET updated = ? WHERE id = ?");
-    up.bind(1, t).bind(2, *id).run();
+    // A failed run that took a corrected unit waits for the rest again.
+    Statement up(db_, "UPDATE runs SET status = ?, updated = ? WHERE id = ?");
+    up.bind(1, std::string_view(failed ? "receiving" : status)).bind(2, t).bind(3, *id).run();
   }
   tx.commit();
   return {true, start};

@@ -11,7 +11,9 @@
 //
 // Run status: receiving -> processing (every expected unit is in, or
 // processing was asked for) -> processed | failed. A run found `processing`
-// at start was cut off by a crash and is processed again (resume).
+// at start was cut off by a crash and is processed again (resume). A failed
+// run goes back to receiving (or processing, when complete) when a unit
+// sends corrected files, and to processing when asked again.
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -65,7 +67,10 @@ class RunStore {
   bool create_run(const std::string& name, int expected_units);
 
   // Stores one unit's upload (creating the run with `expected_units` if
-  // new). Conflict when the unit already sent different files.
+  // new). Conflict when the unit already sent different files (unless the
+  // run failed: then the new files replace them), when the run expects
+  // another number of units, or when another unit of the run sent another
+  // scenario.toml.
   PutOutcome put_upload(const std::string& run, int unit, int expected_units, const UploadFiles& files);
 
   // receiving|processed|failed -> processing; false when already processing

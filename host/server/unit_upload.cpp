@@ -6,10 +6,14 @@
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "core/numeric_csv.hpp"
+#include "engine/plan.hpp"
 #include "io/csv.hpp"
 #include "scenario/loader.hpp"
 #include "scenario/writer.hpp"
 #include "server/content_hash.hpp"
+#include "sim/frame_clock.hpp"
+#include "sim/radar_parameters.hpp"
+#include "sim/trajectory.hpp"
 
 namespace semta::server {
 namespace {
@@ -49,6 +53,46 @@ int integer(const NumericCsv& t, std::string_view column, std::size_t row) {
     throw InputError(t.source() + ": row " + std::to_string(row + 1) + ", column " + std::string(column) +
                      ": expected an integer");
   return static_cast<int>(v);
+}
+
+// One line naming the part, the row (1-based, as the table's rows), the
+// column and what was expected: the 400 an upload of the wrong shape gets.
+[[noreturn]] void reject(const NumericCsv& t, std::size_t row, std::string_view column, const std::string& expected) {
+  throw InputError(t.source() + ": row " + std::to_string(row + 1) + ", column " + std::string(column) + ": " +
+                   expected);
+}
+
+double value(const NumericCsv& t, std::string_view column, std::size_t row) { return t.column(column)[row]; }
+
+// Agreement to the 1e-6 (relative, at least absolute) a CSV keeps easily: a
+// unit on another machine may round the same maths differently in the last bits.
+bool agrees(double sent, double expected) {
+  return std::abs(sent - expected) <= 1e-6 * std::max(1.0, std::abs(expected));
+}
+
+std::string quoted(double v) { return io::format_double(v); }
+
+// A flag column: 0 or 1.
+bool flag(const NumericCsv& t, std::string_view column, std::size_t row) {
+  const double v = value(t, column, row);
+  if (v != 0 && v != 1) reject(t, row, column, "expected 0 or 1, got " + quoted(v));
+  return v == 1;
+}
+
+// Bounds a unit of this scene can produce, derived once from the scene. What
+// the tracker squares (ranges, velocities, variances) must stay far from
+// overflow, and nothing a radar of this scene measures lies outside them.
+struct UploadBounds {
+  // Twice the unambiguous range c / (2 prf): the receive window ends there,
+  // and the range corrections (coupling, range offset) move a measurement by
+  // metres, not by windows.
+  double max_range_m = 0;
+  // Twice the unambiguous velocity lambda prf / 4, for the same reason.
+  double max_speed_mps = 0;
+};
+
+UploadBounds upload_bounds(const sim::RadarParameters& radar) {
+  return {kSpeedOfLight / radar.prf, 2 * radar.unambiguous_velocity_mps};
 }
 
 void require_unit(const NumericCsv& t, int unit) {
@@ -177,20 +221,38 @@ UnitData parse_upload(const UploadFiles& files, int unit) {
                        io::format_double(sent[k]) + ", but scenario.toml places unit " + std::to_string(unit) +
                        " at " + io::format_double(scene_values[k]));
 
+  // The frames, their times and the truth are the scene's: every one is
+  // checked against the frame clock and the trajectory `semta run` used, so
+  // an upload the post-processing cannot use is refused here, not failed later.
+  const auto radar = sim::derive_radar(d.scene);
+  const auto bounds = upload_bounds(radar);
+  const sim::FrameClock clock(radar, d.scene.multi.simulation_time, d.scene.multi.timing_jitter,
+                              engine::philox_key(d.scene.simulation));
   const auto frames = table(files, "frames.csv", kFramesColumns);
   require_unit(frames, unit);
+  if (frames.rows() != static_cast<std::size_t>(clock.frames()))
+    throw InputError("frames.csv: " + std::to_string(frames.rows()) + " rows, expected the scene's " +
+                     std::to_string(clock.frames()) + " frames ([multi] simulation_time over the frame period)");
   for (std::size_t r = 0; r < frames.rows(); ++r) {
-    FrameTime f{integer(frames, "frame", r), frames.column("time_s")[r], frames.column("simulated")[r] != 0};
+    FrameTime f{integer(frames, "frame", r), frames.column("time_s")[r], flag(frames, "simulated", r)};
     if (f.frame != static_cast<int>(r))
       throw InputError("frames.csv: row " + std::to_string(r + 1) + ": expected frame " + std::to_string(r));
-    if (r > 0 && f.time_s < d.frames.back().time_s)
-      throw InputError("frames.csv: row " + std::to_string(r + 1) + ": time_s decreases");
+    // A frame's measurement time is that of its last CPI (search) or of its
+    // middle (track), whichever integration the frame used.
+    const double binary = clock.measurement_time(unit, f.frame, false);
+    const double incoherent = clock.measurement_time(unit, f.frame, true);
+    if (!agrees(f.time_s, binary) && !agrees(f.time_s, incoherent))
+      reject(frames, r, "time_s",
+             "expected the scene's measurement time of frame " + std::to_string(f.frame) + ", " + quoted(binary) +
+                 " or " + quoted(incoherent) + " s, got " + quoted(f.time_s));
     d.frames.push_back(f);
   }
   if (d.frames.empty()) throw InputError("frames.csv: no frames");
 
   const auto truth = table(files, "truth.csv", kTruthColumns);
   require_unit(truth, unit);
+  const sim::Trajectory trajectory(d.scene.trajectory);
+  const double ave_rcs_m2 = db_to_power(d.scene.rcs.ave_rcs_dbsm);
   if (truth.rows() != d.frames.size())
     throw InputError("truth.csv: " + std::to_string(truth.rows()) + " rows, expected one per frame (" +
                      std::to_string(d.frames.size()) + ")");
@@ -201,6 +263,9 @@ UnitData parse_upload(const UploadFiles& files, int unit) {
     if (t.frame != static_cast<int>(r))
       throw InputError("truth.csv: row " + std::to_string(r + 1) + ": expected frame " + std::to_string(r));
     t.time_s = truth.column("time_s")[r];
+    if (t.time_s != d.frames[r].time_s)
+      reject(truth, r, "time_s", "expected frame " + std::to_string(r) + "'s time_s in frames.csv, " +
+                                     quoted(d.frames[r].time_s) + ", got " + quoted(t.time_s));
     t.x_m = truth.column("x_m")[r];
     t.y_m = truth.column("y_m")[r];
     t.z_m = truth.column("z_m")[r];
@@ -210,6 +275,22 @@ UnitData parse_upload(const UploadFiles& files, int unit) {
     t.radial_velocity_mps = truth.column("radial_velocity_mps")[r];
     t.angle_rad = truth.column("angle_rad")[r];
     t.snr_db = truth.column("snr_db")[r];
+    const auto expected = sim::truth_at(d.unit, t.frame, t.time_s, trajectory, radar, ave_rcs_m2);
+    const std::pair<std::string_view, std::pair<double, double>> columns[] = {
+        {"x_m", {t.x_m, expected.x_m}},
+        {"y_m", {t.y_m, expected.y_m}},
+        {"z_m", {t.z_m, expected.z_m}},
+        {"vx_mps", {t.vx_mps, expected.vx_mps}},
+        {"vy_mps", {t.vy_mps, expected.vy_mps}},
+        {"range_m", {t.range_m, expected.range_m}},
+        {"radial_velocity_mps", {t.radial_velocity_mps, expected.radial_velocity_mps}},
+        {"angle_rad", {t.angle_rad, expected.angle_rad}},
+        {"snr_db", {t.snr_db, expected.snr_db}}};
+    for (const auto& [column, v] : columns)
+      if (!agrees(v.first, v.second))
+        reject(truth, r, column, quoted(v.first) + ", but scenario.toml's target and unit " + std::to_string(unit) +
+                                     " give " + quoted(v.second) + " at time_s " + quoted(t.time_s));
+    t.aspect_rad = expected.aspect_rad;
     d.truth.push_back(t);
   }
 
@@ -224,10 +305,14 @@ UnitData parse_upload(const UploadFiles& files, int unit) {
       throw InputError("measurements.csv: row " + std::to_string(r + 1) +
                        ": frame out of order or not in frames.csv");
     m.time_s = ms.column("time_s")[r];
+    if (m.time_s != d.frames[static_cast<std::size_t>(m.frame)].time_s)
+      reject(ms, r, "time_s", "expected frame " + std::to_string(m.frame) + "'s time_s in frames.csv, " +
+                                  quoted(d.frames[static_cast<std::size_t>(m.frame)].time_s) + ", got " +
+                                  quoted(m.time_s));
     m.range_m = ms.column("range_m")[r];
     m.radial_velocity_mps = ms.column("radial_velocity_mps")[r];
     m.angle_rad = ms.column("angle_rad")[r];
-    m.angle_valid = ms.column("angle_valid")[r] != 0;
+    m.angle_valid = flag(ms, "angle_valid", r);
     m.power_db = ms.column("power_db")[r];
     m.snr_db = ms.column("snr_db")[r];
     m.cells = integer(ms, "cells", r);
@@ -236,8 +321,31 @@ UnitData parse_upload(const UploadFiles& files, int unit) {
     m.angle_var_rad2 = ms.column("angle_var_rad2")[r];
     // The correlated part of range_var_m2: the server's tracker weighs it as the unit's did.
     m.range_glint_var_m2 = ms.column("range_glint_var_m2")[r];
-    if (m.range_var_m2 < 0 || m.radial_velocity_var < 0 || m.angle_var_rad2 < 0 || m.range_glint_var_m2 < 0)
-      throw InputError("measurements.csv: row " + std::to_string(r + 1) + ": a variance is negative");
+    const std::string range_bound = quoted(bounds.max_range_m) + " m (twice the scene's unambiguous range)";
+    const std::string speed_bound = quoted(bounds.max_speed_mps) + " m/s (twice the scene's unambiguous velocity)";
+    if (!(m.range_m > 0 && m.range_m <= bounds.max_range_m))
+      reject(ms, r, "range_m", "expected more than 0 and at most " + range_bound + ", got " + quoted(m.range_m));
+    if (!(std::abs(m.radial_velocity_mps) <= bounds.max_speed_mps))
+      reject(ms, r, "radial_velocity_mps", "expected at most " + speed_bound + " in magnitude, got " +
+                                               quoted(m.radial_velocity_mps));
+    // The tracker converts (range, angle) on the cone about the array axis: within +-90 deg only.
+    if (!(std::abs(m.angle_rad) < 0.5 * kPi))
+      reject(ms, r, "angle_rad", "expected within (-pi/2, pi/2), got " + quoted(m.angle_rad));
+    if (m.cells < 1) reject(ms, r, "cells", "expected at least 1 detected cell, got " + std::to_string(m.cells));
+    // The tracker divides by the range and angle variances; a zero one makes
+    // its gate and covariance singular.
+    if (!(m.range_var_m2 > 0 && m.range_var_m2 <= bounds.max_range_m * bounds.max_range_m))
+      reject(ms, r, "range_var_m2", "expected more than 0 and at most (" + range_bound + ")^2, got " +
+                                        quoted(m.range_var_m2));
+    if (!(m.range_glint_var_m2 >= 0 && m.range_glint_var_m2 <= m.range_var_m2))
+      reject(ms, r, "range_glint_var_m2", "expected 0 to range_var_m2 (" + quoted(m.range_var_m2) + "), got " +
+                                              quoted(m.range_glint_var_m2));
+    if (!(m.angle_var_rad2 > 0 && m.angle_var_rad2 <= kPi * kPi))
+      reject(ms, r, "angle_var_rad2", "expected more than 0 and at most pi^2, got " + quoted(m.angle_var_rad2));
+    // 0: no radial-velocity update (the tracker skips it).
+    if (!(m.radial_velocity_var >= 0 && m.radial_velocity_var <= bounds.max_speed_mps * bounds.max_speed_mps))
+      reject(ms, r, "radial_velocity_var", "expected 0 to (" + speed_bound + ")^2, got " +
+                                               quoted(m.radial_velocity_var));
     d.measurements.push_back(m);
   }
 
@@ -247,14 +355,23 @@ UnitData parse_upload(const UploadFiles& files, int unit) {
     track::TrackRow t;
     t.unit = unit;
     t.track = integer(tracks, "track", r);
+    if (t.track < 0) reject(tracks, r, "track", "expected a track number of 0 or more");
     t.frame = integer(tracks, "frame", r);
+    if (t.frame < 0 || t.frame >= static_cast<int>(d.frames.size()))
+      reject(tracks, r, "frame", "expected a frame of frames.csv, 0 to " + std::to_string(d.frames.size() - 1));
     t.time_s = tracks.column("time_s")[r];
+    if (t.time_s != d.frames[static_cast<std::size_t>(t.frame)].time_s)
+      reject(tracks, r, "time_s", "expected frame " + std::to_string(t.frame) + "'s time_s in frames.csv, " +
+                                      quoted(d.frames[static_cast<std::size_t>(t.frame)].time_s));
     t.x_m = tracks.column("x_m")[r];
     t.y_m = tracks.column("y_m")[r];
     t.vx_mps = tracks.column("vx_mps")[r];
     t.vy_mps = tracks.column("vy_mps")[r];
     t.var_x = tracks.column("var_x")[r];
     t.var_y = tracks.column("var_y")[r];
+    // A Kalman covariance is positive definite: its diagonal is > 0.
+    if (!(t.var_x > 0)) reject(tracks, r, "var_x", "expected more than 0, got " + quoted(t.var_x));
+    if (!(t.var_y > 0)) reject(tracks, r, "var_y", "expected more than 0, got " + quoted(t.var_y));
     const int code = integer(tracks, "status_code", r);
     if (code < 0 || code > 2)
       throw InputError("tracks.csv: row " + std::to_string(r + 1) + ": status_code must be 0, 1 or 2");
