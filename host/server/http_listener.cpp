@@ -350,14 +350,16 @@ void HttpListener::serve() {
     for (std::size_t i = 0; i < polled.size(); ++i) {
       auto& c = *polled[i];
       if (c.closed || fds[i + 2].revents == 0) continue;
-      if (!c.fill()) {
-        close_out(c);
-        continue;
-      }
+      const bool open_still = c.fill();
       if (c.idle && c.unread() > 0) {
         c.idle = false;
         c.deadline = now + limits_.header_timeout;
       }
+      if (!open_still && !c.headers_complete()) {
+        close_out(c);
+        continue;
+      }
+      // Complete headers are served even when the client has half-closed after them.
       if (c.headers_complete()) {
         for (auto& w : waiting)
           if (w.get() == &c) to_thread(std::move(w));

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fuzz/fuzz_inputs.hpp"
+#include "fuzz/upload_input.hpp"
 #include "support/paths.hpp"
 
 namespace {
@@ -41,6 +42,16 @@ TEST(UnitFuzzCorpus, SigmfMetaInputsEndInMetadataOrATypedError) {
   for (const auto& f : files) {
     const auto b = bytes(f);
     EXPECT_NO_THROW(semta::fuzz::sigmf_meta_input(b.data(), b.size())) << f;
+  }
+}
+
+TEST(UnitFuzzCorpus, UploadInputsEndInAnUploadOrATypedError) {
+  const auto files = inputs("upload");
+  ASSERT_GE(files.size(), 1u);
+  semta::fuzz::UploadHarness harness;
+  for (const auto& f : files) {
+    const auto b = bytes(f);
+    EXPECT_NO_THROW(harness.feed(b.data(), b.size())) << f;
   }
 }
 
