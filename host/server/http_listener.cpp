@@ -119,20 +119,19 @@ class HttpListener::Connection final : public httplib::Stream {
   }
   socket_t socket() const override { return fd_; }
 
-  // The poll loop's side. Takes what has arrived without waiting; false at
-  // the end of the stream or an error.
+  // The poll loop's side. Takes one chunk of what has arrived, without
+  // waiting (one chunk: a body sent right behind the headers is the request
+  // thread's to read, not the poll loop's); false at the end of the stream
+  // or an error.
   bool fill() {
-    char chunk[4096];
-    for (;;) {
-      const auto n = ::recv(fd_, chunk, sizeof chunk, MSG_DONTWAIT);
-      if (n > 0) {
-        buffer_.append(chunk, static_cast<std::size_t>(n));
-        if (static_cast<std::size_t>(n) < sizeof chunk) return true;
-        continue;
-      }
-      if (n == 0) return false;
-      return errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR;
+    char chunk[16384];
+    const auto n = ::recv(fd_, chunk, sizeof chunk, MSG_DONTWAIT);
+    if (n > 0) {
+      buffer_.append(chunk, static_cast<std::size_t>(n));
+      return true;
     }
+    if (n == 0) return false;
+    return errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR;
   }
   // The blank line that ends the request headers has arrived.
   bool headers_complete() {
@@ -407,6 +406,7 @@ void HttpListener::serve() {
           // Out of descriptors: give up the longest waiter so the next accept can succeed.
           if (errno == EMFILE || errno == ENFILE) {
             if (auto* victim = oldest_waiting(nullptr)) close_out(*victim);
+            else std::this_thread::sleep_for(std::chrono::milliseconds(1));  // all in service: wait, do not spin
           }
           break;
         }

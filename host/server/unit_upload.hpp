@@ -71,11 +71,17 @@ struct UnitData {
   std::vector<track::TrackRow> tracks;  // as the unit sent them (status from status_code)
 };
 
-// Throws InputError with one line naming the file, line or column and what
+// Throws InputError with one line naming the file, row and column and what
 // was expected (the server answers 400 with it): a missing or unexpected
 // part, text that is not UTF-8, a scene that does not load, a table with the
-// wrong columns, rows of another unit, frames out of order, a unit index
-// outside the scene's num_receivers.
+// wrong columns, rows of another unit, a unit index outside the scene's
+// num_receivers; and anything the post-processing could not use, checked
+// against the scene: frames other than the scene's frame clock gives (count
+// and times), truth other than its trajectory gives, rows on times other than
+// their frame's, measurements outside twice the unambiguous range or
+// velocity or outside +-90 deg, variances that are not > 0 (>= 0 for the
+// radial velocity and the glint part, which may be absent), tracks with a
+// covariance diagonal that is not > 0.
 UnitData parse_upload(const UploadFiles& files, int unit);
 
 // The first byte offset that is not valid UTF-8, or npos.
