@@ -91,8 +91,13 @@ add_library(semta STATIC ${SEMTA_LIB_SOURCES} ${CMAKE_BINARY_DIR}/generated/embe
 option(SEMTA_UNITY_BUILD "Compile the library and the program in batches of sources" ON)
 if(SEMTA_UNITY_BUILD)
   set_target_properties(semta PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
-  # Its pimpl holds types of an anonymous namespace: a file of its own.
-  set_source_files_properties(${CMAKE_SOURCE_DIR}/host/cl/fft/fftw_host_plan.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  # Files of their own: fftw_host_plan's pimpl holds types of an anonymous
+  # namespace; cpp-httplib brings <resolv.h>, whose `_res` macro breaks
+  # Eigen's headers in any later file of the same batch.
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/host/cl/fft/fftw_host_plan.cpp
+    ${CMAKE_SOURCE_DIR}/host/server/http_listener.cpp ${CMAKE_SOURCE_DIR}/host/server/post_client.cpp
+    ${CMAKE_SOURCE_DIR}/host/server/post_server.cpp ${CMAKE_SOURCE_DIR}/host/server/upload_request.cpp
+    PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 target_include_directories(semta PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR}/kernels
   PRIVATE ${VKFFT_INCLUDE_DIR})
