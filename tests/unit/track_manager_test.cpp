@@ -20,25 +20,8 @@ using semta::measure::Measurement;
 constexpr double kAlt = 500;
 constexpr double kDt = 0.1;
 
-semta::sim::RadarUnit unit_west() {
-  semta::sim::RadarUnit u;
-  u.index = 2;
-  u.position = {-4000, 0, 0};
-  u.boresight_rad = 0;
-  return u;
-}
-
-TrackerConfig config() {
-  TrackerConfig c;
-  c.update = semta::scenario::UpdateMethod::position;  // these synthetic measurements carry no Doppler
-  c.target_altitude_m = kAlt;
-  c.sigma_v = 2;
-  c.max_vel_mps = 100;
-  c.dist_thresh = 4;
-  c.miss_max = 5;
-  c.confirm_hits = 3;
-  return c;
-}
+semta::sim::RadarUnit unit_west() { return checks::unit_west(2); }
+TrackerConfig config() { return checks::position_tracker(kAlt, 3, 5); }
 
 Eigen::Vector3d target(double t) { return {3 * t, -300 + 30 * t, kAlt}; }
 

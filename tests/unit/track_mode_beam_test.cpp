@@ -18,23 +18,8 @@ using semta::deg_to_rad;
 
 constexpr double kAlt = 500, kDt = 0.1;
 
-semta::sim::RadarUnit unit_west() {
-  semta::sim::RadarUnit u;
-  u.position = {-4000, 0, 0};
-  return u;
-}
-
-TrackerConfig config() {
-  TrackerConfig c;
-  c.update = semta::scenario::UpdateMethod::position;  // these synthetic measurements carry no Doppler
-  c.target_altitude_m = kAlt;
-  c.sigma_v = 2;
-  c.max_vel_mps = 100;
-  c.dist_thresh = 4;
-  c.miss_max = 3;
-  c.confirm_hits = 2;
-  return c;
-}
+semta::sim::RadarUnit unit_west() { return checks::unit_west(0); }
+TrackerConfig config() { return checks::position_tracker(kAlt, 2, 3); }
 
 semta::measure::Measurement seen(int f) {
   return checks::exact_measurement(unit_west(), {0, 30 * f * kDt, kAlt}, 4.0, 1e-6, f, f * kDt);

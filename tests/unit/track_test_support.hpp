@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "measure/measurement.hpp"
+#include "track/tracker_config.hpp"
 #include "sim/geometry.hpp"
 
 namespace semta::track::checks {
@@ -83,6 +84,29 @@ inline measure::Measurement exact_measurement(const sim::RadarUnit& unit, const 
   m.range_var_m2 = range_var_m2;
   m.angle_var_rad2 = angle_var_rad2;
   return m;
+}
+
+// The tracking tests' unit: 4 km west of the origin, looking east.
+inline sim::RadarUnit unit_west(int index) {
+  sim::RadarUnit u;
+  u.index = index;
+  u.position = {-4000, 0, 0};
+  u.boresight_rad = 0;
+  return u;
+}
+
+// A tracker of position only (the tests' synthetic measurements carry no
+// Doppler) for a target at altitude_m: sigma_v 2, 100 m/s initiation, gate 4.
+inline TrackerConfig position_tracker(double altitude_m, int confirm_hits, int miss_max) {
+  TrackerConfig c;
+  c.update = scenario::UpdateMethod::position;
+  c.target_altitude_m = altitude_m;
+  c.sigma_v = 2;
+  c.max_vel_mps = 100;
+  c.dist_thresh = 4;
+  c.miss_max = miss_max;
+  c.confirm_hits = confirm_hits;
+  return c;
 }
 
 }  // namespace semta::track::checks
