@@ -11,40 +11,50 @@
 #include "server/post_client.hpp"
 #include "server/run_store.hpp"
 #include "server/unit_upload.hpp"
+#include "engine/plan.hpp"
+#include "sim/frame_clock.hpp"
 #include "sim/geometry.hpp"
+#include "sim/radar_parameters.hpp"
+#include "sim/trajectory.hpp"
+#include "sim/truth.hpp"
 #include "support/device.hpp"
 
 namespace {
 using namespace semta;
 namespace fs = std::filesystem;
 
-// A unit result with a few frames and measurements of the default scene.
-engine::UnitResult small_unit(int index) {
-  const auto scene = scenario::load_default_scene();
+// The default scene cut to 0.11 s: four frames of 25.6 ms.
+scenario::Scene short_scene(std::vector<std::string> overrides = {}) {
+  overrides.push_back("multi.simulation_time=0.11");
+  return scenario::load_default_scene(overrides);
+}
+
+// A unit result of the scene: its frames at the frame clock's times, the
+// truth from its trajectory (what the server checks an upload against), and
+// a few measurements; frame 2 was skipped (no measurement).
+engine::UnitResult small_unit(int index, const scenario::Scene& scene) {
   engine::UnitResult u;
   u.unit = sim::make_units(scene.multi).at(static_cast<std::size_t>(index));
-  for (int f = 0; f < 4; ++f) {
-    sim::TruthRow t;
-    t.unit = index;
-    t.frame = f;
-    t.time_s = 0.1 * f + 1e-7 * index;
-    t.x_m = 10.0 * f;
-    t.y_m = -3.25 * f;
-    t.range_m = 4000.0 + f;
-    t.angle_rad = 0.1 / 3.0 * f;
-    u.truth.push_back(t);
+  const auto radar = sim::derive_radar(scene);
+  const sim::FrameClock clock(radar, scene.multi.simulation_time, scene.multi.timing_jitter,
+                              engine::philox_key(scene.simulation));
+  const sim::Trajectory trajectory(scene.trajectory);
+  for (int f = 0; f < clock.frames(); ++f) {
+    const double time_s = clock.measurement_time(index, f, false);
+    u.truth.push_back(sim::truth_at(u.unit, f, time_s, trajectory, radar, db_to_power(scene.rcs.ave_rcs_dbsm)));
+    u.truth.back().unit = index;
     engine::FrameRecord rec;
     rec.frame = f;
-    rec.time_s = t.time_s;
+    rec.time_s = time_s;
     rec.integration = f == 2 ? semta::engine::FrameIntegration::skipped : semta::engine::FrameIntegration::binary;
     u.frames.push_back(rec);
     if (f == 2) continue;
     measure::Measurement m;
     m.unit = index;
     m.frame = f;
-    m.time_s = t.time_s;
-    m.range_m = 4000.0 + f + 1.0 / 7.0;
-    m.angle_rad = 0.1 / 3.0 * f + 1e-5;
+    m.time_s = time_s;
+    m.range_m = u.truth.back().range_m + 1.0 / 7.0;
+    m.angle_rad = u.truth.back().angle_rad + 1e-5;
     m.angle_valid = f != 3;
     m.range_var_m2 = 0.7;
     m.range_glint_var_m2 = 0.3;
@@ -57,8 +67,9 @@ engine::UnitResult small_unit(int index) {
 }
 
 TEST(UnitServerUpload, RoundTripsEveryNumberExactly) {
-  const auto scene = scenario::load_default_scene();
-  const auto u = small_unit(1);
+  const auto scene = short_scene();
+  const auto u = small_unit(1, scene);
+  ASSERT_EQ(u.frames.size(), 4u);
   const auto files = server::make_upload_files(scene, u);
   ASSERT_EQ(files.size(), server::kUploadFiles.size());
   const auto d = server::parse_upload(files, 1);
@@ -84,8 +95,8 @@ TEST(UnitServerUpload, RoundTripsEveryNumberExactly) {
 }
 
 TEST(UnitServerUpload, DigestIsTheContentNotTheOrder) {
-  const auto scene = scenario::load_default_scene();
-  auto files = server::make_upload_files(scene, small_unit(0));
+  const auto scene = short_scene();
+  auto files = server::make_upload_files(scene, small_unit(0, scene));
   const auto d1 = server::upload_digest(files);
   server::UploadFiles copy(files.rbegin(), files.rend());
   EXPECT_EQ(server::upload_digest(copy), d1);
@@ -104,8 +115,8 @@ void expect_rejected(const server::UploadFiles& files, int unit, const std::stri
 }
 
 TEST(UnitServerUpload, RejectsWhatIsWrongWithOneLineNamingIt) {
-  const auto scene = scenario::load_default_scene();
-  const auto good = server::make_upload_files(scene, small_unit(2));
+  const auto scene = short_scene();
+  const auto good = server::make_upload_files(scene, small_unit(2, scene));
   auto f = good;
   f.erase("frames.csv");
   expect_rejected(f, 2, "part frames.csv is missing");
@@ -125,8 +136,8 @@ TEST(UnitServerUpload, RejectsWhatIsWrongWithOneLineNamingIt) {
   f = good;
   f["units.csv"] = "unit,x_m,y_m,z_m,boresight_deg\n2,0,0,0,0\n";
   expect_rejected(f, 2, "units.csv: column x_m");
-  const auto scene1 = scenario::load_default_scene({"multi.num_receivers=1"});
-  auto one = server::make_upload_files(scene1, small_unit(0));
+  const auto scene1 = short_scene({"multi.num_receivers=1"});
+  auto one = server::make_upload_files(scene1, small_unit(0, scene1));
   expect_rejected(one, 5, "the scene has units 0 to 0");
 }
 
@@ -147,9 +158,9 @@ TEST(UnitServerUpload, Utf8Validation) {
 
 TEST(UnitServerStore, StoresOnceStartsProcessingOnceAndSurvivesReopening) {
   const auto dir = test::fresh_temp_dir("store");
-  const auto scene = scenario::load_default_scene();
+  const auto scene = short_scene();
   std::vector<server::UploadFiles> files;
-  for (int u = 0; u < 3; ++u) files.push_back(server::make_upload_files(scene, small_unit(u)));
+  for (int u = 0; u < 3; ++u) files.push_back(server::make_upload_files(scene, small_unit(u, scene)));
   {
     server::RunStore store(dir);
     auto a = store.put_upload("r1", 0, 3, files[0]);
