@@ -19,6 +19,7 @@
 #include "campaign/trial_fields.hpp"
 #include "campaign/trial_store.hpp"
 #include "support/cli.hpp"
+#include "support/trials_table.hpp"
 
 namespace {
 using namespace semta;
@@ -50,33 +51,9 @@ fs::path write_campaign(const fs::path& dir, const std::string& text) {
   return p;
 }
 
-using Table = std::vector<std::vector<std::string>>;
-
-Table read_csv(const fs::path& p) {
-  Table t;
-  std::ifstream in(p);
-  std::string line;
-  while (std::getline(in, line)) t.push_back(campaign::parse_csv_line(line));
-  return t;
-}
-
-// The table without its measured-time columns (wall_*, time_*).
-Table without_times(const Table& t) {
-  if (t.empty()) return t;
-  std::vector<std::size_t> keep;
-  for (std::size_t i = 0; i < t[0].size(); ++i) {
-    const auto& c = t[0][i];
-    const bool timed = campaign::is_measured_time(c) || c.rfind("wall_s_", 0) == 0 || c.rfind("time_", 0) == 0;
-    if (!timed) keep.push_back(i);
-  }
-  Table out;
-  for (const auto& row : t) {
-    std::vector<std::string> r;
-    for (auto i : keep) r.push_back(i < row.size() ? row[i] : "<missing>");
-    out.push_back(r);
-  }
-  return out;
-}
+using test::read_csv;
+using test::Table;
+using test::without_times;
 
 std::size_t column(const Table& t, const std::string& name) {
   for (std::size_t i = 0; i < t[0].size(); ++i)

@@ -18,6 +18,7 @@
 #include "io/sigmf_reader.hpp"
 #include "io/sigmf_writer.hpp"
 #include "support/cli.hpp"
+#include "support/trials_table.hpp"
 
 namespace {
 using namespace semta;
@@ -177,26 +178,8 @@ fft = "fftw"
 set = ["multi.num_receivers=1", "multi.simulation_time=0.2", "simulation.fast_simulation=true"]
 )";
 
-using Table = std::vector<std::vector<std::string>>;
-
 // trials.csv without its measured-time columns, which differ between runs.
-Table rows_without_times(const fs::path& p) {
-  Table t;
-  std::ifstream in(p);
-  std::string line;
-  while (std::getline(in, line)) t.push_back(campaign::parse_csv_line(line));
-  if (t.empty()) return t;
-  std::vector<std::size_t> keep;
-  for (std::size_t i = 0; i < t[0].size(); ++i)
-    if (!campaign::is_measured_time(t[0][i])) keep.push_back(i);
-  Table out;
-  for (const auto& row : t) {
-    std::vector<std::string> r;
-    for (auto i : keep) r.push_back(i < row.size() ? row[i] : "<missing>");
-    out.push_back(r);
-  }
-  return out;
-}
+test::Table rows_without_times(const fs::path& p) { return test::without_times(test::read_csv(p)); }
 
 TEST(SystemCliHardening, CampaignNameOutsideResultsAndSizesThatCannotFitAreRefusedFirst) {
   const auto dir = test::fresh_temp_dir("camp-refused");
