@@ -93,9 +93,9 @@ void add_trial(Samples& s, const Point& point, const engine::RunReport& report) 
   const sim::VarianceModel predicted(radar, sim::ErrorCurves::crb());  // the angle-offset ratio's reference
   const bool beam_on_target = point.fidelity == "beam_on_target";
   const double v_span = radar.n_p * radar.velocity_bin_mps;
-  const double velocity_res = radar.lambda / (2 * radar.cpi_s);
-  const double range_res = kSpeedOfLight / (2 * radar.bw);
-  const double sine_res = radar.n_ant >= 2 ? radar.lambda / (radar.n_ant * radar.element_spacing) : 0;
+  const double velocity_res = radar.velocity_resolution_mps;
+  const double range_res = radar.range_resolution_m;
+  const double sine_res = radar.sine_resolution;
   const sim::UniformLinearArray array(radar);
   for (const auto& u : res.units) {
     std::size_t m = 0;

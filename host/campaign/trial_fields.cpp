@@ -91,7 +91,7 @@ double crb_range_std_m(double snr_db, const sim::RadarParameters& radar) {
   // var(tau) = 1 / (8 pi^2 B_rms^2 SNR), B_rms^2 = B^2 / 12 (flat spectrum), with the 0.01
   // resolution floor of scenarios/curves/crb_variance.csv (scripts/make_crb_curves.py).
   const double snr = std::pow(10.0, snr_db / 10.0);
-  const double res_m = kSpeedOfLight / (2.0 * radar.bw);
+  const double res_m = radar.range_resolution_m;
   return res_m * std::max(std::sqrt(12.0 / (8.0 * kPi * kPi * snr)), 0.01);
 }
 

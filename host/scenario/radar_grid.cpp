@@ -33,6 +33,9 @@ RadarGrid radar_grid(const Scene& scene) {
   g.range_bin_m = kSpeedOfLight / (2 * r.f_s);
   g.velocity_bin_mps = g.lambda_m * r.prf / (2 * r.n_p);
   g.cpi_s = r.n_p / r.prf;
+  g.range_resolution_m = kSpeedOfLight / (2.0 * r.bw);
+  g.velocity_resolution_mps = g.lambda_m / (2.0 * g.cpi_s);
+  g.sine_resolution = r.n_ant >= 2 ? g.lambda_m / (r.n_ant * g.element_spacing_m) : 0.0;
   g.unambiguous_range_m = kSpeedOfLight / (2 * r.prf);
   g.window_end_m = (g.samples_per_pri - 1) * kSpeedOfLight / (2 * r.f_s);
   g.unambiguous_velocity_mps = g.lambda_m * r.prf / 4;

@@ -16,6 +16,9 @@ struct RadarGrid {
   int pulse_samples = 0;                // ceil(t_p f_s): samples of the transmitted pulse
   double range_bin_m = 0;               // c / (2 f_s)
   double velocity_bin_mps = 0;          // lambda prf / (2 n_p): one Doppler bin as a radial velocity
+  double range_resolution_m = 0;        // c / (2 bw): the compressed pulse's resolution (not the bin)
+  double velocity_resolution_mps = 0;   // lambda / (2 cpi_s): the CPI's Doppler resolution as a velocity
+  double sine_resolution = 0;           // lambda / (n_ant d): the array's resolution in sin(angle); 0 for one element
   double cpi_s = 0;                     // n_p / prf
   double unambiguous_range_m = 0;       // c / (2 prf)
   double window_end_m = 0;              // range of the last sample of the receive window, (n_s - 1) range_bin

@@ -57,6 +57,9 @@ RadarParameters derive_radar(const scenario::Scene& scene) {
   p.range_bin_m = grid.range_bin_m;
   p.unambiguous_velocity_mps = grid.unambiguous_velocity_mps;
   p.velocity_bin_mps = grid.velocity_bin_mps;
+  p.range_resolution_m = grid.range_resolution_m;
+  p.velocity_resolution_mps = grid.velocity_resolution_mps;
+  p.sine_resolution = grid.sine_resolution;
   p.range_gate_first = static_cast<int>(std::ceil(r.rng_limits[0] / p.range_bin_m));
   p.range_gate_last = std::min(p.samples_per_pri - 1, static_cast<int>(std::floor(r.rng_limits[1] / p.range_bin_m)));
   return p;

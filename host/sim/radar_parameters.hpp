@@ -39,6 +39,9 @@ struct RadarParameters {
   // Axes.
   double range_bin_m = 0;      // c / (2 f_s)
   double velocity_bin_mps = 0; // lambda prf / (2 n_p)
+  double range_resolution_m = 0;       // c / (2 bw)
+  double velocity_resolution_mps = 0;  // lambda / (2 cpi_s)
+  double sine_resolution = 0;          // lambda / (n_ant d), 0 for one element
   double unambiguous_velocity_mps = 0;  // lambda prf / 4: the Doppler axis spans +- this
   int range_gate_first = 0;    // first range bin inside rng_limits
   int range_gate_last = 0;     // last range bin inside rng_limits

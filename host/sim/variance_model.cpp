@@ -21,17 +21,17 @@ double finite_factor(int n) {
 }  // namespace
 
 VarianceModel::VarianceModel(const sim::RadarParameters& radar, ErrorCurves curves) : curves_(std::move(curves)) {
-  if (!(radar.bw > 0) || !(radar.lambda > 0) || !(radar.cpi_s > 0) || radar.n_p < 1)
+  if (!(radar.range_resolution_m > 0) || !(radar.velocity_resolution_mps > 0) || radar.n_p < 1)
     throw Error("VarianceModel: the radar needs bw > 0, lambda > 0, cpi_s > 0 and n_p >= 1");
-  range_resolution_m_ = kSpeedOfLight / (2.0 * radar.bw);
-  velocity_resolution_mps_ = radar.lambda / (2.0 * radar.cpi_s);
+  range_resolution_m_ = radar.range_resolution_m;
+  velocity_resolution_mps_ = radar.velocity_resolution_mps;
   if (radar.n_p >= 2) train_factor_ = finite_factor(radar.n_p);
   // lambda prf / 2 = n_p lambda / (2 cpi): the unambiguous velocity interval.
   const double unambiguous_mps = radar.n_p * velocity_resolution_mps_;
   unambiguous_velocity_var_ = unambiguous_mps * unambiguous_mps / 12.0;
   if (radar.n_ant >= 2) {
-    if (!(radar.element_spacing > 0)) throw Error("VarianceModel: an array needs element_spacing > 0");
-    sine_resolution_ = radar.lambda / (radar.n_ant * radar.element_spacing);
+    if (!(radar.sine_resolution > 0)) throw Error("VarianceModel: an array needs element_spacing > 0");
+    sine_resolution_ = radar.sine_resolution;
     array_factor_ = finite_factor(radar.n_ant);
   }
   const double beam = std::isfinite(radar.beamwidth_rad) && radar.beamwidth_rad > 0 ? radar.beamwidth_rad : kPi;

@@ -1,11 +1,12 @@
 // The kernels' inline transcendental functions (kernels/fastmath.h) against
-// fp64, and the 16-lane Philox (kernels/philox_v16.h) bit for bit against
+// fp64, and the SEMTA_LANES-wide (16) Philox (kernels/philox_v16.h) bit for bit against
 // Random123 on the host.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
+#include "chain_abi.h"
 #include "cl/buffer.hpp"
 #include "cl/kernel.hpp"
 #include "core/constants.hpp"
@@ -26,12 +27,12 @@ TEST(KernelFastMath, CisIsAccurateOverManyCycles) {
   in.write<float>(ctx.queue(), c);
   auto k = ctx.create_kernel("fastmath_test.cl", "cis_points");
   cl::set_args(k.get(), in, out);
-  cl::launch_1d(ctx.queue(), k.get(), n / 16);
+  cl::launch_1d(ctx.queue(), k.get(), n / SEMTA_LANES);
   const auto got = out.read_all<float>(ctx.queue());
   double worst_phase = 0, worst_mag = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t block = i / 16, lane = i % 16;
-    const double co = got[block * 32 + lane], si = got[block * 32 + 16 + lane];
+    const std::size_t block = i / SEMTA_LANES, lane = i % SEMTA_LANES;
+    const double co = got[block * 2 * SEMTA_LANES + lane], si = got[block * 2 * SEMTA_LANES + SEMTA_LANES + lane];
     const double exact = kTwoPi * (static_cast<double>(c[i]) - std::nearbyint(static_cast<double>(c[i])));
     worst_phase = std::max(worst_phase, std::abs(wrap_pi(std::atan2(si, co) - exact)));
     worst_mag = std::max(worst_mag, std::abs(std::hypot(co, si) - 1));
@@ -51,7 +52,7 @@ TEST(KernelFastMath, LogIsAccurateOnTheUniformsOfBoxMuller) {
   in.write<float>(ctx.queue(), u);
   auto k = ctx.create_kernel("fastmath_test.cl", "log_points");
   cl::set_args(k.get(), in, out);
-  cl::launch_1d(ctx.queue(), k.get(), n / 16);
+  cl::launch_1d(ctx.queue(), k.get(), n / SEMTA_LANES);
   const auto got = out.read_all<float>(ctx.queue());
   double worst = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -67,12 +68,12 @@ TEST(KernelFastMath, VectorPhiloxEqualsRandom123) {
   cl::DeviceBuffer out(ctx, 4 * n * 4, "philox out");
   auto k = ctx.create_kernel("fastmath_test.cl", "philox_points");
   cl::set_args(k.get(), out, index0, epoch, unit, stream, seed, trial);
-  cl::launch_1d(ctx.queue(), k.get(), n / 16);
+  cl::launch_1d(ctx.queue(), k.get(), n / SEMTA_LANES);
   const auto got = out.read_all<std::uint32_t>(ctx.queue());
   for (std::uint32_t i = 0; i < n; ++i) {
     const auto want = philox4x32_10({index0 + i, epoch, unit, stream}, {seed, trial});
-    const std::uint32_t block = i / 16, lane = i % 16;
-    for (std::uint32_t w = 0; w < 4; ++w) ASSERT_EQ(got[block * 64 + w * 16 + lane], want[w]) << i << " word " << w;
+    const std::uint32_t block = i / SEMTA_LANES, lane = i % SEMTA_LANES;
+    for (std::uint32_t w = 0; w < 4; ++w) ASSERT_EQ(got[block * 4 * SEMTA_LANES + w * SEMTA_LANES + lane], want[w]) << i << " word " << w;
   }
 }
 

@@ -6,6 +6,7 @@
 #include <array>
 #include <vector>
 
+#include "chain_abi.h"
 #include "cl/buffer.hpp"
 #include "cl/kernel.hpp"
 #include "core/philox.hpp"
@@ -50,7 +51,7 @@ void check_normal_pairs(semta::dsp::Precision precision, double tolerance) {
   semta::cl::DeviceBuffer out(ctx, n * 4 * rb, "normal pairs"), quad(ctx, n * 4 * rb, "normal quads");
   auto kernel = ctx.create_kernel("rng_test.cl", "normal_pairs", semta::dsp::precision_option(precision));
   semta::cl::set_args(kernel.get(), out, quad, epoch, unit, stream, seed, trial);
-  semta::cl::launch_1d(ctx.queue(), kernel.get(), n / 16);
+  semta::cl::launch_1d(ctx.queue(), kernel.get(), n / SEMTA_LANES);
   const auto got = semta::dsp::read_reals(ctx.queue(), out, precision);
   const auto got_quad = semta::dsp::read_reals(ctx.queue(), quad, precision);
   for (cl_uint i = 0; i < n; ++i) {

@@ -77,13 +77,16 @@ TEST(UnitMeasureVariance, MatchesCramerRaoBounds) {
 }
 
 TEST(UnitMeasureVariance, MatchesCramerRaoBoundsOfAnotherRadar) {
-  auto radar = default_radar();
-  radar.bw = 3.7e6;
-  radar.n_p = 17;
-  radar.pri = 1.0 / 2500.0;
-  radar.cpi_s = radar.n_p * radar.pri;
-  radar.n_ant = 5;
-  radar.element_spacing = 0.7 * radar.lambda;
+  // Through the scene, so that the resolutions derive_radar computes once follow the keys.
+  semta::scenario::Scene scene;
+  scene.radar.bw = 3.7e6;
+  scene.radar.n_p = 17;
+  scene.radar.prf = 2500.0;
+  scene.radar.n_ant = 5;
+  scene.radar.element_spacing = 0.7 * kSpeedOfLight / scene.radar.f_c;
+  const auto radar = semta::sim::derive_radar(scene);
+  ASSERT_NEAR(radar.pri, 1.0 / 2500.0, 1e-15);
+  ASSERT_NEAR(radar.element_spacing, 0.7 * radar.lambda, 1e-15);
   const VarianceModel model(radar, ErrorCurves::crb());
   for (double snr_db : {3.0, 12.4, 18.0}) {
     EXPECT_NEAR(model.range_var(snr_db) / crb_range_var(radar, snr_db), 1.0, 1e-9);
@@ -115,10 +118,11 @@ TEST(UnitMeasureVariance, MonotoneInSnrWithFloorAndConstantEnds) {
 }
 
 TEST(UnitMeasureVariance, UnmeasuredCoordinatesGetUniformVariances) {
-  auto radar = default_radar();
-  radar.n_ant = 1;
-  radar.n_p = 1;
-  radar.cpi_s = radar.pri;
+  semta::scenario::Scene scene;
+  scene.radar.n_ant = 1;
+  scene.radar.n_p = 1;
+  const auto radar = semta::sim::derive_radar(scene);
+  ASSERT_DOUBLE_EQ(radar.cpi_s, radar.pri);
   const VarianceModel model(radar, ErrorCurves::crb());
   EXPECT_DOUBLE_EQ(model.angle_var(20.0, 0.0), radar.beamwidth_rad * radar.beamwidth_rad / 12.0);
   EXPECT_DOUBLE_EQ(model.angle_var_without_monopulse(), radar.beamwidth_rad * radar.beamwidth_rad / 12.0);

@@ -115,17 +115,24 @@ def campaign_errors_vs_axis(summary, key):
 def campaign_detection_vs_snr(summary):
     pts = [p for p in campaign_points(summary)
            if metric(p, "truth_snr_db_mean")[0] is not None and metric(p, "detection_rate")[0] is not None]
-    if len(pts) < 2:
-        raise LeftOut("fewer than two points with truth_snr_db_mean and detection_rate (an SNR sweep makes them)")
+    # A curve needs points of one fidelity at different SNRs (a sweep that moves it):
+    # fidelity points of one scene all sit at its one SNR and make no curve.
+    groups = {}
+    for p in pts:
+        groups.setdefault(p["fidelity"], []).append(p)
+    groups = {fid: sorted(g, key=lambda p: metric(p, "truth_snr_db_mean")[0]) for fid, g in groups.items()}
+    groups = {fid: g for fid, g in groups.items()
+              if len(g) >= 2 and metric(g[-1], "truth_snr_db_mean")[0] - metric(g[0], "truth_snr_db_mean")[0] > 0.1}
+    if not groups:
+        raise LeftOut("no fidelity point with two or more points at different SNRs (an SNR sweep makes them)")
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4.2))
-    for fid in dict.fromkeys(p["fidelity"] for p in pts):
-        group = sorted((p for p in pts if p["fidelity"] == fid), key=lambda p: metric(p, "truth_snr_db_mean")[0])
+    for i, (fid, group) in enumerate(groups.items()):
         snr = [metric(p, "truth_snr_db_mean")[0] for p in group]
         pd, pd_ci = zip(*(metric(p, "detection_rate") for p in group))
         a1.errorbar(snr, pd, yerr=pd_ci, marker="o", capsize=3, label=f"measured ({fid})")
         pred = [metric(p, "predicted_detection_rate_cpi")[0] for p in group]
         if all(v is not None for v in pred):
-            a1.plot(snr, pred, "--", color="0.3", label="radar equation + Albersheim, one CPI")
+            a1.plot(snr, pred, "--", color="0.3", label="radar equation + Albersheim, one CPI" if i == 0 else None)
         rm = [(x, *metric(p, "meas_rmse_range_m")) for x, p in zip(snr, group) if metric(p, "meas_rmse_range_m")[0] is not None]
         if rm:
             xs, ys, cs = zip(*rm)
@@ -134,7 +141,7 @@ def campaign_detection_vs_snr(summary):
                if metric(p, "predicted_crb_range_std_m")[0] is not None]
         if crb:
             xs, ys = zip(*crb)
-            a2.plot(xs, ys, "--", color="0.3", label="Cramer-Rao bound")
+            a2.plot(xs, ys, "--", color="0.3", label="Cramer-Rao bound" if i == 0 else None)
     a1.set_xlabel("truth SNR of one CPI [dB] (mean over frames)")
     a1.set_ylabel("detection rate (frames with an on-target measurement)")
     a1.set_ylim(-0.05, 1.05)
