@@ -45,7 +45,7 @@ enum class FusionMethod { information, diagonal, covariance_intersection };
 // the parts the single-unit tracker is composed of (host/track).
 enum class MotionModel { constant_velocity };
 enum class GatingMethod { range_mahalanobis, mahalanobis };
-enum class AssociationMethod { nearest };
+enum class AssociationMethod { nearest, gnn };
 enum class UpdateMethod { position_radial_velocity, position };
 enum class InitiationMethod { single_point };
 enum class DeletionMethod { miss_count };
@@ -112,7 +112,7 @@ struct Choices<GatingMethod> {
 };
 template <>
 struct Choices<AssociationMethod> {
-  static constexpr std::array<std::string_view, 1> names = {"nearest"};
+  static constexpr std::array<std::string_view, 2> names = {"nearest", "gnn"};
 };
 template <>
 struct Choices<UpdateMethod> {

@@ -144,7 +144,9 @@ std::vector<KeySpec> bind_schema(Scene& s) {
         choice_field(&r.gating));
   added("radar", "association", "-",
         "which gated measurement updates which track: \"nearest\" (gated pairs taken in order of Mahalanobis "
-        "distance; each track and each measurement used at most once)",
+        "distance; each track and each measurement used at most once) or \"gnn\" (global nearest neighbour: the "
+        "one-to-one pairing of least total squared Mahalanobis distance, a track left without a measurement "
+        "costing dist_thresh squared)",
         choice_field(&r.association));
   added("radar", "update", "-",
         "the track update: \"position_radial_velocity\" (Kalman update with the converted position, then the "

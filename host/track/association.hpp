@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "track/hypothesis.hpp"
+#include "track/linear_assignment.hpp"
 
 namespace semta::track {
 
@@ -53,6 +54,9 @@ class Association {
     std::vector<int> order;             // hypothesis indices, e.g. ranked
     std::vector<int> per_track;         // one entry per track
     std::vector<char> per_measurement;  // one flag per measurement
+    std::vector<double> costs;          // a tracks x measurements cost matrix
+    std::vector<double> non_assignment_costs;  // one per track
+    LinearAssignmentSolver assignment;  // and its own working storage
   };
   Workspace& workspace() { return workspace_; }
 

@@ -1,6 +1,7 @@
 #include "track/tracking_parts.hpp"
 
 #include "core/errors.hpp"
+#include "track/global_nearest_neighbour.hpp"
 #include "track/measurement_model.hpp"
 #include "track/radial_velocity_updater.hpp"
 
@@ -43,6 +44,8 @@ std::shared_ptr<const Associator> make_associator(const TrackerConfig& config) {
   switch (config.association) {
     case scenario::AssociationMethod::nearest:
       return std::make_shared<const NearestNeighbourAssociator>();
+    case scenario::AssociationMethod::gnn:
+      return std::make_shared<const GlobalNearestNeighbourAssociator>(config.dist_thresh);
   }
   throw InternalError("track: unknown association method");
 }
