@@ -141,6 +141,7 @@ endif()
 if(SEMTA_BUILD_TESTS)
   file(GLOB_RECURSE SEMTA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
   list(FILTER SEMTA_TEST_SOURCES EXCLUDE REGEX ".*/tests/fuzz/.*_fuzzer\\.cpp")  # libFuzzer mains (SEMTA_FUZZ)
+  list(FILTER SEMTA_TEST_SOURCES EXCLUDE REGEX ".*/tests/oracle/.*")  # semta_track_oracle's own main
   add_executable(semta_tests ${SEMTA_TEST_SOURCES})
   target_include_directories(semta_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   # Paths go into one file only, so the other test objects are the same in any checkout.
@@ -162,6 +163,24 @@ if(SEMTA_BUILD_TESTS)
   # SigMF both ways with the reference Python package; 77: sigmf not installed.
   add_test(NAME sigmf_interop COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/system/sigmf_interop.py $<TARGET_FILE:semta_cli>)
   set_tests_properties(sigmf_interop PROPERTIES LABELS system TIMEOUT 600 SKIP_RETURN_CODE 77)
+  # The tracking building blocks against the field's references, through a
+  # JSON filter (tests/oracle): the assignment solver against scipy's
+  # linear_sum_assignment, GOSPA, OSPA and SIAP against Stone Soup's metric
+  # generators, JPDA against Stone Soup's; 77: scipy or stonesoup not installed.
+  add_executable(semta_track_oracle ${CMAKE_SOURCE_DIR}/tests/oracle/track_oracle.cpp)
+  target_include_directories(semta_track_oracle PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_options(semta_track_oracle PRIVATE -Wall -Wextra -Wpedantic)
+  target_link_libraries(semta_track_oracle PRIVATE semta)
+  add_dependencies(semta_tests semta_track_oracle)
+  add_test(NAME assignment_vs_scipy COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/unit/assignment_vs_scipy.py
+           $<TARGET_FILE:semta_track_oracle>)
+  set_tests_properties(assignment_vs_scipy PROPERTIES LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77)
+  add_test(NAME metrics_vs_stonesoup COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/unit/metrics_vs_stonesoup.py
+           $<TARGET_FILE:semta_track_oracle>)
+  set_tests_properties(metrics_vs_stonesoup PROPERTIES LABELS unit TIMEOUT 600 SKIP_RETURN_CODE 77)
+  add_test(NAME jpda_vs_stonesoup COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/unit/jpda_vs_stonesoup.py
+           $<TARGET_FILE:semta_track_oracle>)
+  set_tests_properties(jpda_vs_stonesoup PROPERTIES LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
 
 if(SEMTA_BUILD_BENCH)

@@ -43,10 +43,11 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 # The figures (semta plot, save_figs) and the SigMF peer test need numpy, h5py,
-# matplotlib and sigmf; a plain `semta run` draws nothing.
+# matplotlib and sigmf; the tracking peer tests scipy (linear_sum_assignment)
+# and stonesoup (GOSPA, OSPA, SIAP); a plain `semta run` draws nothing.
 if [ "$what" = test ]; then
   python=$(command -v python3)
-  if ! "$python" -c "import numpy, h5py, matplotlib, sigmf" >/dev/null 2>&1; then
+  if ! "$python" -c "import numpy, h5py, matplotlib, sigmf, scipy, stonesoup" >/dev/null 2>&1; then
     echo "setup: installing Python packages from scripts/requirements.txt"
     "$python" -m pip install -q -r scripts/requirements.txt 2>/dev/null ||
       "$python" -m pip install -q --break-system-packages -r scripts/requirements.txt
