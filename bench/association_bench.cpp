@@ -8,7 +8,8 @@
 // its own measurement at d ~ |N(0, 1)| and sees its neighbours' within the
 // gate (dist_thresh 4), so every track has about 3 gated pairs and the
 // assignment is not trivial.
-// N = 2, 10, 100 (radar.association = "nearest" / "gnn").
+// N = 2, 10, 100 (radar.association = "nearest" / "gnn"), with no clutter
+// and with 4 N measurements outside every gate.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -47,10 +48,13 @@ std::vector<Hypothesis> frame_hypotheses(std::size_t n) {
   return hs;
 }
 
+// range(1): measurements per track outside every gate (clutter), numbered
+// after the gated ones.
 void run_associator(benchmark::State& state, const Associator& associator) {
   const std::size_t n = static_cast<std::size_t>(state.range(0));
+  const std::size_t clutter = n * static_cast<std::size_t>(state.range(1));
   const std::vector<Hypothesis> hs = frame_hypotheses(n);
-  const FrameHypotheses frame{hs, n, n};
+  const FrameHypotheses frame{hs, n, n + clutter};
   Association out;
   for (auto _ : state) {
     associator.associate(frame, out);
@@ -61,10 +65,10 @@ void run_associator(benchmark::State& state, const Associator& associator) {
 }
 
 void BM_AssociateNearest(benchmark::State& state) { run_associator(state, NearestNeighbourAssociator()); }
-BENCHMARK(BM_AssociateNearest)->Arg(2)->Arg(10)->Arg(100);
+BENCHMARK(BM_AssociateNearest)->ArgsProduct({{2, 10, 100}, {0, 4}});
 
 void BM_AssociateGnn(benchmark::State& state) { run_associator(state, GlobalNearestNeighbourAssociator(kGate)); }
-BENCHMARK(BM_AssociateGnn)->Arg(2)->Arg(10)->Arg(100);
+BENCHMARK(BM_AssociateGnn)->ArgsProduct({{2, 10, 100}, {0, 4}});
 
 // The solver alone on a dense N x N matrix of uniform costs (every pair
 // allowed): the worst case for LAPJV's O(N^3).

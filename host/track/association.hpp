@@ -54,9 +54,13 @@ class Association {
     std::vector<int> order;             // hypothesis indices, e.g. ranked
     std::vector<int> per_track;         // one entry per track
     std::vector<char> per_measurement;  // one flag per measurement
-    std::vector<double> costs;          // a tracks x measurements cost matrix
-    std::vector<double> non_assignment_costs;  // one per track
-    LinearAssignmentSolver assignment;  // and its own working storage
+    // A global assignment's (gnn): its cost matrix, each cell's hypothesis,
+    // each measurement's column, each row's non-assignment cost, the solver.
+    std::vector<double> costs;
+    std::vector<int> cell_hypothesis;
+    std::vector<int> column_of_measurement;
+    std::vector<double> non_assignment_costs;
+    LinearAssignmentSolver assignment;
   };
   Workspace& workspace() { return workspace_; }
 
