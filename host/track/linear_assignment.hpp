@@ -11,7 +11,7 @@
 // dual variables u, v), O(R^2 C) for R <= C.
 //
 // Conventions (those of scipy, so that a test can compare the two):
-//   * +inf means "not allowed"; NaN and -inf are bad input (InputError);
+//   * +inf means "not allowed"; a NaN or -inf cost is a NumericalError;
 //   * R > C is solved on the transpose: then every column is assigned and
 //     R - C rows are not (column_of_row = -1);
 //   * a matrix with no row or no column has the empty assignment, cost 0;
