@@ -9,6 +9,7 @@
 #include "cl/context.hpp"
 #include "cl/kernel.hpp"
 #include "core/timing.hpp"
+#include "perf/device_ceilings.hpp"
 
 namespace semta::bench {
 
@@ -23,26 +24,10 @@ inline double peak_rss_mib() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
-// fp32 FLOP/s of the device measured with kernels/fma_peak.cl.
+// fp32 FLOP/s of the device measured with kernels/fma_peak.cl, the same
+// measurement as semta bench's ceiling (perf/device_ceilings.hpp).
 inline double measured_fma_peak_flops() {
-  static const double peak = [] {
-    auto& ctx = context();
-    const std::size_t items = 4096;
-    const int iterations = 4096;
-    cl::DeviceBuffer out(ctx, items * 4, "fma peak");
-    auto k = ctx.create_kernel("fma_peak.cl", "fma_peak");
-    cl::set_args(k.get(), out, iterations);
-    cl::launch_1d(ctx.queue(), k.get(), items);  // warm up
-    ctx.finish();
-    double best = 0;
-    for (int rep = 0; rep < 3; ++rep) {
-      Stopwatch w;
-      cl::launch_1d(ctx.queue(), k.get(), items);
-      ctx.finish();
-      best = std::max(best, static_cast<double>(items) * iterations * 8 * 16 * 2 / w.seconds());
-    }
-    return best;
-  }();
+  static const double peak = perf::measure_fma_peak_flops(context(), 4096, 4096);
   return peak;
 }
 

@@ -12,11 +12,13 @@
 #      unbatched and batched (--batch B; their trials.csv must agree), and
 #      BM_CampaignBatch; between them `semta tune` on the GPU and the default
 #      run again with the tuned sizes (its detections and tracks must equal the
-#      untuned run's).
+#      untuned run's), and `semta bench` on the GPU with those sizes (its
+#      JSON report and roofline figure under $GPU_CHECK_OUT/bench).
 # Usage: scripts/gpu_check.sh [BUILD_DIR]   (default build/release; build it first)
 #   GPU_CHECK_DEVICE=I   use device I of `semta devices` whatever its type (tests the script on PoCL)
 #   GPU_CHECK_TRIALS=N   campaign trials (default 16)
 #   GPU_CHECK_BATCH=B    the batched campaign's --batch (default 8), checked against --batch 1
+#   GPU_CHECK_COMPARE=D  a `semta bench` report drawn beside the GPU's in its roofline
 # Output: a summary on stdout, the logs under $GPU_CHECK_OUT (default a fresh /tmp dir).
 # Exit status: 0 every check passed; 1 a test, benchmark or run failed;
 #              2 the build (semta, semta_tests, semta_bench) is missing;
@@ -112,6 +114,20 @@ if SEMTA_CACHE_DIR="$tuned_cache" "$build/semta" tune --device "$index" >"$out/t
   fi
 else
   echo "   FAILED: $(tail -1 "$out/tune.log") $(tail -1 "$out/run_tuned.log" 2>/dev/null)"
+  status=1
+fi
+
+echo "== semta bench on the GPU (per kernel: time, bytes, operations against the measured ceilings; tuned sizes)"
+# The tuned cache of the step above, so the report uses (and says so) the tuned
+# sizes; GPU_CHECK_COMPARE=DIR draws another report (e.g. the CPU's) beside it.
+compare=()
+[ -n "${GPU_CHECK_COMPARE:-}" ] && compare=(--compare "$GPU_CHECK_COMPARE")
+if SEMTA_CACHE_DIR="$tuned_cache" "$build/semta" bench --device "$index" --fft vkfft --out "$out/bench" \
+  "${compare[@]}" >"$out/bench_report.log" 2>&1; then
+  sed -n '/^ceilings/,/^wrote/p' "$out/bench_report.log" | sed 's/^/   /'
+  echo "   roofline: $out/bench/figures/benchRoofline.png"
+else
+  echo "   FAILED: $(tail -1 "$out/bench_report.log")"
   status=1
 fi
 

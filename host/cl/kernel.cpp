@@ -25,11 +25,15 @@ void DeviceTimer::resolve() {
     const double seconds = static_cast<double>(end - start) * 1e-9;
     if (p.owners.empty()) {
       seconds_[p.kernel] += seconds;
+      ++launches_[p.kernel];
       continue;
     }
     const std::string_view name(p.kernel);
     const std::string one_owner(name.ends_with(kSlots) ? name.substr(0, name.size() - kSlots.size()) : name);
-    for (DeviceTimer* owner : p.owners) owner->seconds_[one_owner] += seconds / static_cast<double>(p.owners.size());
+    for (DeviceTimer* owner : p.owners) {
+      owner->seconds_[one_owner] += seconds / static_cast<double>(p.owners.size());
+      ++owner->launches_[one_owner];
+    }
   }
   pending_.clear();
 }

@@ -51,8 +51,15 @@ class DeviceTimer {
   void record(const std::string& kernel, EventHandle event) { pending_.push_back({kernel, std::move(event), owners_}); }
   void resolve();  // call after the queue is finished
   const std::map<std::string, double>& seconds() const { return seconds_; }
+  // Launches resolved per kernel name, counted where seconds() adds their
+  // time (a shared launch counts once for each owner, under the one-owner
+  // name): a benchmark's launches per frame (perf/kernel_bench.hpp).
+  const std::map<std::string, std::size_t>& launches() const { return launches_; }
   double total_seconds() const;
-  void clear() { seconds_.clear(); }
+  void clear() {
+    seconds_.clear();
+    launches_.clear();
+  }
 
   // The launches recorded from now on each did the work of several owners
   // (a batched chain's slots, dsp/batched_chain.hpp): resolve() adds an equal
@@ -71,6 +78,7 @@ class DeviceTimer {
   std::vector<Pending> pending_;
   std::vector<DeviceTimer*> owners_;
   std::map<std::string, double> seconds_;
+  std::map<std::string, std::size_t> launches_;
 };
 
 // Enqueues an NDRange. `global` is the exact work size; when `local` is given

@@ -22,6 +22,12 @@ int run_plot(const std::string& run_dir, const std::vector<std::string>& only, c
     if (status == 0 || status == 2) return status;
     throw IoError("semta plot: the figures failed for the campaign " + run_dir + " (exit " + std::to_string(status) + ")");
   }
+  if (!std::filesystem::exists(dir / "scenario.toml") && std::filesystem::exists(dir / "bench.json")) {
+    // A `semta bench` report: its roofline.
+    const int status = make_bench_figures(dir, {}, std::cerr);
+    if (status == 0 || status == 2) return status;
+    throw IoError("semta plot: the roofline failed for the report " + run_dir + " (exit " + std::to_string(status) + ")");
+  }
   if (!std::filesystem::exists(dir / "scenario.toml"))
     throw InputError(run_dir + ": no scenario.toml (expected a run directory written by `semta run`)");
   const auto scene = scenario::load_scene_file(dir / "scenario.toml");

@@ -73,6 +73,21 @@ void Commands::register_all(CLI::App& app) {
   tune->add_option("--device", device_, "OpenCL device: an index from `semta devices`, cpu or gpu");
   tune->callback([this] { selected_ = [this] { return run_tune(scene_, device_); }; });
 
+  auto* bench = app.add_subcommand(
+      "bench", "kernel benchmark report of a scene's chain on a device: time, bytes and operations per kernel "
+               "against the device's measured copy bandwidth and FMA peak (DIR/bench.json, a roofline figure)");
+  add_scene_options(bench, scene_);
+  bench->add_option("--device", device_, "OpenCL device: an index from `semta devices`, cpu or gpu");
+  bench->add_option("--out", out_dir_, "report directory (default: results/bench)");
+  bench->add_option("--fft", fft_, "FFT backend: vkfft, clfft, fftw or auto (default: as semta run chooses)");
+  bench->add_option("--compare", bench_compare_, "other reports (bench.json or its directory) to draw beside this one");
+  bench->add_option("--frames", bench_frames_, "timed frames (median)")
+      ->capture_default_str()
+      ->check(integer_flag("--frames", 1, 1000));
+  bench->callback([this] {
+    selected_ = [this] { return run_bench(scene_, device_, out_dir_, fft_, bench_compare_, bench_frames_); };
+  });
+
   auto* serve = app.add_subcommand("serve", "post-processing server and dashboard for units' results");
   serve->add_option("--listen", listen_, "ADDR:PORT to listen on (default 127.0.0.1:8470)");
   serve->add_option("--data", data_dir_, "directory of the database and stored files (default semta-data)");

@@ -64,6 +64,8 @@ class Commands {
   std::string plot_run_dir_;
   std::vector<std::string> plot_only_;
   std::vector<std::string> plot_formats_;
+  std::vector<std::string> bench_compare_;
+  int bench_frames_ = 7;
   CampaignCliOptions campaign_;
   std::string merge_out_;
   std::vector<std::string> merge_dirs_;
@@ -85,6 +87,8 @@ int run_run(const SceneOptions& opts, const std::string& out_dir, const std::str
 int run_process(const std::vector<std::string>& recordings, const std::vector<std::string>& overrides,
                 const std::string& out_dir, const std::string& device, const std::string& fft, bool plan_only);
 int run_tune(const SceneOptions& opts, const std::string& device);
+int run_bench(const SceneOptions& opts, const std::string& device, const std::string& out_dir, const std::string& fft,
+              const std::vector<std::string>& compare, int frames);
 int run_campaign(const CampaignCliOptions& options);
 int run_calibrate(const CalibrateCliOptions& options, const std::string& command_line);
 int run_campaign_merge(const std::string& out, const std::vector<std::string>& dirs);

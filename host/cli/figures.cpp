@@ -47,8 +47,30 @@ std::vector<char*> pointers(std::vector<std::string>& strings) {
 
 }  // namespace
 
+namespace {
+
+int run_semta_plot(std::vector<std::string> args, std::ostream& log);
+
+}  // namespace
+
 int make_figures(const std::filesystem::path& run_dir, const std::vector<std::string>& only,
                  const std::vector<std::string>& formats, std::ostream& log) {
+  std::vector<std::string> args = {run_dir.string()};
+  for (const auto& o : only) args.insert(args.end(), {"--only", o});
+  for (const auto& f : formats) args.insert(args.end(), {"--format", f});
+  return run_semta_plot(std::move(args), log);
+}
+
+int make_bench_figures(const std::filesystem::path& report_dir, const std::vector<std::string>& compare,
+                       std::ostream& log) {
+  std::vector<std::string> args = {report_dir.string()};
+  for (const auto& c : compare) args.insert(args.end(), {"--compare", c});
+  return run_semta_plot(std::move(args), log);
+}
+
+namespace {
+
+int run_semta_plot(std::vector<std::string> plot_args, std::ostream& log) {
   // python3 as a child of ours, not through std::system: system() ignores
   // SIGINT in the caller while the child runs, so a Ctrl-C during plotting
   // was never seen by semta. Here the child inherits stdout/stderr, keeps
@@ -57,9 +79,8 @@ int make_figures(const std::filesystem::path& run_dir, const std::vector<std::st
   // gets SIGTERM (semta.plot removes its half-written figure and exits 130).
   // -P: the working directory is not put on sys.path, so a semta/ folder
   // where the user stands cannot stand in for the package.
-  std::vector<std::string> args = {"python3", "-P", "-m", "semta.plot", run_dir.string()};
-  for (const auto& o : only) args.insert(args.end(), {"--only", o});
-  for (const auto& f : formats) args.insert(args.end(), {"--format", f});
+  std::vector<std::string> args = {"python3", "-P", "-m", "semta.plot"};
+  args.insert(args.end(), plot_args.begin(), plot_args.end());
   auto env = child_environment(figures_python_path());
   auto argv = pointers(args);
   auto envp = pointers(env);
@@ -97,6 +118,8 @@ int make_figures(const std::filesystem::path& run_dir, const std::vector<std::st
   if (io::interruption_requested() || child_interrupted) throw Interrupted("interrupted while drawing the figures");
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : 128;
 }
+
+}  // namespace
 
 std::vector<std::string> format_words(const std::vector<scenario::FigureFormat>& formats) {
   std::vector<std::string> words;

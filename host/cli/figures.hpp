@@ -19,6 +19,12 @@ namespace semta::cli {
 int make_figures(const std::filesystem::path& run_dir, const std::vector<std::string>& only,
                   const std::vector<std::string>& formats, std::ostream& log);
 
+// The roofline of a `semta bench` report directory (its bench.json), beside
+// the reports of `compare` (directories or bench.json files, from other
+// devices or drivers); the same exit statuses.
+int make_bench_figures(const std::filesystem::path& report_dir, const std::vector<std::string>& compare,
+                       std::ostream& log);
+
 // The words of the scene's save_format, as semta.plot --format takes them.
 std::vector<std::string> format_words(const std::vector<scenario::FigureFormat>& formats);
 

@@ -23,6 +23,7 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 
 from . import EXIT_MISSING_MODULES, missing_module_line
+from .bench import bench_views, read_report
 from .campaign import campaign_views
 from .output import save_atomic
 from .readers import CorruptFile, LeftOut, Run, UsageError
@@ -55,6 +56,9 @@ def parse_args(argv):
 
 
 def main(argv):
+    if argv and not argv[0].startswith("-") and (Path(argv[0]) / "bench.json").is_file() \
+            and not (Path(argv[0]) / "scenario.toml").is_file():
+        return bench_main(argv)  # a report directory (semta bench)
     if argv and not argv[0].startswith("-") and (Path(argv[0]) / "summary.json").is_file() \
             and not (Path(argv[0]) / "scenario.toml").is_file():
         return campaign_main(argv)  # a campaign directory (semta campaign)
@@ -163,4 +167,38 @@ def campaign_main(argv):
         written = [save_atomic(fig, figdir, name, fmt) for fmt in (a.formats or ["png"])]
         plt.close(fig)
         print(f"{name}: wrote " + ", ".join(str(w.relative_to(cdir)) for w in written), flush=True)
+    return status
+
+
+def bench_main(argv):
+    """A `semta bench` report directory: its roofline, beside the --compare reports."""
+    p = OneLineParser(prog=PROG, description="The roofline of a semta bench report directory.")
+    p.add_argument("report_dir")
+    p.add_argument("--compare", action="append", default=[], metavar="REPORT",
+                   help="another report (bench.json or its directory), drawn beside this one (repeatable)")
+    p.add_argument("--format", action="append", default=[], dest="formats")
+    try:
+        a = p.parse_args(argv)
+        for fmt in a.formats:
+            if fmt not in FORMATS:
+                raise UsageError(f"unknown format '{fmt}' for --format (valid: {', '.join(FORMATS)})")
+        rdir = Path(a.report_dir)
+        reports = [read_report(rdir)] + [read_report(c) for c in a.compare]
+    except UsageError as e:
+        print(f"{PROG}: {e}", file=sys.stderr)
+        return 2
+    apply_style()
+    figdir = rdir / "figures"
+    figdir.mkdir(exist_ok=True)
+    status = 0
+    for name, make in bench_views(reports).items():
+        try:
+            fig = make()
+        except Exception as e:
+            print(f"{name}: failed: {type(e).__name__}: {e}", file=sys.stderr, flush=True)
+            status = 1
+            continue
+        written = [save_atomic(fig, figdir, name, fmt) for fmt in (a.formats or ["png"])]
+        plt.close(fig)
+        print(f"{name}: wrote " + ", ".join(str(w.relative_to(rdir)) for w in written), flush=True)
     return status
