@@ -178,11 +178,22 @@ void BM_DeviceCopyCube(benchmark::State& state) {
   const std::size_t bytes = static_cast<std::size_t>(state.range(0)) * static_cast<std::size_t>(state.range(1)) * 4;
   cl::DeviceBuffer a(ctx, bytes, "a"), b(ctx, bytes, "b");
   a.fill_zero(ctx.queue());
+  double device_s = 0;
   for (auto _ : state) {
-    clEnqueueCopyBuffer(ctx.queue(), a.get(), b.get(), 0, 0, bytes, 0, nullptr, nullptr);
+    cl_event ev = nullptr;
+    clEnqueueCopyBuffer(ctx.queue(), a.get(), b.get(), 0, 0, bytes, 0, nullptr, &ev);
+    const cl::EventHandle event(ev);
     ctx.finish();
+    cl_ulong start = 0, end = 0;
+    clGetEventProfilingInfo(ev, CL_PROFILING_COMMAND_START, sizeof start, &start, nullptr);
+    clGetEventProfilingInfo(ev, CL_PROFILING_COMMAND_END, sizeof end, &end, nullptr);
+    device_s += static_cast<double>(end - start) * 1e-9;
   }
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes));
+  // As semta bench's copy ceiling counts it (perf/device_ceilings.hpp): bytes
+  // read + written over the copy's own device time (profiling events).
+  state.counters["device_rw_GB_per_s"] = 2.0 * static_cast<double>(bytes) * static_cast<double>(state.iterations()) /
+                                         device_s * 1e-9;
 }
 BENCHMARK(BM_DeviceCopyCube)->Args({64, 2000})->Args({256, 4096})->Unit(benchmark::kMicrosecond)->UseRealTime();
 

@@ -10,7 +10,25 @@
 
 namespace semta::perf {
 
-std::vector<CopyMeasurement> measure_copy_bandwidth(cl::ClContext& ctx, int repeats) {
+namespace {
+
+double copy_seconds(cl::ClContext& ctx, const cl::DeviceBuffer& a, const cl::DeviceBuffer& b) {
+  cl_event ev = nullptr;
+  cl::check(clEnqueueCopyBuffer(ctx.queue(), a.get(), b.get(), 0, 0, a.bytes(), 0, nullptr, &ev), "clEnqueueCopyBuffer",
+            "copy bandwidth");
+  const cl::EventHandle event(ev);
+  ctx.finish();
+  cl_ulong start = 0, end = 0;
+  cl::check(clGetEventProfilingInfo(ev, CL_PROFILING_COMMAND_START, sizeof start, &start, nullptr),
+            "clGetEventProfilingInfo", "copy bandwidth");
+  cl::check(clGetEventProfilingInfo(ev, CL_PROFILING_COMMAND_END, sizeof end, &end, nullptr),
+            "clGetEventProfilingInfo", "copy bandwidth");
+  return end > start ? static_cast<double>(end - start) * 1e-9 : 0.0;
+}
+
+}  // namespace
+
+std::vector<CopyMeasurement> measure_copy_bandwidth(cl::ClContext& ctx, double min_seconds) {
   std::vector<CopyMeasurement> out;
   for (const std::size_t mib : {4, 64}) {
     const std::size_t bytes = mib << 20;
@@ -18,22 +36,20 @@ std::vector<CopyMeasurement> measure_copy_bandwidth(cl::ClContext& ctx, int repe
     cl::DeviceBuffer a(ctx, bytes, "copy bandwidth source"), b(ctx, bytes, "copy bandwidth target");
     a.fill_zero(ctx.queue());
     b.fill_zero(ctx.queue());
+    // Warm up (PoCL's threads wake, pages are mapped), then copies back to
+    // back until min_seconds of device time: the mean, as a benchmark loop
+    // (BM_DeviceCopyCube) measures it; a few copies alone read low.
+    for (int i = 0; i < 10; ++i) (void)copy_seconds(ctx, a, b);
     CopyMeasurement m;
     m.bytes = bytes;
-    for (int rep = 0; rep <= repeats; ++rep) {  // the first one warms up
-      cl_event ev = nullptr;
-      cl::check(clEnqueueCopyBuffer(ctx.queue(), a.get(), b.get(), 0, 0, bytes, 0, nullptr, &ev),
-                "clEnqueueCopyBuffer", "copy bandwidth");
-      cl::EventHandle event(ev);
-      ctx.finish();
-      cl_ulong start = 0, end = 0;
-      cl::check(clGetEventProfilingInfo(ev, CL_PROFILING_COMMAND_START, sizeof start, &start, nullptr),
-                "clGetEventProfilingInfo", "copy bandwidth");
-      cl::check(clGetEventProfilingInfo(ev, CL_PROFILING_COMMAND_END, sizeof end, &end, nullptr),
-                "clGetEventProfilingInfo", "copy bandwidth");
-      const double s = static_cast<double>(end - start) * 1e-9;
-      if (rep > 0 && s > 0 && (m.seconds == 0 || s < m.seconds)) m.seconds = s;
+    int copies = 0;
+    double total = 0;
+    while ((total < min_seconds || copies < 10) && copies < 100000) {
+      total += copy_seconds(ctx, a, b);
+      ++copies;
     }
+    m.copies = copies;
+    m.seconds = total / copies;
     if (m.seconds > 0) m.bytes_per_s = 2.0 * static_cast<double>(bytes) / m.seconds;
     out.push_back(m);
   }

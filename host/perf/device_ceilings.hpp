@@ -13,7 +13,8 @@ namespace semta::perf {
 
 struct CopyMeasurement {
   std::size_t bytes = 0;        // the buffer copied
-  double seconds = 0;           // best device time of one copy (profiling events)
+  int copies = 0;               // timed back to back
+  double seconds = 0;           // mean device time of one copy (profiling events)
   double bytes_per_s = 0;       // 2 bytes / seconds: read and written
 };
 
@@ -26,8 +27,9 @@ struct DeviceCeilings {
 };
 
 // Copies of 4 MiB (a cube of the default scene's order, in a CPU's cache) and
-// 64 MiB (past any cache), best of `repeats` each by profiling events.
-std::vector<CopyMeasurement> measure_copy_bandwidth(cl::ClContext& ctx, int repeats = 5);
+// 64 MiB (past any cache), each timed by profiling events over at least
+// `min_seconds` of copies after a warm-up.
+std::vector<CopyMeasurement> measure_copy_bandwidth(cl::ClContext& ctx, double min_seconds = 0.2);
 
 // fp32 FLOP/s of kernels/fma_peak.cl: `items` work-items of 8 float16 FMA
 // chains, `iterations` each, best of 3 wall-clock launches after a warm-up

@@ -147,10 +147,10 @@ nlohmann::json report_json(const KernelBenchReport& r) {
                 {"K", s.cpis_per_frame},     {"b", s.real_bytes}, {"sparse", s.sparse_difference}};
   nlohmann::json copies = nlohmann::json::array();
   for (const auto& c : r.ceilings.copies)
-    copies.push_back({{"bytes", c.bytes}, {"seconds", c.seconds}, {"bytes_per_s", c.bytes_per_s}});
+    copies.push_back({{"bytes", c.bytes}, {"copies", c.copies}, {"seconds", c.seconds}, {"bytes_per_s", c.bytes_per_s}});
   j["ceilings"] = {{"copy_bytes_per_s", r.ceilings.copy_bytes_per_s},
                    {"copy", copies},
-                   {"copy_method", "clEnqueueCopyBuffer, best of 5 by profiling events; bytes read + written"},
+                   {"copy_method", "clEnqueueCopyBuffer back to back for >= 0.2 s after 10 untimed, mean by profiling events; bytes read + written"},
                    {"fma_flops", r.ceilings.fma_flops},
                    {"fma_method", "kernels/fma_peak.cl, best of 3 wall-clock launches"},
                    {"fma_items", r.ceilings.fma_items},
