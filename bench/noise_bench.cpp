@@ -54,7 +54,7 @@ void BM_NoiseStageVsPlainFill(benchmark::State& state) {
   const std::array<std::size_t, 3> scalar_local = {ctx.device().is_cpu() ? std::size_t{16} : std::size_t{64}, 1, 1};
   cl::DeviceTimer timer;
   std::uint32_t epoch = 0;
-  for (auto _ : state) {
+  auto one_cpi = [&] {
     const dsp::NoiseCounter noise{{1, 0}, 0, epoch++};
     bf.form_factorised(signal, gains, beams, noise, cube, &timer,
                        sparse ? dsp::DifferenceDestination{&difference, 0} : dsp::DifferenceDestination{});
@@ -64,7 +64,11 @@ void BM_NoiseStageVsPlainFill(benchmark::State& state) {
                  noise.key.trial);
     cl::launch(ctx.queue(), fill_scalar.get(), {static_cast<std::size_t>(n_s), n_p, 1}, 2, &scalar_local, &timer);
     ctx.finish();
-  }
+  };
+  one_cpi();  // untimed: PoCL compiles each kernel for its local size at the first launch
+  timer.resolve();
+  timer.clear();
+  for (auto _ : state) one_cpi();
   timer.resolve();
   const double n = static_cast<double>(state.iterations());
   const double stage = timer.seconds().at("beamform_factorised") / n;

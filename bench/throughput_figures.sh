@@ -16,20 +16,20 @@ build=${1:-build/release}
 semta=${2:-$build/semta}
 B=$build/semta_bench
 out=$(mktemp -d /tmp/semta-throughput.XXXXXX)
-floor() { "$B" --benchmark_filter='^BM_FftCpiFftwHost$' --benchmark_repetitions=5 --benchmark_min_time=0.2 \
+floor() { "$B" --benchmark_filter='^BM_FftCpiFftwHost/' --benchmark_repetitions=5 --benchmark_min_time=0.2 \
   --benchmark_report_aggregates_only=true --benchmark_format=json 2>/dev/null; }
 floor >"$out/floor_before.json"
 /usr/bin/time -f '%e %U %S' -o "$out/time.txt" "$semta" run --out "$out/run" --set simulation.timestampfile=false \
   >"$out/run.log" 2>&1
 floor >"$out/floor_after.json"
-"$B" --benchmark_filter='^BM_FrameFromSceneToDetections$|^BM_NoiseStageVsPlainFill' --benchmark_repetitions=3 \
+"$B" --benchmark_filter='^BM_FrameFromSceneToDetections/|^BM_NoiseStageVsPlainFill/' --benchmark_repetitions=3 \
   --benchmark_report_aggregates_only=true --benchmark_format=json >"$out/frame.json" 2>/dev/null
 python3 - "$out" <<'PY'
 import json, sys
 d = sys.argv[1]
 def median(path, name):
     for b in json.load(open(f"{d}/{path}"))["benchmarks"]:
-        if b["name"] == name + "_median":
+        if b.get("aggregate_name") == "median" and b["run_name"].startswith(name + "/"):
             return b
     raise SystemExit(f"{name}: not in {path}")
 unit = {"ms": 1e-3, "us": 1e-6, "ns": 1e-9}
