@@ -289,10 +289,13 @@ Plan make_plan(const scenario::Scene& scene) {
   p.bidirectional_multi = p.multistatic && r.bi_multi;
   stage("multistatic bidirectional pass", p.bidirectional_multi,
         !p.multistatic ? "num_receivers = 1" : "bi_multi = " + std::string(r.bi_multi ? "true" : "false"));
-  {  // The units are independent until fusion: one lane per core, at least two, at most one per unit.
+  {  // The units are independent until fusion: one lane per unit, at most two per core (at least two
+     // lanes). Units of one scene are equally long, so all side by side finish together; with one lane
+     // per core, 3 units on 2 cores left the third running alone at the end (bench/README.md: 3 lanes
+     // 10-13% less wall than 2 for the default run, the same files).
     const int n_units = static_cast<int>(units.size());
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    p.unit_lanes = sim_setup.concurrent_units && n_units > 1 ? std::min(n_units, std::max(2, cores)) : 1;
+    p.unit_lanes = sim_setup.concurrent_units && n_units > 1 ? std::min(n_units, std::max(2, 2 * cores)) : 1;
     stage("concurrent units", p.unit_lanes > 1,
           p.unit_lanes > 1 ? std::to_string(n_units) + " units on " + std::to_string(p.unit_lanes) +
                                  " lanes (a thread, command queue and device chain each: the device memory below "

@@ -34,7 +34,7 @@ void finish_report(RunReport& report, const RunSetup& setup);
 dsp::ChainConfig chain_config(const RunSetup& setup, cl::fft::FftBackend fft);
 
 // How many units of the scene run side by side (simulation.concurrent_units):
-// one lane per core, at least two, at most one per unit; 1 when off.
+// one lane per unit, at most two per core (at least two lanes); 1 when off.
 int concurrent_lanes(const RunSetup& setup);
 
 // Throws InputError for an unusable device, precision or --fft, Interrupted
