@@ -63,7 +63,7 @@ double measure_fma_peak_flops(cl::ClContext& ctx, std::size_t items, int iterati
   cl::launch_1d(ctx.queue(), k.get(), items);  // warm up
   ctx.finish();
   double best = 0;
-  for (int rep = 0; rep < 3; ++rep) {
+  for (int rep = 0; rep < 10; ++rep) {  // the best of 10: another process taking a core reads low
     Stopwatch w;
     cl::launch_1d(ctx.queue(), k.get(), items);
     ctx.finish();

@@ -32,7 +32,7 @@ struct DeviceCeilings {
 std::vector<CopyMeasurement> measure_copy_bandwidth(cl::ClContext& ctx, double min_seconds = 0.2);
 
 // fp32 FLOP/s of kernels/fma_peak.cl: `items` work-items of 8 float16 FMA
-// chains, `iterations` each, best of 3 wall-clock launches after a warm-up
+// chains, `iterations` each, best of 10 wall-clock launches after a warm-up
 // (4096 x 4096 on a CPU; a GPU needs more work-items to fill it).
 double measure_fma_peak_flops(cl::ClContext& ctx, std::size_t items, int iterations);
 

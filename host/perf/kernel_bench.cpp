@@ -152,7 +152,7 @@ nlohmann::json report_json(const KernelBenchReport& r) {
                    {"copy", copies},
                    {"copy_method", "clEnqueueCopyBuffer back to back for >= 0.2 s after 10 untimed, mean by profiling events; bytes read + written"},
                    {"fma_flops", r.ceilings.fma_flops},
-                   {"fma_method", "kernels/fma_peak.cl, best of 3 wall-clock launches"},
+                   {"fma_method", "kernels/fma_peak.cl, best of 10 wall-clock launches"},
                    {"fma_items", r.ceilings.fma_items},
                    {"fma_iterations", r.ceilings.fma_iterations}};
   nlohmann::json kernels = nlohmann::json::array();
