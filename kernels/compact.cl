@@ -27,8 +27,14 @@ __kernel void count_hits(__global const uint* mask, __global uint* counts, int c
   const int begin = g * CHUNK;
   if (begin >= cells) return;
   const int end = min(begin + CHUNK, cells);
+  /* The range bin advances with the cell instead of a division per cell
+   * (i % n_s cost most of this loop on a CPU device: semta bench). */
   uint count = 0;
-  for (int i = begin; i < end; ++i) count += declared(mask[i], m, i % n_s, gate_first, gate_last) ? 1u : 0u;
+  int r = begin % n_s;
+  for (int i = begin; i < end; ++i) {
+    count += declared(mask[i], m, r, gate_first, gate_last) ? 1u : 0u;
+    r = r + 1 == n_s ? 0 : r + 1;
+  }
   counts[g] = count;
 }
 

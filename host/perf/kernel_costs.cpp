@@ -125,8 +125,9 @@ const std::array<Entry, 14>& entries() {
                            "n_p n_s b (power) + 8 n_p (n_s + 1) (prefix) + 8 n_s (alpha) + n_p n_s b (noise) + 8 n_p n_s (mask in, out)",
                            "12 n_p n_s"};
        }},
-      // Grid (cells / 4096). Reads the mask; ops per cell: popcount, the
-      // range bin (mod), 3 compares, the count.
+      // Grid (cells / 4096). Reads the mask; ops per cell: popcount, 3
+      // compares, the range bin's step and wrap (2), the count... 6 counted
+      // (the compares' combination not).
       {"count_hits", "compact.cl",
        [](const KernelShape& s) {
          const double cells = d(s.n_p) * d(s.n_s);
