@@ -126,8 +126,7 @@ const std::array<Entry, 14>& entries() {
                            "12 n_p n_s"};
        }},
       // Grid (cells / 4096). Reads the mask; ops per cell: popcount, 3
-      // compares, the range bin's step and wrap (2), the count... 6 counted
-      // (the compares' combination not).
+      // compares, the range bin's step, the count.
       {"count_hits", "compact.cl",
        [](const KernelShape& s) {
          const double cells = d(s.n_p) * d(s.n_s);
