@@ -50,8 +50,8 @@ struct Entry {
 
 double d(int v) { return static_cast<double>(v); }
 
-const std::array<Entry, 14>& entries() {
-  static const std::array<Entry, 14> table = {{
+const std::array<Entry, 16>& entries() {
+  static const std::array<Entry, 16> table = {{
       // Grid (n_s_pad / 64, n_p, T). Writes the echo signal; reads each
       // table entry (first, end: int; amp, psi0, dpsi_hi, dpsi_lo, w_re,
       // w_im: real), the pulse windows (int2) and the chirp (complex).
@@ -170,7 +170,29 @@ const std::array<Entry, 14>& entries() {
                            pairs * (d(s.n_p) * (kCisOps + 8) + 3), "D K (n_p 2b + 2b) + D b",
                            "D K (n_p (34 + 8) + 3)"};
        }},
-      {"threshold_detect", "threshold.cl", {}},
+      // Grid (n_s, n_p). Reads the power plane (every cell counted, the
+      // range gate aside: an upper bound by the gated-out share) into the
+      // 4096-bin histogram (atomic increments: in cache, counted once).
+      // Ops per cell: the finite test, the gate (2), the bin (shift,
+      // clamp), the increment.
+      {"noise_histogram", "threshold.cl",
+       [](const KernelShape& s) {
+         const double cells = d(s.n_p) * d(s.n_s);
+         return KernelCost{cells * s.real_bytes + 4096 * 4, 6 * cells, "n_p n_s b (power) + 4 4096 (histogram)",
+                           "6 n_p n_s"};
+       }},
+      // One work-item: the median's bin by a running sum over the 4096
+      // bins, which it then zeroes. Ops: 2 per bin.
+      {"noise_floor", "threshold.cl",
+       [](const KernelShape&) { return KernelCost{2 * 4096 * 4, 2 * 4096, "2 4 4096 (bins in, zeroed)", "2 4096"}; }},
+      // Grid (n_s, n_p). Reads the power plane; the mask words of detections
+      // only (not counted). Ops per cell: the gate (2), the product and the test.
+      {"threshold_detect", "threshold.cl",
+       [](const KernelShape& s) {
+         const double cells = d(s.n_p) * d(s.n_s);
+         return KernelCost{cells * s.real_bytes, 4 * cells, "n_p n_s b (power); detections' mask words not counted",
+                           "4 n_p n_s"};
+       }},
   }};
   return table;
 }
