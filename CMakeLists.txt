@@ -128,6 +128,37 @@ endif()
 target_compile_options(semta_cli PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(semta_cli PRIVATE semta CLI11::CLI11)
 
+# The Python package (python/semta): the nanobind extension semta._semta over
+# this same library, built when nanobind is installed (pip install nanobind, or
+# `pip install .`, which builds it with scikit-build-core: pyproject.toml). The
+# library is then position-independent so that the extension can link it;
+# -fno-semantic-interposition keeps the inlining (and so the arithmetic) of a
+# non-PIC build.
+option(SEMTA_BUILD_PYTHON "Build the Python extension semta._semta (needs nanobind)" ON)
+if(SEMTA_SANITIZE OR SEMTA_FUZZ)
+  set(SEMTA_BUILD_PYTHON OFF)  # a sanitized extension does not load into an unsanitized python3
+endif()
+if(SEMTA_BUILD_PYTHON)
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python_FOUND)
+    execute_process(COMMAND ${Python_EXECUTABLE} -m nanobind --cmake_dir
+      OUTPUT_VARIABLE SEMTA_NANOBIND_DIR OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(SEMTA_NANOBIND_DIR)
+      list(APPEND CMAKE_PREFIX_PATH ${SEMTA_NANOBIND_DIR})
+    endif()
+    find_package(nanobind CONFIG QUIET)
+  endif()
+  if(NOT nanobind_FOUND)
+    message(STATUS "nanobind not found: the Python extension is left out (scripts/setup.sh test installs it)")
+    set(SEMTA_BUILD_PYTHON OFF)
+  endif()
+endif()
+if(SEMTA_BUILD_PYTHON)
+  set_target_properties(semta PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(semta PRIVATE -fno-semantic-interposition)
+  include(python/src/python.cmake)
+endif()
+
 enable_testing()
 # The tests' and benchmarks' frameworks come with `scripts/setup.sh test`; a
 # machine that only runs semta (scripts/run.sh) builds the program without them.

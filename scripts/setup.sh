@@ -4,8 +4,8 @@
 #   run   what `semta run` needs: the compiler, OpenCL (ICD + PoCL), the FFT
 #         libraries, the header libraries and what the server and recordings link
 #   test  (default) also the test and benchmark frameworks, OpenMPI, the browser
-#         the dashboard test drives, and the Python packages of the figures and
-#         of the peer tests
+#         the dashboard test drives, and the Python packages of the figures, of
+#         the Python package's build and tests, and of the peer tests
 set -euo pipefail
 cd "$(dirname "$0")/.."
 what=${1:-test}
@@ -43,10 +43,13 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 # The figures (semta plot, save_figs) and the SigMF peer test need numpy, h5py,
-# matplotlib and sigmf; a plain `semta run` draws nothing.
+# matplotlib and sigmf; the Python package (ctest label python) nanobind and
+# scikit-build-core to build, pandas, pytest, nbclient/nbformat/ipykernel (the
+# notebook of docs/examples) and stonesoup (its peer test). A plain `semta run`
+# needs none of them.
 if [ "$what" = test ]; then
   python=$(command -v python3)
-  if ! "$python" -c "import numpy, h5py, matplotlib, sigmf" >/dev/null 2>&1; then
+  if ! "$python" -c "import numpy, h5py, matplotlib, sigmf, nanobind, scikit_build_core, pandas, pytest, nbclient, nbformat, ipykernel, stonesoup" >/dev/null 2>&1; then
     echo "setup: installing Python packages from scripts/requirements.txt"
     "$python" -m pip install -q -r scripts/requirements.txt 2>/dev/null ||
       "$python" -m pip install -q --break-system-packages -r scripts/requirements.txt

@@ -68,31 +68,39 @@ void write_scenario(const RunDirectory& dir, const scenario::Scene& scene) {
                                                           scene.source));
 }
 
-void write_units(const RunDirectory& dir, const engine::RunResult& r) {
+NumericCsv units_table(const engine::RunResult& r) {
   NumericCsv t(run_columns::kUnitsCsv);
   for (const auto& u : r.units)
     t.row().add(u.unit.index).add(u.unit.position.x()).add(u.unit.position.y()).add(u.unit.position.z())
         .add(rad_to_deg(u.unit.boresight_rad));
-  t.write(dir.file("units.csv"));
+  return t;
 }
 
-void write_truth(const RunDirectory& dir, const engine::RunResult& r) {
+void write_units(const RunDirectory& dir, const engine::RunResult& r) { units_table(r).write(dir.file("units.csv")); }
+
+NumericCsv truth_table(const engine::RunResult& r) {
   NumericCsv t(run_columns::kTruthCsv);
   for (const auto& u : r.units)
     for (const auto& v : u.truth)
       t.row().add(v.unit).add(v.frame).add(v.time_s).add(v.x_m).add(v.y_m).add(v.z_m).add(v.vx_mps).add(v.vy_mps)
           .add(v.range_m).add(v.radial_velocity_mps).add(rad_to_deg(v.angle_rad)).add(v.snr_db);
-  t.write(dir.file("truth.csv"));
+  return t;
 }
 
-void write_detections(const RunDirectory& dir, const engine::RunResult& r) {
+void write_truth(const RunDirectory& dir, const engine::RunResult& r) { truth_table(r).write(dir.file("truth.csv")); }
+
+NumericCsv detections_table(const engine::RunResult& r) {
   NumericCsv t(run_columns::kDetectionsCsv);
   for (const auto& u : r.units)
     for (const auto& m : u.measurements)
       t.row().add(m.unit).add(m.frame).add(m.time_s).add(m.range_m).add(m.radial_velocity_mps)
           .add(m.angle_valid ? format_double(rad_to_deg(m.angle_rad)) : std::string("nan"))
           .add(m.power_db).add(m.snr_db).add(m.cells);
-  t.write(dir.file("detections.csv"));
+  return t;
+}
+
+void write_detections(const RunDirectory& dir, const engine::RunResult& r) {
+  detections_table(r).write(dir.file("detections.csv"));
 }
 
 void add_track_rows(NumericCsv& t, std::span<const track::TrackRecord> records) {
@@ -101,13 +109,11 @@ void add_track_rows(NumericCsv& t, std::span<const track::TrackRecord> records) 
         .add(row.vy_mps).add(row.var_x).add(row.var_y).add(std::string(row.status));
 }
 
-namespace {
 NumericCsv track_table(const std::vector<engine::UnitResult>& units, bool smoothed) {
   NumericCsv t(run_columns::kTracksCsv);
   for (const auto& u : units) add_track_rows(t, smoothed ? u.smoothed : u.tracks);
   return t;
 }
-}  // namespace
 
 NumericCsv tracks_multi_table(const engine::RunReport& report) {
   NumericCsv t(run_columns::kTracksMultiCsv);
@@ -130,14 +136,18 @@ void write_tracks(const RunDirectory& dir, const engine::RunResult& r) {
   if (r.plan.bidirectional_single) track_table(r.units, true).write(dir.file("tracks_smoothed.csv"));
 }
 
-void write_errors(const RunDirectory& dir, const engine::RunReport& report) {
+NumericCsv errors_table(const engine::RunReport& report) {
   NumericCsv t(run_columns::kErrorsCsv);
   for (const auto& e : report.errors)
     for (const auto& row : e.rows)
       t.row().add(row.unit).add(row.frame).add(row.time_s).add(std::string(metrics::to_string(row.source)))
           .add(row.id).add(row.on_target ? 1 : 0).add(row.range_m).add(row.radial_velocity_mps)
           .add(rad_to_deg(row.angle_rad)).add(row.position_m);
-  t.write(dir.file("errors.csv"));
+  return t;
+}
+
+void write_errors(const RunDirectory& dir, const engine::RunReport& report) {
+  errors_table(report).write(dir.file("errors.csv"));
 }
 
 nlohmann::json metrics_json(const engine::RunReport& report) {

@@ -32,6 +32,15 @@ nlohmann::json error_summary_json(const metrics::ErrorSummary& s);
 nlohmann::json metrics_json(const engine::RunReport& report);
 void write_metrics(const RunDirectory& dir, const engine::RunReport& report);
 
+// The tables the write_* functions above write, in memory (the Python
+// package's DataFrames are these, so they hold what the CSV files hold).
+NumericCsv units_table(const engine::RunResult& result);
+NumericCsv truth_table(const engine::RunResult& result);
+NumericCsv detections_table(const engine::RunResult& result);
+// tracks.csv (forward filter) or, smoothed, tracks_smoothed.csv (bi_single).
+NumericCsv track_table(const std::vector<engine::UnitResult>& units, bool smoothed);
+NumericCsv errors_table(const engine::RunReport& report);
+
 // Everything the plan asks for, in that order.
 void write_run(const RunDirectory& dir, const engine::RunReport& report);
 
