@@ -26,10 +26,13 @@ CUBES = ("rx_signal", "rx_sum", "correlation_spectrum", "range_cube", "rd_power"
 
 
 def read_table(source):
-    """A CSV file (path or text) as semta writes it: numbers round-trip exactly."""
+    """A CSV file (path or text) as semta writes it: numbers round-trip exactly
+    (semta writes the shortest text that does; pandas 3 parses it exactly by
+    default, earlier versions with float_precision="round_trip")."""
     import pandas as pd
 
-    return pd.read_csv(io.StringIO(source) if isinstance(source, str) else source, float_precision="round_trip")
+    exact = {} if int(pd.__version__.split(".")[0]) >= 3 else {"float_precision": "round_trip"}
+    return pd.read_csv(io.StringIO(source) if isinstance(source, str) else source, **exact)
 
 
 class Result:

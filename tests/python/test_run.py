@@ -31,8 +31,9 @@ def test_metrics_and_radar(short_result, short_cli_dir):
     assert set(m) >= {"units", "multistatic", "radar"}
     assert short_result.radar["n_fft"] > 0
     cli_units = semta.open(short_cli_dir).metrics["units"]
-    for a, b in zip(m["units"], cli_units):  # everything but the measured times
-        assert a["track"] == b["track"] and a["measurement"] == b["measurement"]
+    for a, b in zip(m["units"], cli_units):  # the errors; the measured times differ
+        assert a["errors"] == b["errors"]
+    assert m["multistatic"] == semta.open(short_cli_dir).metrics["multistatic"]
 
 
 def test_open_a_run_directory_gives_the_same_tables(short_result, short_cli_dir):
@@ -51,7 +52,7 @@ def test_save_writes_the_files_semta_run_writes(short_result, short_cli_dir, tmp
 def test_saved_frame_cubes_are_views_of_the_report():
     r = semta.run(set={**SHORT, "multi.simulation_time": 0.3, "simulation.save_mat": True}, progress=False)
     cubes = r.cubes
-    n_p, n_s = r.radar["n_p"], r.radar["samples_per_pri"]
+    n_p, n_s = r.scene["radar.n_p"], r.radar["samples_per_pri"]
     assert cubes["rd_power"].shape == (n_p, n_s)
     assert cubes["rx_sum"].dtype == np.complex128
     assert not cubes["rd_power"].flags.writeable and not cubes["rd_power"].flags.owndata
@@ -61,14 +62,16 @@ def test_saved_frame_cubes_are_views_of_the_report():
     assert np.isfinite(again).all()  # the array keeps the report alive
 
 
-def test_session_reuses_its_setup_and_gives_the_same_run(short_result):
+def test_session_reuses_its_chain_and_gives_the_same_runs(short_result):
+    quick = {"multi.simulation_time": 0.5}
     with semta.Session() as s:
-        first = s.run(set=SHORT, progress=False)
-        second = s.run(set=SHORT, progress=False)
+        first = s.run(set=quick, progress=False)
+        second = s.run(set=quick, progress=False)
+        assert s.chains_built == 1  # the second run of the shape built nothing
+        third = s.run(set=SHORT, progress=False)  # another simulation_time: the same shape
         assert s.chains_built == 1
-    assert second.setup_s == 0
     assert_same_table(first.detections, second.detections)
-    assert_same_table(second.tracks_multi, short_result.tracks_multi)
+    assert_same_table(third.tracks_multi, short_result.tracks_multi)
 
 
 def test_gil_is_released_while_a_run_computes():
