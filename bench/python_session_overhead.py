@@ -13,8 +13,9 @@ caller's loop costs around the engine:
     (elapsed - sum of wall_s) / N: process start, scene loading, the record
     of each trial (fsync), the tables;
   - semta.campaign in this process, the same way.
-The first trial's setup (context, programs, FFT plans) is paid once on every
-side and is reported apart (setup_s), not as overhead.
+wall_s includes the trial's setup (context, programs, FFT plans: paid by the
+first trial on every side, 0 after), so it is not overhead; it is printed apart.
+batch = 1: a batched campaign reports each trial the batch's wall time.
 
 Usage: PYTHONPATH=build/release/python:python python3 bench/python_session_overhead.py \
          build/release/semta [N]
@@ -36,22 +37,24 @@ SET = ["multi.num_receivers=1", "multi.simulation_time=0.4"]
 def python_loop(n):
     session = semta.Session()
     base = semta.Scene.default(set=SET)
-    overheads, setups = [], []
+    overheads, setups, engine = [], [], []
     for t in range(n):
         start = time.perf_counter()
         r = session.run(base.set("simulation.trial", t), progress=False)
         r.detections  # noqa: B018  (what a loop reads: the DataFrame is made here)
         wall = time.perf_counter() - start
         setups.append(r.setup_s)
-        overheads.append(wall - r.wall_s - r.setup_s)
-    return overheads, setups
+        overheads.append(wall - r.wall_s)  # wall_s includes the run's setup_s
+        engine.append(r.wall_s)
+    return overheads, setups, engine
 
 
 def cli_campaign(binary, n, folder):
     spec = Path(folder) / "bench.toml"
-    spec.write_text(_toml.dumps({"campaign": {"name": "bench", "scene": "default", "trials": n, "seed": 1, "set": SET}}))
+    spec.write_text(_toml.dumps({"campaign": {"name": "bench", "scene": "default", "trials": n, "seed": 1, "batch": 1,
+                                               "set": SET}}))
     start = time.perf_counter()
-    subprocess.run([binary, "campaign", str(spec), "--out", str(Path(folder) / "cli")], check=True,
+    subprocess.run([binary, "campaign", str(spec), "--jobs", "1", "--out", str(Path(folder) / "cli")], check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     elapsed = time.perf_counter() - start
     trials = read_table(Path(folder) / "cli" / "trials.csv")
@@ -60,7 +63,8 @@ def cli_campaign(binary, n, folder):
 
 def in_process_campaign(n, folder):
     start = time.perf_counter()
-    c = semta.campaign({"campaign": {"name": "bench", "scene": "default", "trials": n, "seed": 1, "set": SET}},
+    c = semta.campaign({"campaign": {"name": "bench", "scene": "default", "trials": n, "seed": 1, "batch": 1,
+                                     "set": SET}},
                        out=Path(folder) / "py", progress=False)
     return time.perf_counter() - start, c.trials
 
@@ -70,16 +74,18 @@ def main():
     n = int(sys.argv[2]) if len(sys.argv) > 2 else 16
     with tempfile.TemporaryDirectory() as folder:
         cli_elapsed, cli_trials = cli_campaign(binary, n, folder)
-        py_over, py_setup = python_loop(n)
+        py_over, py_setup, py_engine = python_loop(n)
         camp_elapsed, camp_trials = in_process_campaign(n, folder)
-    cli_over = (cli_elapsed - cli_trials.wall_s.sum() - cli_trials.time_setup_s.sum()) / n
-    camp_over = (camp_elapsed - camp_trials.wall_s.sum() - camp_trials.time_setup_s.sum()) / n
-    print(f"trials: {n} x (default scene, 1 unit, 0.4 s); engine wall per trial: "
-          f"CLI median {cli_trials.wall_s.median():.3f} s")
+    # wall_s (trials.csv, Result.wall_s) includes the trial's setup_s.
+    cli_over = (cli_elapsed - cli_trials.wall_s.sum()) / n
+    camp_over = (camp_elapsed - camp_trials.wall_s.sum()) / n
+    print(f"trials: {n} x (default scene, 1 unit, 0.4 s, batch 1); engine wall per trial, median: "
+          f"CLI campaign {cli_trials.wall_s.median():.3f} s, Python Session {statistics.median(py_engine):.3f} s")
     print(f"semta.Session.run from Python: overhead per run median {1e3 * statistics.median(py_over):.2f} ms, "
           f"mean {1e3 * statistics.mean(py_over):.2f} ms (first run's setup {py_setup[0]:.3f} s, later {max(py_setup[1:]):.4f} s)")
     print(f"baseline `semta campaign` (jobs 1), same run: overhead per trial {1e3 * cli_over:.2f} ms "
-          f"(elapsed {cli_elapsed:.2f} s, setup {cli_trials.time_setup_s.sum():.3f} s)")
+          f"(whole command {cli_elapsed:.2f} s: process start, loading, records, tables; first trial's setup "
+          f"{cli_trials.time_setup_s.iloc[0]:.3f} s)")
     print(f"semta.campaign in this process: overhead per trial {1e3 * camp_over:.2f} ms (elapsed {camp_elapsed:.2f} s)")
 
 
