@@ -139,6 +139,14 @@ if(SEMTA_SANITIZE OR SEMTA_FUZZ)
   set(SEMTA_BUILD_PYTHON OFF)  # a sanitized extension does not load into an unsanitized python3
 endif()
 if(SEMTA_BUILD_PYTHON)
+  # The python3 on PATH: the one scripts/setup.sh installs the packages into
+  # (scikit-build-core names its own interpreter).
+  if(NOT DEFINED Python_EXECUTABLE AND NOT SKBUILD)
+    find_program(SEMTA_PYTHON3 python3)
+    if(SEMTA_PYTHON3)
+      set(Python_EXECUTABLE ${SEMTA_PYTHON3})
+    endif()
+  endif()
   find_package(Python 3.9 COMPONENTS Interpreter Development.Module QUIET)
   if(Python_FOUND)
     execute_process(COMMAND ${Python_EXECUTABLE} -m nanobind --cmake_dir
@@ -149,7 +157,8 @@ if(SEMTA_BUILD_PYTHON)
     find_package(nanobind CONFIG QUIET)
   endif()
   if(NOT nanobind_FOUND)
-    message(STATUS "nanobind not found: the Python extension is left out (scripts/setup.sh test installs it)")
+    message(STATUS "Python headers (python3-dev) or nanobind not found: the Python extension is left out "
+                   "(scripts/setup.sh test installs both)")
     set(SEMTA_BUILD_PYTHON OFF)
   endif()
 endif()

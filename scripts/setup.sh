@@ -24,7 +24,7 @@ if [ "$what" = test ]; then
     clinfo chromium
     libgtest-dev libgmock-dev libbenchmark-dev
     libopenmpi-dev openmpi-bin
-    python3-pip
+    python3-pip python3-dev
   )
 fi
 
