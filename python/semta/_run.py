@@ -14,7 +14,11 @@ def _main_thread():
 
 
 def _call(fn, progress, what, unit):
-    """fn(callback) with the progress bar `progress` asks for."""
+    """fn(bar, callback) with the progress `progress` asks for: None (a bar
+    in a terminal or Jupyter), True, False, or a callable of its own, called
+    after every frame as progress(unit, units, frame, frames)."""
+    if callable(progress):
+        return fn(None, progress)
     if not _progress.wanted(progress):
         return fn(None, None)
     bar = _progress.Bar(what, unit)

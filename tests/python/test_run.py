@@ -100,8 +100,7 @@ def test_ctrl_c_stops_the_run_and_raises_keyboard_interrupt():
             os.kill(os.getpid(), signal.SIGINT)
 
     with pytest.raises(KeyboardInterrupt):
-        with semta.Session() as s:
-            s._native.run(semta.Scene.default(set=SHORT)._native, progress, True)
+        semta.run(set=SHORT, progress=progress)
     assert len(frames) < 3 * 78  # stopped between frames, long before the end
 
 
@@ -110,7 +109,7 @@ def test_an_exception_in_the_progress_callback_stops_the_run():
         raise RuntimeError("stop here")
 
     with pytest.raises(RuntimeError, match="stop here"):
-        semta.Session()._native.run(semta.Scene.default(set=SHORT)._native, progress, True)
+        semta.run(set=SHORT, progress=progress)
 
 
 def test_bad_key_in_run_raises_scene_error():
