@@ -8,7 +8,8 @@ nbclient = pytest.importorskip("nbclient")
 from conftest import source_dir  # noqa: E402
 
 
-def test_the_example_notebook_runs(tmp_path):
+def test_the_example_notebook_runs(tmp_path, monkeypatch):
+    monkeypatch.setenv("TMPDIR", str(tmp_path))  # the kernel's campaign directory (semta.campaign's default)
     path = source_dir() / "docs" / "examples" / "campaign_and_stonesoup.ipynb"
     nb = nbformat.read(path, as_version=4)
     client = nbclient.NotebookClient(nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}})
