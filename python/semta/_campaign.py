@@ -7,7 +7,7 @@ import tempfile
 from pathlib import Path
 
 from . import _progress, _toml
-from ._native import native
+from ._native import device_used, mark_device_used, native
 from ._result import read_table
 from ._run import _main_thread
 
@@ -50,16 +50,22 @@ def campaign(campaign, *, out=None, jobs=1, batch=0, progress=None):
     "fidelity": [{"name": ..., "set": [...]}, ...], "sweep": ...}; a relative
     scene path is taken from the working directory). out: the campaign
     directory (default: a new temporary folder, kept). jobs: worker processes
-    (forked: run a campaign with jobs > 1 before this process has run
-    anything on a device); batch: trials per device batch (0: the file's).
+    (forked; refused once this process has run anything on a device,
+    since a fork cannot use that device state); batch: trials per device batch (0: the file's).
     """
     if isinstance(campaign, dict):
         text, source, base = _toml.dumps(campaign), "<campaign dict>", os.getcwd()
     else:
         path = Path(campaign)
         text, source, base = path.read_text(), str(path), str(path.parent)
+    if int(jobs) > 1 and device_used():
+        raise ValueError(f"jobs={jobs}: the workers are forked from this process, which has already run on an "
+                         "OpenCL device (semta.run, Session, process or campaign) and a fork cannot use that "
+                         "device state; run the campaign with jobs=1, or first in a fresh process")
     if out is None:
         out = Path(tempfile.mkdtemp(prefix="semta-campaign-")) / "campaign"
+    if int(jobs) == 1:
+        mark_device_used()
     want = _progress.wanted(progress)
     bar = _progress.Bar("semta campaign", "trial") if want else None
     try:

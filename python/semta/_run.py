@@ -4,7 +4,7 @@ a run between frames and raises KeyboardInterrupt)."""
 import threading
 
 from . import _progress
-from ._native import native
+from ._native import mark_device_used, native
 from ._result import Result
 from ._scene import scene_of
 
@@ -51,6 +51,7 @@ class Session:
         semta.Result; with `out`, also writes the run directory under it (as
         `semta run --out OUT`; no directory at all by default)."""
         s = scene_of(scene, set)
+        mark_device_used()
         report = _call(lambda bar, cb: self._native.run(s._native, cb, _main_thread()), progress,
                        "semta run", "frame")
         result = Result(_report=report)
@@ -95,6 +96,7 @@ def process(recordings, *, set=None, device="", fft=None, out=None):
         recordings = [recordings]
     from ._scene import _overrides_of
 
+    mark_device_used()
     report = native().process([str(r) for r in recordings], list(_overrides_of(set)), device, fft, _main_thread())
     result = Result(_report=report, _processed=True)
     if out is not None:

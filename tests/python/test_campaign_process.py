@@ -48,3 +48,9 @@ def test_process_of_a_recording_gives_the_runs_detections(tmp_path):
     assert recordings
     r = semta.process(recordings)
     pd.testing.assert_frame_equal(r.detections, read_table(run_dir / "detections.csv"), check_exact=True)
+
+
+def test_jobs_after_a_device_run_are_refused(short_result, tmp_path):
+    # short_result ran on the device in this process: forked workers would hang on its PoCL state.
+    with pytest.raises(ValueError, match="fork cannot use that device state"):
+        semta.campaign(TINY, out=tmp_path / "c", jobs=2, progress=False)
