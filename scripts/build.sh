@@ -15,4 +15,4 @@ if ! log=$(cmake --preset "$preset" 2>&1); then
   exit 1
 fi
 cmake --build --preset "$preset" "${targets[@]}" -- -j"$(nproc)" |
-  { grep -vE '^\[[0-9]+/[0-9]+\] (Building|Linking|Embedding|Re-checking|Re-running)' || true; }
+  { grep -vE '^\[[0-9]+/[0-9]+\] (Building|Linking|Embedding|Generating|Re-checking|Re-running)' || true; }
