@@ -1,6 +1,6 @@
 // Batched campaign trials (engine::Session::run_batch): per-trial wall and
 // CPU time of 16 one-unit trials (0.4 s each, tracker-steered) run B at a
-// time on one BatchedChain, against B = 1 (the trials one by one through
+// time on one DeviceChain of B slots, against B = 1 (the trials one by one through
 // Session::run, today's campaign) in the same process and sitting. The
 // session is built and warmed before timing, as a campaign's is after its
 // first trial. CPU time is the process's (PoCL's and FFTW's threads

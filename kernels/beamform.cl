@@ -26,9 +26,10 @@
  *   the sum beam only and the difference beam goes, unpadded for the FFT, to
  *   difference_beam[difference_offset + p * n_s_pad + n] (sparse_monopulse.cl
  *   evaluates it at the declared cells); cube_channels = channels otherwise.
- * beamform_factorised_slots: beamform_factorised of a batch's slots in one
- *   launch (dsp/batched_chain.hpp), each with its own gains, norms and noise
- *   counter; grid (n_fft / 16, n_p, slots).
+ * beamform_factorised_slots: the factorised beams of the slots of a slot
+ *   table in one launch (dsp/device_chain.hpp; one slot at stride 0 for a
+ *   single run), each with its own gains, norms and noise counter; grid
+ *   (n_fft / 16, n_p, slots).
  * The beam kernels make 16 samples per work-item (fastmath.h, philox_v16.h);
  * n_fft is a multiple of 16 (host/sim/radar_parameters.cpp). Grid:
  * (n_fft / 16, n_p); samples n_s .. n_fft-1 are the zero padding.
@@ -47,8 +48,8 @@ inline bool store_padding(__global real* cube, size_t row, int channels, int n_f
   return true;
 }
 
-/* Samples n0 .. n0 + 15 of pulse p of one CPI: the body of beamform_factorised
- * and beamform_factorised_slots. difference_beam points at the CPI's place. */
+/* Samples n0 .. n0 + 15 of pulse p of one slot's CPI (beamform_factorised_slots).
+ * difference_beam points at the CPI's place. */
 inline void beamform_factorised_item(__global const real* signal, __global const real2* gains, __global real* cube,
                                      int n_s, int n_s_pad, int n_fft, int channels, real noise_scale, real sum_norm,
                                      real diff_norm, uint epoch, uint unit, uint seed, uint trial,
@@ -81,15 +82,6 @@ inline void beamform_factorised_item(__global const real* signal, __global const
     yi = g1.x * si + g1.y * sr + a1 * gy;
     store_complex16(delta, select(zero, yr, MASK_OF(valid)), select(zero, yi, MASK_OF(valid)));
   }
-}
-
-__kernel void beamform_factorised(__global const real* signal, __global const real2* gains, __global real* cube,
-                                  int n_s, int n_s_pad, int n_fft, int channels, real noise_scale, real sum_norm,
-                                  real diff_norm, uint epoch, uint unit, uint seed, uint trial,
-                                  __global real* difference_beam, uint difference_offset, int cube_channels) {
-  beamform_factorised_item(signal, gains, cube, n_s, n_s_pad, n_fft, channels, noise_scale, sum_norm, diff_norm, epoch,
-                           unit, seed, trial, difference_beam + 2 * (size_t)difference_offset, cube_channels,
-                           (int)get_global_id(0) * LANES, (int)get_global_id(1));
 }
 
 /* beamform_factorised of every slot in `slots` (chain_abi.h beam_slot; grid

@@ -24,10 +24,11 @@
  * tested cell's mu goes to noise[d][r]; detections are marked in the hit
  * mask (detection_mark.h); a non-finite power (hence a non-finite row sum)
  * sets SEMTA_STATUS_NONFINITE_NOISE (chain_abi.h).
- * Grids: cfar_row_prefix (n_p); cfar_detect (n_s / 16 rounded up): 16 range
- * columns per work-item as double16 lanes when their windows are unclipped,
- * one column at a time near the edges. The _slots variants: the same with a
- * second dimension over a batch's slots (chain_abi.h slot_entry table).
+ * Grids: cfar_row_prefix_slots (n_p, slots); cfar_detect_slots (n_s / 16
+ * rounded up, slots): 16 range columns per work-item as double16 lanes when
+ * their windows are unclipped, one column at a time near the edges; the
+ * second dimension runs over the slots of a slot table (chain_abi.h
+ * slot_entry; one slot at stride 0 for a single run).
  */
 #include "precision.h"
 #include "chain_abi.h"
@@ -54,7 +55,7 @@ inline double16 shift_in_zeros(double16 v, int by) {
   }
 }
 
-/* Row d's prefix sums: the body of cfar_row_prefix and cfar_row_prefix_slots. */
+/* Row d's prefix sums of one slot's power (cfar_row_prefix_slots). */
 inline void cfar_prefix_row(__global const real* power, __global double* prefix, __global uint* status, int n_s,
                             int d) {
   __global const real* row = power + (size_t)d * n_s;
@@ -77,13 +78,6 @@ inline void cfar_prefix_row(__global const real* power, __global double* prefix,
     out[r + 1] = carry;
   }
   if (!isfinite(carry)) atomic_or(status, SEMTA_STATUS_NONFINITE_NOISE);
-}
-
-__kernel void cfar_row_prefix(__global const real* power, __global double* prefix, __global uint* status, int n_s,
-                              int n_p) {
-  const int d = (int)get_global_id(0);
-  if (d >= n_p) return;
-  cfar_prefix_row(power, prefix, status, n_s, d);
 }
 
 /* cfar_row_prefix of every slot in `slots` (chain_abi.h; grid y = entry):
@@ -141,7 +135,7 @@ inline double16 window_sum16(__global const double* prefix, int d, int lo, int h
 #define STORE_NOISE16(v, ptr) vstore16(convert_float16(v), 0, ptr)
 #endif
 
-/* Range columns r0 .. r0 + 15: the body of cfar_detect and cfar_detect_slots. */
+/* Range columns r0 .. r0 + 15 of one slot (cfar_detect_slots). */
 inline void cfar_detect_columns(__global const real* power, __global const double* prefix,
                                 __global const double* alpha, __global real* noise, __global uint* mask,
                                 __global uint* status, int n_s, int n_p, int guard_r, int train_r, int guard_d,
@@ -184,14 +178,6 @@ inline void cfar_detect_columns(__global const real* power, __global const doubl
     enter_g = enter_g + 1 == n_p ? 0 : enter_g + 1;
     leave_g = leave_g + 1 == n_p ? 0 : leave_g + 1;
   }
-}
-
-__kernel void cfar_detect(__global const real* power, __global const double* prefix, __global const double* alpha,
-                          __global real* noise, __global uint* mask, __global uint* status, int n_s, int n_p,
-                          int guard_r, int train_r, int guard_d, int train_d, int gate_first, int gate_last,
-                          mark_params mp) {
-  cfar_detect_columns(power, prefix, alpha, noise, mask, status, n_s, n_p, guard_r, train_r, guard_d, train_d,
-                      gate_first, gate_last, mp, (int)get_global_id(0) * 16);
 }
 
 /* cfar_detect of every slot in `slots` (grid y = entry), each slot's power,

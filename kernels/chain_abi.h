@@ -56,7 +56,7 @@ typedef struct mark_params {
   SEMTA_ABI_FLOAT velocity_bin SEMTA_ABI_DEFAULT(0);     /* dv, m/s per Doppler row */
 } mark_params;
 
-/* One slot of a batched launch (dsp/batched_chain.hpp): the launch's grid
+/* One slot of a batched launch (dsp/device_chain.hpp): the launch's grid
  * has one index per entry of a small table of these (the slots that take
  * part, in any order), and each work-item finds its slot's buffers at
  * slot * stride in the batch's buffers. */

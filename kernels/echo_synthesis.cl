@@ -34,8 +34,9 @@
  * with entry m = (t * n_p + p) * n_scat + s.
  * Grid: (n_s_pad / (16 BLOCKS) rounded up, n_p, tables); rows are n_s_pad =
  * n_s rounded up to 16 (the padding is written as zeros).
- * synthesize_echo_slots: the same for a batch's slots in one launch
- * (dsp/batched_chain.hpp), grid z = slot entry x table.
+ * The one kernel, synthesize_echo_slots, runs this for the slots of a slot
+ * table (dsp/device_chain.hpp; one slot at stride 0 for a single run),
+ * grid z = slot entry x table.
  * Compile-time: BLOCKS (default SEMTA_SYNTHESIS_BLOCKS of chain_abi.h, 4).
  */
 #include "chain_abi.h"
@@ -46,7 +47,7 @@
 #define BLOCKS SEMTA_SYNTHESIS_BLOCKS
 #endif
 
-/* Work-item (x, p, t) of one CPI: the body of synthesize_echo and synthesize_echo_slots. */
+/* Work-item (x, p, t) of one slot's CPI (synthesize_echo_slots). */
 inline void synthesize_item(__global const uchar* table, uint off_first, uint off_end, uint off_window, uint off_amp,
                             uint off_psi0, uint off_hi, uint off_lo, uint off_wre, uint off_wim,
                             __global const real* chirp, __global real* signal, int n_s_pad, int n_p, int n_scat,
@@ -115,13 +116,6 @@ inline void synthesize_item(__global const uchar* table, uint off_first, uint of
     const size_t out = ((size_t)tp * (size_t)n_s_pad + (size_t)nb) * 2;
     store_complex16(signal + out, re, im);
   }
-}
-
-__kernel void synthesize_echo(__global const uchar* table, uint off_first, uint off_end, uint off_window,
-                              uint off_amp, uint off_psi0, uint off_hi, uint off_lo, uint off_wre, uint off_wim,
-                              __global const real* chirp, __global real* signal, int n_s_pad, int n_p, int n_scat) {
-  synthesize_item(table, off_first, off_end, off_window, off_amp, off_psi0, off_hi, off_lo, off_wre, off_wim, chirp,
-                  signal, n_s_pad, n_p, n_scat, (int)get_global_id(0), (int)get_global_id(1), (int)get_global_id(2));
 }
 
 /* synthesize_echo of every slot in `slots` (chain_abi.h slot_entry): grid z =

@@ -18,8 +18,9 @@
  * sets SEMTA_STATUS_NONFINITE_POWER (chain_abi.h; the host raises an error).
  * keep_sum != 0 (sparse monopulse, sparse_monopulse.cl) also stores the sum
  * beam's complex value in sum_spectra[sum_offset + dd * n_s + r].
- * Grids: spectrum_multiply (n_fft / 16, n_p * channels, slabs); power_cross (n_s, n_p);
- * power_cross_slots (n_s, n_p, slots in the table): a batch's slots in one launch.
+ * Grids: spectrum_multiply (n_fft / 16, n_p * channels, slabs);
+ * power_cross_slots (n_s, n_p, slots in the table): the slots of a slot table
+ * in one launch (one slot at stride 0 for a single run).
  * slabs: a batched campaign's cubes back to back, slab_reals reals apart
  * (engine/batch_run.hpp); one cube is slabs = 1.
  */
@@ -41,8 +42,8 @@ __kernel void spectrum_multiply(__global real* cube, __global const real* filter
   store_complex16(x, xr * hr - xi * hi, xr * hi + xi * hr);
 }
 
-/* One cell (r, dd) of one cube: the body of power_cross and power_cross_slots,
- * so that a batched slot gets the very operations of its cube alone. */
+/* One cell (r, dd) of one slot's cube (power_cross_slots): every slot gets
+ * the very operations of its cube alone. */
 inline void power_cross_cell(__global const real2* cube, __global real* power, __global real* cross,
                              __global uint* status, int r, int dd, int n_s, int n_fft, int n_p, int channels,
                              int accumulate, __global real2* sum_spectra, int keep_sum) {
@@ -61,16 +62,6 @@ inline void power_cross_cell(__global const real2* cube, __global real* power, _
     if (accumulate) cross[out] += x;
     else cross[out] = x;
   }
-}
-
-__kernel void power_cross(__global const real2* cube, __global real* power, __global real* cross,
-                          __global uint* status, int n_s, int n_fft, int n_p, int channels, int accumulate,
-                          __global real2* sum_spectra, uint sum_offset, int keep_sum) {
-  const int r = (int)get_global_id(0);
-  const int dd = (int)get_global_id(1);
-  if (r >= n_s) return;
-  power_cross_cell(cube, power, cross, status, r, dd, n_s, n_fft, n_p, channels, accumulate,
-                   sum_spectra + sum_offset, keep_sum);
 }
 
 /* power_cross of every slot in `slots` (chain_abi.h slot_entry; grid z = entry):

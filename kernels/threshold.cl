@@ -9,12 +9,13 @@
  * The estimate's resolution is well inside the bin width; its statistical
  * error is that of a median of ~1e5 samples, ~0.3%.
  *
- * noise_histogram  grid (n_s, n_p): counts gated cells per bin (hist[0..4095]).
- * noise_floor      one work-item: writes the floor (as real bits) to hist[4096]
- *                  and zeroes the bins for the next use.
- * threshold_detect grid (n_s, n_p): marks detections (detection_mark.h).
+ * noise_histogram_slots  grid (n_s, n_p, slots): counts gated cells per bin (hist[0..4095]).
+ * noise_floor_slots      one work-item per slot: writes the floor (as real bits) to
+ *                        hist[4096] and zeroes the bins for the next use.
+ * threshold_detect_slots grid (n_s, n_p, slots): marks detections (detection_mark.h).
  * A non-finite power sets SEMTA_STATUS_NONFINITE_NOISE (chain_abi.h).
- * The _slots variants run the same for a batch's slots in one launch.
+ * Each runs for the slots of a slot table (chain_abi.h slot_entry; one slot
+ * at stride 0 for a single run).
  */
 #include "precision.h"
 #include "chain_abi.h"
@@ -28,7 +29,7 @@ inline uint power_bin(real p) {
   return key < HIST_BINS ? key : (HIST_BINS - 1);
 }
 
-/* The bodies of the kernels below, shared with their _slots variants. */
+/* The bodies of the kernels below. */
 inline void histogram_cell(__global const real* power, __global uint* hist, __global uint* status, int r, int d,
                            int n_s, int n_p, int gate_first, int gate_last) {
   if (r >= n_s || d >= n_p || r < gate_first || r > gate_last) return;
@@ -67,23 +68,6 @@ inline void detect_cell(__global const real* power, __global const uint* hist, _
   if (r >= n_s || d >= n_p || r < gate_first || r > gate_last) return;
   const real floor_value = ((__global const real*)(hist + HIST_BINS))[0];
   if (power[(size_t)d * n_s + r] > threshold_factor * floor_value) mark_detection(mask, d, r, n_p, n_s, mp);
-}
-
-__kernel void noise_histogram(__global const real* power, __global uint* hist, __global uint* status, int n_s,
-                              int n_p, int gate_first, int gate_last) {
-  histogram_cell(power, hist, status, (int)get_global_id(0), (int)get_global_id(1), n_s, n_p, gate_first, gate_last);
-}
-
-__kernel void noise_floor(__global uint* hist, real median_to_mean) {
-  if (get_global_id(0) != 0) return;
-  floor_of(hist, median_to_mean);
-}
-
-__kernel void threshold_detect(__global const real* power, __global const uint* hist, __global uint* mask,
-                               real threshold_factor, int n_s, int n_p, int gate_first, int gate_last,
-                               mark_params mp) {
-  detect_cell(power, hist, mask, threshold_factor, (int)get_global_id(0), (int)get_global_id(1), n_s, n_p, gate_first,
-              gate_last, mp);
 }
 
 /* The three kernels for every slot in `slots` (chain_abi.h slot_entry; the

@@ -23,12 +23,14 @@ void DeviceTimer::resolve() {
         end < start)
       continue;
     const double seconds = static_cast<double>(end - start) * 1e-9;
-    if (p.owners.empty()) {
-      seconds_[p.kernel] += seconds;
-      continue;
-    }
+    // Every chain kernel is its stage's batched kernel (a launch on one cube
+    // is a batch of one): its seconds go under the stage's name, without "_slots".
     const std::string_view name(p.kernel);
     const std::string one_owner(name.ends_with(kSlots) ? name.substr(0, name.size() - kSlots.size()) : name);
+    if (p.owners.empty()) {
+      seconds_[one_owner] += seconds;
+      continue;
+    }
     for (DeviceTimer* owner : p.owners) owner->seconds_[one_owner] += seconds / static_cast<double>(p.owners.size());
   }
   pending_.clear();

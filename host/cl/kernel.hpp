@@ -55,7 +55,7 @@ class DeviceTimer {
   void clear() { seconds_.clear(); }
 
   // The launches recorded from now on each did the work of several owners
-  // (a batched chain's slots, dsp/batched_chain.hpp): resolve() adds an equal
+  // (a chain's slots, dsp/device_chain.hpp): resolve() adds an equal
   // share of each launch's time to every owner's seconds, under the
   // one-owner kernel's name (the name without "_slots", so a trial's time
   // columns are the same batched or not), and nothing to this timer's own.

@@ -16,9 +16,11 @@ BufferList Beamformer::buffers(const sim::RadarParameters& radar, bool per_eleme
   if (per_element)
     b.push_back({kBeamWeights, "beamforming", shape_of({channels, n_ant}, "complex"), channels * n_ant * cb,
                  CL_MEM_READ_ONLY});
-  else
-    b.push_back({kBeamWeights, "beamforming", shape_of({n_p, channels}, "complex gains"), n_p * channels * cb,
-                 CL_MEM_READ_ONLY});
+  else {  // form_factorised of one cube: the batched kernel's params (gains, then the two norms) and its beam_slot
+    b.push_back({kBeamWeights, "beamforming", shape_of({n_p * channels + 1}, "complex gains and beam norms"),
+                 (n_p * channels + 1) * cb, CL_MEM_READ_ONLY});
+    b.push_back({kSlotTable, "beamforming", "1 beam_slot (slot 0)", sizeof(beam_slot), CL_MEM_READ_ONLY});
+  }
   if (element_cube) {
     b.push_back({kElementCube, "run.h5 cubes", shape_of({n_ant, n_p, n_s}, "complex"), n_ant * n_p * n_s * cb});
     b.push_back({kNoiseBasis, "run.h5 cubes", shape_of({n_ant, n_ant}, "complex"), n_ant * n_ant * cb,
@@ -42,7 +44,7 @@ Beamformer::Beamformer(cl::ClContext& ctx, const sim::RadarParameters& radar, bo
     elements_ = ctx.create_kernel("beamform.cl", "beamform_elements", opt);
   } else {
     gains_ = allocate(ctx, specs, kBeamWeights);
-    factorised_ = ctx.create_kernel("beamform.cl", "beamform_factorised", opt);
+    beam_slot_ = allocate(ctx, specs, kSlotTable);
     factorised_slots_ = ctx.create_kernel("beamform.cl", "beamform_factorised_slots", opt);
   }
   if (element_cube) {
@@ -71,21 +73,23 @@ double Beamformer::norm(const std::vector<std::complex<double>>& w) {
 void Beamformer::form_factorised(const cl::DeviceBuffer& signal, std::span<const std::complex<double>> channel_gains,
                                  const BeamSet& beams, const NoiseCounter& noise, cl::DeviceBuffer& cube,
                                  cl::DeviceTimer* timer, DifferenceDestination difference) {
-  const auto bytes = to_device_complex(channel_gains, precision_);
-  gains_.write_bytes(ctx_.queue(), bytes.data(), bytes.size(), 0, true);
-  const double sum_norm = norm(beams.sum), diff_norm = channels_ > 1 ? norm(beams.difference) : 0.0;
-  if (precision_ == Precision::fp64)
-    cl::set_args(factorised_.get(), signal, gains_, cube, n_s_, n_s_pad_, n_fft_, channels_, noise_scale_, sum_norm,
-                 diff_norm, noise.epoch, noise.unit, noise.key.seed, noise.key.trial);
-  else
-    cl::set_args(factorised_.get(), signal, gains_, cube, n_s_, n_s_pad_, n_fft_, channels_,
-                 static_cast<float>(noise_scale_),
-                 static_cast<float>(sum_norm), static_cast<float>(diff_norm), noise.epoch, noise.unit, noise.key.seed,
-                 noise.key.trial);
-  set_difference_args(factorised_.get(), 14, cube, difference);
-  const auto local = ctx_.launch_tuning().local(cl::TunedKernel::beamform_factorised);
-  cl::launch(ctx_.queue(), factorised_.get(),
-             {static_cast<std::size_t>(n_fft_ / SEMTA_LANES), static_cast<std::size_t>(n_p_), 1}, 2, &local, timer);
+  params_host_.clear();
+  pack_factorised(channel_gains, beams, params_host_);
+  // The slot's noise counter without blocking, then the gains blocking as
+  // before: when that returns the in-order queue has read both host copies.
+  slot_host_ = beam_slot{};
+  slot_host_.epoch = noise.epoch;
+  slot_host_.unit = noise.unit;
+  slot_host_.seed = noise.key.seed;
+  slot_host_.trial = noise.key.trial;
+  beam_slot_.write_bytes(ctx_.queue(), &slot_host_, sizeof slot_host_, 0, false);
+  gains_.write_bytes(ctx_.queue(), params_host_.data(), params_host_.size(), 0, true);
+  BeamformSlots one;
+  one.signal = {&signal, 0};
+  one.cube = {&cube, 0};
+  one.difference_beam = {difference.beam, 0};
+  one.difference_offset = difference.offset;
+  form_factorised_slots(one, gains_, beam_slot_, 1, timer);
 }
 
 std::size_t Beamformer::factorised_params_bytes() const {

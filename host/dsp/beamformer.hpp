@@ -35,7 +35,7 @@ struct BeamSet {
   std::vector<std::complex<double>> difference;  // d, n_ant
 };
 
-// A batch's beamforming buffers, one region per slot (dsp/batched_chain.hpp):
+// A batch's beamforming buffers, one region per slot (dsp/device_chain.hpp):
 // each slot's echo signal, channel cube and (sparse path) difference beams;
 // difference_offset: the CPI's place in a slot's difference beams (elements).
 struct BeamformSlots {
@@ -48,7 +48,8 @@ class Beamformer {
   Beamformer(cl::ClContext& ctx, const sim::RadarParameters& radar, bool per_element, bool element_cube,
              Precision precision);
 
-  // Factorised path: y_c[p] = gains[p][c] s[p] + noise.
+  // Factorised path: y_c[p] = gains[p][c] s[p] + noise (form_factorised_slots
+  // over one slot at stride 0).
   void form_factorised(const cl::DeviceBuffer& signal, std::span<const std::complex<double>> channel_gains,
                        const BeamSet& beams, const NoiseCounter& noise, cl::DeviceBuffer& channel_cube,
                        cl::DeviceTimer* timer = nullptr, DifferenceDestination difference = {});
@@ -89,8 +90,10 @@ class Beamformer {
   int n_s_, n_s_pad_, n_p_, n_fft_, n_ant_, channels_;
   Precision precision_;
   double noise_scale_;
-  cl::KernelHandle factorised_, factorised_slots_, elements_, materialise_;
-  cl::DeviceBuffer gains_, weights_, element_gains_, basis_, element_cube_;
+  cl::KernelHandle factorised_slots_, elements_, materialise_;
+  cl::DeviceBuffer gains_, beam_slot_, weights_, element_gains_, basis_, element_cube_;
+  std::vector<unsigned char> params_host_;  // form_factorised's gains and norms
+  beam_slot slot_host_{};                   // and its one slot table entry
 };
 
 }  // namespace semta::dsp

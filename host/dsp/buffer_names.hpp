@@ -36,6 +36,7 @@ inline constexpr const char* kMatchedTaps = "matched filter taps";
 inline constexpr const char* kSparseCells = "sparse cells";
 inline constexpr const char* kSparsePartials = "sparse partial sums";
 inline constexpr const char* kSparseCross = "sparse cross";
+inline constexpr const char* kSlotTable = "slot table";
 }  // namespace buffer_names
 
 // Cells per work-item of the ordered detection compaction (kernels/compact.cl).

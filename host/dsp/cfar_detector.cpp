@@ -13,6 +13,7 @@ BufferList CfarDetector::buffers(const CfarConfig& c, Precision precision) {
   for (const char* which : {"(one CPI)", "(incoherent sum)"})
     b.push_back({kCfarAlpha, "cfar", shape_of({n_s}, std::string("double ") + which), n_s * sizeof(double),
                  CL_MEM_READ_ONLY});
+  b.push_back(one_slot_table_spec("cfar"));
   return b;
 }
 
@@ -33,26 +34,21 @@ CfarDetector::CfarDetector(cl::ClContext& ctx, const CfarConfig& c, Precision pr
   alpha_k_buf_ = allocate(ctx, specs, kCfarAlpha, 1);
   alpha_1_buf_.write<double>(ctx.queue(), alpha_1_);
   alpha_k_buf_.write<double>(ctx.queue(), alpha_k_);
+  one_slot_ = make_one_slot_table(ctx, specs);
   const std::string opt = precision_option(precision);
-  prefix_kernel_ = ctx.create_kernel("cfar.cl", "cfar_row_prefix", opt);
-  detect_kernel_ = ctx.create_kernel("cfar.cl", "cfar_detect", opt);
   prefix_slots_ = ctx.create_kernel("cfar.cl", "cfar_row_prefix_slots", opt);
   detect_slots_ = ctx.create_kernel("cfar.cl", "cfar_detect_slots", opt);
 }
 
 void CfarDetector::detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& mask, cl::DeviceBuffer& status,
                           const MarkParams& mark, bool integrated, cl::DeviceTimer* timer) {
-  const auto& c = config_;
-  auto q = ctx_.queue();
-  cl::set_args(prefix_kernel_.get(), power, prefix_, status, c.n_s, c.n_p);
-  const auto& tuning = ctx_.launch_tuning();
-  cl::launch_1d(q, prefix_kernel_.get(), static_cast<std::size_t>(c.n_p),
-                tuning.local(cl::TunedKernel::cfar_row_prefix), timer);
-  cl::set_args(detect_kernel_.get(), power, prefix_, integrated ? alpha_k_buf_ : alpha_1_buf_, noise_, mask, status,
-               c.n_s, c.n_p, c.window.guard_range, c.window.train_range, c.window.guard_doppler,
-               c.window.train_doppler, c.gate_first, c.gate_last, mark);
-  cl::launch_1d(q, detect_kernel_.get(), static_cast<std::size_t>((c.n_s + SEMTA_LANES - 1) / SEMTA_LANES),
-                tuning.local(cl::TunedKernel::cfar_detect), timer);
+  detect({{&power, 0}, {&prefix_, 0}, {&noise_, 0}, {&mask, 0}, {&status, 0}}, mark, integrated, timer);
+}
+
+void CfarDetector::detect(const CfarSlots& one, const MarkParams& mark, bool integrated, cl::DeviceTimer* timer) {
+  CfarSlots b = one;
+  for (SlotStrided* s : {&b.power, &b.prefix, &b.noise, &b.mask, &b.status}) s->stride = 0;
+  detect_slots(b, one_slot_, 1, mark, integrated, timer);
 }
 
 void CfarDetector::detect_slots(const CfarSlots& b, const cl::DeviceBuffer& slots, std::size_t entries,

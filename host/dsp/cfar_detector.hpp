@@ -22,7 +22,7 @@ struct CfarConfig {
   int integrated_cpis = 1;            // K of the incoherent frames' alpha table
 };
 
-// A batch's CFAR inputs and outputs, one region per slot (dsp/batched_chain.hpp).
+// A batch's CFAR inputs and outputs, one region per slot (dsp/device_chain.hpp).
 struct CfarSlots {
   SlotStrided power, prefix, noise, mask, status;
 };
@@ -33,8 +33,12 @@ class CfarDetector {
   CfarDetector(cl::ClContext& ctx, const CfarConfig& config, Precision precision, SlotRegions* slot = nullptr);
 
   // `integrated` selects the alpha table of an incoherent sum of K CPIs.
+  // One cube: detect_slots over one slot at stride 0, with this detector's
+  // own row sums and noise estimate.
   void detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& mask, cl::DeviceBuffer& status, const MarkParams& mark,
               bool integrated, cl::DeviceTimer* timer = nullptr);
+  // One cube on the buffers given (a batch slot's regions, strides unused).
+  void detect(const CfarSlots& one, const MarkParams& mark, bool integrated, cl::DeviceTimer* timer = nullptr);
 
   // detect for every slot in `slots` (chain_abi.h slot_entry) at once, on
   // the slots' regions of `buffers`: the same per-cell operations as detect
@@ -47,14 +51,15 @@ class CfarDetector {
   static BufferList buffers(const CfarConfig& config, Precision precision);
 
   const cl::DeviceBuffer& noise_estimate() const { return noise_; }
+  const cl::DeviceBuffer& row_sums() const { return prefix_; }
   const std::vector<double>& alpha(bool integrated) const { return integrated ? alpha_k_ : alpha_1_; }
 
  private:
   cl::ClContext& ctx_;
   CfarConfig config_;
   Precision precision_;
-  cl::KernelHandle prefix_kernel_, detect_kernel_, prefix_slots_, detect_slots_;
-  cl::DeviceBuffer prefix_, noise_, alpha_1_buf_, alpha_k_buf_;
+  cl::KernelHandle prefix_slots_, detect_slots_;
+  cl::DeviceBuffer prefix_, noise_, alpha_1_buf_, alpha_k_buf_, one_slot_;
   std::vector<double> alpha_1_, alpha_k_;
 };
 

@@ -1,8 +1,10 @@
 #pragma once
-// The device chain of one radar unit: every stage from the CPI's scatterer
-// table to the frame's sparse detection list, on the OpenCL device.
+// The device chain: every stage from a CPI's scatterer table to the frame's
+// sparse detection list, on the OpenCL device, for a batch of `slots`
+// trials advanced in lockstep. A single run is a batch of one; a batched
+// campaign (engine/batch_run.cpp) is B trials whose CPIs share each launch.
 //
-//   per CPI (MatX-style, one method per stage; the cube stays on the device):
+//   per CPI, for the listed slots (the cube stays on the device):
 //     synthesize      echo of every scatterer, per element or factorised      echo_synthesis.cl
 //     beamform        sum/difference beams + receiver noise -> channel cube   beamform.cl
 //     compress_range  matched filter by FFT (r_win), d_win folded in          range_doppler.cl + FFT
@@ -13,15 +15,35 @@
 //                     at the declared cells only                              sparse_monopulse.cl)
 //     detect          binary frames: CFAR/threshold per CPI into the hit mask with
 //                     range-migration extension (M-of-N)                       cfar.cl / threshold.cl
-//   per frame:
+//   per frame, per slot:
 //     incoherent frames: CFAR/threshold once on the sum of the frame's power cubes
 //     compact         cells with >= M hits (M = det_m, or 1 incoherent) -> sorted list   compact.cl
-// Buffers: each stage's class reports what it allocates (buffers()), the
-// chain adds its own, and engine::Plan lists that same list.
+//
+// One kernel per stage: each is its batched (`_slots`) kernel, reading a
+// small table of the slots taking part (kernels/chain_abi.h slot_entry) and
+// finding slot s's buffers at s times a stride. A batch of one launches it
+// over one entry at stride 0, through the stage's one-cube entry point
+// (e.g. CfarDetector::detect); a batch of B > 1 over the B slots' regions of
+// one buffer per quantity (strides padded to the device's base address
+// alignment), and the FFTs once over the B cubes (FftPlan::run_slabs). The
+// kernels' bodies and the FFT plans are the same, so a trial's numbers do
+// not depend on its slot or the batch size (KernelBatchStages.*,
+// SystemBatchRun.*).
+//
+// Per slot (dsp/chain_slot.hpp): the frame state and buffers, compaction,
+// sparse monopulse, device seconds. Per-element synthesis, the frame-end
+// work and the readbacks are one-slot launches on the slot's buffers.
+// Only with one slot: the fixed-point stages, recorded beams
+// (upload_beams/read_beams) and the element cube (batches(): what B > 1 can run).
+//
+// Buffers: with one slot, each stage's class reports what it allocates
+// (buffers()), the slot adds its own, and engine::Plan lists that same list.
 #include <array>
 #include <complex>
 #include <memory>
 #include <optional>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "cl/buffer.hpp"
@@ -30,76 +52,33 @@
 #include "cl/kernel.hpp"
 #include "dsp/beamformer.hpp"
 #include "dsp/cfar_detector.hpp"
+#include "dsp/chain_config.hpp"
+#include "dsp/chain_slot.hpp"
 #include "dsp/detected_cell.hpp"
-#include "dsp/detection_compactor.hpp"
 #include "dsp/echo_synthesizer.hpp"
 #include "dsp/fixed_point_processor.hpp"
-#include "dsp/precision.hpp"
-#include "dsp/processing_setup.hpp"
 #include "dsp/range_doppler_processor.hpp"
 #include "dsp/slot_regions.hpp"
-#include "dsp/sparse_monopulse.hpp"
+#include "dsp/slot_table.hpp"
 #include "dsp/threshold_detector.hpp"
 #include "sim/echo_model.hpp"
 #include "sim/radar_parameters.hpp"
 
 namespace semta::dsp {
 
-enum class FrameIntegration { binary, incoherent };
-
-// Built by engine::chain_config from the Plan's decisions and the derived
-// radar: the chain is told what to run, it never reads a scene.
-struct ChainConfig {
-  sim::RadarParameters radar;
-  ProcessingSetup processing;  // windows and detector settings
-  int tables = 1;  // n_ant on the per-element path
-  int scatterers = 0;
-  bool per_element = false;
-  bool element_cube = false;  // materialise the element cube for saving
-  bool cfar = true;
-  bool binary = true;      // frames may be binary (search)
-  bool incoherent = true;  // frames may be incoherent (track)
-  bool migration_compensation = true;
-  Precision precision = Precision::single;
-  cl::fft::FftBackend fft = cl::fft::FftBackend::vkfft;
-  // The fixed-point chain (engine::ChainVariant::fixed_point, or the replay of its
-  // recording): the integer ADC, range, Doppler, power and CFAR kernels replace
-  // the float range/Doppler processing, power/cross and CFAR (dsp/fixed_point_processor.hpp).
-  std::optional<FixedPointTables> fixed_point;
-  // simulation.difference_beam = "sparse" (float chain with monopulse): the difference beam's
-  // range-Doppler values only at the declared cells (dsp/sparse_monopulse.hpp).
-  bool sparse_difference = false;
-  // semta process: the beams come from a recording (upload_beams), so the
-  // echo synthesis and beamforming stages and their buffers are left out.
-  bool recorded = false;
-};
-
-// What a saved frame keeps (run.h5): read back from the device only when asked.
-struct FrameTap {
-  bool cpi_cubes = false;  // the first CPI's cubes
-  std::vector<std::complex<double>> element_cube;  // [element][pulse][n_s]
-  std::vector<std::complex<double>> rx_sum;        // [pulse][n_s] sum channel before range processing
-  std::vector<std::complex<double>> correlation;   // [pulse][n_fft] sum channel spectrum times the filter
-  std::vector<std::complex<double>> range_cube;    // [pulse][n_s] sum channel after range processing
-  std::vector<double> rd_power;                    // [doppler][range] of the first CPI
-  std::vector<double> incoherent_power;            // [doppler][range] mean over the frame (incoherent frames)
-  std::vector<std::uint32_t> hit_mask;             // [doppler][range] before compaction
-};
-
 class DeviceChain {
  public:
-  DeviceChain(cl::ClContext& ctx, const ChainConfig& config);
-  // One slot of a BatchedChain (dsp/batched_chain.hpp): its channel cube and
-  // the other buffers given in `regions` are regions of the batch's buffers,
-  // and it has no FFT plans of its own; per CPI the batch runs the stages of
-  // all its slots at once and calls the slot's per-slot parts.
-  DeviceChain(cl::ClContext& ctx, const ChainConfig& config, SlotRegions regions);
+  DeviceChain(cl::ClContext& ctx, const ChainConfig& config, int slots = 1);
   ~DeviceChain();  // waits for uploads still reading host memory
   DeviceChain(const DeviceChain&) = delete;
   DeviceChain& operator=(const DeviceChain&) = delete;
 
-  // Every device buffer the chain allocates, its stages' and its own:
-  // engine::Plan lists exactly these.
+  // Whether a chain of more than one slot can run this config: the float
+  // chain that synthesises its echoes, without the element cube.
+  static bool batches(const ChainConfig& config);
+
+  // Every device buffer a chain of one slot allocates, its stages' and its
+  // slot's: engine::Plan lists exactly these.
   static BufferList buffers(const ChainConfig& config);
   // The radar as the channel cube and its FFTs see it: one channel (the sum
   // beam) when the difference beam is sparse. FFT layouts come from this.
@@ -108,7 +87,28 @@ class DeviceChain {
   static CfarConfig cfar_config(const ChainConfig& config);
   static ThresholdConfig threshold_config(const ChainConfig& config);
 
-  void begin_frame(FrameIntegration integration);
+  int slots() const { return static_cast<int>(slots_.size()); }
+  const ChainConfig& config() const { return config_; }
+
+  void begin_frame(FrameIntegration integration, int slot = 0);
+
+  // One CPI of each listed slot (each slot at most once, begun with
+  // begin_frame; all at the same CPI of their frames): the echo and beams,
+  // the range/Doppler processing, power/cross and per-CPI detection.
+  // A tap (one slot only) reads back what a saved frame keeps.
+  struct SlotCpi {
+    int slot = 0;
+    const sim::CpiEcho* echo = nullptr;
+    const sim::EchoTable* table = nullptr;
+    const BeamSet* beams = nullptr;
+    NoiseCounter noise;
+    int cpi = 0;
+    FrameTap* tap = nullptr;
+    const std::vector<std::complex<double>>* noise_basis = nullptr;  // the element cube's (a tap's)
+  };
+  void process_cpis(std::span<const SlotCpi> cpis);
+
+  // Slot 0's CPI: process_cpis of one entry.
   void process_cpi(const sim::CpiEcho& echo, const sim::EchoTable& table, const BeamSet& beams,
                    const std::vector<std::complex<double>>& noise_basis, const NoiseCounter& noise, int cpi,
                    FrameTap* tap = nullptr);
@@ -118,55 +118,77 @@ class DeviceChain {
                   const std::vector<std::complex<double>>& noise_basis, const NoiseCounter& noise, int cpi,
                   FrameTap* tap = nullptr);
   void process_beams(int cpi, FrameTap* tap = nullptr);
-  // What process_beams does after the Doppler FFT: power/cross, then detect_cpi.
-  void finish_cpi(int cpi, FrameTap* tap = nullptr);
-  // Binary frames' per-CPI detection of the power cube, then the CPI is counted.
-  void detect_cpi(int cpi);
-  // A batch slot whose CPI the batch processed (dsp/batched_chain.hpp): only
-  // count the CPI, as detect_cpi would after the stages it ran.
-  void count_cpi() { ++cpis_done_; }
-  FrameIntegration integration() const { return integration_; }
-  int cpis_done() const { return cpis_done_; }
-  const ChainConfig& config() const { return config_; }
   // The beams form_beams left on the device, [pulse][channel][n_s] complex of
   // the kernels' real type (fp32 or fp64), n_s = samples_per_pri: the receive
-  // signal a recorder writes. Read back only when called.
+  // signal a recorder writes. Read back only when called. Slot 0.
   std::vector<unsigned char> read_beams() const;
   // The reverse: a CPI's beams in that layout into the channel cube (zero
   // padded to n_fft, as the beamformer leaves it); then process_beams.
   void upload_beams(std::span<const unsigned char> beams);
   std::size_t beam_bytes() const;
 
-  // Throws NumericalError when a cube of the frame held NaN or inf.
-  std::vector<DetectedCell> end_frame(FrameTap* tap = nullptr);
+  // The slot's frame: incoherent detection, compaction, sparse monopulse,
+  // readback. Throws NumericalError when a cube of the frame held NaN or inf.
+  std::vector<DetectedCell> end_frame(FrameTap* tap = nullptr, int slot = 0);
 
-  cl::DeviceTimer& timer() { return timer_; }
+  FrameIntegration integration(int slot = 0) const { return slot_at(slot).integration; }
+  int cpis_done(int slot = 0) const { return slot_at(slot).cpis_done; }
+  // The slot's device seconds per kernel: its own launches, and its equal
+  // share of each batched launch it took part in (resolved at end_frame).
+  cl::DeviceTimer& timer(int slot = 0) { return slot_at(slot).timer; }
   cl::fft::FftBackend fft_backend() const { return range_doppler_.backend(); }
   // Overflows per fixed-point stage since construction (all zero on the float chain).
   const SaturationCounts& saturations() const { return saturations_; }
 
  private:
-  DeviceChain(cl::ClContext& ctx, const ChainConfig& config, SlotRegions* regions);
-  // The sparse monopulse keeps one difference-beam slot per CPI of a frame.
-  void check_sparse_slot() const;
-  cl::DeviceBuffer& power_destination();
-  cl::DeviceBuffer* cross_destination();
-  void detect(cl::DeviceBuffer& power, int cpi, int cpis, bool integrated);
-  void fixed_point_cpi(int cpi, FrameTap* tap);  // device_chain_fixed_point.cpp
-  void fixed_point_detect(cl::DeviceBuffer& power, int cpi, int cpis, bool integrated);
+  // A batch's buffer holding every slot's region of a per-slot buffer,
+  // `stride` bytes apart (a multiple of the sub-buffer alignment). B > 1 only.
+  struct SlotArray {
+    cl::DeviceBuffer all;
+    std::size_t stride = 0;
+    SlotStrided strided() const { return {all ? &all : nullptr, stride}; }
+  };
+  // The batched launches' tables and buffers of B > 1 slots (device_chain_batch.cpp).
+  struct Batch;
+
+  ChainSlot& slot_at(int s);
+  const ChainSlot& slot_at(int s) const;
+  void check_sparse_slot(const ChainSlot& s) const;
+  // The stages of process_cpis for the listed slots.
+  void form_beams_of(std::span<const SlotCpi> cpis);
+  void process_beams_of(std::span<const SlotCpi> cpis);
+  void save_beams(const SlotCpi& c, ChainSlot& s);
+  // One slot's CPI detection, or its frame's incoherent one, on its buffers.
+  void detect(ChainSlot& s, cl::DeviceBuffer& power, int cpi, int cpis, bool integrated);
+  void fixed_point_cpi(ChainSlot& s, int cpi, FrameTap* tap);  // device_chain_fixed_point.cpp
+  void fixed_point_detect(ChainSlot& s, cl::DeviceBuffer& power, int cpi, int cpis, bool integrated);
+  // B > 1 (device_chain_batch.cpp): the batch's buffers and slot regions, and its launches.
+  static std::size_t batch_slab_bytes(cl::ClContext& ctx, const ChainConfig& c);
+  void make_batch(int slots);
+  void make_batch_tables();
+  SlotArray slot_array(std::size_t bytes_per_slot, const std::string& label) const;
+  SlotRegions regions(int s);
+  void synthesize_batch(std::span<const SlotCpi> cpis);
+  void beamform_batch(std::span<const SlotCpi> cpis);
+  void process_batch(std::span<const SlotCpi> cpis);
+  void power_cross_batch(std::span<const SlotCpi> cpis);
+  void detect_batch(std::span<const SlotCpi> cpis);
+  // The batch's launches each charge every slot that took part an equal
+  // share of their device time (DeviceTimer::share_with); resolved here.
+  void share_batch_timer(std::span<const SlotCpi> cpis);
+  void resolve_batch_timer();
 
   cl::ClContext& ctx_;
   ChainConfig config_;
+  std::unique_ptr<Batch> batch_;  // null with one slot
+  std::vector<std::unique_ptr<ChainSlot>> slots_;
   std::optional<EchoSynthesizer> synth_;  // absent on a recorded chain
   std::optional<Beamformer> beams_;
   RangeDopplerProcessor range_doppler_;
   std::optional<CfarDetector> cfar_;
   std::optional<ThresholdDetector> threshold_;
-  DetectionCompactor compactor_;
   std::unique_ptr<FixedPointProcessor> fixed_;
-  std::optional<SparseMonopulse> sparse_;
   SaturationCounts saturations_{};
-  cl::DeviceBuffer channel_cube_, power_, cross_, inc_power_, inc_cross_, mask_, status_;
   // upload_beams: two padded host copies written without blocking, so that
   // reading the next CPI overlaps the device's work on this one.
   // The sparse path's difference beam travels in the same slot, to its
@@ -177,9 +199,6 @@ class DeviceChain {
   };
   std::array<BeamStaging, 2> staging_;
   int staging_next_ = 0;
-  FrameIntegration integration_ = FrameIntegration::binary;
-  int cpis_done_ = 0;
-  cl::DeviceTimer timer_;
 };
 
 }  // namespace semta::dsp

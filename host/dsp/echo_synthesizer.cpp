@@ -58,6 +58,7 @@ BufferList EchoSynthesizer::buffers(const sim::RadarParameters& radar, int table
                  CL_MEM_READ_ONLY});
   b.push_back({kChirpTable, "echo synthesis", shape_of({pad}, "complex"), pad * cb, CL_MEM_READ_ONLY});
   b.push_back({kSignal, "echo synthesis", shape_of({t, n_p, pad}, "complex"), t * n_p * pad * cb});
+  b.push_back(one_slot_table_spec("echo synthesis"));
   return b;
 }
 
@@ -79,8 +80,7 @@ EchoSynthesizer::EchoSynthesizer(cl::ClContext& ctx, const sim::RadarParameters&
   chirp_values.resize(static_cast<std::size_t>(n_s_pad_), 0.0);  // the padding samples are never in a window
   const auto chirp = to_device_complex(chirp_values, precision);
   chirp_.write_bytes(ctx.queue(), chirp.data(), chirp.size(), 0, true);
-  kernel_ = ctx.create_kernel("echo_synthesis.cl", "synthesize_echo",
-                              precision_option(precision) + " -DBLOCKS=" + std::to_string(kBlocksPerItem));
+  one_slot_ = make_one_slot_table(ctx, specs);
   slots_kernel_ = ctx.create_kernel("echo_synthesis.cl", "synthesize_echo_slots",
                                     precision_option(precision) + " -DBLOCKS=" + std::to_string(kBlocksPerItem));
 }
@@ -156,16 +156,7 @@ void EchoSynthesizer::synthesize(const sim::EchoTable& t, cl::DeviceTimer* timer
                                  &written),
             "clEnqueueWriteBuffer", "synthesize_echo table upload");
   slot.written = cl::EventHandle(written);
-  const auto off = [](std::size_t v) { return static_cast<cl_uint>(v); };
-  cl::set_args(kernel_.get(), slot.buffer, off(layout_.first), off(layout_.end), off(layout_.window), off(layout_.amp),
-               off(layout_.psi0), off(layout_.hi), off(layout_.lo), off(layout_.wre), off(layout_.wim), chirp_,
-               signal_, n_s_pad_, n_p_, scatterers_);
-  const std::size_t per_item = SEMTA_LANES * kBlocksPerItem;
-  const auto local = ctx_.launch_tuning().local(cl::TunedKernel::synthesize_echo);
-  cl::launch(q, kernel_.get(),
-             {(static_cast<std::size_t>(n_s_pad_) + per_item - 1) / per_item, static_cast<std::size_t>(n_p_),
-              static_cast<std::size_t>(tables_)},
-             3, &local, timer);
+  synthesize_slots({&slot.buffer, 0}, {&signal_, 0}, one_slot_, 1, timer);
 }
 
 }  // namespace semta::dsp

@@ -28,10 +28,11 @@ class EchoSynthesizer {
   EchoSynthesizer(cl::ClContext& ctx, const sim::RadarParameters& radar, int tables, int scatterers, Precision precision,
                   SlotRegions* slot = nullptr);
 
-  // Enqueues the table upload and the synthesis kernel; returns at once.
+  // Enqueues the table upload and the synthesis kernel (synthesize_slots
+  // over one slot at stride 0); returns at once.
   void synthesize(const sim::EchoTable& table, cl::DeviceTimer* timer = nullptr);
 
-  // synthesize for every slot of a batch in one launch (dsp/batched_chain.hpp):
+  // synthesize for every slot of a batch in one launch (dsp/device_chain.hpp):
   // slot s's table, packed by pack_into, at s tables.stride in tables.buffer,
   // its signal at s signal.stride; `slots` a slot_entry table (chain_abi.h).
   // The same per-sample operations as synthesize on the slot's table alone.
@@ -67,10 +68,10 @@ class EchoSynthesizer {
   int n_s_, n_s_pad_, n_p_, tables_, scatterers_;
   Precision precision_;
   Layout layout_;
-  cl::KernelHandle kernel_, slots_kernel_;
+  cl::KernelHandle slots_kernel_;
   std::array<Slot, 2> slots_;
   int next_slot_ = 0;
-  cl::DeviceBuffer chirp_, signal_;
+  cl::DeviceBuffer chirp_, signal_, one_slot_;
 };
 
 }  // namespace semta::dsp

@@ -16,10 +16,13 @@ std::vector<cl::fft::FftLayout> RangeDopplerProcessor::fft_layouts(const sim::Ra
 BufferList RangeDopplerProcessor::buffers(const sim::RadarParameters& radar, Precision precision) {
   using namespace buffer_names;
   const auto n_fft = static_cast<std::size_t>(radar.n_fft), n_p = static_cast<std::size_t>(radar.n_p);
-  return {{kReferenceSpectrum, "range processing", shape_of({n_fft}, "complex"), n_fft * complex_bytes(precision),
-           CL_MEM_READ_ONLY},
-          {kDopplerWindow, "doppler processing", shape_of({n_p}, "real"), n_p * real_bytes(precision),
-           CL_MEM_READ_ONLY}};
+  BufferList b = {{kReferenceSpectrum, "range processing", shape_of({n_fft}, "complex"),
+                   n_fft * complex_bytes(precision), CL_MEM_READ_ONLY},
+                  {kDopplerWindow, "doppler processing", shape_of({n_p}, "real"), n_p * real_bytes(precision),
+                   CL_MEM_READ_ONLY}};
+  // power_cross of one cube: its slot_entry (integration flags, kept-sum offset) changes per CPI.
+  append_slot_table_specs(b, "doppler processing", sizeof(slot_entry), SlotTable::kOneEntryCopies);
+  return b;
 }
 
 RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::RadarParameters& radar,
@@ -34,7 +37,8 @@ RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::Rada
       slabs_(slabs),
       max_slabs_(slabs),
       slab_bytes_(slab_bytes),
-      precision_(precision) {
+      precision_(precision),
+      one_slot_(ctx, sizeof(slot_entry), buffer_names::kSlotTable, SlotTable::kOneEntryCopies) {
   const auto layouts = fft_layouts(radar, precision);
   if (slabs_ > 1 && (slab_bytes_ < layouts[0].bytes() || slab_bytes_ % real_bytes(precision) != 0))
     throw Error("range/Doppler processor: slabs of " + std::to_string(slab_bytes_) + " bytes for cubes of " +
@@ -56,7 +60,6 @@ RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::Rada
   window_.write_bytes(ctx.queue(), window.data(), window.size(), 0, true);
   const std::string opt = precision_option(precision);
   multiply_ = ctx.create_kernel("range_doppler.cl", "spectrum_multiply", opt);
-  power_ = ctx.create_kernel("range_doppler.cl", "power_cross", opt);
   power_slots_ = ctx.create_kernel("range_doppler.cl", "power_cross_slots", opt);
 }
 
@@ -97,13 +100,16 @@ void RangeDopplerProcessor::power_cross(const cl::DeviceBuffer& cube, cl::Device
                                         cl::DeviceBuffer* cross, cl::DeviceBuffer& status, bool accumulate,
                                         cl::DeviceTimer* timer, cl::DeviceBuffer* keep_sum,
                                         cl_uint keep_sum_offset) {
-  const cl::DeviceBuffer& x = cross ? *cross : power;  // unused without a difference channel
-  const cl::DeviceBuffer& kept = keep_sum ? *keep_sum : power;  // unused unless keep_sum
-  cl::set_args(power_.get(), cube, power, x, status, n_s_, n_fft_, n_p_, channels_, accumulate ? 1 : 0, kept,
-               keep_sum_offset, keep_sum ? 1 : 0);
-  const auto local = ctx_.launch_tuning().local(cl::TunedKernel::power_cross);
-  cl::launch(ctx_.queue(), power_.get(), {static_cast<std::size_t>(n_s_), static_cast<std::size_t>(n_p_), 1}, 2,
-             &local, timer);
+  PowerCrossSlots b;
+  b.cube = {&cube, 0};
+  b.power = {&power, 0};
+  b.cross = {cross, 0};
+  b.status = {&status, 0};
+  b.sum_spectra = {keep_sum, 0};
+  slot_entry e{};
+  e.flags = accumulate ? SEMTA_SLOT_ACCUMULATE : 0u;
+  e.offset = keep_sum_offset;
+  power_cross_slots(b, one_slot_.upload_bytes(&e, sizeof e), 1, timer);
 }
 
 void RangeDopplerProcessor::power_cross_slots(const PowerCrossSlots& b, const cl::DeviceBuffer& slots,

@@ -27,7 +27,7 @@ struct PowerCrossSlots {
 class RangeDopplerProcessor {
  public:
   // slabs > 1: the cube passed to compress_range/doppler holds `slabs` cubes
-  // back to back, slab_bytes apart (a batched campaign, dsp/batched_chain.hpp),
+  // back to back, slab_bytes apart (a batched campaign, dsp/device_chain.hpp),
   // each transformed and filtered as a cube alone. slabs = 0: no FFT plans
   // (a batch slot, whose FFTs and power/cross the batch runs).
   RangeDopplerProcessor(cl::ClContext& ctx, const sim::RadarParameters& radar, const ProcessingSetup& setup,
@@ -49,6 +49,7 @@ class RangeDopplerProcessor {
   int slabs() const { return slabs_; }
   // Transform only the first n (1 <= n <= the constructor's slabs) slabs from now on.
   void use_slabs(int n);
+  // One cube (power_cross_slots over one slot at stride 0):
   // accumulate: add into power/cross (incoherent integration) instead of writing.
   // keep_sum: also store the complex sum beam, [doppler][range] from element keep_sum_offset (sparse monopulse).
   void power_cross(const cl::DeviceBuffer& cube, cl::DeviceBuffer& power, cl::DeviceBuffer* cross,
@@ -73,8 +74,9 @@ class RangeDopplerProcessor {
   std::size_t slab_bytes_;
   std::unique_ptr<cl::fft::FftPlan> range_fft_, doppler_fft_;
   Precision precision_;
-  cl::KernelHandle multiply_, power_, power_slots_;
+  cl::KernelHandle multiply_, power_slots_;
   cl::DeviceBuffer filter_, window_;
+  SlotTable one_slot_;  // power_cross's one entry
 };
 
 }  // namespace semta::dsp

@@ -1,6 +1,6 @@
 #pragma once
 // A batch slot's device buffers that are regions of the batch's buffers
-// (dsp/batched_chain.hpp): the slot's chain and its stages take each region
+// (dsp/device_chain.hpp): the slot's chain and its stages take each region
 // given here in place of allocating their own, so one batched launch writes
 // every slot's buffer through the parent (at slot * stride) while the slot's
 // per-frame work (compaction, sparse monopulse, readback) uses its region

@@ -4,6 +4,7 @@
 
 #include "cl/cl_error.hpp"
 #include "core/errors.hpp"
+#include "dsp/buffer_names.hpp"
 
 namespace semta::dsp {
 
@@ -11,6 +12,24 @@ cl_ulong stride_elements(std::size_t bytes, std::size_t element_bytes) {
   if (bytes % element_bytes != 0)
     throw Error("batch stride of " + std::to_string(bytes) + " bytes for elements of " + std::to_string(element_bytes));
   return static_cast<cl_ulong>(bytes / element_bytes);
+}
+
+BufferSpec one_slot_table_spec(const std::string& stage) {
+  return {buffer_names::kSlotTable, stage, "1 slot_entry (slot 0)", sizeof(slot_entry), CL_MEM_READ_ONLY};
+}
+
+cl::DeviceBuffer make_one_slot_table(cl::ClContext& ctx, const BufferList& specs) {
+  auto table = allocate(ctx, specs, buffer_names::kSlotTable);
+  const slot_entry zero{};
+  table.write_bytes(ctx.queue(), &zero, sizeof zero, 0, true);
+  return table;
+}
+
+void append_slot_table_specs(BufferList& to, const std::string& stage, std::size_t bytes, std::size_t copies) {
+  for (std::size_t i = 0; i < copies; ++i)
+    to.push_back({buffer_names::kSlotTable, stage,
+                  std::to_string(bytes) + " bytes (copy " + std::to_string(i + 1) + " of " + std::to_string(copies) + ")",
+                  std::max<std::size_t>(bytes, 1), CL_MEM_READ_ONLY});
 }
 
 SlotTable::SlotTable(cl::ClContext& ctx, std::size_t max_bytes, const std::string& label, std::size_t copies)

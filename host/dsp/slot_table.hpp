@@ -1,6 +1,6 @@
 #pragma once
 // The slot table (kernels/chain_abi.h slot_entry, beam_slot) of a batched
-// launch (dsp/batched_chain.hpp): which slots take part and their per-slot
+// launch (dsp/device_chain.hpp): which slots take part and their per-slot
 // parameters, read by the kernel at get_global_id over the entries. Uploaded without
 // blocking, from a ring of host copies each refilled only once its last
 // upload has finished: a blocking write would wait for the whole in-order
@@ -13,11 +13,12 @@
 #include "cl/buffer.hpp"
 #include "cl/context.hpp"
 #include "cl/handles.hpp"
+#include "dsp/buffer_spec.hpp"
 
 namespace semta::dsp {
 
 // A batch's buffer as a batched launch sees it: each slot's region of one
-// parent `stride` bytes after the previous slot's (dsp/batched_chain.hpp).
+// parent `stride` bytes after the previous slot's (dsp/device_chain.hpp).
 struct SlotStrided {
   const cl::DeviceBuffer* buffer = nullptr;
   std::size_t stride = 0;  // bytes
@@ -26,10 +27,21 @@ struct SlotStrided {
 // `bytes` in elements of `element_bytes` (kernels take strides in elements).
 cl_ulong stride_elements(std::size_t bytes, std::size_t element_bytes);
 
+// A stage's launch on one cube is its batched kernel over a table of one
+// entry, slot 0, at stride 0 (every kernel of the chain has one entry point,
+// dsp/device_chain.hpp). The stage's table of that one entry, written once:
+// its buffer-list entry and the buffer.
+BufferSpec one_slot_table_spec(const std::string& stage);
+cl::DeviceBuffer make_one_slot_table(cl::ClContext& ctx, const BufferList& specs);
+// A SlotTable's buffers as its class reports them (`copies` of `bytes`).
+void append_slot_table_specs(BufferList& to, const std::string& stage, std::size_t bytes, std::size_t copies);
+
 class SlotTable {
  public:
   // copies: host/device pairs in the ring (fewer for large tables).
   SlotTable(cl::ClContext& ctx, std::size_t max_bytes, const std::string& label, std::size_t copies = 4);
+  // Copies of a stage's table of one entry that changes per launch.
+  static constexpr std::size_t kOneEntryCopies = 2;
   ~SlotTable();  // waits for uploads still reading the host copies
   SlotTable(const SlotTable&) = delete;
   SlotTable& operator=(const SlotTable&) = delete;

@@ -11,7 +11,8 @@ namespace semta::dsp {
 BufferList ThresholdDetector::buffers() {
   // The bins, then the floor as a real (fp64: two uints) written after them.
   return {{buffer_names::kNoiseHistogram, "threshold detector", shape_of({kNoiseHistogramBins + 2}, "uint"),
-           (kNoiseHistogramBins + 2) * sizeof(std::uint32_t)}};
+           (kNoiseHistogramBins + 2) * sizeof(std::uint32_t)},
+          one_slot_table_spec("threshold detector")};
 }
 
 ThresholdDetector::ThresholdDetector(cl::ClContext& ctx, const ThresholdConfig& c, Precision precision,
@@ -21,9 +22,7 @@ ThresholdDetector::ThresholdDetector(cl::ClContext& ctx, const ThresholdConfig& 
   hist_ = region_or_allocate((slot ? *slot : none).histogram, ctx, buffers(), buffer_names::kNoiseHistogram);
   hist_.fill_zero(ctx.queue());
   const std::string opt = precision_option(precision);
-  hist_kernel_ = ctx.create_kernel("threshold.cl", "noise_histogram", opt);
-  floor_kernel_ = ctx.create_kernel("threshold.cl", "noise_floor", opt);
-  detect_kernel_ = ctx.create_kernel("threshold.cl", "threshold_detect", opt);
+  one_slot_ = make_one_slot_table(ctx, buffers());
   hist_slots_ = ctx.create_kernel("threshold.cl", "noise_histogram_slots", opt);
   floor_slots_ = ctx.create_kernel("threshold.cl", "noise_floor_slots", opt);
   detect_slots_ = ctx.create_kernel("threshold.cl", "threshold_detect_slots", opt);
@@ -43,7 +42,9 @@ void ThresholdDetector::detect_slots(const ThresholdSlots& b, const cl::DeviceBu
                c.n_p, c.gate_first, c.gate_last, slots);
   const auto hist_local = ctx_.launch_tuning().local(cl::TunedKernel::noise_histogram);
   cl::launch(q, hist_slots_.get(), grid, 3, &hist_local, timer);
-  const double ratio = gamma_median_over_mean(k);  // as detect()
+  // The floor is the mean noise of the cube's statistic: the median over the
+  // median-to-mean ratio of Gamma(K) (ln 2 for one CPI).
+  const double ratio = gamma_median_over_mean(k);
   const double factor = std::pow(10.0, c.thresh_db / 10.0);
   const cl_uint n = static_cast<cl_uint>(entries);
   if (precision_ == Precision::fp64) {
@@ -63,28 +64,13 @@ void ThresholdDetector::detect_slots(const ThresholdSlots& b, const cl::DeviceBu
 
 void ThresholdDetector::detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& mask, cl::DeviceBuffer& status,
                                const MarkParams& mark, int k, cl::DeviceTimer* timer) {
-  const auto& c = config_;
-  auto q = ctx_.queue();
-  const std::array<std::size_t, 3> grid = {static_cast<std::size_t>(c.n_s), static_cast<std::size_t>(c.n_p), 1};
-  cl::set_args(hist_kernel_.get(), power, hist_, status, c.n_s, c.n_p, c.gate_first, c.gate_last);
-  const auto hist_local = ctx_.launch_tuning().local(cl::TunedKernel::noise_histogram);
-  cl::launch(q, hist_kernel_.get(), grid, 2, &hist_local, timer);
-  // The floor is the mean noise of the cube's statistic: the median over the
-  // median-to-mean ratio of Gamma(K) (ln 2 for one CPI).
-  const double ratio = gamma_median_over_mean(k);
-  const double factor = std::pow(10.0, c.thresh_db / 10.0);
-  if (precision_ == Precision::fp64) {
-    cl::set_args(floor_kernel_.get(), hist_, ratio);
-    cl::launch_1d(q, floor_kernel_.get(), 1, timer);
-    cl::set_args(detect_kernel_.get(), power, hist_, mask, factor, c.n_s, c.n_p, c.gate_first, c.gate_last, mark);
-  } else {
-    cl::set_args(floor_kernel_.get(), hist_, static_cast<float>(ratio));
-    cl::launch_1d(q, floor_kernel_.get(), 1, timer);
-    cl::set_args(detect_kernel_.get(), power, hist_, mask, static_cast<float>(factor), c.n_s, c.n_p, c.gate_first,
-                 c.gate_last, mark);
-  }
-  const auto detect_local = ctx_.launch_tuning().local(cl::TunedKernel::threshold_detect);
-  cl::launch(q, detect_kernel_.get(), grid, 2, &detect_local, timer);
+  detect({{&power, 0}, {&hist_, 0}, {&mask, 0}, {&status, 0}}, mark, k, timer);
+}
+
+void ThresholdDetector::detect(const ThresholdSlots& one, const MarkParams& mark, int k, cl::DeviceTimer* timer) {
+  ThresholdSlots b = one;
+  for (SlotStrided* s : {&b.power, &b.histogram, &b.mask, &b.status}) s->stride = 0;
+  detect_slots(b, one_slot_, 1, mark, k, timer);
 }
 
 double ThresholdDetector::read_floor() const {

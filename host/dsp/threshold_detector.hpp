@@ -19,7 +19,7 @@ struct ThresholdConfig {
   int gate_first = 0, gate_last = 0;
 };
 
-// A batch's threshold-detection inputs and outputs, one region per slot (dsp/batched_chain.hpp).
+// A batch's threshold-detection inputs and outputs, one region per slot (dsp/device_chain.hpp).
 struct ThresholdSlots {
   SlotStrided power, histogram, mask, status;
 };
@@ -34,8 +34,11 @@ class ThresholdDetector {
   static BufferList buffers();
 
   // `integrated_cpis` K: the cube is an incoherent sum of K CPIs (1: one CPI).
+  // One cube: detect_slots over one slot at stride 0, with this detector's own histogram.
   void detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& mask, cl::DeviceBuffer& status, const MarkParams& mark,
               int integrated_cpis, cl::DeviceTimer* timer = nullptr);
+  // One cube on the buffers given (a batch slot's regions, strides unused).
+  void detect(const ThresholdSlots& one, const MarkParams& mark, int integrated_cpis, cl::DeviceTimer* timer = nullptr);
 
   // detect for every slot in `slots` (chain_abi.h slot_entry) at once, on
   // the slots' regions of `buffers`: the same per-cell operations as detect
@@ -51,8 +54,8 @@ class ThresholdDetector {
   cl::ClContext& ctx_;
   ThresholdConfig config_;
   Precision precision_;
-  cl::KernelHandle hist_kernel_, floor_kernel_, detect_kernel_, hist_slots_, floor_slots_, detect_slots_;
-  cl::DeviceBuffer hist_;
+  cl::KernelHandle hist_slots_, floor_slots_, detect_slots_;
+  cl::DeviceBuffer hist_, one_slot_;
 };
 
 }  // namespace semta::dsp

@@ -1,12 +1,12 @@
 // Session::run_batch: the trials of one campaign point advanced frame by
-// frame in lockstep on a BatchedChain (session.hpp says what it promises).
+// frame in lockstep on one DeviceChain of B slots (session.hpp says what it promises).
 //
 // Each slot holds one (trial, unit) and its UnitRunner in the frame-by-frame
 // form; per frame step every occupied slot begins its own frame (its own
 // steering, mode and integration from its own tracker), then CPI by CPI the
 // host builds each slot's echo and the batch processes the CPIs of all slots
 // whose frame is simulated in one submission (one launch per stage for all
-// of them, dsp/batched_chain.hpp says which stages); then each slot's frame
+// of them, dsp/device_chain_batch.cpp says which stages); then each slot's frame
 // ends (its own incoherent detection, compaction and readback, clustering,
 // estimation, tracking). A slot whose
 // unit has finished takes the next (trial, unit), so a partial batch only
@@ -31,7 +31,7 @@ namespace {
 // batch, the saved frame's cubes (run.h5) or a recording (save_sigmf).
 bool batchable(const RunSetup& setup, const RunOptions& options) {
   if (setup.plan.no_simulation() || setup.plan.write_h5 || setup.plan.sigmf || options.recorder) return false;
-  return dsp::BatchedChain::supports(chain_config(setup, cl::fft::FftBackend::fftw));
+  return dsp::DeviceChain::batches(chain_config(setup, cl::fft::FftBackend::fftw));
 }
 
 struct Trial {
@@ -87,7 +87,7 @@ void Session::run_batch(const std::vector<scenario::Scene>& scenes, int slots, c
         shape = &chain_for(*t.setup, options);
         key = k;
         if (!shape->batch || shape->batch->slots() != slots)
-          shape->batch = std::make_unique<dsp::BatchedChain>(context(), chain_config(*t.setup, shape->backend), slots);
+          shape->batch = std::make_unique<dsp::DeviceChain>(context(), chain_config(*t.setup, shape->backend), slots);
       } else if (k != key) {
         throw Error("run_batch: trial " + std::to_string(next_trial) + " is of another shape than trial 0");
       }
@@ -97,10 +97,9 @@ void Session::run_batch(const std::vector<scenario::Scene>& scenes, int slots, c
     }
     s.trial = next_trial;
     s.unit = next_unit;
-    auto& chain = shape->batch->slot(static_cast<int>(&s - slot.data()));
     s.runner = std::make_unique<UnitRunner>(*t.setup, nullptr, t.setup->units[next_unit]);
     s.runner->start(options);
-    s.timer_before = chain.timer().seconds();
+    s.timer_before = shape->batch->timer(static_cast<int>(&s - slot.data())).seconds();
     if (++next_unit == t.setup->units.size()) {
       next_unit = 0;
       ++next_trial;
@@ -109,7 +108,7 @@ void Session::run_batch(const std::vector<scenario::Scene>& scenes, int slots, c
   };
 
   for (auto& s : slot) fill(s);
-  dsp::BatchedChain& batch = *shape->batch;  // made by the first fill
+  dsp::DeviceChain& batch = *shape->batch;  // made by the first fill
   const int n_cpi = trials.front().setup->radar.cpi_per_frame;
 
   while (true) {
@@ -119,14 +118,14 @@ void Session::run_batch(const std::vector<scenario::Scene>& scenes, int slots, c
       if (!s.busy()) continue;
       any = true;
       s.simulated = s.runner->begin_frame();
-      if (s.simulated) batch.slot(static_cast<int>(k)).begin_frame(s.runner->integration());
+      if (s.simulated) batch.begin_frame(s.runner->integration(), static_cast<int>(k));
     }
     if (!any) break;
     // CPI by CPI: each simulated slot's echo on the host, then one submission for all.
     std::vector<sim::CpiEcho> echoes(slot.size());
     std::vector<sim::EchoTable> tables(slot.size());
     for (int c = 0; c < n_cpi; ++c) {
-      std::vector<dsp::BatchedChain::SlotCpi> cpis;
+      std::vector<dsp::DeviceChain::SlotCpi> cpis;
       for (std::size_t k = 0; k < slot.size(); ++k) {
         auto& s = slot[k];
         if (!s.busy() || !s.simulated) continue;
@@ -145,15 +144,14 @@ void Session::run_batch(const std::vector<scenario::Scene>& scenes, int slots, c
       std::vector<dsp::DetectedCell> cells;
       if (s.simulated) {
         ScopedStage stage(s.runner->host_seconds(), "device wait + readback (host)");
-        cells = batch.end_frame(static_cast<int>(k));
+        cells = batch.end_frame(nullptr, static_cast<int>(k));
       }
       s.runner->end_frame(cells);
       if (!s.runner->done()) continue;
       // The unit has finished: its result, and the trial's report when it was the last unit.
-      auto& chain = batch.slot(static_cast<int>(k));
       Trial& t = trials[s.trial];
       auto u = s.runner->finish();
-      u.device_seconds = stage_seconds_since(chain.timer().seconds(), s.timer_before);
+      u.device_seconds = stage_seconds_since(batch.timer(static_cast<int>(k)).seconds(), s.timer_before);
       t.units[s.unit] = std::move(u);
       s.runner.reset();
       if (--t.units_left == 0) {

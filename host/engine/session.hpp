@@ -12,7 +12,6 @@
 #include "cl/context.hpp"
 #include "cl/fft/fft_plan.hpp"
 #include "core/timing.hpp"
-#include "dsp/batched_chain.hpp"
 #include "dsp/device_chain.hpp"
 #include "engine/run.hpp"
 
@@ -33,7 +32,7 @@ class Session {
 
   // Runs `scenes` (the trials of one campaign point: one shape, differing in
   // seed and trial) `slots` at a time in lockstep, frame by frame, their CPIs
-  // submitted to a BatchedChain (dsp/batched_chain.hpp) as one batch; a slot
+  // submitted to a DeviceChain of `slots` slots (dsp/device_chain.hpp) as one batch; a slot
   // whose unit has finished is refilled with the next (trial, unit). Calls
   // `done(i, report)` as trial i finishes (not in index order when units
   // differ in length). Every report is the one run(scenes[i]) gives, apart
@@ -70,7 +69,7 @@ class Session {
       std::unique_ptr<dsp::DeviceChain> chain;
     };
     std::vector<Lane> lanes;
-    std::unique_ptr<dsp::BatchedChain> batch;  // run_batch's, on the session's context
+    std::unique_ptr<dsp::DeviceChain> batch;  // run_batch's chain of B > 1 slots, on the session's context
   };
   static std::string shape_key(const RunSetup& setup);
   // The run() header of a report: scene, plan, device, FFT choice, setup time.

@@ -1,7 +1,8 @@
-// The batched launches of a BatchedChain (dsp/batched_chain.hpp) against the
-// per-slot launch they replace: for B = 1..4 slots, listed in the slot table
+// The batched launches of a DeviceChain of B slots (dsp/device_chain.hpp)
+// against a single run's launch: for B = 1..4 slots, listed in the slot table
 // out of order and with a slot left out, each slot's region must hold
-// exactly the bytes the one-cube launch writes into buffers of its own from
+// exactly the bytes the one-cube launch (the same kernel over one slot at
+// stride 0, the stage's one-cube entry point) writes into buffers of its own from
 // the same inputs (bit equality, not a tolerance: a batched trial must
 // reproduce its unbatched result), the regions of the slots left out and the
 // padding between regions must be untouched (canaries: every byte of the

@@ -1,5 +1,5 @@
 // Batched campaign trials (engine::Session::run_batch): the trials advanced
-// together on one BatchedChain give, bit for bit, the numbers they give one
+// together on one DeviceChain of B slots give, bit for bit, the numbers they give one
 // by one on a plain session, whatever their slot: measurements, frame
 // records (mode, integration, steering: each trial's own closed loop),
 // tracks, errors and the multistatic result.
