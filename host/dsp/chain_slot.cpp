@@ -71,6 +71,8 @@ ChainSlot::ChainSlot(cl::ClContext& ctx, const ChainConfig& c, SlotRegions* regi
   cfar_prefix = std::move(given.cfar_prefix);
   cfar_noise = std::move(given.cfar_noise);
   histogram = std::move(given.histogram);
+  // The histogram kernel counts into bins the floor kernel leaves zeroed for the next use: start zeroed.
+  if (histogram) histogram.fill_zero(ctx.queue());
 }
 
 }  // namespace semta::dsp

@@ -107,6 +107,13 @@ TEST(SystemBatchRun, ThresholdDetectionAndFullDifferenceBeamToo) {
   expect_batched_equal_alone(trials(3, {"radar.detect_type=threshold", "simulation.difference_beam=full"}), 20);
 }
 
+// Incoherent frames only: the threshold detector runs per slot at the end of
+// each frame, on the slot's own histogram region (which must start zeroed:
+// the histogram counts into it).
+TEST(SystemBatchRun, ThresholdDetectionOnIncoherentFramesToo) {
+  expect_batched_equal_alone(trials(3, {"radar.detect_type=threshold", "radar.int_type=incoherent"}), 20);
+}
+
 // A scene that cannot batch (the fixed-point chain) runs one by one and still reports every trial.
 TEST(SystemBatchRun, UnbatchableScenesRunOneByOne) {
   std::vector<scenario::Scene> scenes;
