@@ -20,8 +20,7 @@ BufferList RangeDopplerProcessor::buffers(const sim::RadarParameters& radar, Pre
                    n_fft * complex_bytes(precision), CL_MEM_READ_ONLY},
                   {kDopplerWindow, "doppler processing", shape_of({n_p}, "real"), n_p * real_bytes(precision),
                    CL_MEM_READ_ONLY}};
-  // power_cross of one cube: its slot_entry (integration flags, kept-sum offset) changes per CPI.
-  append_slot_table_specs(b, "doppler processing", sizeof(slot_entry), SlotTable::kOneEntryCopies);
+  b.push_back(one_slot_table_spec("doppler processing"));
   return b;
 }
 
@@ -37,8 +36,7 @@ RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::Rada
       slabs_(slabs),
       max_slabs_(slabs),
       slab_bytes_(slab_bytes),
-      precision_(precision),
-      one_slot_(ctx, sizeof(slot_entry), buffer_names::kSlotTable, SlotTable::kOneEntryCopies) {
+      precision_(precision) {
   const auto layouts = fft_layouts(radar, precision);
   if (slabs_ > 1 && (slab_bytes_ < layouts[0].bytes() || slab_bytes_ % real_bytes(precision) != 0))
     throw Error("range/Doppler processor: slabs of " + std::to_string(slab_bytes_) + " bytes for cubes of " +
@@ -58,6 +56,7 @@ RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::Rada
   if (filter.size() != filter_.bytes() || window.size() != window_.bytes())
     throw Error("range/Doppler processor: filter or window size differs from its buffer list");
   window_.write_bytes(ctx.queue(), window.data(), window.size(), 0, true);
+  one_slot_ = make_one_slot_table(ctx, specs);
   const std::string opt = precision_option(precision);
   multiply_ = ctx.create_kernel("range_doppler.cl", "spectrum_multiply", opt);
   power_slots_ = ctx.create_kernel("range_doppler.cl", "power_cross_slots", opt);
@@ -106,14 +105,18 @@ void RangeDopplerProcessor::power_cross(const cl::DeviceBuffer& cube, cl::Device
   b.cross = {cross, 0};
   b.status = {&status, 0};
   b.sum_spectra = {keep_sum, 0};
-  slot_entry e{};
-  e.flags = accumulate ? SEMTA_SLOT_ACCUMULATE : 0u;
-  e.offset = keep_sum_offset;
-  power_cross_slots(b, one_slot_.upload_bytes(&e, sizeof e), 1, timer);
+  // The CPI's flags and kept-sum offset as the kernel's extra arguments: the table is constant.
+  launch_power_cross(b, one_slot_, 1, accumulate ? SEMTA_SLOT_ACCUMULATE : 0u, keep_sum_offset, timer);
 }
 
 void RangeDopplerProcessor::power_cross_slots(const PowerCrossSlots& b, const cl::DeviceBuffer& slots,
                                               std::size_t entries, cl::DeviceTimer* timer) {
+  launch_power_cross(b, slots, entries, 0, 0, timer);
+}
+
+void RangeDopplerProcessor::launch_power_cross(const PowerCrossSlots& b, const cl::DeviceBuffer& slots,
+                                               std::size_t entries, cl_uint extra_flags, cl_uint extra_offset,
+                                               cl::DeviceTimer* timer) {
   const std::size_t rb = real_bytes(precision_), cb = complex_bytes(precision_);
   const auto elements = stride_elements;
   const cl::DeviceBuffer& cross = b.cross.buffer ? *b.cross.buffer : *b.power.buffer;  // unused with one channel
@@ -124,7 +127,8 @@ void RangeDopplerProcessor::power_cross_slots(const PowerCrossSlots& b, const cl
   cl::set_args(power_slots_.get(), *b.cube.buffer, elements(b.cube.stride, cb), *b.power.buffer, cross,
                elements(b.power.stride, rb), elements(b.binary_plane, rb), elements(b.incoherent_plane, rb),
                *b.status.buffer, elements(b.status.stride, sizeof(cl_uint)), n_s_, n_fft_, n_p_, channels_, kept,
-               keep_sum ? elements(b.sum_spectra.stride, cb) : cl_ulong{0}, keep_sum ? 1 : 0, slots);
+               keep_sum ? elements(b.sum_spectra.stride, cb) : cl_ulong{0}, keep_sum ? 1 : 0, slots, extra_flags,
+               extra_offset);
   const auto local = ctx_.launch_tuning().local(cl::TunedKernel::power_cross);
   cl::launch(ctx_.queue(), power_slots_.get(),
              {static_cast<std::size_t>(n_s_), static_cast<std::size_t>(n_p_), entries}, 3, &local, timer);

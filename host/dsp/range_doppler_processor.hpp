@@ -67,6 +67,9 @@ class RangeDopplerProcessor {
   cl::fft::FftBackend backend() const { return backend_; }
 
  private:
+  void launch_power_cross(const PowerCrossSlots& buffers, const cl::DeviceBuffer& slots, std::size_t entries,
+                          cl_uint extra_flags, cl_uint extra_offset, cl::DeviceTimer* timer);
+
   cl::ClContext& ctx_;
   int n_s_, n_p_, n_fft_, channels_;
   cl::fft::FftBackend backend_;
@@ -76,7 +79,7 @@ class RangeDopplerProcessor {
   Precision precision_;
   cl::KernelHandle multiply_, power_slots_;
   cl::DeviceBuffer filter_, window_;
-  SlotTable one_slot_;  // power_cross's one entry
+  cl::DeviceBuffer one_slot_;  // power_cross's table of one entry, slot 0
 };
 
 }  // namespace semta::dsp

@@ -25,13 +25,6 @@ cl::DeviceBuffer make_one_slot_table(cl::ClContext& ctx, const BufferList& specs
   return table;
 }
 
-void append_slot_table_specs(BufferList& to, const std::string& stage, std::size_t bytes, std::size_t copies) {
-  for (std::size_t i = 0; i < copies; ++i)
-    to.push_back({buffer_names::kSlotTable, stage,
-                  std::to_string(bytes) + " bytes (copy " + std::to_string(i + 1) + " of " + std::to_string(copies) + ")",
-                  std::max<std::size_t>(bytes, 1), CL_MEM_READ_ONLY});
-}
-
 SlotTable::SlotTable(cl::ClContext& ctx, std::size_t max_bytes, const std::string& label, std::size_t copies)
     : ctx_(ctx), max_bytes_(std::max<std::size_t>(max_bytes, 1)) {
   for (std::size_t i = 0; i < std::max<std::size_t>(copies, 1); ++i)

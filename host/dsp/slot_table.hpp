@@ -33,15 +33,11 @@ cl_ulong stride_elements(std::size_t bytes, std::size_t element_bytes);
 // its buffer-list entry and the buffer.
 BufferSpec one_slot_table_spec(const std::string& stage);
 cl::DeviceBuffer make_one_slot_table(cl::ClContext& ctx, const BufferList& specs);
-// A SlotTable's buffers as its class reports them (`copies` of `bytes`).
-void append_slot_table_specs(BufferList& to, const std::string& stage, std::size_t bytes, std::size_t copies);
 
 class SlotTable {
  public:
   // copies: host/device pairs in the ring (fewer for large tables).
   SlotTable(cl::ClContext& ctx, std::size_t max_bytes, const std::string& label, std::size_t copies = 4);
-  // Copies of a stage's table of one entry that changes per launch.
-  static constexpr std::size_t kOneEntryCopies = 2;
   ~SlotTable();  // waits for uploads still reading the host copies
   SlotTable(const SlotTable&) = delete;
   SlotTable& operator=(const SlotTable&) = delete;
