@@ -89,12 +89,12 @@ inline void beamform_factorised_item(__global const real* signal, __global const
  * diff_norm) at params + e params_stride (real2 elements), its noise counter
  * in the entry; slot s's signal, cube and difference beams at s times their
  * strides (reals), the CPI's difference beam difference_offset further. */
-__kernel void beamform_factorised_slots(__global const real* signal, ulong signal_stride, __global const real2* params,
+__kernel void beamform_factorised_slots(__global const real* signal, ulong signal_stride, __global const real2* restrict params,
                                         int params_stride, __global real* cube, ulong cube_stride, int n_s,
                                         int n_s_pad, int n_fft, int n_p, int channels, real noise_scale,
                                         __global real* difference_beam, ulong difference_stride,
                                         uint difference_offset, int cube_channels,
-                                        __global const beam_slot* slots) {
+                                        __global const beam_slot* restrict slots) {
   const size_t e = get_global_id(2);
   const beam_slot b = slots[e];
   const size_t s = (size_t)b.slot;

@@ -85,7 +85,7 @@ inline void cfar_prefix_row(__global const real* power, __global double* prefix,
  * s prefix_stride, its status word at s status_stride (elements). */
 __kernel void cfar_row_prefix_slots(__global const real* power, ulong power_stride, __global double* prefix,
                                     ulong prefix_stride, __global uint* status, ulong status_stride, int n_s, int n_p,
-                                    __global const slot_entry* slots) {
+                                    __global const slot_entry* restrict slots) {
   const int d = (int)get_global_id(0);
   if (d >= n_p) return;
   const size_t s = (size_t)slots[get_global_id(1)].slot;
@@ -189,7 +189,7 @@ __kernel void cfar_detect_slots(__global const real* power, ulong power_stride, 
                                 ulong noise_stride, __global uint* mask, ulong mask_stride, __global uint* status,
                                 ulong status_stride, int n_s, int n_p, int guard_r, int train_r, int guard_d,
                                 int train_d, int gate_first, int gate_last, mark_params mp,
-                                __global const slot_entry* slots) {
+                                __global const slot_entry* restrict slots) {
   const size_t s = (size_t)slots[get_global_id(1)].slot;
   cfar_detect_columns(power + s * power_stride, prefix + s * prefix_stride, alpha, noise + s * noise_stride,
                       mask + s * mask_stride, status + s * status_stride, n_s, n_p, guard_r, train_r, guard_d,

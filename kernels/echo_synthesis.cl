@@ -126,7 +126,7 @@ __kernel void synthesize_echo_slots(__global const uchar* table, ulong table_str
                                     uint off_window, uint off_amp, uint off_psi0, uint off_hi, uint off_lo,
                                     uint off_wre, uint off_wim, __global const real* chirp, __global real* signal,
                                     ulong signal_stride, int n_s_pad, int n_p, int n_scat, int tables,
-                                    __global const slot_entry* slots) {
+                                    __global const slot_entry* restrict slots) {
   const int z = (int)get_global_id(2);
   const size_t s = (size_t)slots[z / tables].slot;
   synthesize_item(table + s * table_stride, off_first, off_end, off_window, off_amp, off_psi0, off_hi, off_lo, off_wre,

@@ -69,22 +69,29 @@ inline void power_cross_cell(__global const real2* cube, __global real* power, _
  * s out_stride + (incoherent ? incoherent_plane : binary_plane), its status
  * word at s status_stride, its kept sum beams at s sum_stride + entry.offset;
  * SEMTA_SLOT_ACCUMULATE adds into the incoherent sums. Strides in elements.
- * extra_flags and extra_offset join every entry's flags and offset: a single
- * run's launch passes its CPI's there and binds a constant table of one
- * entry (slot 0), so it uploads nothing per CPI; a batch passes 0. */
+ * use_table = 0 (a single run): one slot, slot 0, whose flags and kept-sum
+ * offset are one_flags and one_offset; the table is not read, so the
+ * work-items see kernel arguments only (a per-item load of the entry made
+ * the launch 1.4x slower on PoCL) and nothing is uploaded per CPI. */
 __kernel void power_cross_slots(__global const real2* cube, ulong cube_stride, __global real* power,
                                 __global real* cross, ulong out_stride, ulong binary_plane, ulong incoherent_plane,
                                 __global uint* status, ulong status_stride, int n_s, int n_fft, int n_p,
                                 int channels, __global real2* sum_spectra, ulong sum_stride, int keep_sum,
-                                __global const slot_entry* slots, uint extra_flags, uint extra_offset) {
+                                __global const slot_entry* restrict slots, int use_table, uint one_flags,
+                                uint one_offset) {
   const int r = (int)get_global_id(0);
   const int dd = (int)get_global_id(1);
   if (r >= n_s) return;
+  if (!use_table) {
+    const size_t plane = (one_flags & SEMTA_SLOT_INCOHERENT) ? incoherent_plane : binary_plane;
+    power_cross_cell(cube, power + plane, cross + plane, status, r, dd, n_s, n_fft, n_p, channels,
+                     (one_flags & SEMTA_SLOT_ACCUMULATE) ? 1 : 0, sum_spectra + one_offset, keep_sum);
+    return;
+  }
   const slot_entry e = slots[get_global_id(2)];
   const size_t s = (size_t)e.slot;
-  const uint flags = e.flags | extra_flags;
-  const size_t plane = s * out_stride + ((flags & SEMTA_SLOT_INCOHERENT) ? incoherent_plane : binary_plane);
+  const size_t plane = s * out_stride + ((e.flags & SEMTA_SLOT_INCOHERENT) ? incoherent_plane : binary_plane);
   power_cross_cell(cube + s * cube_stride, power + plane, cross + plane, status + s * status_stride, r, dd, n_s,
-                   n_fft, n_p, channels, (flags & SEMTA_SLOT_ACCUMULATE) ? 1 : 0,
-                   sum_spectra + s * sum_stride + (size_t)e.offset + (size_t)extra_offset, keep_sum);
+                   n_fft, n_p, channels, (e.flags & SEMTA_SLOT_ACCUMULATE) ? 1 : 0,
+                   sum_spectra + s * sum_stride + e.offset, keep_sum);
 }

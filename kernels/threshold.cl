@@ -76,14 +76,14 @@ inline void detect_cell(__global const real* power, __global const uint* hist, _
  * integers (atomic_inc), so their order does not change them. */
 __kernel void noise_histogram_slots(__global const real* power, ulong power_stride, __global uint* hist,
                                     ulong hist_stride, __global uint* status, ulong status_stride, int n_s, int n_p,
-                                    int gate_first, int gate_last, __global const slot_entry* slots) {
+                                    int gate_first, int gate_last, __global const slot_entry* restrict slots) {
   const size_t s = (size_t)slots[get_global_id(2)].slot;
   histogram_cell(power + s * power_stride, hist + s * hist_stride, status + s * status_stride, (int)get_global_id(0),
                  (int)get_global_id(1), n_s, n_p, gate_first, gate_last);
 }
 
 __kernel void noise_floor_slots(__global uint* hist, ulong hist_stride, real median_to_mean,
-                                __global const slot_entry* slots, uint entries) {
+                                __global const slot_entry* restrict slots, uint entries) {
   if (get_global_id(0) >= entries) return;
   floor_of(hist + (size_t)slots[get_global_id(0)].slot * hist_stride, median_to_mean);
 }
@@ -91,7 +91,7 @@ __kernel void noise_floor_slots(__global uint* hist, ulong hist_stride, real med
 __kernel void threshold_detect_slots(__global const real* power, ulong power_stride, __global const uint* hist,
                                      ulong hist_stride, __global uint* mask, ulong mask_stride, real threshold_factor,
                                      int n_s, int n_p, int gate_first, int gate_last, mark_params mp,
-                                     __global const slot_entry* slots) {
+                                     __global const slot_entry* restrict slots) {
   const size_t s = (size_t)slots[get_global_id(2)].slot;
   detect_cell(power + s * power_stride, hist + s * hist_stride, mask + s * mask_stride, threshold_factor,
               (int)get_global_id(0), (int)get_global_id(1), n_s, n_p, gate_first, gate_last, mp);

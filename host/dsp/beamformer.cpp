@@ -128,7 +128,8 @@ void Beamformer::form_factorised_slots(const BeamformSlots& b, const cl::DeviceB
                  difference_stride, b.difference_offset, cube_channels, slots);
   const auto local = ctx_.launch_tuning().local(cl::TunedKernel::beamform_factorised);
   cl::launch(ctx_.queue(), factorised_slots_.get(),
-             {static_cast<std::size_t>(n_fft_ / SEMTA_LANES), static_cast<std::size_t>(n_p_), entries}, 3, &local, timer);
+             {static_cast<std::size_t>(n_fft_ / SEMTA_LANES), static_cast<std::size_t>(n_p_), entries},
+             slot_grid_dims(2, entries), &local, timer);
 }
 
 void Beamformer::form_elements(const cl::DeviceBuffer& signal, const BeamSet& beams, const NoiseCounter& noise,

@@ -65,12 +65,14 @@ void CfarDetector::detect_slots(const CfarSlots& b, const cl::DeviceBuffer& slot
   const auto detect_local = tuning.local(cl::TunedKernel::cfar_detect);
   cl::set_args(prefix_slots_.get(), *b.power.buffer, power, *b.prefix.buffer, prefix, *b.status.buffer, status, c.n_s,
                c.n_p, slots);
-  cl::launch(q, prefix_slots_.get(), {static_cast<std::size_t>(c.n_p), entries, 1}, 2, &prefix_local, timer);
+  cl::launch(q, prefix_slots_.get(), {static_cast<std::size_t>(c.n_p), entries, 1}, slot_grid_dims(1, entries),
+             &prefix_local, timer);
   cl::set_args(detect_slots_.get(), *b.power.buffer, power, *b.prefix.buffer, prefix,
                integrated ? alpha_k_buf_ : alpha_1_buf_, *b.noise.buffer, noise, *b.mask.buffer, mask,
                *b.status.buffer, status, c.n_s, c.n_p, c.window.guard_range, c.window.train_range,
                c.window.guard_doppler, c.window.train_doppler, c.gate_first, c.gate_last, mark, slots);
-  cl::launch(q, detect_slots_.get(), {static_cast<std::size_t>((c.n_s + SEMTA_LANES - 1) / SEMTA_LANES), entries, 1}, 2, &detect_local, timer);
+  cl::launch(q, detect_slots_.get(), {static_cast<std::size_t>((c.n_s + SEMTA_LANES - 1) / SEMTA_LANES), entries, 1},
+             slot_grid_dims(1, entries), &detect_local, timer);
 }
 
 }  // namespace semta::dsp

@@ -20,7 +20,6 @@ BufferList RangeDopplerProcessor::buffers(const sim::RadarParameters& radar, Pre
                    n_fft * complex_bytes(precision), CL_MEM_READ_ONLY},
                   {kDopplerWindow, "doppler processing", shape_of({n_p}, "real"), n_p * real_bytes(precision),
                    CL_MEM_READ_ONLY}};
-  b.push_back(one_slot_table_spec("doppler processing"));
   return b;
 }
 
@@ -56,7 +55,6 @@ RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::Rada
   if (filter.size() != filter_.bytes() || window.size() != window_.bytes())
     throw Error("range/Doppler processor: filter or window size differs from its buffer list");
   window_.write_bytes(ctx.queue(), window.data(), window.size(), 0, true);
-  one_slot_ = make_one_slot_table(ctx, specs);
   const std::string opt = precision_option(precision);
   multiply_ = ctx.create_kernel("range_doppler.cl", "spectrum_multiply", opt);
   power_slots_ = ctx.create_kernel("range_doppler.cl", "power_cross_slots", opt);
@@ -105,18 +103,19 @@ void RangeDopplerProcessor::power_cross(const cl::DeviceBuffer& cube, cl::Device
   b.cross = {cross, 0};
   b.status = {&status, 0};
   b.sum_spectra = {keep_sum, 0};
-  // The CPI's flags and kept-sum offset as the kernel's extra arguments: the table is constant.
-  launch_power_cross(b, one_slot_, 1, accumulate ? SEMTA_SLOT_ACCUMULATE : 0u, keep_sum_offset, timer);
+  // The CPI's flags and kept-sum offset as kernel arguments: the kernel reads no table (use_table = 0;
+  // the power buffer stands in for it).
+  launch_power_cross(b, power, 1, false, accumulate ? SEMTA_SLOT_ACCUMULATE : 0u, keep_sum_offset, timer);
 }
 
 void RangeDopplerProcessor::power_cross_slots(const PowerCrossSlots& b, const cl::DeviceBuffer& slots,
                                               std::size_t entries, cl::DeviceTimer* timer) {
-  launch_power_cross(b, slots, entries, 0, 0, timer);
+  launch_power_cross(b, slots, entries, true, 0, 0, timer);
 }
 
 void RangeDopplerProcessor::launch_power_cross(const PowerCrossSlots& b, const cl::DeviceBuffer& slots,
-                                               std::size_t entries, cl_uint extra_flags, cl_uint extra_offset,
-                                               cl::DeviceTimer* timer) {
+                                               std::size_t entries, bool use_table, cl_uint one_flags,
+                                               cl_uint one_offset, cl::DeviceTimer* timer) {
   const std::size_t rb = real_bytes(precision_), cb = complex_bytes(precision_);
   const auto elements = stride_elements;
   const cl::DeviceBuffer& cross = b.cross.buffer ? *b.cross.buffer : *b.power.buffer;  // unused with one channel
@@ -127,11 +126,12 @@ void RangeDopplerProcessor::launch_power_cross(const PowerCrossSlots& b, const c
   cl::set_args(power_slots_.get(), *b.cube.buffer, elements(b.cube.stride, cb), *b.power.buffer, cross,
                elements(b.power.stride, rb), elements(b.binary_plane, rb), elements(b.incoherent_plane, rb),
                *b.status.buffer, elements(b.status.stride, sizeof(cl_uint)), n_s_, n_fft_, n_p_, channels_, kept,
-               keep_sum ? elements(b.sum_spectra.stride, cb) : cl_ulong{0}, keep_sum ? 1 : 0, slots, extra_flags,
-               extra_offset);
+               keep_sum ? elements(b.sum_spectra.stride, cb) : cl_ulong{0}, keep_sum ? 1 : 0, slots,
+               use_table ? 1 : 0, one_flags, one_offset);
   const auto local = ctx_.launch_tuning().local(cl::TunedKernel::power_cross);
   cl::launch(ctx_.queue(), power_slots_.get(),
-             {static_cast<std::size_t>(n_s_), static_cast<std::size_t>(n_p_), entries}, 3, &local, timer);
+             {static_cast<std::size_t>(n_s_), static_cast<std::size_t>(n_p_), entries}, slot_grid_dims(2, entries), &local,
+             timer);
 }
 
 }  // namespace semta::dsp

@@ -68,7 +68,7 @@ class RangeDopplerProcessor {
 
  private:
   void launch_power_cross(const PowerCrossSlots& buffers, const cl::DeviceBuffer& slots, std::size_t entries,
-                          cl_uint extra_flags, cl_uint extra_offset, cl::DeviceTimer* timer);
+                          bool use_table, cl_uint one_flags, cl_uint one_offset, cl::DeviceTimer* timer);
 
   cl::ClContext& ctx_;
   int n_s_, n_p_, n_fft_, channels_;
@@ -79,7 +79,6 @@ class RangeDopplerProcessor {
   Precision precision_;
   cl::KernelHandle multiply_, power_slots_;
   cl::DeviceBuffer filter_, window_;
-  cl::DeviceBuffer one_slot_;  // power_cross's table of one entry, slot 0
 };
 
 }  // namespace semta::dsp

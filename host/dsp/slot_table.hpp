@@ -27,6 +27,14 @@ struct SlotStrided {
 // `bytes` in elements of `element_bytes` (kernels take strides in elements).
 cl_ulong stride_elements(std::size_t bytes, std::size_t element_bytes);
 
+// The dimensions of a batched launch whose grid is `cube_dims` dimensions per
+// slot and one more over the slot table's entries: the last one only for
+// more than one entry. A launch of one slot then has the grid its cube alone
+// had (the kernel's get_global_id over the entries reads 0), which lets
+// PoCL choose the work-groups it chose for one cube: with a third dimension
+// of 1, power_cross took 1.6x the device time (default run, metrics.json).
+inline int slot_grid_dims(int cube_dims, std::size_t entries) { return entries > 1 ? cube_dims + 1 : cube_dims; }
+
 // A stage's launch on one cube is its batched kernel over a table of one
 // entry, slot 0, at stride 0 (every kernel of the chain has one entry point,
 // dsp/device_chain.hpp). The stage's table of that one entry, written once:

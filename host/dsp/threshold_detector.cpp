@@ -41,7 +41,7 @@ void ThresholdDetector::detect_slots(const ThresholdSlots& b, const cl::DeviceBu
   cl::set_args(hist_slots_.get(), *b.power.buffer, power, *b.histogram.buffer, hist, *b.status.buffer, status, c.n_s,
                c.n_p, c.gate_first, c.gate_last, slots);
   const auto hist_local = ctx_.launch_tuning().local(cl::TunedKernel::noise_histogram);
-  cl::launch(q, hist_slots_.get(), grid, 3, &hist_local, timer);
+  cl::launch(q, hist_slots_.get(), grid, slot_grid_dims(2, entries), &hist_local, timer);
   // The floor is the mean noise of the cube's statistic: the median over the
   // median-to-mean ratio of Gamma(K) (ln 2 for one CPI).
   const double ratio = gamma_median_over_mean(k);
@@ -59,7 +59,7 @@ void ThresholdDetector::detect_slots(const ThresholdSlots& b, const cl::DeviceBu
                  static_cast<float>(factor), c.n_s, c.n_p, c.gate_first, c.gate_last, mark, slots);
   }
   const auto detect_local = ctx_.launch_tuning().local(cl::TunedKernel::threshold_detect);
-  cl::launch(q, detect_slots_.get(), grid, 3, &detect_local, timer);
+  cl::launch(q, detect_slots_.get(), grid, slot_grid_dims(2, entries), &detect_local, timer);
 }
 
 void ThresholdDetector::detect(const cl::DeviceBuffer& power, cl::DeviceBuffer& mask, cl::DeviceBuffer& status,
