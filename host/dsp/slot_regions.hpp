@@ -1,7 +1,8 @@
 #pragma once
 // A batch slot's device buffers that are regions of the batch's buffers
-// (dsp/device_chain.hpp): the slot's chain and its stages take each region
-// given here in place of allocating their own, so one batched launch writes
+// (a DeviceChain of B > 1 slots, dsp/device_chain_batch.cpp): the slot
+// (dsp/chain_slot.hpp) and the chain's stages take each region given here
+// in place of allocating their own, so one batched launch writes
 // every slot's buffer through the parent (at slot * stride) while the slot's
 // per-frame work (compaction, sparse monopulse, readback) uses its region
 // like a buffer of its own. An empty member: the stage allocates as alone.

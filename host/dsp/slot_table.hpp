@@ -1,7 +1,8 @@
 #pragma once
 // The slot table (kernels/chain_abi.h slot_entry, beam_slot) of a batched
 // launch (dsp/device_chain.hpp): which slots take part and their per-slot
-// parameters, read by the kernel at get_global_id over the entries. Uploaded without
+// parameters, read by the kernel at get_global_id over the entries (B > 1
+// slots; one slot's table is constant, make_one_slot_table). Uploaded without
 // blocking, from a ring of host copies each refilled only once its last
 // upload has finished: a blocking write would wait for the whole in-order
 // queue and stop the host from preparing the next CPI while the device works.
