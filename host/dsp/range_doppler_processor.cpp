@@ -16,10 +16,11 @@ std::vector<cl::fft::FftLayout> RangeDopplerProcessor::fft_layouts(const sim::Ra
 BufferList RangeDopplerProcessor::buffers(const sim::RadarParameters& radar, Precision precision) {
   using namespace buffer_names;
   const auto n_fft = static_cast<std::size_t>(radar.n_fft), n_p = static_cast<std::size_t>(radar.n_p);
-  return {{kReferenceSpectrum, "range processing", shape_of({n_fft}, "complex"), n_fft * complex_bytes(precision),
-           CL_MEM_READ_ONLY},
-          {kDopplerWindow, "doppler processing", shape_of({n_p}, "real"), n_p * real_bytes(precision),
-           CL_MEM_READ_ONLY}};
+  BufferList b = {{kReferenceSpectrum, "range processing", shape_of({n_fft}, "complex"),
+                   n_fft * complex_bytes(precision), CL_MEM_READ_ONLY},
+                  {kDopplerWindow, "doppler processing", shape_of({n_p}, "real"), n_p * real_bytes(precision),
+                   CL_MEM_READ_ONLY}};
+  return b;
 }
 
 RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::RadarParameters& radar,
@@ -56,7 +57,6 @@ RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::Rada
   window_.write_bytes(ctx.queue(), window.data(), window.size(), 0, true);
   const std::string opt = precision_option(precision);
   multiply_ = ctx.create_kernel("range_doppler.cl", "spectrum_multiply", opt);
-  power_ = ctx.create_kernel("range_doppler.cl", "power_cross", opt);
   power_slots_ = ctx.create_kernel("range_doppler.cl", "power_cross_slots", opt);
 }
 
@@ -97,17 +97,25 @@ void RangeDopplerProcessor::power_cross(const cl::DeviceBuffer& cube, cl::Device
                                         cl::DeviceBuffer* cross, cl::DeviceBuffer& status, bool accumulate,
                                         cl::DeviceTimer* timer, cl::DeviceBuffer* keep_sum,
                                         cl_uint keep_sum_offset) {
-  const cl::DeviceBuffer& x = cross ? *cross : power;  // unused without a difference channel
-  const cl::DeviceBuffer& kept = keep_sum ? *keep_sum : power;  // unused unless keep_sum
-  cl::set_args(power_.get(), cube, power, x, status, n_s_, n_fft_, n_p_, channels_, accumulate ? 1 : 0, kept,
-               keep_sum_offset, keep_sum ? 1 : 0);
-  const auto local = ctx_.launch_tuning().local(cl::TunedKernel::power_cross);
-  cl::launch(ctx_.queue(), power_.get(), {static_cast<std::size_t>(n_s_), static_cast<std::size_t>(n_p_), 1}, 2,
-             &local, timer);
+  PowerCrossSlots b;
+  b.cube = {&cube, 0};
+  b.power = {&power, 0};
+  b.cross = {cross, 0};
+  b.status = {&status, 0};
+  b.sum_spectra = {keep_sum, 0};
+  // The CPI's flags and kept-sum offset as kernel arguments: the kernel reads no table (use_table = 0;
+  // the power buffer stands in for it).
+  launch_power_cross(b, power, 1, false, accumulate ? SEMTA_SLOT_ACCUMULATE : 0u, keep_sum_offset, timer);
 }
 
 void RangeDopplerProcessor::power_cross_slots(const PowerCrossSlots& b, const cl::DeviceBuffer& slots,
                                               std::size_t entries, cl::DeviceTimer* timer) {
+  launch_power_cross(b, slots, entries, true, 0, 0, timer);
+}
+
+void RangeDopplerProcessor::launch_power_cross(const PowerCrossSlots& b, const cl::DeviceBuffer& slots,
+                                               std::size_t entries, bool use_table, cl_uint one_flags,
+                                               cl_uint one_offset, cl::DeviceTimer* timer) {
   const std::size_t rb = real_bytes(precision_), cb = complex_bytes(precision_);
   const auto elements = stride_elements;
   const cl::DeviceBuffer& cross = b.cross.buffer ? *b.cross.buffer : *b.power.buffer;  // unused with one channel
@@ -118,10 +126,12 @@ void RangeDopplerProcessor::power_cross_slots(const PowerCrossSlots& b, const cl
   cl::set_args(power_slots_.get(), *b.cube.buffer, elements(b.cube.stride, cb), *b.power.buffer, cross,
                elements(b.power.stride, rb), elements(b.binary_plane, rb), elements(b.incoherent_plane, rb),
                *b.status.buffer, elements(b.status.stride, sizeof(cl_uint)), n_s_, n_fft_, n_p_, channels_, kept,
-               keep_sum ? elements(b.sum_spectra.stride, cb) : cl_ulong{0}, keep_sum ? 1 : 0, slots);
+               keep_sum ? elements(b.sum_spectra.stride, cb) : cl_ulong{0}, keep_sum ? 1 : 0, slots,
+               use_table ? 1 : 0, one_flags, one_offset);
   const auto local = ctx_.launch_tuning().local(cl::TunedKernel::power_cross);
   cl::launch(ctx_.queue(), power_slots_.get(),
-             {static_cast<std::size_t>(n_s_), static_cast<std::size_t>(n_p_), entries}, 3, &local, timer);
+             {static_cast<std::size_t>(n_s_), static_cast<std::size_t>(n_p_), entries}, slot_grid_dims(2, entries), &local,
+             timer);
 }
 
 }  // namespace semta::dsp

@@ -1,5 +1,5 @@
 // Batched campaign trials (engine::Session::run_batch): the trials advanced
-// together on one BatchedChain give, bit for bit, the numbers they give one
+// together on one DeviceChain of B slots give, bit for bit, the numbers they give one
 // by one on a plain session, whatever their slot: measurements, frame
 // records (mode, integration, steering: each trial's own closed loop),
 // tracks, errors and the multistatic result.
@@ -105,6 +105,13 @@ TEST(SystemBatchRun, BatchedTrialsAreTheTrialsOneByOne) { expect_batched_equal_a
 // batch's power/cross launch, threshold detection batched per CPI).
 TEST(SystemBatchRun, ThresholdDetectionAndFullDifferenceBeamToo) {
   expect_batched_equal_alone(trials(3, {"radar.detect_type=threshold", "simulation.difference_beam=full"}), 20);
+}
+
+// Incoherent frames only: the threshold detector runs per slot at the end of
+// each frame, on the slot's own histogram region (which must start zeroed:
+// the histogram counts into it).
+TEST(SystemBatchRun, ThresholdDetectionOnIncoherentFramesToo) {
+  expect_batched_equal_alone(trials(3, {"radar.detect_type=threshold", "radar.int_type=incoherent"}), 20);
 }
 
 // A scene that cannot batch (the fixed-point chain) runs one by one and still reports every trial.
