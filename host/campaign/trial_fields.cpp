@@ -45,8 +45,8 @@ class Row {
 };
 
 // RMSEs pooled over units: sqrt(sum n_u rmse_u^2 / sum n_u), the RMSE of all samples together.
-metrics::ErrorSummary pooled(const std::vector<metrics::UnitErrors>& errors,
-                             metrics::ErrorSummary metrics::UnitErrors::*member) {
+template <class Errors>
+metrics::ErrorSummary pooled(const std::vector<Errors>& errors, metrics::ErrorSummary Errors::*member) {
   metrics::ErrorSummary out;
   double r = 0, v = 0, a = 0, p = 0;
   for (const auto& u : errors) {
@@ -151,6 +151,17 @@ bool is_trial_column(const std::string& name) {
     if (name.rfind(prefix, 0) == 0 && name.size() > std::strlen(prefix) + 2 && name.ends_with("_s") &&
         is_word(name.substr(std::strlen(prefix), name.size() - std::strlen(prefix) - 2)))
       return true;
+  // t<J>_...: a target's own families (several-target scenes).
+  if (name.size() > 2 && name[0] == 't' && std::isdigit(static_cast<unsigned char>(name[1]))) {
+    static const std::set<std::string> per_target = {"detection_rate_high_snr", "on_target_measurements",
+                                                     "merged_measurements"};
+    std::size_t i = 1;
+    while (i < name.size() && i < 6 && std::isdigit(static_cast<unsigned char>(name[i]))) ++i;
+    if (i < name.size() && name[i] == '_') {
+      const auto rest = name.substr(i + 1);
+      if (per_target.count(rest) || (error_family(rest) && rest.rfind("track_smoothed", 0) != 0)) return true;
+    }
+  }
   // u<N>_...: a unit's own families.
   if (name.size() > 2 && name[0] == 'u' && std::isdigit(static_cast<unsigned char>(name[1]))) {
     std::size_t i = 1;
@@ -242,6 +253,28 @@ Fields trial_fields(const Campaign& c, const Point& p, int trial, const engine::
     if (m.first_track_on_target_s) row.num("multi_first_track_sim_s", *m.first_track_on_target_s);
     else row.none("multi_first_track_sim_s");
     row.count("multi_frames_without_fused_point", m.frames_without_fused_point);
+  }
+
+  // Per target, pooled over units (several-target scenes only: a one-target
+  // trial's row is the unit figures above): t<J>_ for target J of the scene.
+  const std::size_t n_targets = report.errors.empty() ? 0 : report.errors.front().targets.size();
+  for (std::size_t j = 0; n_targets > 1 && j < n_targets; ++j) {
+    const std::string t = "t" + std::to_string(j) + "_";
+    std::vector<metrics::TargetErrors> of_target;
+    int t_high = 0, t_high_det = 0, merged = 0, on_target = 0;
+    for (const auto& e : report.errors) {
+      const auto& te = e.targets.at(j);
+      of_target.push_back(te);
+      t_high += te.frames_high_snr;
+      t_high_det += te.frames_high_snr_detected;
+      merged += te.merged_measurements;
+      on_target += te.on_target_measurements;
+    }
+    row.errors(t + "meas", pooled(of_target, &metrics::TargetErrors::measurement));
+    row.errors(t + "track", pooled(of_target, &metrics::TargetErrors::track));
+    row.num(t + "detection_rate_high_snr", t_high > 0 ? static_cast<double>(t_high_det) / t_high : NAN);
+    row.count(t + "on_target_measurements", on_target);
+    row.count(t + "merged_measurements", merged);
   }
 
   // Per unit.

@@ -22,9 +22,10 @@ namespace semta::run_columns {
 
 // Run directory.
 inline const std::vector<std::string> kUnitsCsv = {"unit", "x_m", "y_m", "z_m", "boresight_deg"};
+// One row per unit, frame and target; `target` is the target's name.
 inline const std::vector<std::string> kTruthCsv = {"unit",   "frame",  "time_s",  "x_m",
                                                    "y_m",    "z_m",    "vx_mps",  "vy_mps",
-                                                   "range_m", "radial_velocity_mps", "angle_deg", "snr_db"};
+                                                   "range_m", "radial_velocity_mps", "angle_deg", "snr_db", "target"};
 inline const std::vector<std::string> kDetectionsCsv = {"unit",      "frame",    "time_s", "range_m", "radial_velocity_mps",
                                                         "angle_deg", "power_db", "snr_db", "cells"};
 inline const std::vector<std::string> kTracksCsv = {"unit",   "track",  "frame", "time_s", "x_m",   "y_m",
@@ -35,7 +36,7 @@ inline const std::vector<std::string> kErrorsCsv = {"unit",          "frame",
                                                     "time_s",        "source",
                                                     "id",            "on_target",
                                                     "range_error_m", "radial_velocity_error_mps",
-                                                    "angle_error_deg", "position_error_m"};
+                                                    "angle_error_deg", "position_error_m", "target"};
 
 // A run directory's columns with one column renamed (the upload's variants).
 inline std::vector<std::string> renamed(std::vector<std::string> columns, const std::string& from,
@@ -48,7 +49,9 @@ inline std::vector<std::string> renamed(std::vector<std::string> columns, const 
 // A unit's upload (README "What a unit uploads"). Each list is initialised
 // after the run directory's it derives from (one header, in this order).
 inline const std::vector<std::string> kUploadUnitsCsv = kUnitsCsv;
-inline const std::vector<std::string> kUploadTruthCsv = renamed(kTruthCsv, "angle_deg", "angle_rad");
+// The unit's first target only (the one its tracker is scored against), so without `target`.
+inline const std::vector<std::string> kUploadTruthCsv =
+    renamed(std::vector<std::string>(kTruthCsv.begin(), kTruthCsv.end() - 1), "angle_deg", "angle_rad");
 inline const std::vector<std::string> kUploadFramesCsv = {"unit", "frame", "time_s", "simulated"};
 inline const std::vector<std::string> kUploadMeasurementsCsv = {
     "unit",     "frame",  "time_s", "range_m",      "radial_velocity_mps", "angle_rad",      "angle_valid",

@@ -56,7 +56,7 @@ sim::CurveIntegration integration_for(const scenario::Scene& scene, bool track_m
 }
 
 UnitResult run_unit(const RunSetup& setup, const sim::RadarUnit& unit, const sim::DetectionSimulator& detections,
-                    const RunOptions& options) {
+                    const std::vector<sim::EffectiveSnr>& target_snr, const RunOptions& options) {
   Stopwatch wall;
   const auto& scene = setup.scene;
   const int frames = setup.clock.frames();
@@ -70,6 +70,13 @@ UnitResult run_unit(const RunSetup& setup, const sim::RadarUnit& unit, const sim
   // The glint with the tracker's own extent and wavelength, so its correlation time is the one the filter assumes.
   RangeGlintSequence glint(unit, setup.trajectory, detections.range_glint_var(), setup.tracker.target_extent_m,
                            setup.tracker.wavelength_m, setup.key);
+  std::vector<RangeGlintSequence> more_glint;  // targets 1..: each its own sequence
+  for (std::size_t i = 1; i < setup.targets.size(); ++i) {
+    const auto& rcs = scenario::scene_targets(scene)[i].rcs;
+    more_glint.emplace_back(unit, setup.targets[i].trajectory, detections.range_glint_var(),
+                            rcs.rcs_model == scenario::RcsModelType::model ? rcs.dim : 0.0, setup.tracker.wavelength_m,
+                            setup.key, static_cast<int>(i));
+  }
   for (int f = 0; f < frames; ++f) {
     if (options.interrupted && options.interrupted->load()) throw Interrupted("interrupted");
     const auto integration = integration_for(scene, command.mode == track::RadarMode::track);
@@ -77,6 +84,11 @@ UnitResult run_unit(const RunSetup& setup, const sim::RadarUnit& unit, const sim
     const double t_meas = setup.clock.measurement_time(unit.index, f, incoherent);
     const sim::TruthRow truth = sim::truth_at(unit, f, t_meas, setup.trajectory, setup.radar, ave_rcs);
     result.truth.push_back(truth);
+    for (std::size_t i = 1; i < setup.targets.size(); ++i) {
+      sim::TruthRow row = sim::truth_at(unit, f, t_meas, setup.targets[i].trajectory, setup.radar, setup.targets[i].ave_rcs_m2);
+      row.target = setup.targets[i].index;
+      result.more_truth.push_back(row);
+    }
     double steer = command.steer_angle_rad;
     if (scene.simulation.steering == scenario::Steering::truth) steer = truth.angle_rad;
     else if (scene.simulation.steering == scenario::Steering::fixed) steer = deg_to_rad(scene.simulation.steer_angle_deg);
@@ -90,7 +102,17 @@ UnitResult run_unit(const RunSetup& setup, const sim::RadarUnit& unit, const sim
     {
       ScopedStage s(result.host_seconds, "detection simulator (host)");
       const double range_glint = glint.next(f, t_meas);
-      const auto ms = detections.frame(unit, truth, {integration, steer, setup.plan.monopulse, range_glint});
+      const sim::FrameDraw draw{integration, steer, setup.plan.monopulse, range_glint};
+      std::vector<measure::Measurement> ms;
+      if (more_glint.empty()) {
+        ms = detections.frame(unit, truth, draw);
+      } else {
+        std::vector<sim::TargetInFrame> in_frame = {{&result.truth.back(), &target_snr.front(), range_glint}};
+        const std::size_t first_row = result.more_truth.size() - more_glint.size();
+        for (std::size_t i = 0; i < more_glint.size(); ++i)
+          in_frame.push_back({&result.more_truth[first_row + i], &target_snr[i + 1], more_glint[i].next(f, t_meas)});
+        ms = detections.frame(unit, in_frame, draw);
+      }
       result.measurements.insert(result.measurements.end(), ms.begin(), ms.end());
     }
     rec.measurements = static_cast<int>(result.measurements.size() - first);
@@ -128,13 +150,15 @@ RunReport run_no_simulation(const scenario::Scene& scene, const RunOptions& opti
   result.fft_backend = "none";
   result.fft_choice = "no_simulation: no FFT";
   result.target_altitude_m = setup.tracker.target_altitude_m;
+  std::vector<sim::EffectiveSnr> target_snr;
+  for (const auto& t : setup.targets) target_snr.emplace_back(setup.radar, t.trajectory, t.rcs, t.ave_rcs_m2);
   const sim::DetectionSimulator detections(
       setup.radar, sim::EffectiveSnr(setup.radar, setup.trajectory, setup.rcs, db_to_power(scene.rcs.ave_rcs_dbsm)),
       no_simulation_curves(scene), sim::VarianceModel(setup.radar, error_curves(scene)), raw_range_offset(scene),
       scene.radar.range_off, setup.key);
   result.setup_s = setup_watch.seconds();
   for (const auto& unit : setup.units) {
-    result.units.push_back(run_unit(setup, unit, detections, options));
+    result.units.push_back(run_unit(setup, unit, detections, target_snr, options));
     if (options.unit_finished) options.unit_finished(result.units.back());
   }
   finish_report(report, setup);  // every frame's detections were drawn: none is "skipped"

@@ -130,42 +130,72 @@ Plan make_plan(const scenario::Scene& scene) {
     p.stages.push_back({std::move(name), in, std::move(reason)});
   };
 
-  const sim::Trajectory trajectory(scene.trajectory);
+  const auto targets = scenario::scene_targets(scene);
+  const bool many_targets = targets.size() > 1;
   const auto units = sim::make_units(scene.multi);
   const PhiloxKey key = philox_key(sim_setup);
   const sim::FrameClock clock(radar, scene.multi.simulation_time, scene.multi.timing_jitter, key);
   p.frames = clock.frames();
 
-  // Closest approach over every unit and frame, and the frames below min_SNR.
-  double min_range = std::numeric_limits<double>::infinity(), closest_time_s = 0;
-  int closest_unit = 0;
-  const double ave_rcs = db_to_power(rcs.ave_rcs_dbsm);
+  // Closest approach of each target over every unit and frame, and the
+  // frames where every target is below min_SNR (fast_simulation skips those).
+  double min_range = std::numeric_limits<double>::infinity();  // of the first target: the synthesis path below
   int below_min_snr = 0;
-  for (const auto& u : units)
-    for (int f = 0; f < p.frames; ++f) {
-      const double t = clock.measurement_time(u.index, f, false);
-      const auto los = sim::line_of_sight(u, trajectory.at(t).position);
-      if (los.range_m < min_range) min_range = los.range_m, closest_unit = u.index, closest_time_s = t;
-      if (power_to_db(sim::radar_equation_snr(radar, ave_rcs, los.range_m)) < r.min_SNR_db) ++below_min_snr;
-    }
-  // The point-target radar equation (1/R^4) and the scatterer geometry mean
-  // nothing closer than one range bin or inside the target itself; at R = 0
-  // the echo is NaN. Found here, before the first frame.
-  {
+  std::vector<sim::Trajectory> trajectories;
+  for (const auto& target : targets) trajectories.emplace_back(target.trajectory);
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const auto& t_rcs = targets[i].rcs;
+    double closest = std::numeric_limits<double>::infinity(), closest_time_s = 0;
+    int closest_unit = 0;
+    for (const auto& u : units)
+      for (int f = 0; f < p.frames; ++f) {
+        const double t = clock.measurement_time(u.index, f, false);
+        const auto los = sim::line_of_sight(u, trajectories[i].at(t).position);
+        if (los.range_m < closest) closest = los.range_m, closest_unit = u.index, closest_time_s = t;
+      }
+    // The point-target radar equation (1/R^4) and the scatterer geometry mean
+    // nothing closer than one range bin or inside the target itself; at R = 0
+    // the echo is NaN. Found here, before the first frame.
     const double closest_allowed_m =
-        std::max(radar.range_bin_m, rcs.rcs_model == scenario::RcsModelType::model ? 0.5 * rcs.dim : 0.0);
-    if (!(min_range >= closest_allowed_m))
-      throw ConfigError("[target.trajectory] / [multi]: the target comes within " + fmt(min_range) + " m of unit " +
+        std::max(radar.range_bin_m, t_rcs.rcs_model == scenario::RcsModelType::model ? 0.5 * t_rcs.dim : 0.0);
+    const std::string section = many_targets ? "target[" + std::to_string(i) + "].trajectory" : "target.trajectory";
+    const std::string who = many_targets ? "target \"" + targets[i].name + "\"" : "the target";
+    if (!(closest >= closest_allowed_m))
+      throw ConfigError("[" + section + "] / [multi]: " + who + " comes within " + fmt(closest) + " m of unit " +
                         std::to_string(closest_unit) + " at t = " + fmt(closest_time_s) +
                         " s; expected a closest approach of at least " + fmt(closest_allowed_m) +
                         " m (one range bin c/(2 f_s), and dim/2 of the scatterer ensemble)");
+    if (i == 0) min_range = closest;
+  }
+  for (const auto& u : units)
+    for (int f = 0; f < p.frames; ++f) {
+      const double t = clock.measurement_time(u.index, f, false);
+      bool all_below = true;
+      for (std::size_t i = 0; i < targets.size(); ++i) {
+        const auto los = sim::line_of_sight(u, trajectories[i].at(t).position);
+        const double snr_db = power_to_db(sim::radar_equation_snr(radar, db_to_power(targets[i].rcs.ave_rcs_dbsm), los.range_m));
+        all_below = all_below && snr_db < r.min_SNR_db;
+      }
+      if (all_below) ++below_min_snr;
+    }
+
+  if (many_targets) {
+    std::string models;
+    for (const auto& t : targets) models += (models.empty() ? "" : ", ") + t.name + " " + quoted(t.trajectory.model);
+    stage("trajectory", true,
+          std::to_string(targets.size()) + " targets (" + models + "), " + std::to_string(p.frames) + " frames of " +
+              fmt(radar.frame_s * 1e3) + " ms per unit");
+  } else {
+    stage("trajectory", true,
+          "model = " + quoted(scene.trajectory.model) + ", " + std::to_string(p.frames) + " frames of " +
+              fmt(radar.frame_s * 1e3) + " ms per unit");
   }
 
-  stage("trajectory", true,
-        "model = " + quoted(scene.trajectory.model) + ", " + std::to_string(p.frames) + " frames of " +
-            fmt(radar.frame_s * 1e3) + " ms per unit");
-
-  // Target reflectivity.
+  // Target reflectivity: every target's scatterers go into one table, so the
+  // synthesis work grows with the total count (and nothing else).
+  const auto scatterers_of = [](const scenario::RcsSetup& c) {
+    return c.rcs_model == scenario::RcsModelType::model ? c.n_sc + (c.specular_on ? 1 : 0) : 1;
+  };
   p.rcs_ensemble = rcs.rcs_model == scenario::RcsModelType::model;
   p.specular = p.rcs_ensemble && rcs.specular_on;
   if (p.rcs_ensemble)
@@ -177,7 +207,21 @@ Plan make_plan(const scenario::Scene& scene) {
   if (p.specular) stage("specular term", true, "specular_on = true, peak_rcs = " + fmt(rcs.peak_rcs_dbsm) + " dBsm");
   else if (p.rcs_ensemble) stage("specular term", false, "specular_on = false");
   else stage("specular term", false, "rcs_model = \"constant\"");
-  p.scatterers = p.rcs_ensemble ? rcs.n_sc + (p.specular ? 1 : 0) : 1;
+  p.scatterers = 0;
+  for (const auto& t : targets) p.scatterers += scatterers_of(t.rcs);
+  if (many_targets) {
+    std::string each;
+    for (const auto& t : targets)
+      each += (each.empty() ? "" : "; ") + t.name + ": " + std::to_string(scatterers_of(t.rcs)) + " scatterers (" +
+              fmt(100.0 * scatterers_of(t.rcs) / p.scatterers) + "% of the synthesis), rcs_model = " +
+              quoted(t.rcs.rcs_model) + ", ave_rcs = " + fmt(t.rcs.ave_rcs_dbsm) + " dBsm";
+    stage("targets", true,
+          std::to_string(targets.size()) + " targets, " + std::to_string(p.scatterers) +
+              " scatterers in one table per pulse: " + each);
+    p.rcs_ensemble = p.rcs_ensemble || std::any_of(targets.begin(), targets.end(), [](const auto& t) {
+                       return t.rcs.rcs_model == scenario::RcsModelType::model;
+                     });
+  }
 
   // Echo synthesis path.
   const double half_extent_rad = p.rcs_ensemble && std::isfinite(min_range) && min_range > 0
@@ -185,17 +229,22 @@ Plan make_plan(const scenario::Scene& scene) {
                                      : 0.0;
   const double phase_error = kTwoPi * 0.5 * (radar.n_ant - 1) * radar.element_spacing * half_extent_rad / radar.lambda;
   const bool forced_per_element = sim_setup.synthesis == scenario::Synthesis::per_element;
-  p.per_element_synthesis = radar.n_ant > 1 && (forced_per_element || phase_error > kFactorisedPhaseErrorLimitRad);
+  // The factorised path has one steering vector per pulse, toward one
+  // target's centre: several targets at several angles need every element.
+  p.per_element_synthesis =
+      radar.n_ant > 1 && (forced_per_element || many_targets || phase_error > kFactorisedPhaseErrorLimitRad);
   {
     std::string why = "target half-extent " + fmt(rad_to_deg(half_extent_rad)) + " deg at the closest range " +
                       fmt(min_range / 1e3) + " km gives " + fmt(phase_error) + " rad phase error across n_ant = " +
                       std::to_string(radar.n_ant) + " elements";
     if (radar.n_ant == 1) why = "n_ant = 1: a single element";
+    else if (many_targets && !forced_per_element)
+      why = std::to_string(targets.size()) + " targets at their own angles (the factorised path steers toward one)";
     else if (forced_per_element) why = "synthesis = \"per_element\" (" + why + ")";
     if (p.per_element_synthesis)
       stage("echo synthesis", true,
             "per element: " + why +
-                (forced_per_element ? std::string() : " (> " + fmt(kFactorisedPhaseErrorLimitRad) + " rad)") +
+                (forced_per_element || many_targets ? std::string() : " (> " + fmt(kFactorisedPhaseErrorLimitRad) + " rad)") +
                 ", beamwidth " + fmt(r.beamwidth_deg) + " deg");
     else
       stage("echo synthesis", true,

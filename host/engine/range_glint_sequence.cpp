@@ -8,12 +8,13 @@ namespace semta::engine {
 
 RangeGlintSequence::RangeGlintSequence(const sim::RadarUnit& unit, const sim::Trajectory& trajectory,
                                        double glint_var_m2, double target_extent_m, double wavelength_m,
-                                       PhiloxKey key)
+                                       PhiloxKey key, int target)
     : unit_(unit),
       trajectory_(trajectory),
       sigma_m_(std::sqrt(std::max(glint_var_m2, 0.0))),
       correlation_(target_extent_m, wavelength_m),
-      key_(key) {}
+      key_(key),
+      block_(sim::DetectionSimulator::kRangeGlintBlock + static_cast<std::uint32_t>(target)) {}
 
 double RangeGlintSequence::aspect_rate_rad_s(double time_s) const {
   const auto s = trajectory_.at(time_s);
@@ -25,7 +26,7 @@ double RangeGlintSequence::aspect_rate_rad_s(double time_s) const {
 }
 
 double RangeGlintSequence::next(int frame, double time_s) {
-  const auto b = philox_draw(key_, sim::DetectionSimulator::kRangeGlintBlock, static_cast<std::uint32_t>(frame),
+  const auto b = philox_draw(key_, block_, static_cast<std::uint32_t>(frame),
                              static_cast<std::uint32_t>(unit_.index), RngStream::kDetectionDraws);
   const double n = normal_pair(b[0], b[1])[0];
   if (!started_) {

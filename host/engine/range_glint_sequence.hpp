@@ -27,8 +27,9 @@ class RangeGlintSequence {
  public:
   // glint_var_m2: s_g^2; target_extent_m: L (0: no extent, white glint);
   // wavelength_m: lambda.
+  // target: the target's index in the scene (its innovations' block is kRangeGlintBlock + target).
   RangeGlintSequence(const sim::RadarUnit& unit, const sim::Trajectory& trajectory, double glint_var_m2,
-                     double target_extent_m, double wavelength_m, PhiloxKey key);
+                     double target_extent_m, double wavelength_m, PhiloxKey key, int target = 0);
 
   // The glint (m) of `frame` at `time_s` (frames in increasing time).
   double next(int frame, double time_s);
@@ -42,6 +43,7 @@ class RangeGlintSequence {
   double sigma_m_;
   track::GlintCorrelation correlation_;
   PhiloxKey key_;
+  std::uint32_t block_;
   bool started_ = false;
   double last_time_s_ = 0;
   double glint_m_ = 0;

@@ -29,7 +29,8 @@ struct RecordedFrame {
   FrameIntegration integration = FrameIntegration::binary;  // skipped: no samples (fast_simulation)
   double steer_angle_rad = 0;
   std::vector<double> cpi_start_s;  // start of each CPI's first pulse; empty when skipped
-  std::optional<sim::TruthRow> truth;
+  std::optional<sim::TruthRow> truth;      // the first target's
+  std::vector<sim::TruthRow> more_truth;   // the other targets' (several-target scenes)
 };
 
 // save_sigmf: one unit's receive signal, frame by frame as it is produced.

@@ -86,6 +86,7 @@ UnitResult replay_unit(RecordedUnit& source, dsp::DeviceChain& chain, const RunR
     if (options.interrupted && options.interrupted->load()) throw Interrupted("interrupted");
     const auto& fr = frames[i];
     if (fr.truth) result.truth.push_back(*fr.truth);
+    result.more_truth.insert(result.more_truth.end(), fr.more_truth.begin(), fr.more_truth.end());
     FrameRecord rec;
     rec.frame = fr.frame;
     rec.time_s = fr.time_s;
@@ -190,7 +191,7 @@ RunReport replay(const scenario::Scene& scene, std::span<RecordedUnit* const> un
     for (const auto& u : result.units) {
       std::vector<char> simulated;
       for (const auto& f : u.frames) simulated.push_back(f.integration != FrameIntegration::skipped);
-      report.errors.push_back(metrics::unit_errors({u.unit, u.truth, u.measurements, u.tracks, u.smoothed, simulated},
+      report.errors.push_back(metrics::unit_errors({u.unit, u.truth, u.measurements, u.tracks, u.smoothed, simulated, u.more_truth},
                                                    result.radar, result.target_altitude_m));
     }
   }

@@ -47,7 +47,7 @@ void finish_report(RunReport& report, const RunSetup& setup) {
   for (const auto& u : result.units) {
     std::vector<char> simulated;
     for (const auto& f : u.frames) simulated.push_back(f.integration != FrameIntegration::skipped);
-    report.errors.push_back(metrics::unit_errors({u.unit, u.truth, u.measurements, u.tracks, u.smoothed, simulated},
+    report.errors.push_back(metrics::unit_errors({u.unit, u.truth, u.measurements, u.tracks, u.smoothed, simulated, u.more_truth},
                                                  setup.radar, setup.tracker.target_altitude_m));
   }
   if (setup.plan.multistatic) add_multistatic(report);

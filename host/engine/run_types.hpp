@@ -1,6 +1,7 @@
 #pragma once
 // What a run produces (engine) and what writes it out (io) reads: truth,
 // measurements, tracks, per-frame records, timings and the saved frame.
+#include <algorithm>
 #include <atomic>
 #include <complex>
 #include <functional>
@@ -62,7 +63,8 @@ struct SavedFrame {
 
 struct UnitResult {
   sim::RadarUnit unit;
-  std::vector<sim::TruthRow> truth;
+  std::vector<sim::TruthRow> truth;       // the first target's, one row per frame (row f is frame f)
+  std::vector<sim::TruthRow> more_truth;  // the other targets' (several-target scenes): per frame, targets 1.. in order
   std::vector<measure::Measurement> measurements;
   std::vector<track::TrackRecord> tracks;    // forward filter history
   std::vector<track::TrackRecord> smoothed;  // bidirectional pass (bi_single), else empty
@@ -74,6 +76,19 @@ struct UnitResult {
   dsp::SaturationCounts saturations{};  // overflows per fixed-point stage (simulation.fixed_point)
   double wall_s = 0;
 };
+
+// Every target's truth of a unit, ordered by frame and then target.
+inline std::vector<sim::TruthRow> truth_rows(const UnitResult& u) {
+  if (u.more_truth.empty()) return u.truth;
+  const std::size_t per_frame = u.more_truth.size() / std::max<std::size_t>(u.truth.size(), 1);
+  std::vector<sim::TruthRow> rows;
+  rows.reserve(u.truth.size() + u.more_truth.size());
+  for (std::size_t f = 0; f < u.truth.size(); ++f) {
+    rows.push_back(u.truth[f]);
+    for (std::size_t k = 0; k < per_frame; ++k) rows.push_back(u.more_truth[f * per_frame + k]);
+  }
+  return rows;
+}
 
 struct RunResult {
   scenario::Scene scene;

@@ -30,7 +30,7 @@ UnitRunner::UnitRunner(const RunSetup& setup, dsp::DeviceChain* chain, const sim
     : setup_(setup),
       chain_(chain),
       unit_(unit),
-      echo_model_(setup.radar, setup.trajectory, setup.rcs, setup.plan.per_element_synthesis),
+      echo_model_(setup.radar, setup.targets, setup.plan.per_element_synthesis),
       estimator_(setup.radar, sim::VarianceModel(setup.radar, sim::ErrorCurves::best_available()),
                  range_offset_curve(setup.scene)) {}
 
@@ -61,13 +61,22 @@ bool UnitRunner::begin_frame() {
   const auto& radar = setup_.radar;
   const int f = frame_;
   if (options_->interrupted && options_->interrupted->load()) throw Interrupted("interrupted");
-  const double ave_rcs = db_to_power(scene.rcs.ave_rcs_dbsm);
   const bool track_mode = command_.mode == track::RadarMode::track;
   integration_ = integration_for(track_mode);
   const bool incoherent = integration_ == dsp::FrameIntegration::incoherent;
   t_meas_ = setup_.clock.measurement_time(unit_.index, f, incoherent);
-  const sim::TruthRow truth = sim::truth_at(unit_, f, t_meas_, setup_.trajectory, radar, ave_rcs);
+  const sim::TruthRow truth = sim::truth_at(unit_, f, t_meas_, setup_.targets.front().trajectory, radar,
+                                            setup_.targets.front().ave_rcs_m2);
   result_.truth.push_back(truth);
+  // fast_simulation skips a frame only when every target is below min_SNR.
+  bool all_below_min_snr = truth.snr_db < scene.radar.min_SNR_db;
+  for (std::size_t i = 1; i < setup_.targets.size(); ++i) {
+    const auto& target = setup_.targets[i];
+    sim::TruthRow row = sim::truth_at(unit_, f, t_meas_, target.trajectory, radar, target.ave_rcs_m2);
+    row.target = target.index;
+    all_below_min_snr = all_below_min_snr && row.snr_db < scene.radar.min_SNR_db;
+    result_.more_truth.push_back(row);
+  }
 
   double steer = command_.steer_angle_rad;
   if (scene.simulation.steering == scenario::Steering::truth) steer = truth.angle_rad;
@@ -79,9 +88,11 @@ bool UnitRunner::begin_frame() {
   rec_.time_s = t_meas_;
   rec_.mode = command_.mode;
   rec_.steer_angle_rad = steer;
-  recorded_frame_ = RecordedFrame{f, t_meas_, command_.mode, FrameIntegration::skipped, steer, {}, truth};
+  recorded_frame_ = RecordedFrame{f, t_meas_, command_.mode, FrameIntegration::skipped, steer, {}, truth, {}};
+  recorded_frame_.more_truth.assign(result_.more_truth.end() - static_cast<std::ptrdiff_t>(setup_.targets.size() - 1),
+                                    result_.more_truth.end());
   first_measurement_ = result_.measurements.size();
-  const bool skip = setup_.plan.fast_simulation && truth.snr_db < scene.radar.min_SNR_db;
+  const bool skip = setup_.plan.fast_simulation && all_below_min_snr;
   if (skip) {
     rec_.integration = FrameIntegration::skipped;
     ++result_.frames_skipped;

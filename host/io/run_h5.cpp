@@ -48,8 +48,15 @@ std::vector<double> column(const std::vector<Row>& rows, Get get) {
 }
 
 void write_truth(H5Writer& h5, const engine::RunResult& r) {
+  // Every target's rows, per unit by frame and then target; /truth/target
+  // indexes /targets/name.
   std::vector<sim::TruthRow> all;
-  for (const auto& u : r.units) all.insert(all.end(), u.truth.begin(), u.truth.end());
+  for (const auto& u : r.units) {
+    const auto rows = engine::truth_rows(u);
+    all.insert(all.end(), rows.begin(), rows.end());
+  }
+  std::vector<std::string> names;
+  for (const auto& t : scenario::scene_targets(r.scene)) names.push_back(t.name);
   h5.group("/truth");
   h5.doubles("/truth/unit", column(all, [](const auto& t) { return static_cast<double>(t.unit); }));
   h5.doubles("/truth/frame", column(all, [](const auto& t) { return static_cast<double>(t.frame); }));
@@ -64,6 +71,9 @@ void write_truth(H5Writer& h5, const engine::RunResult& r) {
   h5.doubles("/truth/angle_deg", column(all, [](const auto& t) { return rad_to_deg(t.angle_rad); }));
   h5.doubles("/truth/snr_db", column(all, [](const auto& t) { return t.snr_db; }));
   h5.doubles("/truth/aspect_deg", column(all, [](const auto& t) { return rad_to_deg(t.aspect_rad); }));
+  std::vector<std::string> target;  // the name, as truth.csv
+  for (const auto& t : all) target.push_back(names.at(static_cast<std::size_t>(t.target)));
+  h5.strings("/truth/target", target);
 }
 
 void write_measurements(H5Writer& h5, const engine::RunResult& r) {
@@ -183,6 +193,11 @@ void write_errors(H5Writer& h5, const RunReport& report) {
   h5.doubles("/errors/radial_velocity_error_mps", column(rows, [](const auto& x) { return x.radial_velocity_mps; }));
   h5.doubles("/errors/angle_error_deg", column(rows, [](const auto& x) { return rad_to_deg(x.angle_rad); }));
   h5.doubles("/errors/position_error_m", column(rows, [](const auto& x) { return x.position_m; }));
+  const auto targets = scenario::scene_targets(report.result.scene);
+  std::vector<std::string> target;  // the name, or none, as errors.csv
+  for (const auto& x : rows)
+    target.push_back(x.target == metrics::kNoTarget ? std::string("none") : targets.at(static_cast<std::size_t>(x.target)).name);
+  h5.strings("/errors/target", target);
   for (const auto& e : report.errors) {
     const std::string g = "/errors/unit_" + std::to_string(e.unit);
     h5.group(g);

@@ -78,10 +78,12 @@ void write_units(const RunDirectory& dir, const engine::RunResult& r) {
 
 void write_truth(const RunDirectory& dir, const engine::RunResult& r) {
   NumericCsv t(run_columns::kTruthCsv);
+  const auto targets = scenario::scene_targets(r.scene);
   for (const auto& u : r.units)
-    for (const auto& v : u.truth)
+    for (const auto& v : engine::truth_rows(u))
       t.row().add(v.unit).add(v.frame).add(v.time_s).add(v.x_m).add(v.y_m).add(v.z_m).add(v.vx_mps).add(v.vy_mps)
-          .add(v.range_m).add(v.radial_velocity_mps).add(rad_to_deg(v.angle_rad)).add(v.snr_db);
+          .add(v.range_m).add(v.radial_velocity_mps).add(rad_to_deg(v.angle_rad)).add(v.snr_db)
+          .add(targets.at(static_cast<std::size_t>(v.target)).name);
   t.write(dir.file("truth.csv"));
 }
 
@@ -132,11 +134,14 @@ void write_tracks(const RunDirectory& dir, const engine::RunResult& r) {
 
 void write_errors(const RunDirectory& dir, const engine::RunReport& report) {
   NumericCsv t(run_columns::kErrorsCsv);
+  const auto targets = scenario::scene_targets(report.result.scene);
   for (const auto& e : report.errors)
     for (const auto& row : e.rows)
       t.row().add(row.unit).add(row.frame).add(row.time_s).add(std::string(metrics::to_string(row.source)))
           .add(row.id).add(row.on_target ? 1 : 0).add(row.range_m).add(row.radial_velocity_mps)
-          .add(rad_to_deg(row.angle_rad)).add(row.position_m);
+          .add(rad_to_deg(row.angle_rad)).add(row.position_m)
+          .add(row.target == metrics::kNoTarget ? std::string("none")
+                                                : targets.at(static_cast<std::size_t>(row.target)).name);
   t.write(dir.file("errors.csv"));
 }
 
@@ -217,6 +222,23 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
                          {"measurement_range_bins", metrics::kMeasurementRangeBins},
                          {"measurement_doppler_bins", metrics::kMeasurementDopplerBins},
                          {"high_snr_db", metrics::kHighSnrDb}};
+    // Per target: the rows scored against it (one entry in a one-target scene).
+    const auto targets = scenario::scene_targets(r.scene);
+    nlohmann::json jt = nlohmann::json::array();
+    for (const auto& te : e.targets)
+      jt.push_back({{"target", targets.at(static_cast<std::size_t>(te.target)).name},
+                    {"measurement", error_summary_json(te.measurement)},
+                    {"track", error_summary_json(te.track)},
+                    {"frames_with_track_on_target", te.frames_with_track_on_target},
+                    {"detection",
+                     {{"frames_high_snr", te.frames_high_snr},
+                      {"frames_high_snr_detected", te.frames_high_snr_detected},
+                      {"fraction_high_snr_detected",
+                       te.frames_high_snr > 0 ? static_cast<double>(te.frames_high_snr_detected) / te.frames_high_snr : 0.0},
+                      {"frames_detected", te.frames_detected},
+                      {"on_target_measurements", te.on_target_measurements},
+                      {"merged_measurements", te.merged_measurements}}}});
+    je["targets"] = jt;
     ju["errors"] = je;
     nlohmann::json stages;
     stages["host"] = u.host_seconds.all();

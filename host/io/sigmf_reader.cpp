@@ -327,6 +327,27 @@ SigmfMetadata parse_sigmf_meta(std::string_view text_in, const std::string& sour
     m.samples_needed = next_free;
 
     // Truth: one annotation per recorded frame, and the skipped frames'.
+    // The other targets' truth (several-target scenes), each named by a target of semta:scene.
+    std::vector<std::string> names;
+    for (const auto& t : scenario::scene_targets(m.scene)) names.push_back(t.name);
+    const auto more_truth_of = [&](const Fields& f, const std::string& key, int frame) {
+      std::vector<sim::TruthRow> rows;
+      if (!f.has(key)) return rows;
+      const auto& list = f.array(key);
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        const Fields t(list[k], source, f.where() + key + "[" + std::to_string(k) + "].");
+        auto row = truth_of(t, m.unit.index, frame);
+        const auto name = t.string("target");
+        const auto it = std::find(names.begin() + 1, names.end(), name);
+        if (it == names.end()) t.fail("target", "the name of a target of semta:scene after the first", &t.raw("target"));
+        row.target = static_cast<int>(it - names.begin());
+        rows.push_back(row);
+      }
+      if (rows.size() + 1 != names.size())
+        f.fail(key, "one entry per target of semta:scene after the first (" + std::to_string(names.size() - 1) + ")",
+               &f.raw(key));
+      return rows;
+    };
     for (std::size_t i = 0; i < annotations.size(); ++i) {
       const Fields a(annotations[i], source, "annotations[" + std::to_string(i) + "].");
       if (!a.has("semta:truth")) continue;
@@ -334,6 +355,7 @@ SigmfMetadata parse_sigmf_meta(std::string_view text_in, const std::string& sour
       auto it = std::find_if(recorded.begin(), recorded.end(), [&](const auto& f) { return f.frame == frame; });
       if (it == recorded.end()) a.fail("semta:frame", "a recorded frame (one with captures)", &a.raw("semta:frame"));
       it->truth = truth_of(Fields(a.object("semta:truth"), source, a.where() + "semta:truth."), m.unit.index, frame);
+      it->more_truth = more_truth_of(a, "semta:truth_targets", frame);
     }
     std::vector<engine::RecordedFrame> skipped;
     if (g.has("semta:skipped_frames")) {
@@ -346,7 +368,10 @@ SigmfMetadata parse_sigmf_meta(std::string_view text_in, const std::string& sour
         f.steer_angle_rad = s.number_or("steer_angle_rad", 0.0);
         f.mode = mode_of(s, "mode");
         f.integration = engine::FrameIntegration::skipped;
-        if (s.has("truth")) f.truth = truth_of(Fields(s.object("truth"), source, s.where() + "truth."), m.unit.index, f.frame);
+        if (s.has("truth")) {
+          f.truth = truth_of(Fields(s.object("truth"), source, s.where() + "truth."), m.unit.index, f.frame);
+          f.more_truth = more_truth_of(s, "truth_targets", f.frame);
+        }
         skipped.push_back(f);
       }
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -31,6 +32,11 @@ nlohmann::json field_json(const scenario::FieldRef& field) {
               [](const scenario::ChoiceListRef& c) {
                 auto a = nlohmann::json::array();
                 for (auto i : c.get()) a.push_back(std::string(c.names[i]));
+                return a;
+              },
+              [](std::vector<scenario::Waypoint>* w) {
+                auto a = nlohmann::json::array();
+                for (const auto& p : *w) a.push_back({p.t_s, p.position_m[0], p.position_m[1], p.position_m[2]});
                 return a;
               }},
       field);
@@ -66,10 +72,23 @@ void require_name(const std::string& name, bool dotted, const std::string& where
 
 }  // namespace
 
+// The targets after the first of a several-target scene go in sections
+// "target[i]", "target[i].rcs", "target[i].trajectory" (i from 1), which
+// scene_from_json turns back into [[target]] tables.
 nlohmann::json scene_json(const scenario::Scene& scene) {
   scenario::Scene copy = scene;
   nlohmann::json j = nlohmann::json::object();
   for (const auto& k : scenario::bind_schema(copy)) j[k.section][k.name] = field_json(k.field);
+  for (std::size_t i = 0; i < scene.more_targets.size(); ++i) {
+    scenario::Scene one = scene;
+    one.target_name = scene.more_targets[i].name;
+    one.rcs = scene.more_targets[i].rcs;
+    one.trajectory = scene.more_targets[i].trajectory;
+    const std::string label = "target[" + std::to_string(i + 1) + "]";
+    for (const auto& k : scenario::bind_schema(one))
+      if (scenario::is_target_section(k.section))
+        j[label + k.section.substr(std::string("target").size())][k.name] = field_json(k.field);
+  }
   return j;
 }
 
@@ -77,16 +96,51 @@ scenario::Scene scene_from_json(const nlohmann::json& object, const std::string&
                                 const std::vector<std::string>& overrides) {
   if (!object.is_object()) throw ConfigError(source + ": semta:scene: expected an object of sections");
   std::ostringstream toml;
+  // Targets: "target", "target.rcs", ... of the first, "target[i]..." of the others.
+  std::map<int, std::vector<std::pair<std::string, const nlohmann::json*>>> targets;
   for (const auto& [section, keys] : object.items()) {
     if (!keys.is_object())
       throw ConfigError(source + ": semta:scene." + section + ": expected an object of keys, got " +
                         std::string(keys.type_name()));
-    require_name(section, true, source + ": semta:scene");
+    int target = -1;
+    std::string sub = section;
+    if (section == "target" || section.rfind("target.", 0) == 0) {
+      target = 0;
+    } else if (section.rfind("target[", 0) == 0) {
+      const auto close = section.find(']');
+      const std::string digits = close == std::string::npos ? "" : section.substr(7, close - 7);
+      if (digits.empty() || digits.size() > 4 || !std::all_of(digits.begin(), digits.end(), [](unsigned char c) {
+            return std::isdigit(c) != 0;
+          }))
+        throw ConfigError(source + ": semta:scene: expected target[i] with a target index, got \"" +
+                          section.substr(0, 40) + "\"");
+      target = std::stoi(digits);
+      sub = "target" + section.substr(close + 1);
+    }
+    require_name(sub, true, source + ": semta:scene");
+    if (target >= 0) {
+      targets[target].push_back({sub, &keys});
+      continue;
+    }
     toml << "[" << section << "]\n";
     for (const auto& [key, value] : keys.items()) {
       require_name(key, false, source + ": semta:scene." + section);
       toml << key << " = " << toml_value(value, source + ": semta:scene." + section + "." + key) << "\n";
     }
+  }
+  const bool many = targets.size() > 1;
+  for (const auto& [index, sections] : targets) {
+    if (many) toml << "[[target]]\n";
+    // [target] keys first: after a [target.rcs] header they would land in it.
+    for (int pass = 0; pass < 2; ++pass)
+      for (const auto& [sub, keys] : sections) {
+        if ((sub == "target") != (pass == 0)) continue;
+        if (sub != "target" || !many) toml << "[" << sub << "]\n";
+        for (const auto& [key, value] : keys->items()) {
+          require_name(key, false, source + ": semta:scene." + sub);
+          toml << key << " = " << toml_value(value, source + ": semta:scene." + sub + "." + key) << "\n";
+        }
+      }
   }
   return scenario::parse_scene(toml.str(), source + " (semta:scene)", overrides);
 }

@@ -101,6 +101,7 @@ class SigmfUnitWriter {
     g["semta:frame_s"] = r.frame_s;
     g["semta:fft_backend"] = s.fft_backend;
     g["semta:scene"] = scene_json(s.scene);
+    for (const auto& t : scenario::scene_targets(s.scene)) target_names_.push_back(t.name);
     g["semta:skipped_frames"] = nlohmann::json::array();
     meta_json_["captures"] = nlohmann::json::array();
     meta_json_["annotations"] = nlohmann::json::array();
@@ -153,15 +154,30 @@ class SigmfUnitWriter {
       nlohmann::json j = {{"frame", f.frame}, {"time_s", f.time_s}, {"mode", mode_name(f.mode)},
                           {"steer_angle_rad", f.steer_angle_rad}};
       if (f.truth) j["truth"] = truth_json(*f.truth);
+      if (!f.more_truth.empty()) j["truth_targets"] = more_truth_json(f);
       meta_json_["global"]["semta:skipped_frames"].push_back(j);
       return;
     }
     if (!f.truth) return;
-    meta_json_["annotations"].push_back({{"core:sample_start", frame_start_},
-                                         {"core:sample_count", samples_ - frame_start_},
-                                         {"core:label", "truth"},
-                                         {"semta:frame", f.frame},
-                                         {"semta:truth", truth_json(*f.truth)}});
+    nlohmann::json a = {{"core:sample_start", frame_start_},
+                        {"core:sample_count", samples_ - frame_start_},
+                        {"core:label", "truth"},
+                        {"semta:frame", f.frame},
+                        {"semta:truth", truth_json(*f.truth)}};
+    if (!f.more_truth.empty()) a["semta:truth_targets"] = more_truth_json(f);
+    meta_json_["annotations"].push_back(a);
+  }
+
+  // The other targets' truth of a several-target scene, each with its name
+  // (semta:truth is the first target's, as in a one-target recording).
+  nlohmann::json more_truth_json(const engine::RecordedFrame& f) const {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& t : f.more_truth) {
+      auto j = truth_json(t);
+      j["target"] = target_names_.at(static_cast<std::size_t>(t.target));
+      a.push_back(j);
+    }
+    return a;
   }
 
   std::filesystem::path commit() {
@@ -206,6 +222,7 @@ class SigmfUnitWriter {
   std::ofstream out_;
   nlohmann::json meta_json_;
   std::vector<unsigned char> row_;
+  std::vector<std::string> target_names_;
   std::size_t cpi_samples_ = 0, samples_ = 0, frame_start_ = 0;
   bool committed_ = false;
 };

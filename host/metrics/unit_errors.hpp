@@ -9,6 +9,14 @@
 //   * a confirmed track is "on target" when its position is within
 //     kOnTargetDistance of the true position (ground plane); the nearest
 //     confirmed track is the one measured.
+// With several targets each row is scored against one target: a
+// measurement against the nearest target inside its on-target window (in
+// bins; none when no target is inside: a false measurement), a track row
+// against its target (per frame and target, the confirmed track nearest to
+// it). A measurement with more than one target inside its window is
+// merged: two targets in one resolution cell give one measurement, as a
+// real radar sees them. The unit's figures count a row on any target; the
+// per-target figures (TargetErrors) count the rows scored against it.
 // RMSEs: range, radial velocity, angle and ground position. Measurements'
 // positions come from the tracker's converted-measurement model (known
 // altitude), so track and measurement positions compare like for like.
@@ -44,6 +52,8 @@ std::string_view to_string(ErrorSource source);
 // rows: per frame, the nearest confirmed track (the one metrics measure); id
 // is its track number. on_target is the criterion above; the RMSEs are over
 // the on-target rows (measurements: with a valid angle).
+inline constexpr int kNoTarget = -1;
+
 struct ErrorRow {
   int unit = 0;
   int frame = 0;
@@ -55,11 +65,25 @@ struct ErrorRow {
   double radial_velocity_mps = 0;  // wrapped into the Doppler axis' unambiguous interval
   double angle_rad = 0;
   double position_m = 0;  // ground-plane distance to the true position
+  int target = kNoTarget;  // the target scored against when on target (errors.csv `target`: its name, or none)
 };
 
 struct ErrorSummary {
   int samples = 0;
   double rmse_range_m = 0, rmse_radial_velocity_mps = 0, rmse_angle_deg = 0, rmse_position_m = 0;
+};
+
+// One target's share of a unit's errors.
+struct TargetErrors {
+  int target = 0;
+  ErrorSummary measurement;          // measurements scored against it (on target, valid angle)
+  ErrorSummary track;                // confirmed track nearest to it, on target
+  int on_target_measurements = 0;    // scored against it
+  int merged_measurements = 0;       // measurements with it and another target inside the window
+  int frames_high_snr = 0;           // its truth SNR above kHighSnrDb (and simulated)
+  int frames_high_snr_detected = 0;  // ... with a measurement whose window holds it
+  int frames_detected = 0;           // simulated frames with a measurement whose window holds it
+  int frames_with_track_on_target = 0;
 };
 
 struct UnitErrors {
@@ -80,7 +104,8 @@ struct UnitErrors {
   int on_target_measurements = 0;
   int false_measurements = 0;
   double false_per_100_frames = 0;
-  std::vector<ErrorRow> rows;  // measurements, then track, then track_smoothed; each in frame order
+  std::vector<ErrorRow> rows;  // measurements, then track, then track_smoothed; each in frame (then target) order
+  std::vector<TargetErrors> targets;  // per target, in scene order (one for a one-target scene)
 };
 
 // What one unit's errors are computed from: its truth, measurements and
@@ -93,6 +118,7 @@ struct UnitOutcome {
   std::span<const track::TrackRecord> tracks;
   std::span<const track::TrackRecord> smoothed;
   std::span<const char> frame_simulated;
+  std::span<const sim::TruthRow> more_truth = {};  // the other targets' truth (UnitResult::more_truth)
 };
 
 // target_altitude_m: the tracker's known altitude (track::TrackerConfig),

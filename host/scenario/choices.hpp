@@ -56,7 +56,7 @@ enum class FxpScalingChoice { per_stage, block_floating_point };
 // [target.rcs] rcs_model.
 enum class RcsModelType { model, constant };
 // [target.trajectory] model.
-enum class TrajectoryModel { fixed_position, linear, model };
+enum class TrajectoryModel { fixed_position, linear, model, waypoints };
 
 template <class E>
 struct Choices;
@@ -144,7 +144,7 @@ struct Choices<RcsModelType> {
 };
 template <>
 struct Choices<TrajectoryModel> {
-  static constexpr std::array<std::string_view, 3> names = {"static", "linear", "model"};
+  static constexpr std::array<std::string_view, 4> names = {"static", "linear", "model", "waypoints"};
 };
 
 template <class E>

@@ -5,6 +5,7 @@
 #include <climits>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <toml++/toml.h>
 
@@ -112,6 +113,20 @@ class Assigner {
     for (const auto& e : *a) picked.push_back(choice(e));
     f.set(picked);
   }
+  void operator()(std::vector<Waypoint>* f) {
+    const std::string what = "an array of [t, x, y, z] arrays of numbers";
+    auto a = node_.as_array();
+    if (!a) fail(expectation(spec_, what), describe_node(node_));
+    f->clear();
+    for (const auto& e : *a) {
+      auto point = e.as_array();
+      if (!point || point->size() != 4) fail(expectation(spec_, what), describe_node(e));
+      Waypoint w;
+      w.t_s = number(*point->get(0), what);
+      for (std::size_t i = 0; i < 3; ++i) w.position_m[i] = number(*point->get(i + 1), what);
+      f->push_back(w);
+    }
+  }
 
  private:
   [[noreturn]] void fail(const std::string& expected, const std::string& got) const {
@@ -216,8 +231,54 @@ toml::table* section_table(toml::table& root, const std::string& section, bool c
   return t;
 }
 
+// The scene's target tables in file order: the [target] table of a
+// one-target scene, each [[target]] of a many-target one, or none when the
+// file gives no target keys (`create` makes the [target] table then).
+std::vector<toml::table*> target_tables(toml::table& root, bool create) {
+  toml::node* node = root.get("target");
+  if (!node && create) {
+    root.insert("target", toml::table{});
+    node = root.get("target");
+  }
+  std::vector<toml::table*> out;
+  if (!node) return out;
+  if (auto* t = node->as_table()) out.push_back(t);
+  if (auto* a = node->as_array())
+    for (auto& e : *a)
+      if (auto* t = e.as_table()) out.push_back(t);
+  return out;
+}
+
+// The table of `section` ("target", "target.rcs", ...) inside one target's table.
+toml::table* target_section_table(toml::table& target, const std::string& section, bool create) {
+  if (section == "target") return &target;
+  return section_table(target, section.substr(std::string("target.").size()), create);
+}
+
+// "target[1].trajectory.pos_st" -> target 1, the rest "target.trajectory.pos_st";
+// anything else: no index.
+struct TargetAddress {
+  std::optional<std::size_t> index;
+  std::string path;
+};
+
+TargetAddress target_address(const std::string& path, const std::string& where) {
+  if (path.rfind("target[", 0) != 0) return {std::nullopt, path};
+  const auto close = path.find(']');
+  const std::string digits = close == std::string::npos ? std::string() : path.substr(7, close - 7);
+  const bool ok = !digits.empty() && digits.size() <= 4 &&
+                  std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c) != 0; }) &&
+                  close + 1 < path.size() && path[close + 1] == '.';
+  if (!ok)
+    throw ConfigError(where + ": expected target[i].section.key=value with a target index i from 0, e.g. --set "
+                              "target[1].trajectory.pos_st=[0, 500, 500]");
+  return {static_cast<std::size_t>(std::stoul(digits)), "target" + path.substr(close + 1)};
+}
+
 // Applies "section.key=value" overrides to the parsed table, remembering
-// which nodes they produced so messages name the flag.
+// which nodes they produced so messages name the flag. A target key is
+// "target[i].section.key" for target i (from 0) or "target.section.key" for
+// every target (the target of a one-target scene).
 void apply_overrides(toml::table& root, const std::vector<std::string>& overrides, const std::vector<KeySpec>& schema,
                      std::map<const toml::node*, std::string>& overridden) {
   for (const auto& text : overrides) {
@@ -230,7 +291,8 @@ void apply_overrides(toml::table& root, const std::vector<std::string>& override
     auto eq = text.find('=');
     if (eq == std::string::npos || eq == 0)
       throw ConfigError(where + ": expected section.key=value, e.g. --set radar.prf=5000");
-    const std::string path = text.substr(0, eq);
+    const TargetAddress address = target_address(text.substr(0, eq), where);
+    const std::string& path = address.path;
     const std::string value = text.substr(eq + 1);
     auto dot = path.rfind('.');
     if (dot == std::string::npos)
@@ -241,6 +303,8 @@ void apply_overrides(toml::table& root, const std::vector<std::string>& override
                              [&](const KeySpec& s) { return s.section == section && s.name == key; });
     if (is_obsolete(section, key)) throw ConfigError(where + ": " + obsolete_message(section, key));
     if (!known) throw ConfigError(where + ": " + unknown_key_message(section, key, schema));
+    if (address.index && !is_target_section(section))
+      throw ConfigError(where + ": a target index addresses [target], [target.rcs] or [target.trajectory] keys only");
     toml::table parsed;
     try {
       parsed = toml::parse("v = " + value);
@@ -249,10 +313,31 @@ void apply_overrides(toml::table& root, const std::vector<std::string>& override
     }
     if (parsed.size() != 1 || !parsed.get("v"))  // "1 # c" is one value; anything else is not
       throw ConfigError(where + ": expected one TOML value after '='");
-    toml::table* t = section_table(root, section, true);
-    if (!t) throw ConfigError(where + ": [" + section + "] is not a table in the scene file");
-    t->insert_or_assign(key, *parsed.get("v"));
-    overridden[t->get(key)] = where;
+    std::vector<toml::table*> tables;
+    if (is_target_section(section)) {
+      auto targets = target_tables(root, true);
+      if (targets.empty()) throw ConfigError(where + ": [target] is not a table in the scene file");
+      if (address.index) {
+        if (*address.index >= targets.size())
+          throw ConfigError(where + ": expected a target index below " + std::to_string(targets.size()) +
+                            " (the scene has " + std::to_string(targets.size()) + " target(s)), got " +
+                            std::to_string(*address.index));
+        targets = {targets[*address.index]};
+      }
+      for (auto* target : targets) {
+        toml::table* t = target_section_table(*target, section, true);
+        if (!t) throw ConfigError(where + ": [" + section + "] is not a table in the scene file");
+        tables.push_back(t);
+      }
+    } else {
+      toml::table* t = section_table(root, section, true);
+      if (!t) throw ConfigError(where + ": [" + section + "] is not a table in the scene file");
+      tables.push_back(t);
+    }
+    for (auto* t : tables) {
+      t->insert_or_assign(key, *parsed.get("v"));
+      overridden[t->get(key)] = where;
+    }
   }
 }
 
@@ -261,37 +346,76 @@ void check_structure(const toml::table& root, const std::string& file, const std
     const auto& names = section_names();
     return std::find(names.begin(), names.end(), s) != names.end();
   };
+  auto line_of = [&](const toml::key& k) {
+    return file + (k.source().begin.line > 0 ? ":" + std::to_string(k.source().begin.line) : std::string());
+  };
+  auto is_key = [&](const std::string& section, const std::string& key) {
+    return std::any_of(schema.begin(), schema.end(),
+                       [&](const KeySpec& s) { return s.section == section && s.name == key; });
+  };
   auto check_table = [&](const toml::table& table, const std::string& section) {
     for (const auto& [k, node] : table) {
       const std::string key(k.str());
-      const std::string where =
-          file + (k.source().begin.line > 0 ? ":" + std::to_string(k.source().begin.line) : std::string());
+      const std::string where = line_of(k);
       if (is_obsolete(section, key)) throw ConfigError(where + ": " + obsolete_message(section, key));
-      bool known = std::any_of(schema.begin(), schema.end(),
-                               [&](const KeySpec& s) { return s.section == section && s.name == key; });
-      if (!known) throw ConfigError(where + ": " + unknown_key_message(section, key, schema));
+      if (!is_key(section, key)) throw ConfigError(where + ": " + unknown_key_message(section, key, schema));
+    }
+  };
+  // One target's table: its own keys ([target] name) and its sub-tables.
+  auto check_target = [&](const toml::table& t) {
+    for (const auto& [sk, sn] : t) {
+      const std::string key(sk.str());
+      const std::string sub = "target." + key;
+      const std::string swhere = line_of(sk);
+      if (is_key("target", key)) continue;
+      if (!is_section(sub)) {
+        if (!sn.is_table()) throw ConfigError(swhere + ": " + unknown_key_message("target", key, schema));
+        throw ConfigError(swhere + ": " + unknown_section_message(sub));
+      }
+      if (!sn.is_table()) throw ConfigError(swhere + ": [" + sub + "] must be a table");
+      check_table(*sn.as_table(), sub);
     }
   };
   for (const auto& [k, node] : root) {
     const std::string name(k.str());
-    const std::string where =
-        file + (k.source().begin.line > 0 ? ":" + std::to_string(k.source().begin.line) : std::string());
+    const std::string where = line_of(k);
     if (name == "target") {
-      auto t = node.as_table();
-      if (!t) throw ConfigError(where + ": [target] must be a table with [target.rcs] and [target.trajectory]");
-      for (const auto& [sk, sn] : *t) {
-        const std::string sub = "target." + std::string(sk.str());
-        const std::string swhere =
-            file + (sk.source().begin.line > 0 ? ":" + std::to_string(sk.source().begin.line) : std::string());
-        if (!is_section(sub)) throw ConfigError(swhere + ": " + unknown_section_message(sub));
-        if (!sn.is_table()) throw ConfigError(swhere + ": [" + sub + "] must be a table");
-        check_table(*sn.as_table(), sub);
+      if (auto a = node.as_array()) {
+        if (a->empty() || !a->is_array_of_tables())
+          throw ConfigError(where + ": [[target]] must be tables, each with its [target.rcs] and [target.trajectory]");
+        for (const auto& e : *a) check_target(*e.as_table());
+        continue;
       }
+      auto t = node.as_table();
+      if (!t)
+        throw ConfigError(where + ": [target] must be a table with [target.rcs] and [target.trajectory] (or "
+                                  "[[target]] tables, one per target)");
+      check_target(*t);
       continue;
     }
-    if (!is_section(name)) throw ConfigError(where + ": " + unknown_section_message(name));
+    if (!is_section(name) || is_target_section(name)) throw ConfigError(where + ": " + unknown_section_message(name));
     if (!node.is_table()) throw ConfigError(where + ": [" + name + "] must be a table");
     check_table(*node.as_table(), name);
+  }
+}
+
+// Assigns the keys of `sections` found under `root` (or, for target keys,
+// under `target`) into the fields `schema` binds, recording where each came from.
+void assign_keys(const std::vector<KeySpec>& schema, toml::table& root, toml::table* target, bool target_keys,
+                 const std::string& location_prefix, const std::string& source_name,
+                 const std::map<const toml::node*, std::string>& overridden, Locations& locations) {
+  for (const auto& spec : schema) {
+    if (is_target_section(spec.section) != target_keys) continue;
+    toml::table* t = target_keys ? (target ? target_section_table(*target, spec.section, false) : nullptr)
+                                 : section_table(root, spec.section, false);
+    if (!t) continue;
+    const toml::node* node = t->get(spec.name);
+    if (!node) continue;
+    const std::string where = where_of(*node, source_name, overridden);
+    const std::string section =
+        target_keys ? location_prefix + spec.section.substr(std::string("target").size()) : spec.section;
+    locations.set(section + "." + spec.name, where);
+    std::visit(Assigner(spec, *node, where), spec.field);
   }
 }
 
@@ -319,14 +443,24 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
   apply_overrides(root, overrides, schema, overridden);
 
   Locations locations(source_name);
-  for (const auto& spec : schema) {
-    toml::table* t = section_table(root, spec.section, false);
-    if (!t) continue;
-    const toml::node* node = t->get(spec.name);
-    if (!node) continue;
-    const std::string where = where_of(*node, source_name, overridden);
-    locations.set(spec.section + "." + spec.name, where);
-    std::visit(Assigner(spec, *node, where), spec.field);
+  assign_keys(schema, root, nullptr, false, "", source_name, overridden, locations);
+  // Target i of a many-target scene is named target<i> unless it says;
+  // its keys' locations are target[i].section.key (validate.cpp names it so).
+  const auto targets = target_tables(root, false);
+  const bool many = targets.size() > 1;
+  for (std::size_t i = 0; i < std::max<std::size_t>(targets.size(), 1); ++i) {
+    Scene one;
+    if (many) one.target_name = "target" + std::to_string(i);
+    const auto target_schema = bind_schema(one);
+    assign_keys(target_schema, root, targets.empty() ? nullptr : targets[i], true,
+                many ? "target[" + std::to_string(i) + "]" : "target", source_name, overridden, locations);
+    if (i == 0) {
+      scene.target_name = one.target_name;
+      scene.rcs = one.rcs;
+      scene.trajectory = one.trajectory;
+    } else {
+      scene.more_targets.push_back({one.target_name, one.rcs, one.trajectory});
+    }
   }
   validate_scene(scene, locations);
   return scene;

@@ -116,6 +116,12 @@ struct RcsSetup {  // [target.rcs], SetupTarget.m (scenario.rcs)
   double peak_rcs_dbsm = 30.0;
 };
 
+// A waypoint of the waypoints trajectory: time (s) and position [x, y, z] (m).
+struct Waypoint {
+  double t_s = 0;
+  std::array<double, 3> position_m = {0.0, 0.0, 0.0};
+};
+
 struct TrajectorySetup {  // [target.trajectory], SetupTarget.m (scenario.traj)
   TrajectoryModel model = TrajectoryModel::model;
   double alt = 500.0;
@@ -124,6 +130,15 @@ struct TrajectorySetup {  // [target.trajectory], SetupTarget.m (scenario.traj)
   double per = 60.0;
   std::array<double, 3> pos_st = {0.0, 0.0, 500.0};
   std::array<double, 3> vel_st = {0.0, 30.0, 0.0};
+  std::vector<Waypoint> waypoints;  // model = "waypoints": times increasing, constant velocity between them
+};
+
+// One target of a scene: [target] (or one [[target]] of the array) with its
+// own [target.rcs] and [target.trajectory].
+struct TargetSetup {
+  std::string name = "target";
+  RcsSetup rcs;
+  TrajectorySetup trajectory;
 };
 
 struct MultiSetup {  // [multi], SetupMulti.m
@@ -157,11 +172,25 @@ struct FixedPointSetup {  // [fixed_point], the seed's SignalProcessing_FixedPoi
 struct Scene {
   RadarSetup radar;
   SimulationSetup simulation;
+  // The first target (the only one of a one-target scene) is held in rcs,
+  // trajectory and target_name, where every one-target reader has always
+  // found it; the targets after it, in file order, in more_targets.
   RcsSetup rcs;
   TrajectorySetup trajectory;
+  std::string target_name = "target";
+  std::vector<TargetSetup> more_targets;
   MultiSetup multi;
   FixedPointSetup fixed_point;
   std::string source = "<built-in default>";  // file it came from, for messages
 };
+
+// Every target of the scene, the first one first.
+inline std::vector<TargetSetup> scene_targets(const Scene& s) {
+  std::vector<TargetSetup> all{{s.target_name, s.rcs, s.trajectory}};
+  all.insert(all.end(), s.more_targets.begin(), s.more_targets.end());
+  return all;
+}
+
+inline int target_count(const Scene& s) { return 1 + static_cast<int>(s.more_targets.size()); }
 
 }  // namespace semta::scenario

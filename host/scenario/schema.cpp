@@ -17,10 +17,12 @@ Limits speed() { return between(-kMaxSpeed, kMaxSpeed); }
 }  // namespace
 
 const std::vector<std::string>& section_names() {
-  static const std::vector<std::string> names = {"radar", "simulation", "target.rcs", "target.trajectory", "multi",
-                                                   "fixed_point"};
+  static const std::vector<std::string> names = {"radar", "simulation", "target", "target.rcs", "target.trajectory",
+                                                   "multi", "fixed_point"};
   return names;
 }
+
+bool is_target_section(const std::string& section) { return section == "target" || section.rfind("target.", 0) == 0; }
 
 const std::vector<ObsoleteKey>& obsolete_keys() {
   static const std::vector<ObsoleteKey> keys = {
@@ -227,6 +229,13 @@ std::vector<KeySpec> bind_schema(Scene& s) {
         "false_measurements.csv, angle_offset.csv, measured_variance.csv, range_offset.csv); empty: the built-in scenarios/curves",
         &m.curves);
 
+  // [target]: one target; a scene with several holds one [[target]] table per target.
+  added("target", "name", "-",
+        "name of the target in truth.csv, errors.csv, metrics.json and figures; several targets are TOML's array of "
+        "tables, [[target]] each followed by its own [target.rcs] and [target.trajectory]; --set target[i].section.key "
+        "sets target i (from 0), target.section.key every target",
+        &s.target_name);
+
   // [target.rcs]: SetupTarget.m, scenario.rcs.
   add("target.rcs", "rcs_model", "-", "RCS: fluctuating scatterer ensemble (model) or constant", choice_field(&c.rcs_model));
   add("target.rcs", "ave_rcs", "dBsm", "average RCS of the target", &c.ave_rcs_dbsm, between(-100, 100));
@@ -246,7 +255,8 @@ std::vector<KeySpec> bind_schema(Scene& s) {
 
   // [target.trajectory]: SetupTarget.m, scenario.traj.
   add("target.trajectory", "model", "-",
-      "static (pos_st), linear (pos_st + vel_st t) or model (along-track yvel, sinusoidal cross-track excursion)",
+      "static (pos_st), linear (pos_st + vel_st t), model (along-track yvel, sinusoidal cross-track excursion) or "
+      "waypoints (constant velocity between the waypoints)",
       choice_field(&t.model));
   add("target.trajectory", "alt", "m", "altitude of the model trajectory", &t.alt, distance());
   add("target.trajectory", "yvel", "m/s", "along-track velocity of the model trajectory", &t.yvel, speed());
@@ -257,6 +267,10 @@ std::vector<KeySpec> bind_schema(Scene& s) {
       std::span<double>(t.pos_st), distance());
   add("target.trajectory", "vel_st", "m/s", "velocity [vx, vy, vz] of the linear trajectory",
       std::span<double>(t.vel_st), speed());
+  added("target.trajectory", "waypoints", "s, m",
+        "[[t, x, y, z], ...] of the waypoints trajectory: at least two, times increasing; the target moves at "
+        "constant velocity between them and stays at the first before its time and at the last after it",
+        &t.waypoints, distance());
 
   // [multi]: SetupMulti.m.
   add("multi", "num_receivers", "#", "radar units", &u.num_receivers, between(1, 64));

@@ -70,11 +70,12 @@ ChoiceListRef choice_list_field(std::vector<E>* v) {
 }
 
 // std::optional<double>*: a number, or the word "auto" (nullopt) for a value derived from other keys.
+// std::vector<Waypoint>*: an array of [t, x, y, z] arrays (the waypoints trajectory).
 using FieldRef = std::variant<double*, std::optional<double>*, int*, std::int64_t*, bool*, std::string*, std::span<double>, std::span<int>,
-                              ChoiceRef, ChoiceListRef>;
+                              ChoiceRef, ChoiceListRef, std::vector<Waypoint>*>;
 
 struct KeySpec {
-  std::string section;  // "radar", "simulation", "target.rcs", "target.trajectory", "multi"
+  std::string section;  // "radar", "simulation", "target", "target.rcs", "target.trajectory", "multi"
   std::string name;     // the seed's parameter name
   std::string unit;     // "Hz", "dB", "deg", "#", "-", ...
   std::string doc;      // one line: meaning, and what the value changes
@@ -91,6 +92,10 @@ std::vector<KeySpec> bind_schema(Scene& scene);
 
 // Sections in file order.
 const std::vector<std::string>& section_names();
+
+// The sections every target of a scene has ([target], [target.rcs],
+// [target.trajectory]); a many-target scene holds them once per [[target]].
+bool is_target_section(const std::string& section);
 
 // Seed parameters marked OBSOLETE in the original; rejected with that reason.
 struct ObsoleteKey {

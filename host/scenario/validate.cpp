@@ -9,6 +9,7 @@
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "scenario/radar_grid.hpp"
+#include "scenario/scene_geometry.hpp"
 #include "scenario/schema.hpp"
 #include "scenario/validate_fixed_point.hpp"
 
@@ -29,11 +30,17 @@ struct Side {
 
 class Checker {
  public:
-  explicit Checker(const Locations& w) : w_(w) {}
+  explicit Checker(const Locations& w, std::string subject = "") : w_(w), subject_(std::move(subject)) {}
+
+  // The same checks, their messages naming `subject` after the key
+  // (` of target "b"`: the target of a many-target scene they are about).
+  Checker about(std::string subject) const { return Checker(w_, std::move(subject)); }
 
   void require(bool ok, const std::string& section, const std::string& key, const std::string& expected,
                const std::string& got) const {
-    if (!ok) throw ConfigError(w_.of(section, key) + ": [" + section + "] " + key + ": expected " + expected + ", got " + got);
+    if (!ok)
+      throw ConfigError(w_.of(section, key) + ": [" + section + "] " + key + subject_ + ": expected " + expected +
+                        ", got " + got);
   }
 
   // A check between keys names the key the user gave: a --set flag before a
@@ -61,6 +68,7 @@ class Checker {
   }
 
   const Locations& w_;
+  std::string subject_;
 };
 
 // More frames than this is a scene typed wrong (1e6 frames is hours of a real
@@ -68,13 +76,104 @@ class Checker {
 constexpr double kMaxFrames = 1e6;
 constexpr std::size_t kMaxFilenameChars = 200;
 
+// One target's keys: its RCS model and trajectory. `label` is "target"
+// ("target[i]" in a many-target scene), the section prefix of its keys.
+void validate_target(const Checker& c, const TargetSetup& target, const std::string& label) {
+  const auto& rcs = target.rcs;
+  const auto& traj = target.trajectory;
+  const std::string rcs_section = label + ".rcs";
+  const std::string trajectory_section = label + ".trajectory";
+  if (rcs.rcs_model == RcsModelType::model && rcs.specular_on) {
+    c.require(rcs.theta_ave_deg < rcs.theta_zero_deg,
+              {{rcs_section, "theta_ave", "< theta_zero = " + num(rcs.theta_zero_deg) + " deg (the specular lobe falls away from broadside)", num(rcs.theta_ave_deg)},
+               {rcs_section, "theta_zero", "> theta_ave = " + num(rcs.theta_ave_deg) + " deg (the specular lobe falls away from broadside)", num(rcs.theta_zero_deg)}});
+    c.require(rcs.peak_rcs_dbsm > rcs.ave_rcs_dbsm,
+              {{rcs_section, "peak_rcs", "> ave_rcs = " + num(rcs.ave_rcs_dbsm) + " dBsm", num(rcs.peak_rcs_dbsm)},
+               {rcs_section, "ave_rcs", "< peak_rcs = " + num(rcs.peak_rcs_dbsm) + " dBsm", num(rcs.ave_rcs_dbsm)}});
+    c.require(rcs.ave_rcs_dbsm > 0,
+              {{rcs_section, "ave_rcs",
+                "> 0 dBsm with specular_on (the specular lobe passes ave_rcs at theta_ave and 0 dBsm at theta_zero)",
+                num(rcs.ave_rcs_dbsm)},
+               {rcs_section, "specular_on", "false with ave_rcs = " + num(rcs.ave_rcs_dbsm) + " dBsm <= 0 (the specular lobe passes ave_rcs at theta_ave and 0 dBsm at theta_zero)", "true"}});
+  }
+  c.require(rcs.freq[0] < rcs.freq[1], rcs_section, "freq", "[min, max] with min < max",
+            "[" + num(rcs.freq[0]) + ", " + num(rcs.freq[1]) + "]");
+  {
+    // The RCS tables (sim/rcs_model.cpp): n_freq x floor(360 / res_a) values.
+    const double cells = static_cast<double>(rcs.n_freq) * std::floor(360.0 / rcs.res_a_deg + 1e-9);
+    const std::string expected = "RCS tables of at most 1e7 values (n_freq * 360 / res_a)";
+    const std::string got = num(cells) + " values";
+    c.require(cells <= 1e7, {{rcs_section, "res_a", expected, got}, {rcs_section, "n_freq", expected, got}});
+  }
+  if (traj.model == TrajectoryModel::model) {
+    // Peak speed of the model trajectory: along-track yvel plus the sinusoid's 2 pi exc / per.
+    const double peak_speed = std::hypot(traj.yvel, kTwoPi * traj.exc / traj.per);
+    const std::string expected = "a peak speed sqrt(yvel^2 + (2 pi exc / per)^2) <= " + num(kMaxSpeed) + " m/s";
+    const std::string got = num(peak_speed) + " m/s";
+    c.require(peak_speed <= kMaxSpeed, {{trajectory_section, "per", expected, got}, {trajectory_section, "exc", expected, got},
+                                        {trajectory_section, "yvel", expected, got}});
+  }
+
+  if (traj.model == TrajectoryModel::waypoints) {
+    const auto& w = traj.waypoints;
+    c.require(w.size() >= 2, trajectory_section, "waypoints", "at least two [t, x, y, z] waypoints with model = \"waypoints\"",
+              std::to_string(w.size()) + " waypoint(s)");
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      c.require(w[i].t_s > w[i - 1].t_s, trajectory_section, "waypoints", "waypoint times in increasing order",
+                "t = " + num(w[i].t_s) + " s after t = " + num(w[i - 1].t_s) + " s (waypoint " + std::to_string(i) + ")");
+      const double dt = w[i].t_s - w[i - 1].t_s;
+      const double leg_m = std::hypot(w[i].position_m[0] - w[i - 1].position_m[0],
+                                      w[i].position_m[1] - w[i - 1].position_m[1],
+                                      w[i].position_m[2] - w[i - 1].position_m[2]);
+      c.require(leg_m / dt <= kMaxSpeed, trajectory_section, "waypoints",
+                "a speed <= " + num(kMaxSpeed) + " m/s between waypoints", num(leg_m / dt) + " m/s before waypoint " + std::to_string(i));
+    }
+  }
+}
+
+// Targets against each other at every frame start of the run: distinct
+// names (they label outputs), never two at one point. (A target within a
+// range bin of a unit is refused by the plan, engine/plan.cpp, which knows
+// the frame times and the ensemble's extent.)
+void validate_target_geometry(const Checker& c, const Scene& s, const std::vector<TargetSetup>& targets,
+                              const RadarGrid& grid) {
+  const bool many = targets.size() > 1;
+  const auto label = [&](std::size_t i) { return many ? "target[" + std::to_string(i) + "]" : std::string("target"); };
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const auto& name = targets[i].name;
+    bool ok = !name.empty() && name.size() <= 40;
+    for (char ch : name) ok = ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.');
+    c.require(ok, label(i), "name", "a name of 1 to 40 letters, digits, '_', '-' or '.'", "\"" + name.substr(0, 40) + "\"");
+    for (std::size_t j = 0; j < i; ++j)
+      c.require(name != targets[j].name, label(i), "name", "a name no other target has (" + label(j) + " is \"" +
+                                                              targets[j].name + "\" too)", "\"" + name + "\"");
+  }
+  if (targets.size() < 2) return;
+  constexpr double kSamePointM = 1.0;
+  const auto distance = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+  };
+  const auto frames = static_cast<long>(grid.frames);
+  for (long f = 0; f <= frames; ++f) {
+    const double t = std::min(static_cast<double>(f) * grid.frame_s, s.multi.simulation_time);
+    std::vector<std::array<double, 3>> at;
+    for (const auto& target : targets) at.push_back(target_position(target.trajectory, t));
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      for (std::size_t j = 0; j < i; ++j)
+        c.require(distance(at[i], at[j]) >= kSamePointM, label(i) + ".trajectory", "model",
+                  "a path that never meets " + label(j) + " (\"" + targets[j].name + "\"), at least " + num(kSamePointM) +
+                      " m apart at every frame",
+                  num(distance(at[i], at[j])) + " m at t = " + num(t) + " s");
+    }
+  }
+}
+
 }  // namespace
 
 void validate_scene(const Scene& s, const Locations& where) {
   Checker c(where);
   const auto& r = s.radar;
   const auto& m = s.simulation;
-  const auto& rcs = s.rcs;
   const auto& u = s.multi;
 
   // Waveform and sampling.
@@ -169,38 +268,18 @@ void validate_scene(const Scene& s, const Locations& where) {
   c.require(r.search_sector_deg[0] < r.search_sector_deg[1], "radar", "search_sector", "[min, max] with min < max",
             "[" + num(r.search_sector_deg[0]) + ", " + num(r.search_sector_deg[1]) + "]");
 
-  // Target.
-  if (rcs.rcs_model == RcsModelType::model && rcs.specular_on) {
-    c.require(rcs.theta_ave_deg < rcs.theta_zero_deg,
-              {{"target.rcs", "theta_ave", "< theta_zero = " + num(rcs.theta_zero_deg) + " deg (the specular lobe falls away from broadside)", num(rcs.theta_ave_deg)},
-               {"target.rcs", "theta_zero", "> theta_ave = " + num(rcs.theta_ave_deg) + " deg (the specular lobe falls away from broadside)", num(rcs.theta_zero_deg)}});
-    c.require(rcs.peak_rcs_dbsm > rcs.ave_rcs_dbsm,
-              {{"target.rcs", "peak_rcs", "> ave_rcs = " + num(rcs.ave_rcs_dbsm) + " dBsm", num(rcs.peak_rcs_dbsm)},
-               {"target.rcs", "ave_rcs", "< peak_rcs = " + num(rcs.peak_rcs_dbsm) + " dBsm", num(rcs.ave_rcs_dbsm)}});
-    c.require(rcs.ave_rcs_dbsm > 0,
-              {{"target.rcs", "ave_rcs",
-                "> 0 dBsm with specular_on (the specular lobe passes ave_rcs at theta_ave and 0 dBsm at theta_zero)",
-                num(rcs.ave_rcs_dbsm)},
-               {"target.rcs", "specular_on", "false with ave_rcs = " + num(rcs.ave_rcs_dbsm) + " dBsm <= 0 (the specular lobe passes ave_rcs at theta_ave and 0 dBsm at theta_zero)", "true"}});
+  // Targets: each on its own, then against each other and the units.
+  const auto targets = scene_targets(s);
+  const bool many = targets.size() > 1;
+  // Several targets are synthesised per element (sim/echo_model.hpp), which
+  // needs an array.
+  c.require(!many || r.n_ant >= 2, "radar", "n_ant",
+            ">= 2 with " + std::to_string(targets.size()) + " targets (each target's echo is synthesised per element)",
+            std::to_string(r.n_ant));
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const std::string label = many ? "target[" + std::to_string(i) + "]" : "target";
+    validate_target(many ? c.about(" of target \"" + targets[i].name + "\"") : c, targets[i], label);
   }
-  c.require(rcs.freq[0] < rcs.freq[1], "target.rcs", "freq", "[min, max] with min < max",
-            "[" + num(rcs.freq[0]) + ", " + num(rcs.freq[1]) + "]");
-  {
-    // The RCS tables (sim/rcs_model.cpp): n_freq x floor(360 / res_a) values.
-    const double cells = static_cast<double>(rcs.n_freq) * std::floor(360.0 / rcs.res_a_deg + 1e-9);
-    const std::string expected = "RCS tables of at most 1e7 values (n_freq * 360 / res_a)";
-    const std::string got = num(cells) + " values";
-    c.require(cells <= 1e7, {{"target.rcs", "res_a", expected, got}, {"target.rcs", "n_freq", expected, got}});
-  }
-  if (s.trajectory.model == TrajectoryModel::model) {
-    // Peak speed of the model trajectory: along-track yvel plus the sinusoid's 2 pi exc / per.
-    const double peak_speed = std::hypot(s.trajectory.yvel, kTwoPi * s.trajectory.exc / s.trajectory.per);
-    const std::string expected = "a peak speed sqrt(yvel^2 + (2 pi exc / per)^2) <= " + num(kMaxSpeed) + " m/s";
-    const std::string got = num(peak_speed) + " m/s";
-    c.require(peak_speed <= kMaxSpeed, {{"target.trajectory", "per", expected, got}, {"target.trajectory", "exc", expected, got},
-                                        {"target.trajectory", "yvel", expected, got}});
-  }
-
   // Simulation options.
   const double cpi_s = grid.cpi_s;
   {
@@ -253,6 +332,7 @@ void validate_scene(const Scene& s, const Locations& where) {
          std::stoi(m.server_IP.substr(colon + 1)) <= 65535;
     c.require(ok, "simulation", "server_IP", "host:port with a port of 1 to 65535", "\"" + m.server_IP + "\"");
   }
+  validate_target_geometry(c, s, targets, grid);  // after the frame count is known to be sane
   validate_fixed_point(s, where);
 }
 

@@ -33,9 +33,11 @@
 //                  mean false SNR.
 // Random numbers: Philox (seed, trial) with counter (block, frame, unit,
 // kDetectionDraws): a trial replays alone and trial t draws the same numbers
-// at every fidelity point. Blocks 0 and 1: the target; 2 to 2 + 63: the false
-// measurements; kRangeGlintBlock: the range glint's innovation.
+// at every fidelity point. Blocks 0 and 1: the (first) target; 2 to 2 + 63: the false
+// measurements; kRangeGlintBlock (+ k for target k): the range glint's innovation;
+// kMoreTargetsBlock on: the other targets'.
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "core/philox.hpp"
@@ -70,6 +72,13 @@ class EffectiveSnr {
   double ave_rcs_m2_;
 };
 
+// One target of a frame: its truth, its effective SNR model and its range glint (m).
+struct TargetInFrame {
+  const TruthRow* truth = nullptr;
+  const EffectiveSnr* snr = nullptr;
+  double range_glint_m = 0;
+};
+
 struct FrameDraw {
   CurveIntegration integration = CurveIntegration::search;
   double steer_rad = 0;
@@ -80,7 +89,9 @@ struct FrameDraw {
 class DetectionSimulator {
  public:
   // Philox block of the range glint sequence's innovations (above the false measurements' blocks).
-  static constexpr std::uint32_t kRangeGlintBlock = 1u << 16;
+  static constexpr std::uint32_t kRangeGlintBlock = 1u << 16;  // + target index (several targets)
+  // Philox blocks of target k >= 1's draws: kMoreTargetsBlock + 2 (k - 1) and the next.
+  static constexpr std::uint32_t kMoreTargetsBlock = 1u << 17;
 
   DetectionSimulator(const RadarParameters& radar, EffectiveSnr snr, DetectionCurves curves, VarianceModel variance,
                      std::optional<RangeOffsetCurve> raw_offset, bool range_off, PhiloxKey key);
@@ -88,6 +99,12 @@ class DetectionSimulator {
   // The frame's measurements in the order: the target's (if detected), then
   // the false ones.
   std::vector<measure::Measurement> frame(const RadarUnit& unit, const TruthRow& truth, const FrameDraw& draw) const;
+  // Several targets (the first is the one-target frame's, drawing the same
+  // numbers): one measurement per resolution cell that holds targets, those
+  // in one cell merged (detection_simulator.cpp), then the false ones.
+  // draw.range_glint_m is unused: each target brings its own.
+  std::vector<measure::Measurement> frame(const RadarUnit& unit, std::span<const TargetInFrame> targets,
+                                          const FrameDraw& draw) const;
   double effective_snr_db(const RadarUnit& unit, const TruthRow& truth, double steer_rad) const {
     return snr_(unit, truth, steer_rad);
   }
@@ -96,6 +113,9 @@ class DetectionSimulator {
 
  private:
   measure::Measurement finish(measure::Measurement m, double snr_db, double steer, bool monopulse) const;
+  std::optional<measure::Measurement> target_draw(const RadarUnit& unit, const TruthRow& truth, double s_e,
+                                                  const PhiloxBlock& b0, const PhiloxBlock& b1, const FrameDraw& draw,
+                                                  double range_glint_m) const;
 
   RadarParameters radar_;
   EffectiveSnr snr_;

@@ -24,6 +24,7 @@
 #include "sim/geometry.hpp"
 #include "sim/radar_parameters.hpp"
 #include "sim/rcs_model.hpp"
+#include "sim/scene_target.hpp"
 #include "sim/trajectory.hpp"
 
 namespace semta::sim {
@@ -52,10 +53,17 @@ struct CpiEcho {
   }
 };
 
+// Several targets: their scatterers follow one another in the table (the
+// first target's first, each target's specular term after its ensemble), so
+// the device sums them all in the same launch and its cost grows with the
+// total count alone. The factorised path steers its one gain per pulse
+// toward the first target's centre, so it holds one target; the plan picks
+// per-element synthesis for several.
 class EchoModel {
  public:
   EchoModel(const RadarParameters& radar, const Trajectory& trajectory, const TargetRcsModel& rcs,
             bool per_element);
+  EchoModel(const RadarParameters& radar, const std::vector<SceneTarget>& targets, bool per_element);
 
   // The returns of one CPI whose first pulse leaves at `t0_s`, with the
   // transmit and receive beams steered to `steer_rad` (cone angle).
@@ -65,9 +73,14 @@ class EchoModel {
   const UniformLinearArray& array() const { return array_; }
 
  private:
+  struct Source {
+    const Trajectory* trajectory;
+    const TargetRcsModel* rcs;
+  };
+  static int scatterers_of(const TargetRcsModel& rcs);
+
   const RadarParameters& radar_;
-  const Trajectory& trajectory_;
-  const TargetRcsModel& rcs_;
+  std::vector<Source> sources_;
   UniformLinearArray array_;
   bool per_element_;
 };

@@ -7,14 +7,16 @@
 
 namespace semta::sim {
 
-TargetRcsModel::TargetRcsModel(const scenario::RcsSetup& s, PhiloxKey key) : average_(db_to_power(s.ave_rcs_dbsm)) {
+TargetRcsModel::TargetRcsModel(const scenario::RcsSetup& s, PhiloxKey key, int target)
+    : average_(db_to_power(s.ave_rcs_dbsm)) {
   if (s.rcs_model == scenario::RcsModelType::constant) {
     scatterers_.push_back({Eigen::Vector3d::Zero(), std::sqrt(average_)});
     return;
   }
   const double amplitude = s.n_sc > 0 ? std::sqrt(average_ / s.n_sc) : 0.0;
   for (int i = 0; i < s.n_sc; ++i) {
-    const auto r = philox_draw(key, static_cast<std::uint32_t>(i), 0, 0, RngStream::kScattererLayout);
+    const auto r = philox_draw(key, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(target), 0,
+                               RngStream::kScattererLayout);
     BodyScatterer b;
     b.offset = {(uniform_open01(r[0]) - 0.5) * s.dim, (uniform_open01(r[1]) - 0.5) * s.dim, 0.0};
     b.amplitude = amplitude;

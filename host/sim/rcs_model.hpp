@@ -43,7 +43,10 @@ struct RcsTables {
 
 class TargetRcsModel {
  public:
-  TargetRcsModel(const scenario::RcsSetup& setup, PhiloxKey key);
+  // `target`: the target's index in the scene; its layout draws use it as
+  // the counter's epoch word, so each target has its own ensemble and the
+  // first (index 0) keeps the one-target scene's.
+  TargetRcsModel(const scenario::RcsSetup& setup, PhiloxKey key, int target = 0);
 
   const std::vector<BodyScatterer>& scatterers() const { return scatterers_; }
   bool has_specular() const { return specular_; }

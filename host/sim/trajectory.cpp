@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/constants.hpp"
+#include "scenario/scene_geometry.hpp"
 
 namespace semta::sim {
 
@@ -16,6 +17,10 @@ KinematicState Trajectory::at(double t) const {
     const Eigen::Vector3d p0(setup_.pos_st[0], setup_.pos_st[1], setup_.pos_st[2]);
     s.velocity = {setup_.vel_st[0], setup_.vel_st[1], setup_.vel_st[2]};
     s.position = p0 + s.velocity * t;
+  } else if (setup_.model == scenario::TrajectoryModel::waypoints) {
+    const auto w = scenario::waypoint_state(setup_.waypoints, t);
+    s.position = {w.position_m[0], w.position_m[1], w.position_m[2]};
+    s.velocity = {w.velocity_mps[0], w.velocity_mps[1], w.velocity_mps[2]};
   } else {  // model
     const double w = kTwoPi / setup_.per;
     s.position = {setup_.exc * std::sin(w * t), setup_.yvel * t, setup_.alt};

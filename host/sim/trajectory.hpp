@@ -22,6 +22,8 @@ class Trajectory {
   // linear:  p = pos_st + vel_st t
   // model:   p = (exc sin(2 pi t / per), yvel t, alt): a constant along-track
   //          speed with a sinusoidal cross-track weave about x = 0.
+  // waypoints: constant velocity between consecutive waypoints
+  //          (scenario::waypoint_state; no acceleration is modelled at a corner).
   KinematicState at(double t_s) const;
 
  private:

@@ -6,9 +6,10 @@
 
 namespace semta::sim {
 
-// truth.csv: the true target seen from one unit at a frame's measurement time.
+// truth.csv: a true target seen from one unit at a frame's measurement time.
 struct TruthRow {
   int unit = 0, frame = 0;
+  int target = 0;  // index of the target in the scene (truth.csv `target` writes its name)
   double time_s = 0;
   double x_m = 0, y_m = 0, z_m = 0, vx_mps = 0, vy_mps = 0;
   double range_m = 0, radial_velocity_mps = 0, angle_rad = 0;

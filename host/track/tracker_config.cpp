@@ -13,8 +13,12 @@ TrackerConfig tracker_config(const scenario::Scene& scene, const sim::RadarParam
   // The altitude the trajectory flies at: alt for the model trajectory, the
   // start height for static and linear ones (a climbing linear target breaks
   // the known-altitude assumption by vel_st[2] t).
-  c.target_altitude_m =
-      scene.trajectory.model == scenario::TrajectoryModel::model ? scene.trajectory.alt : scene.trajectory.pos_st[2];
+  // The first target's (the one a one-target scene has); waypoints: the first waypoint's height.
+  const auto& trajectory = scene.trajectory;
+  if (trajectory.model == scenario::TrajectoryModel::model) c.target_altitude_m = trajectory.alt;
+  else if (trajectory.model == scenario::TrajectoryModel::waypoints && !trajectory.waypoints.empty())
+    c.target_altitude_m = trajectory.waypoints.front().position_m[2];
+  else c.target_altitude_m = trajectory.pos_st[2];
   c.sigma_v = scene.radar.sigma_v;
   c.max_vel_mps = scene.radar.max_vel;
   c.dist_thresh = scene.radar.dist_thresh;

@@ -40,7 +40,7 @@ TEST(SystemCliRun, WritesTheRunDirectoryContract) {
   const auto dir = out / "contract";
   EXPECT_EQ(first_line(dir / "units.csv"), "unit,x_m,y_m,z_m,boresight_deg");
   EXPECT_EQ(first_line(dir / "truth.csv"),
-            "unit,frame,time_s,x_m,y_m,z_m,vx_mps,vy_mps,range_m,radial_velocity_mps,angle_deg,snr_db");
+            "unit,frame,time_s,x_m,y_m,z_m,vx_mps,vy_mps,range_m,radial_velocity_mps,angle_deg,snr_db,target");
   EXPECT_EQ(first_line(dir / "detections.csv"),
             "unit,frame,time_s,range_m,radial_velocity_mps,angle_deg,power_db,snr_db,cells");
   EXPECT_EQ(first_line(dir / "tracks.csv"), "unit,track,frame,time_s,x_m,y_m,vx_mps,vy_mps,var_x,var_y,status");

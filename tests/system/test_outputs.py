@@ -73,12 +73,12 @@ GROUP_DATASETS = {
     "rcs": ("freq_hz", "aspect_deg", "rcs_dbsm"),
     "units": ("position_m", "boresight_deg"),
     "truth": ("unit", "frame", "time_s", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "range_m", "radial_velocity_mps",
-              "angle_deg", "snr_db", "aspect_deg"),
+              "angle_deg", "snr_db", "aspect_deg", "target"),
     "detections": ("unit", "frame", "time_s", "range_m", "radial_velocity_mps", "angle_deg", "power_db", "snr_db",
                    "cells"),
     "tracks": ("unit", "track", "frame", "time_s", "x_m", "y_m", "vx_mps", "vy_mps", "var_x", "var_y", "status"),
     "errors": ("unit", "frame", "time_s", "source", "id", "on_target", "range_error_m", "radial_velocity_error_mps",
-               "angle_error_deg", "position_error_m"),
+               "angle_error_deg", "position_error_m", "target"),
 }
 ERRORS_CSV = GROUP_DATASETS["errors"]
 SMOOTHED_DATASETS = GROUP_DATASETS["tracks"]
@@ -240,14 +240,15 @@ def check_h5(run_dir, scene):
                 check(col in f[g], f"run.h5: /{g}/{col} missing ({name} has it)")
                 d = f[g][col][()]
                 check(d.shape == (n,), f"run.h5: /{g}/{col} has shape {d.shape}, {name} has {n} rows")
-                if col in ("status", "source"):
+                if col in ("status", "source", "target"):
                     check([text_attr(x) for x in d] == cols[col], f"run.h5: /{g}/status differs from {name}")
                 else:
                     ref = np.array([float(x) for x in cols[col]])
                     check(np.allclose(d, ref, rtol=1e-9, atol=1e-9, equal_nan=True),
                           f"run.h5: /{g}/{col} differs from {name}")
-        check(read_csv(run_dir / "truth.csv")[2] == n_units * frames,
-              "truth.csv: rows != units x frames_per_unit")
+        n_targets = len(set(read_csv(run_dir / "truth.csv")[1]["target"]))
+        check(read_csv(run_dir / "truth.csv")[2] == n_units * frames * n_targets,
+              "truth.csv: rows != units x frames_per_unit x targets")
 
         for u in metrics["units"]:
             g = f"errors/unit_{u['unit']}"
@@ -345,7 +346,7 @@ def check_errors(run_dir):
     m_radar = metrics["radar"]
     header, e, n = read_csv(run_dir / "errors.csv")
     check(tuple(header) == ERRORS_CSV, f"errors.csv: columns {header}, expected {ERRORS_CSV}")
-    num = {k: np.array([float(x) for x in e[k]]) for k in header if k != "source"}
+    num = {k: np.array([float(x) for x in e[k]]) for k in header if k not in ("source", "target")}
     src = np.array(e["source"])
     check(set(src) <= {"measurement", "track", "track_smoothed"}, f"errors.csv: sources {set(src)}")
     _, truth, _ = read_csv(run_dir / "truth.csv")

@@ -16,8 +16,10 @@ std::vector<std::size_t> differing(const std::vector<std::string>& a, const std:
 }
 
 TEST(UnitRunColumns, UploadTruthIsTruthCsvWithTheAngleInRadians) {
-  ASSERT_EQ(kUploadTruthCsv.size(), kTruthCsv.size());
-  const auto at = differing(kTruthCsv, kUploadTruthCsv);
+  // The upload carries the unit's first target, so truth.csv's last column (`target`) is not in it.
+  ASSERT_EQ(kUploadTruthCsv.size() + 1, kTruthCsv.size());
+  EXPECT_EQ(kTruthCsv.back(), "target");
+  const auto at = differing(kUploadTruthCsv, kTruthCsv);
   ASSERT_EQ(at.size(), 1u);
   EXPECT_EQ(kTruthCsv[at[0]], "angle_deg");
   EXPECT_EQ(kUploadTruthCsv[at[0]], "angle_rad");

@@ -144,11 +144,30 @@ class Run:
     def has(self, name):
         return (self.dir / name).is_file()
 
-    def truth(self):
-        t = self.csv("truth.csv", "the run wrote no truth")
+    def truth_all(self):
+        """truth.csv: one row per unit, frame and target (`target` its name)."""
+        t = self.csv("truth.csv", "the run wrote no truth", text_cols=("target",))
         if t.n == 0:
             raise LeftOut("truth.csv has no rows")
         return t
+
+    def target_names(self):
+        """The scene's targets in scene order (truth.csv lists them in that order per frame)."""
+        names = []
+        for name in self.truth_all()["target"]:
+            if name not in names:
+                names.append(name)
+        return names
+
+    def truth(self):
+        """The first target's truth (the only one of a one-target scene): one row per unit and frame."""
+        t = self.truth_all()
+        first = self.target_names()[0]
+        return t if len(self.target_names()) == 1 else t.where(t["target"] == first)
+
+    def truth_of(self, name):
+        t = self.truth_all()
+        return t.where(t["target"] == name)
 
     def units(self):
         return self.csv("units.csv", "the run wrote no units")
@@ -167,7 +186,7 @@ class Run:
 
     def errors(self):
         """errors.csv: per unit and frame, each measurement and the nearest confirmed track against the truth."""
-        return self.csv("errors.csv", "the run wrote no errors against truth", text_cols=("source",))
+        return self.csv("errors.csv", "the run wrote no errors against truth", text_cols=("source", "target"))
 
     def tracks_multi(self):
         """tracks_multi.csv: the multistatic track (one row per frame it exists)."""
@@ -220,7 +239,8 @@ class Run:
 
     def check_files(self):
         """Reads every CSV, metrics.json and the run.h5 header that the run has; raises CorruptFile."""
-        text_cols = {"tracks.csv": ("status",), "tracks_smoothed.csv": ("status",), "errors.csv": ("source",)}
+        text_cols = {"tracks.csv": ("status",), "tracks_smoothed.csv": ("status",), "errors.csv": ("source", "target"),
+                     "truth.csv": ("target",)}
         for name in ("units.csv", "truth.csv", "detections.csv", "tracks.csv", "tracks_smoothed.csv", "errors.csv"):
             if self.has(name):
                 self.csv(name, "", text_cols=text_cols.get(name, ()))

@@ -9,6 +9,7 @@ from matplotlib.transforms import Bbox
 from .readers import LeftOut, trajectory_from_truth, unit_ids, wrap_velocity
 from .style import FALSE_COLOR, TRUTH_COLOR, unit_color
 from .target import draw_units
+from .targets import first_target_label, other_targets, target_handles
 
 
 def measurement_on_target(run, det):
@@ -52,6 +53,14 @@ def view_detections(run):
             a_v.plot(t["time_s"], tvw, ls=":", **kw)
         a_a.plot(t["time_s"], t["angle_deg"], **kw)
         a_rv.plot(t["range_m"] / 1e3, tvw, **kw)
+        for _, _, colour, other in other_targets(run):
+            o = other.where(other.ints("unit") == unit).sorted_by("time_s")
+            okw = dict(color=colour, lw=0.9, zorder=6)
+            ow = wrap_velocity(o["radial_velocity_mps"], half)
+            a_r.plot(o["time_s"], o["range_m"] / 1e3, **okw)
+            a_v.plot(o["time_s"], ow, **okw)
+            a_a.plot(o["time_s"], o["angle_deg"], **okw)
+            a_rv.plot(o["range_m"] / 1e3, ow, **okw)
         for ax, x, y in ((a_r, d["time_s"], d["range_m"] / 1e3), (a_v, d["time_s"], d["radial_velocity_mps"]),
                          (a_a, d["time_s"], d["angle_deg"]), (a_rv, d["range_m"] / 1e3, d["radial_velocity_mps"])):
             ax.scatter(x[h], y[h], s=9, color=c, zorder=3)
@@ -68,8 +77,9 @@ def view_detections(run):
     a_a.set_title("monopulse angle (invalid angles not shown)", fontsize=10)
     a_rv.set_title("in range-Doppler cube coordinates (velocity folded to ±λ·PRF/4)", fontsize=10)
     handles = [Line2D([], [], color=unit_color(u), lw=3, label=f"unit {u}") for u in units]
-    handles += [Line2D([], [], color=TRUTH_COLOR, lw=0.9, label="truth"),
-                Line2D([], [], color="0.3", ls="", marker="o", ms=4, label="measurement on target"),
+    handles += [Line2D([], [], color=TRUTH_COLOR, lw=0.9, label=first_target_label(run, "truth"))]
+    handles += target_handles(run, lw=0.9)
+    handles += [Line2D([], [], color="0.3", ls="", marker="o", ms=4, label="measurement on target"),
                 Line2D([], [], color="0.3", ls="", marker="x", ms=6, label="measurement off target (false)")]
     fig.legend(handles=handles, loc="outside lower center", ncols=len(handles))
     n_false = int((~hit).sum())
@@ -96,6 +106,9 @@ def view_snr(run):
         c = unit_color(unit)
         t = truth.where(truth.ints("unit") == unit).sorted_by("time_s")
         ax.plot(t["time_s"], t["snr_db"], color="black", lw=1.4, zorder=5)
+        for _, _, colour, other in other_targets(run):
+            o = other.where(other.ints("unit") == unit).sorted_by("time_s")
+            ax.plot(o["time_s"], o["snr_db"], color=colour, lw=1.4, zorder=5)
         note = ""
         if det is not None:
             sel = det.ints("unit") == unit
@@ -116,8 +129,10 @@ def view_snr(run):
         ax.set_ylabel("SNR (dB)")
         ax.set_title(f"unit {unit}{note}", fontsize=10)
     axs[-1, 0].set_xlabel("time (s)")
-    handles = [Line2D([], [], color="black", lw=1.4, label="truth SNR (radar equation at ave_rcs)"),
-               Line2D([], [], ls="", marker="o", ms=4, color="0.4", label="measured SNR, on target (unit colour)"),
+    handles = [Line2D([], [], color="black", lw=1.4,
+                      label=first_target_label(run, "truth SNR (radar equation at ave_rcs)"))]
+    handles += [Line2D([], [], color=c, lw=1.4, label=f"truth SNR: {name}") for _, name, c, _ in other_targets(run)]
+    handles += [Line2D([], [], ls="", marker="o", ms=4, color="0.4", label="measured SNR, on target (unit colour)"),
                Line2D([], [], ls="", marker="x", ms=6, color=FALSE_COLOR, label="measured SNR, off target")]
     if fast:
         handles.append(Line2D([], [], color="C3", ls="--", lw=1,
@@ -187,6 +202,13 @@ def view_tracking_single(run):
     counts = draw_tracks(ax1, tracks, 1.0, smoothed)
     xmin, xmax = traj["x_m"].min(), traj["x_m"].max()
     ymin, ymax = traj["y_m"].min(), traj["y_m"].max()
+    for _, _, colour, other in other_targets(run):
+        o = trajectory_from_truth(other)
+        ax0.plot(o["x_m"] / 1e3, o["y_m"] / 1e3, color=colour, lw=1.5, zorder=6)
+        ax1.plot(o["x_m"], o["y_m"], color=colour, lw=1.0, zorder=7)
+        ax1.plot(o["x_m"][:1], o["y_m"][:1], "o", color=colour, ms=5, zorder=7)
+        xmin, xmax = min(xmin, o["x_m"].min()), max(xmax, o["x_m"].max())
+        ymin, ymax = min(ymin, o["y_m"].min()), max(ymax, o["y_m"].max())
     pad = max(0.12 * max(xmax - xmin, ymax - ymin), 50.0)
     # Limits from the truth alone (a stray track must not shrink the view); equal aspect widens them to the box.
     ax1.dataLim = Bbox([[xmin - pad, ymin - pad], [xmax + pad, ymax + pad]])
@@ -195,7 +217,8 @@ def view_tracking_single(run):
     ax1.set_xlabel("x, east (m)")
     ax1.set_ylabel("y, north (m)")
     ax1.set_title("about the trajectory (tracks outside are clipped)", fontsize=10)
-    handles = [Line2D([], [], color="0.55", lw=6, alpha=0.35, label="truth trajectory (● start)")]
+    handles = [Line2D([], [], color="0.55", lw=6, alpha=0.35, label=first_target_label(run, "truth trajectory (● start)"))]
+    handles += target_handles(run, lw=1.0)
     for u in sorted(counts):
         err = run.unit_errors(u) or {}
         rmse = err.get("track", {}).get("rmse_position_m")
@@ -218,10 +241,15 @@ ERROR_COLUMNS = (("range_error_m", "range error (m)", "rmse_range_m", "m"),
                  ("position_error_m", "position error (m, x/y)", "rmse_position_m", "m"))
 
 
-def error_series(errors, unit, det, tracks, smoothed):
+def error_series(errors, unit, det, tracks, smoothed, run=None):
     """(metrics.json key, label, errors.csv rows, plot style) of one unit's on-target measurements (with a valid
-    angle), track and smoothed track: the rows metrics.json's RMSEs are taken over."""
+    angle), track and smoothed track: the rows metrics.json's RMSEs are taken over. With several targets the
+    first target's rows, then each other target's measurements in its colour, named."""
     e = errors.where((errors.ints("unit") == unit) & (errors["on_target"] > 0))
+    others = other_targets(run) if run is not None else []
+    if others:
+        e_all = e
+        e = e.where(e["target"] == run.target_names()[0])
     series = []
     for source, label, have, kw in (
             ("measurement", "measurements", det is not None, dict(ls="", marker=".", ms=4, color="0.45")),
@@ -233,7 +261,12 @@ def error_series(errors, unit, det, tracks, smoothed):
         if source == "measurement":
             rows = rows.where(np.isfinite(rows["angle_error_deg"]))
         if rows.n:
-            series.append((source, label, rows, kw))
+            series.append((source, first_target_label(run, label) if others else label, rows, kw))
+    for _, name, colour, _ in others:
+        rows = e_all.where((e_all["source"] == "measurement") & (e_all["target"] == name))
+        rows = rows.where(np.isfinite(rows["angle_error_deg"]))
+        if rows.n:
+            series.append(("", f"measurements: {name}", rows, dict(ls="", marker=".", ms=4, color=colour)))
     return series
 
 
@@ -254,7 +287,7 @@ def view_errors_single(run):
         raise LeftOut("no units.csv (the unit positions are needed for the errors)")
     units = [u for u in unit_ids(run) if (truth.ints("unit") == u).any()]
     errors = run.errors()
-    per_unit = {u: error_series(errors, u, det, tracks, smoothed) for u in units}
+    per_unit = {u: error_series(errors, u, det, tracks, smoothed, run) for u in units}
     if not any(per_unit.values()):
         raise LeftOut("no measurement on target and no confirmed track within "
                       f"{run.definition('on_target_distance_m'):g} m of the truth (nothing to compare)")

@@ -7,6 +7,7 @@ import matplotlib.pyplot as plt
 
 from .readers import LeftOut, trajectory_from_truth
 from .style import TRUTH_COLOR, unit_color
+from .targets import first_target_label, other_targets
 
 
 def rcs_tables(run):
@@ -134,9 +135,17 @@ def view_traj(run):
     traj = trajectory_from_truth(truth)
     units = run.units()
     fig, (ax0, ax1) = plt.subplots(1, 2, figsize=(13, 5.6), width_ratios=[1, 1.1], layout="constrained")
-    ax0.plot(traj["x_m"] / 1e3, traj["y_m"] / 1e3, color=TRUTH_COLOR, lw=2, label="target trajectory (truth)")
+    ax0.plot(traj["x_m"] / 1e3, traj["y_m"] / 1e3, color=TRUTH_COLOR, lw=2,
+             label=first_target_label(run, "target trajectory (truth)"))
     ax0.plot(traj["x_m"][:1] / 1e3, traj["y_m"][:1] / 1e3, "o", color=TRUTH_COLOR, ms=5, label="start")
-    span = max(np.ptp(np.r_[units["x_m"], traj["x_m"]]), np.ptp(np.r_[units["y_m"], traj["y_m"]]), 1.0) / 1e3
+    xs, ys = traj["x_m"], traj["y_m"]
+    for _, name, colour, other in other_targets(run):
+        o = trajectory_from_truth(other)
+        ax0.plot(o["x_m"] / 1e3, o["y_m"] / 1e3, color=colour, lw=2, label=f"target trajectory (truth): {name}")
+        ax0.plot(o["x_m"][:1] / 1e3, o["y_m"][:1] / 1e3, "o", color=colour, ms=5)
+        ax1.plot(o["x_m"], o["y_m"], color=colour, lw=1.6, zorder=2, label=name)
+        xs, ys = np.r_[xs, o["x_m"]], np.r_[ys, o["y_m"]]
+    span = max(np.ptp(np.r_[units["x_m"], xs]), np.ptp(np.r_[units["y_m"], ys]), 1.0) / 1e3
     draw_units(ax0, units, arrow_len=0.12 * span)
     for i in range(units.n):
         j = int(np.argmin(np.abs(traj["time_s"] - traj["time_s"][0])))
@@ -164,6 +173,11 @@ def view_traj(run):
     speed = float(np.median(np.hypot(traj["vx_mps"], traj["vy_mps"])))
     ax1.set_title(f"trajectory (altitude {alt:g} m, median speed {speed:.1f} m/s)", fontsize=10)
     fig.colorbar(sc, ax=ax1, label="time (s)", shrink=0.9)
+    if other_targets(run):
+        ax1.legend(loc="best", fontsize=8)
+        fig.suptitle(f"viewTraj: top-down view of the {len(run.target_names())} targets' trajectories and the radar "
+                     "units (right: the first target coloured by time)")
+        return fig
     model = run.get("target", "trajectory", "model", default="?")
     fig.suptitle(f"viewTraj: top-down view of the target trajectory (model = {model}) and the radar units")
     return fig
