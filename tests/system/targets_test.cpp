@@ -1,10 +1,11 @@
 // Several targets from the command line, on the shipped scenes:
 // scenarios/two_targets_crossing.toml (angles cross, ranges ~130 bins apart)
-// and scenarios/formation.toml (one cell, then four range bins apart).
-// truth.csv carries both targets; each target has an on-target measurement
-// in at least 95% of the frames where its SNR exceeds 15 dB and the beam is
-// on it; the formation's shared cell gives merged measurements and its
-// resolved phase two measurements. The scenes are fixed (seed 1): the bounds
+// and scenarios/formation.toml (one cell, then plateaus 2, 4, 8 and 12 range
+// bins apart). truth.csv carries both targets; each target has an on-target
+// measurement in at least 95% of the frames where its SNR exceeds 15 dB and
+// the beam is on it; the formation's shared cell gives merged measurements,
+// 2 bins apart still one, 8 and 12 bins apart a measurement on each target
+// in most frames. The scenes are fixed (seed 1): the bounds
 // are the acceptance figures, and a run meets them by a wide margin (see
 // the numbers each failure prints).
 #include <gtest/gtest.h>
@@ -17,6 +18,8 @@
 #include <sstream>
 
 #include "support/cli.hpp"
+#include "support/http.hpp"
+#include "support/server_process.hpp"
 
 namespace {
 using namespace semta;
@@ -114,34 +117,129 @@ TEST(SystemTargets, FormationMergesInOneCellAndResolvesInRange) {
   const auto errors = read_csv(dir / "errors.csv");
   const auto metrics = nlohmann::json::parse(test::read_text(dir / "metrics.json"));
   const double range_bin = metrics["radar"]["range_bin_m"].get<double>();
-  std::map<int, std::map<std::string, double>> range;  // frame -> target -> range
+  const double velocity_bin = metrics["radar"]["velocity_bin_mps"].get<double>();
+  std::map<int, std::map<std::string, std::pair<double, double>>> at;  // frame -> target -> (range, radial velocity)
   for (std::size_t i = 0; i < truth.rows.size(); ++i)
-    range[static_cast<int>(truth.num(i, "frame"))][truth.text(i, "target")] = truth.num(i, "range_m");
-  std::set<int> shared, apart;
-  for (const auto& [f, r] : range) {
-    const double gap = std::abs(r.at("wing") - r.at("lead"));
-    if (gap < 1.0 * range_bin) shared.insert(f);
-    if (gap >= 3.0 * range_bin) apart.insert(f);
-  }
-  ASSERT_GT(shared.size(), 20u);
-  ASSERT_GT(apart.size(), 20u);
+    at[static_cast<int>(truth.num(i, "frame"))][truth.text(i, "target")] = {truth.num(i, "range_m"),
+                                                                           truth.num(i, "radial_velocity_mps")};
   // Per frame, the targets the on-target measurements are scored against.
   std::map<int, std::multiset<std::string>> scored;
   for (std::size_t i = 0; i < errors.rows.size(); ++i)
     if (errors.text(i, "source") == "measurement" && errors.text(i, "on_target") == "1")
       scored[static_cast<int>(errors.num(i, "frame"))].insert(errors.text(i, "target"));
-  int one_in_shared = 0, two_apart = 0;
-  for (int f : shared) one_in_shared += scored[f].size() == 1;
-  for (int f : apart) two_apart += scored[f].count("lead") >= 1 && scored[f].count("wing") >= 1;
+  // The plateaus at the same Doppler (less than half a bin apart), by their range gap in bins.
+  std::map<long, std::pair<int, int>> plateau;  // gap -> (frames, frames with a measurement on each target)
+  int shared = 0, one_in_shared = 0;
+  for (const auto& [f, t] : at) {
+    const double gap = std::abs(t.at("wing").first - t.at("lead").first) / range_bin;
+    if (std::abs(t.at("wing").second - t.at("lead").second) >= 0.5 * velocity_bin) continue;
+    auto& p = plateau[std::lround(gap)];
+    ++p.first;
+    p.second += scored[f].count("lead") >= 1 && scored[f].count("wing") >= 1;
+    if (gap < 1.0) ++shared, one_in_shared += scored[f].size() == 1;
+  }
   const auto& targets = metrics["units"][0]["errors"]["targets"];
   const int merged = targets[0]["detection"]["merged_measurements"].get<int>();
-  std::cout << "[ formation ] one measurement in " << one_in_shared << " of " << shared.size()
-            << " frames sharing a cell; " << merged << " merged measurements; a measurement on each target in "
-            << two_apart << " of " << apart.size() << " frames 3 or more range bins apart\n";
-  EXPECT_GE(one_in_shared, 0.9 * shared.size());
-  EXPECT_GE(merged, 0.9 * shared.size());
+  std::cout << "[ formation ] sharing a cell: one measurement in " << one_in_shared << " of " << shared << " frames, "
+            << merged << " merged measurements\n";
+  for (const auto& [gap, p] : plateau)
+    std::cout << "[ formation ] " << gap << " range bins apart: a measurement on each target in " << p.second << " of "
+              << p.first << " frames\n";
+  ASSERT_GT(shared, 100);
+  EXPECT_GE(one_in_shared, 0.9 * shared);
+  EXPECT_GE(merged, 0.9 * shared);
   EXPECT_EQ(merged, targets[1]["detection"]["merged_measurements"].get<int>());
-  EXPECT_GE(two_apart, 0.9 * apart.size());
+  // Within the CA-CFAR's reach (2 guard + 8 training range cells) each target masks the other: 2 bins apart
+  // they still give one measurement; 8 and 12 bins apart most frames measure both (each target's own
+  // detection rate, about 0.9 on this fluctuating ensemble, bounds the pair's).
+  for (long gap : {2L, 8L, 12L}) ASSERT_GT(plateau[gap].first, 50) << gap;
+  EXPECT_LE(plateau[2].second, 0.05 * plateau[2].first);
+  EXPECT_GE(plateau[8].second, 0.7 * plateau[8].first);
+  EXPECT_GE(plateau[12].second, 0.7 * plateau[12].first);
+}
+
+// Nothing the fixed-point chain, `semta process`, campaigns or the server do
+// is specific to one target: each runs the crossing scene (one second of it).
+const std::string kCrossing = std::string(" ") + test::kSourceDir + "/scenarios/two_targets_crossing.toml";
+const std::string kShort = " --set multi.simulation_time=1.0 --set simulation.timestampfile=false";
+
+// The targets an on-target measurement of errors.csv was scored against.
+std::set<std::string> detected_targets(const fs::path& dir) {
+  const auto errors = read_csv(dir / "errors.csv");
+  std::set<std::string> out;
+  for (std::size_t i = 0; i < errors.rows.size(); ++i)
+    if (errors.text(i, "source") == "measurement" && errors.text(i, "on_target") == "1") out.insert(errors.text(i, "target"));
+  return out;
+}
+
+TEST(SystemTargets, FixedPointChainMeasuresBothTargets) {
+  const auto out = test::fresh_temp_dir("targets-fxp");
+  const auto r = test::run_cli("run" + kCrossing + " --out " + out.string() + kShort +
+                               " --set simulation.filename=fxp --set simulation.fixed_point=true");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(detected_targets(out / "fxp"), (std::set<std::string>{"near", "far"}));
+  fs::remove_all(out);
+}
+
+TEST(SystemTargets, ProcessOfARecordingGivesTheRunsOutputs) {
+  const auto out = test::fresh_temp_dir("targets-sigmf");
+  const auto run = test::run_cli("run" + kCrossing + " --out " + (out / "run").string() + kShort +
+                                 " --set simulation.filename=rec --set simulation.save_sigmf=true");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto rd = out / "run" / "rec";
+  const auto proc = test::run_cli("process " + (rd / "rec_unit0.sigmf-meta").string() + " --out " + (out / "proc").string());
+  ASSERT_EQ(proc.status, 0) << proc.err;
+  const auto pd = out / "proc" / "semta_process";
+  EXPECT_EQ(detected_targets(rd), (std::set<std::string>{"near", "far"}));
+  for (const char* f : {"detections.csv", "tracks.csv", "truth.csv", "errors.csv"})
+    EXPECT_EQ(test::read_text(rd / f), test::read_text(pd / f)) << f << " differs between the run and semta process";
+  const auto mr = nlohmann::json::parse(test::read_text(rd / "metrics.json"));
+  const auto mp = nlohmann::json::parse(test::read_text(pd / "metrics.json"));
+  EXPECT_EQ(mr["units"][0]["errors"]["targets"], mp["units"][0]["errors"]["targets"]);
+  fs::remove_all(out);
+}
+
+TEST(SystemTargets, CampaignRowsCarryEachTarget) {
+  const auto out = test::fresh_temp_dir("targets-campaign");
+  std::ofstream(out / "c.toml") << "[campaign]\nname = \"c\"\nscene = \"" << test::kSourceDir
+                                << "/scenarios/two_targets_crossing.toml\"\ntrials = 2\nseed = 5\nfft = \"fftw\"\n"
+                                   "set = [\"multi.simulation_time=0.5\"]\n"
+                                   "[[fidelity]]\nname = \"waveform\"\nset = []\n"
+                                   "[[fidelity]]\nname = \"no_simulation\"\nset = [\"simulation.no_simulation=true\"]\n";
+  const auto r = test::run_cli("campaign " + (out / "c.toml").string() + " --out " + (out / "dir").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto trials = read_csv(out / "dir" / "c" / "trials.csv");
+  ASSERT_EQ(trials.rows.size(), 4u);
+  for (std::size_t i = 0; i < trials.rows.size(); ++i)
+    for (const char* t : {"t0_", "t1_"}) {
+      EXPECT_GT(trials.num(i, std::string(t) + "meas_samples"), 0) << t << " row " << i;
+      EXPECT_GT(trials.num(i, std::string(t) + "detection_rate_high_snr"), 0.5) << t << " row " << i;
+    }
+  fs::remove_all(out);
+}
+
+TEST(SystemTargets, ServerReproducesTheRunsTracks) {
+  const auto out = test::fresh_temp_dir("targets-server");
+  const auto run = test::run_cli("run" + kCrossing + " --out " + out.string() + kShort +
+                                 " --set simulation.filename=posted --post http://127.0.0.1:1");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto dir = out / "posted";
+  std::string run_id;  // the spool entries name the run
+  for (const auto& e : fs::directory_iterator(dir / "spool"))
+    if (e.path().extension() == ".json")
+      run_id = nlohmann::json::parse(test::read_text(e.path())).at("run").get<std::string>();
+  ASSERT_FALSE(run_id.empty());
+  test::ServerProcess srv(out / "db");
+  const auto sent = test::run_cli("post " + dir.string() + " " + srv.url());
+  ASSERT_EQ(sent.status, 0) << sent.err;
+  httplib::Client cli(srv.url());
+  const auto status = test::wait_for_status(cli, run_id, "processed");
+  ASSERT_EQ(status["status"], "processed") << status.dump();
+  const auto tracks = cli.Get("/api/runs/" + run_id + "/results/tracks.csv");
+  ASSERT_TRUE(tracks && tracks->status == 200);
+  EXPECT_EQ(tracks->body, test::read_text(dir / "tracks.csv"));
+  EXPECT_EQ(detected_targets(dir), (std::set<std::string>{"near", "far"}));
+  fs::remove_all(out);
 }
 
 }  // namespace

@@ -165,14 +165,14 @@ TEST(UnitSceneTargets, WaypointsMoveAtConstantVelocityBetweenPoints) {
 TEST(UnitSceneTargets, ResolvedSceneWritesTheArrayBack) {
   const Scene a = parse_scene(kTwoTargets, "two.toml");
   const std::string text = write_scene_toml(a, "resolved");
-  EXPECT_NE(text.find("[[target]]"), std::string::npos);
+  EXPECT_NE(text.find("\n[[target]]\n"), std::string::npos);
   const Scene b = parse_scene(text, "resolved.toml");
   EXPECT_EQ(write_scene_toml(b, ""), write_scene_toml(a, ""));
   ASSERT_EQ(target_count(b), 2);
   EXPECT_EQ(b.more_targets[0].name, "bravo");
   EXPECT_EQ(b.more_targets[0].trajectory.waypoints.size(), 2u);
   // One target keeps the [target] form.
-  EXPECT_EQ(write_scene_toml(load_default_scene(), "").find("[[target]]"), std::string::npos);
+  EXPECT_EQ(write_scene_toml(load_default_scene(), "").find("\n[[target]]\n"), std::string::npos);
 }
 
 }  // namespace
