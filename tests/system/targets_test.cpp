@@ -189,10 +189,10 @@ TEST(SystemTargets, ProcessOfARecordingGivesTheRunsOutputs) {
   const auto rd = out / "run" / "rec";
   const auto proc = test::run_cli("process " + (rd / "rec_unit0.sigmf-meta").string() + " --out " + (out / "proc").string());
   ASSERT_EQ(proc.status, 0) << proc.err;
-  const auto pd = out / "proc" / "semta_process";
+  const auto pd = out / "proc" / "rec_process";
   EXPECT_EQ(detected_targets(rd), (std::set<std::string>{"near", "far"}));
   for (const char* f : {"detections.csv", "tracks.csv", "truth.csv", "errors.csv"})
-    EXPECT_EQ(test::read_text(rd / f), test::read_text(pd / f)) << f << " differs between the run and semta process";
+    EXPECT_TRUE(test::read_text(rd / f) == test::read_text(pd / f)) << f << " differs between the run and semta process";
   const auto mr = nlohmann::json::parse(test::read_text(rd / "metrics.json"));
   const auto mp = nlohmann::json::parse(test::read_text(pd / "metrics.json"));
   EXPECT_EQ(mr["units"][0]["errors"]["targets"], mp["units"][0]["errors"]["targets"]);
@@ -208,7 +208,7 @@ TEST(SystemTargets, CampaignRowsCarryEachTarget) {
                                    "[[fidelity]]\nname = \"no_simulation\"\nset = [\"simulation.no_simulation=true\"]\n";
   const auto r = test::run_cli("campaign " + (out / "c.toml").string() + " --out " + (out / "dir").string());
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto trials = read_csv(out / "dir" / "c" / "trials.csv");
+  const auto trials = read_csv(out / "dir" / "trials.csv");
   ASSERT_EQ(trials.rows.size(), 4u);
   for (std::size_t i = 0; i < trials.rows.size(); ++i)
     for (const char* t : {"t0_", "t1_"}) {

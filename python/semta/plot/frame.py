@@ -74,7 +74,7 @@ class SavedFrame:
             t = run.truth()
             sel = (t.ints("unit") == self.unit) & (t.ints("frame") == self.frame)
             if sel.any():
-                self.truth = {k: float(v[sel][0]) for k, v in t.cols.items()}
+                self.truth = {k: float(v[sel][0]) for k, v in t.cols.items() if k != "target"}
         except LeftOut:
             pass
         self.measurements = None
