@@ -261,12 +261,15 @@ def error_series(errors, unit, det, tracks, smoothed, run=None):
         if source == "measurement":
             rows = rows.where(np.isfinite(rows["angle_error_deg"]))
         if rows.n:
-            series.append((source, first_target_label(run, label) if others else label, rows, kw))
+            # With several targets the unit's RMSEs pool every target: name this target's entry of errors.targets.
+            key = f"target:{run.target_names()[0]}:{source}" if others else source
+            series.append((key, first_target_label(run, label) if others else label, rows, kw))
     for _, name, colour, _ in others:
         rows = e_all.where((e_all["source"] == "measurement") & (e_all["target"] == name))
         rows = rows.where(np.isfinite(rows["angle_error_deg"]))
         if rows.n:
-            series.append(("", f"measurements: {name}", rows, dict(ls="", marker=".", ms=4, color=colour)))
+            series.append((f"target:{name}:measurement", f"measurements: {name}", rows,
+                           dict(ls="", marker=".", ms=4, color=colour)))
     return series
 
 
@@ -301,7 +304,11 @@ def view_errors_single(run):
             ax.axhline(0, color="0.6", lw=0.8)
             for mname, label, e, kw in series:
                 y = e[key]
-                m = metrics.get(mname, {})
+                if mname.startswith("target:"):  # "target:<name>:<source>": the target's entry of errors.targets
+                    _, tname, source = mname.split(":", 2)
+                    m = next((t.get(source, {}) for t in metrics.get("targets", []) if t.get("target") == tname), {})
+                else:
+                    m = metrics.get(mname, {})
                 if m.get(mkey) is not None and m.get("samples", 0):
                     rmse = float(m[mkey])
                     fmt = f"{rmse:.3f}" if key == "angle_error_deg" else f"{rmse:.2f}"
