@@ -128,6 +128,46 @@ endif()
 target_compile_options(semta_cli PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(semta_cli PRIVATE semta CLI11::CLI11)
 
+# The Python package (python/semta): the nanobind extension semta._semta over
+# this same library, built when nanobind is installed (pip install nanobind, or
+# `pip install .`, which builds it with scikit-build-core: pyproject.toml). The
+# library is then position-independent so that the extension can link it;
+# -fno-semantic-interposition keeps the inlining (and so the arithmetic) of a
+# non-PIC build.
+option(SEMTA_BUILD_PYTHON "Build the Python extension semta._semta (needs nanobind)" ON)
+if(SEMTA_SANITIZE OR SEMTA_FUZZ)
+  set(SEMTA_BUILD_PYTHON OFF)  # a sanitized extension does not load into an unsanitized python3
+endif()
+if(SEMTA_BUILD_PYTHON)
+  # The python3 on PATH: the one scripts/setup.sh installs the packages into
+  # (scikit-build-core names its own interpreter).
+  if(NOT DEFINED Python_EXECUTABLE AND NOT SKBUILD)
+    find_program(SEMTA_PYTHON3 python3)
+    if(SEMTA_PYTHON3)
+      set(Python_EXECUTABLE ${SEMTA_PYTHON3})
+    endif()
+  endif()
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python_FOUND)
+    execute_process(COMMAND ${Python_EXECUTABLE} -m nanobind --cmake_dir
+      OUTPUT_VARIABLE SEMTA_NANOBIND_DIR OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+    if(SEMTA_NANOBIND_DIR)
+      list(APPEND CMAKE_PREFIX_PATH ${SEMTA_NANOBIND_DIR})
+    endif()
+    find_package(nanobind CONFIG QUIET)
+  endif()
+  if(NOT nanobind_FOUND)
+    message(STATUS "Python headers (python3-dev) or nanobind not found: the Python extension is left out "
+                   "(scripts/setup.sh test installs both)")
+    set(SEMTA_BUILD_PYTHON OFF)
+  endif()
+endif()
+if(SEMTA_BUILD_PYTHON)
+  set_target_properties(semta PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(semta PRIVATE -fno-semantic-interposition)
+  include(python/src/python.cmake)
+endif()
+
 enable_testing()
 # The tests' and benchmarks' frameworks come with `scripts/setup.sh test`; a
 # machine that only runs semta (scripts/run.sh) builds the program without them.
@@ -141,6 +181,7 @@ endif()
 if(SEMTA_BUILD_TESTS)
   file(GLOB_RECURSE SEMTA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
   list(FILTER SEMTA_TEST_SOURCES EXCLUDE REGEX ".*/tests/fuzz/.*_fuzzer\\.cpp")  # libFuzzer mains (SEMTA_FUZZ)
+  list(FILTER SEMTA_TEST_SOURCES EXCLUDE REGEX ".*/tests/oracle/.*")  # semta_track_oracle's own main
   add_executable(semta_tests ${SEMTA_TEST_SOURCES})
   target_include_directories(semta_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   # Paths go into one file only, so the other test objects are the same in any checkout.
@@ -162,6 +203,24 @@ if(SEMTA_BUILD_TESTS)
   # SigMF both ways with the reference Python package; 77: sigmf not installed.
   add_test(NAME sigmf_interop COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/system/sigmf_interop.py $<TARGET_FILE:semta_cli>)
   set_tests_properties(sigmf_interop PROPERTIES LABELS system TIMEOUT 600 SKIP_RETURN_CODE 77)
+  # The tracking building blocks against the field's references, through a
+  # JSON filter (tests/oracle): the assignment solver against scipy's
+  # linear_sum_assignment, GOSPA, OSPA and SIAP against Stone Soup's metric
+  # generators, JPDA against Stone Soup's; 77: scipy or stonesoup not installed.
+  add_executable(semta_track_oracle ${CMAKE_SOURCE_DIR}/tests/oracle/track_oracle.cpp)
+  target_include_directories(semta_track_oracle PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_options(semta_track_oracle PRIVATE -Wall -Wextra -Wpedantic)
+  target_link_libraries(semta_track_oracle PRIVATE semta)
+  add_dependencies(semta_tests semta_track_oracle)
+  add_test(NAME assignment_vs_scipy COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/unit/assignment_vs_scipy.py
+           $<TARGET_FILE:semta_track_oracle>)
+  set_tests_properties(assignment_vs_scipy PROPERTIES LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77)
+  add_test(NAME metrics_vs_stonesoup COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/unit/metrics_vs_stonesoup.py
+           $<TARGET_FILE:semta_track_oracle>)
+  set_tests_properties(metrics_vs_stonesoup PROPERTIES LABELS unit TIMEOUT 600 SKIP_RETURN_CODE 77)
+  add_test(NAME jpda_vs_stonesoup COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/unit/jpda_vs_stonesoup.py
+           $<TARGET_FILE:semta_track_oracle>)
+  set_tests_properties(jpda_vs_stonesoup PROPERTIES LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
 
 if(SEMTA_BUILD_BENCH)
