@@ -148,13 +148,17 @@ def campaign_main(argv):
         print(f"{PROG}: {e}", file=sys.stderr)
         return 2
     apply_style()
-    views = campaign_views(summary)
-    figdir = cdir / "figures"
+    views = {name: make for name, make in campaign_views(summary).items() if not a.only or name in a.only}
+    return draw_views(views, cdir, a.formats or ["png"])
+
+
+def draw_views(views, base_dir, formats):
+    """Each view (a name and a function of no argument returning a Figure) into
+    base_dir/figures, one line per view; exit status 1 when any failed."""
+    figdir = base_dir / "figures"
     figdir.mkdir(exist_ok=True)
     status = 0
     for name, make in views.items():
-        if a.only and name not in a.only:
-            continue
         try:
             fig = make()
         except LeftOut as e:
@@ -164,9 +168,9 @@ def campaign_main(argv):
             print(f"{name}: failed: {type(e).__name__}: {e}", file=sys.stderr, flush=True)
             status = 1
             continue
-        written = [save_atomic(fig, figdir, name, fmt) for fmt in (a.formats or ["png"])]
+        written = [save_atomic(fig, figdir, name, fmt) for fmt in formats]
         plt.close(fig)
-        print(f"{name}: wrote " + ", ".join(str(w.relative_to(cdir)) for w in written), flush=True)
+        print(f"{name}: wrote " + ", ".join(str(w.relative_to(base_dir)) for w in written), flush=True)
     return status
 
 
@@ -188,17 +192,4 @@ def bench_main(argv):
         print(f"{PROG}: {e}", file=sys.stderr)
         return 2
     apply_style()
-    figdir = rdir / "figures"
-    figdir.mkdir(exist_ok=True)
-    status = 0
-    for name, make in bench_views(reports).items():
-        try:
-            fig = make()
-        except Exception as e:
-            print(f"{name}: failed: {type(e).__name__}: {e}", file=sys.stderr, flush=True)
-            status = 1
-            continue
-        written = [save_atomic(fig, figdir, name, fmt) for fmt in (a.formats or ["png"])]
-        plt.close(fig)
-        print(f"{name}: wrote " + ", ".join(str(w.relative_to(rdir)) for w in written), flush=True)
-    return status
+    return draw_views(bench_views(reports), rdir, a.formats or ["png"])
