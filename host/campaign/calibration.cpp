@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <optional>
 #include <sstream>
 
 #include "campaign/monopulse_fit.hpp"
@@ -12,9 +13,11 @@
 #include "core/hash.hpp"
 #include "core/timing.hpp"
 #include "engine/plan.hpp"
+#include "engine/session.hpp"
 #include "metrics/unit_errors.hpp"
 #include "scenario/writer.hpp"
 #include "sim/detection_curves.hpp"
+#include "sim/curve_validity.hpp"
 #include "sim/detection_simulator.hpp"
 #include "sim/monopulse_slope.hpp"
 #include "sim/rcs_model.hpp"
@@ -203,6 +206,42 @@ std::string today() {
   return buf;
 }
 
+// What the samples cover, with the rows' own thresholds: the effective SNR where both integrations
+// have a detection.csv row (>= kMinFramesPerBin frames) and a measured_snr.csv row
+// (>= kMinDetectionsPerBin detections), the true range of the range_offset.csv bins and the
+// steering offset of the angle_offset.csv bins (>= kMinOffsetSamples each).
+sim::CurveValidity measured_validity(const Samples& s) {
+  sim::CurveValidity v;
+  bool any[2] = {false, false};
+  double lo[2] = {0, 0}, hi[2] = {0, 0};
+  for (int i = 0; i < 2; ++i)
+    for (const auto& [k, b] : s.detection[i])
+      if (b.frames >= kMinFramesPerBin && b.gain.n >= kMinDetectionsPerBin) {
+        if (!any[i]) lo[i] = k;
+        hi[i] = k + 1.0;
+        any[i] = true;
+      }
+  v.snr_db = {std::max(lo[0], lo[1]), std::min(hi[0], hi[1])};
+  if (v.snr_db.lo > v.snr_db.hi) v.snr_db.hi = v.snr_db.lo;
+  bool range = false;
+  for (const auto& [k, m] : s.range_offset)
+    if (m.n >= kMinOffsetSamples) {
+      if (!range) v.range_m.lo = k - 250.0;
+      v.range_m.hi = k + 250.0;
+      range = true;
+    }
+  bool offset = false;
+  for (const auto& [k, m] : s.angle_ratio)
+    if (m.n >= kMinOffsetSamples) {
+      if (!offset) v.steering_offset_beamwidths.lo = k * kAngleOffsetBin;
+      v.steering_offset_beamwidths.hi = (k + 1) * kAngleOffsetBin;
+      offset = true;
+    }
+  if (any[0]) v.integrations.push_back("search M-of-N");
+  if (any[1]) v.integrations.push_back("track incoherent");
+  return v;
+}
+
 }  // namespace
 
 Campaign calibration_campaign(const CalibrationRequest& r) {
@@ -242,18 +281,50 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
   RunProgress total;
   total.total = static_cast<long long>(points.size()) * c.trials;
   const Stopwatch watch;
-  for (const auto& point : points) {
-    Campaign cp = c;
-    cp.seed = point_seed(r.seed, point.index);
-    const long long before = total.done;
-    visit_campaign_trials(
-        cp, {point}, [&](const Point& p, int, const engine::RunReport& report) { add_trial(s, p, report); },
-        interrupted, [&](const RunProgress& sub) {
-          total.done = total.ran = before + sub.done;
-          total.task = before + sub.task;
-          total.elapsed_s = watch.seconds();
-          if (progress) progress(total);
-        });
+  const auto tick = [&] {
+    ++total.done, ++total.ran;
+    total.elapsed_s = watch.seconds();
+    if (progress) progress(total);
+  };
+  if (r.batch <= 1) {
+    for (const auto& point : points) {
+      Campaign cp = c;
+      cp.seed = point_seed(r.seed, point.index);
+      visit_campaign_trials(
+          cp, {point}, [&](const Point& p, int, const engine::RunReport& report) { add_trial(s, p, report); },
+          interrupted, [&](const RunProgress&) { tick(); });
+    }
+  } else {
+    // One batch per shape: the points of one (int_type, steering) differ in range and seed only.
+    // Their reports are kept and added in point order, so the sums are those of the serial loop.
+    engine::Session session(c.device, std::optional<std::string>(c.fft));
+    engine::RunOptions options;
+    options.device = c.device;
+    options.interrupted = interrupted;
+    std::map<std::string, std::vector<std::size_t>> shapes;  // fidelity + int_type (sweep axis 1) -> points
+    for (std::size_t k = 0; k < points.size(); ++k) shapes[points[k].fidelity + " " + points[k].sweep_values.at(1)].push_back(k);
+    std::vector<std::optional<engine::RunReport>> reports(points.size() * static_cast<std::size_t>(c.trials));
+    for (const auto& [key, group] : shapes) {
+      std::vector<scenario::Scene> scenes;
+      std::vector<std::size_t> slot_of;
+      for (const std::size_t k : group) {
+        Campaign cp = c;
+        cp.seed = point_seed(r.seed, points[k].index);
+        for (int t = 0; t < c.trials; ++t) {
+          scenes.push_back(trial_scene(cp, points[k], t));
+          slot_of.push_back(k * static_cast<std::size_t>(c.trials) + static_cast<std::size_t>(t));
+        }
+      }
+      session.run_batch(scenes, r.batch, options, [&](std::size_t i, engine::RunReport&& report) {
+        reports[slot_of[i]] = std::move(report);
+        tick();
+      });
+      if (interrupted && interrupted->load())
+        throw Interrupted("semta calibrate: interrupted after " + std::to_string(total.done) + " of " +
+                          std::to_string(total.total) + " trials");
+    }
+    for (std::size_t k = 0; k < reports.size(); ++k)
+      add_trial(s, points[k / static_cast<std::size_t>(c.trials)], *reports[k]);
   }
 
   // Provenance, shared by every file.
@@ -267,7 +338,10 @@ std::map<std::string, std::string> calibrate(const CalibrationRequest& r, const 
                      std::to_string(r.trials) + " trial(s) per point, seed " + std::to_string(r.seed) +
                      " + point index (each point its own noise), " +
                      curve_number(r.seconds) + " s each; " + std::to_string(s.frames[0] + s.frames[1]) + " frames, " +
-                     std::to_string(s.on_target) + " on-target measurements.\n" + identity.header();
+                     std::to_string(s.on_target) + " on-target measurements.\n" + identity.header() +
+                     "# validity: what the samples cover (snr_db: effective SNR where both integrations have detection.csv and\n"
+                     "# measured_snr.csv rows; range_m: range_offset.csv's bins; steering offset: angle_offset.csv's bins)\n" +
+                     measured_validity(s).header();
   std::map<std::string, std::string> files;
 
   {

@@ -42,6 +42,10 @@ struct CalibrationRequest {
   int trials = 1;
   std::uint32_t seed = 11;
   double seconds = 6.0;  // simulation_time of each trial
+  // Trials advanced together as one device batch (engine::Session::run_batch): the points of one
+  // integration and steering (one shape) differ only in range and seed. 1: one trial at a time.
+  // The reports, and so the curves, are the same whatever the batch.
+  int batch = 8;
   std::string command;   // as typed, for the provenance lines
 };
 

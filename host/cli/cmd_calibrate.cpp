@@ -26,10 +26,13 @@ int run_calibrate(const CalibrateCliOptions& o, const std::string& command_line)
   r.trials = o.trials;
   r.seed = o.seed;
   r.seconds = o.seconds;
+  r.batch = o.batch;
   r.command = command_line;
   const auto files = campaign::calibrate(r, &signals.flag(), [](const campaign::RunProgress& p) {
+    // ETA: the mean time per trial so far times the trials left (the points differ in range, not in work).
+    const double eta = p.done > 0 ? p.elapsed_s / static_cast<double>(p.done) * static_cast<double>(p.total - p.done) : 0;
     std::cerr << "\rsemta calibrate: " << p.done << "/" << p.total << " trials, " << std::fixed << std::setprecision(0)
-              << p.elapsed_s << " s" << std::flush;
+              << p.elapsed_s << " s, ETA " << eta << " s   " << std::flush;
   });
   std::cerr << "\n";
   std::filesystem::create_directories(o.out);

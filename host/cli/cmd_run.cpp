@@ -120,7 +120,8 @@ int run_run(const SceneOptions& opts_in, const std::string& out_dir, const std::
       (void)engine::no_simulation_curves(scene);  // no device: the curves instead
     else (void)cl::select_device(device);
     if (!fft.empty() && fft != "auto") (void)cl::fft::parse_backend(fft);
-    (void)engine::make_plan(scene);
+    if (const auto plan = engine::make_plan(scene); !plan.outside_curves_warning.empty())
+      std::cerr << "semta: warning: " << plan.outside_curves_warning << "\n";
     io::throw_if_interrupted("before the run started");
 
     const std::string stamp = scene.simulation.timestampfile ? io::utc_timestamp() : std::string();

@@ -143,6 +143,9 @@ void Commands::register_all(CLI::App& app) {
       ->check(real_flag("--seconds", 1e-3, 1e6));
   calibrate->add_option("--ranges", calibrate_.ranges_m, "unit distances from the track, m (default 2000 ... 13000)")
       ->check(real_flag("--ranges", 1e-3, 1e9));
+  calibrate->add_option("--batch", calibrate_.batch, "trials advanced together as one device batch (1: one at a time)")
+      ->capture_default_str()
+      ->check(integer_flag("--batch", 1, 64));
   calibrate->callback([this] { selected_ = [this] { return run_calibrate(calibrate_, command_line_); }; });
 
   auto* merge = campaign->add_subcommand("merge", "join shard directories into one campaign directory");

@@ -37,6 +37,7 @@ struct CalibrateCliOptions {
   std::uint32_t seed = 11;
   double seconds = 6.0;
   std::vector<double> ranges_m;  // empty: CalibrationRequest's
+  int batch = 8;                 // trials per device batch (CalibrationRequest::batch)
 };
 
 class Commands {

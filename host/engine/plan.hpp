@@ -90,6 +90,8 @@ struct Plan {
   bool sigmf = false;                  // save_sigmf: each unit's beams as a SigMF recording
 
   std::vector<PlanStage> stages;
+  // no_simulation with outside_curves = warn: the scene leaves the curves' validity range (one line; "" inside).
+  std::string outside_curves_warning;
   std::vector<std::string> warnings;  // settings that run but are probably wrong (semta plan prints them)
   std::vector<PlanBuffer> buffers;
 

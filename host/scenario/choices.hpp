@@ -39,6 +39,9 @@ enum class Synthesis { automatic, per_element };
 // [simulation] difference_beam: the monopulse difference beam's range-Doppler
 // values only at the declared cells (sparse) or as a whole cube (full).
 enum class DifferenceBeam { sparse, full };
+// [simulation] outside_curves: a no-simulation scene whose truth SNR or range
+// leaves the curves' validity range is refused (exit 2), run with a warning, or run.
+enum class OutsideCurves { refuse, warn, allow };
 // [multi] fusion: track-to-track fusion of the units' tracks.
 enum class FusionMethod { information, diagonal, covariance_intersection };
 // [radar] motion_model, gating, association, update, initiation, deletion:
@@ -97,6 +100,10 @@ struct Choices<Synthesis> {
 template <>
 struct Choices<DifferenceBeam> {
   static constexpr std::array<std::string_view, 2> names = {"sparse", "full"};
+};
+template <>
+struct Choices<OutsideCurves> {
+  static constexpr std::array<std::string_view, 3> names = {"refuse", "warn", "allow"};
 };
 template <>
 struct Choices<FusionMethod> {

@@ -100,6 +100,7 @@ struct SimulationSetup {  // [simulation], SetupSimulation.m
   bool save_sigmf = false;   // each unit's receive signal as a SigMF recording (io/sigmf_writer.hpp)
   bool no_simulation = false;  // detections drawn from the calibrated curves (FullSystem_NoSimulation)
   std::string curves;          // directory of the curve files; empty: the built-in scenarios/curves
+  OutsideCurves outside_curves = OutsideCurves::refuse;  // truth SNR / range outside the curves' validity range
 };
 
 struct RcsSetup {  // [target.rcs], SetupTarget.m (scenario.rcs)

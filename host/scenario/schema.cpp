@@ -230,6 +230,11 @@ std::vector<KeySpec> bind_schema(Scene& s) {
         "directory of the curve files no_simulation reads (detection.csv, measured_snr.csv, "
         "false_measurements.csv, angle_offset.csv, measured_variance.csv, range_offset.csv); empty: the built-in scenarios/curves",
         &m.curves);
+  added("simulation", "outside_curves", "-",
+        "no_simulation when the scene's truth SNR or unit range leaves the validity range written in the curves' "
+        "header (validity.snr_db, validity.range_m): refuse (exit 2 before the first frame), warn (one line on "
+        "stderr, then run) or allow",
+        choice_field(&m.outside_curves));
 
   // [target]: one target; a scene with several holds one [[target]] table per target.
   added("target", "name", "-",

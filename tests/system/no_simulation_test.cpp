@@ -148,4 +148,48 @@ TEST(SystemNoSimulation, SceneOfAnotherRadarIsRefusedNamingTheKeys) {
   fs::remove_all(out);
 }
 
+// The curves' validity range (the validity.* lines of their header) is checked
+// before the first frame: units 13 km out give a truth SNR near 7.7 dB, below the
+// built-in curves' 9-45 dB; refused with one line, run with allow or warn.
+TEST(SystemNoSimulation, SceneOutsideTheCurvesValidityIsRefusedUnlessAllowed) {
+  const auto out = semta::test::fresh_temp_dir("nosim_outside");
+  const std::string far = "run" + kNoSim + " --set multi.simulation_time=0.5 --set multi.dist_from_center=13000.0 --out " +
+                          out.string();
+  const auto refused = run_cli(far);
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_EQ(refused.err_lines(), 1) << refused.err;
+  EXPECT_NE(refused.err.find("semta: no_simulation: unit 0's truth SNR "), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find(" dB is outside the curves' validity 9.0-45.0 dB (scenarios/curves/detection.csv); "
+                             "set simulation.outside_curves = \"allow\" to run anyway"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_TRUE(fs::is_empty(out));
+
+  const auto allowed = run_cli(far + " --set simulation.outside_curves=allow --set simulation.filename=allow");
+  EXPECT_EQ(allowed.status, 0) << allowed.err;
+  EXPECT_TRUE(fs::exists(out / "allow" / "truth.csv"));
+  EXPECT_EQ(allowed.err.find("outside the curves' validity"), std::string::npos) << allowed.err;
+
+  const auto warned = run_cli(far + " --set simulation.outside_curves=warn --set simulation.filename=warn");
+  EXPECT_EQ(warned.status, 0) << warned.err;
+  EXPECT_NE(warned.err.find("semta: warning: no_simulation: unit 0's truth SNR "), std::string::npos) << warned.err;
+
+  // A range outside a curve set's validity names the range.
+  const auto dir = curves_copy("nosim_outside_curves");
+  auto text = text_of(dir / "detection.csv");
+  const auto at = text.find("# validity.range_m = [2000, 11500]");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 34, "# validity.range_m = [5000, 11500]");
+  write_text(dir / "detection.csv", text);
+  const auto near = run_cli("run" + kNoSim + " --set multi.simulation_time=0.5 --set simulation.curves=" + dir.string() +
+                            " --set simulation.filename=near --out " + out.string());
+  EXPECT_EQ(near.status, 2) << near.err;
+  EXPECT_NE(near.err.find("semta: no_simulation: unit 0's truth range "), std::string::npos) << near.err;
+  EXPECT_NE(near.err.find(" m is outside the curves' validity 5000-11500 m (" + (dir / "detection.csv").string() + ")"),
+            std::string::npos)
+      << near.err;
+  fs::remove_all(out);
+  fs::remove_all(dir);
+}
+
 }  // namespace
