@@ -37,6 +37,12 @@ inline const std::vector<std::string> kErrorsCsv = {"unit",          "frame",
                                                     "id",            "on_target",
                                                     "range_error_m", "radial_velocity_error_mps",
                                                     "angle_error_deg", "position_error_m", "target"};
+// One row per unit (its index, or "multistatic") and frame: GOSPA (p = 2,
+// alpha = 2) and its parts (m^2), OSPA (p = 2), truths and tracks counted
+// (metrics/tracking_metrics.hpp).
+inline const std::vector<std::string> kTrackingMetricsCsv = {
+    "unit",      "frame",           "time_s",    "gospa_m", "gospa_localisation_m2", "gospa_missed_m2",
+    "gospa_false_m2", "ospa_m",     "truths",    "tracks"};
 
 // A run directory's columns with one column renamed (the upload's variants).
 inline std::vector<std::string> renamed(std::vector<std::string> columns, const std::string& from,

@@ -208,6 +208,7 @@ RunReport replay(const scenario::Scene& scene, std::span<RecordedUnit* const> un
       report.multistatic = multi::multistatic_tracker(scene, result.radar).run(tracks, result.plan.frames);
     }
   }
+  if (truth) add_tracking_metrics(report);  // a recording without truth has nothing to score against
   result.wall_s = wall.seconds();
   return report;
 }

@@ -32,6 +32,19 @@ void add_multistatic(RunReport& report) {
   report.multistatic_errors = metrics::multistatic_errors(*report.multistatic, units, r.scene);
 }
 
+void add_tracking_metrics(RunReport& report) {
+  const auto& r = report.result;
+  const double c = r.scene.metrics.gospa_cutoff_m;
+  report.tracking.clear();
+  for (const auto& u : r.units)
+    report.tracking.push_back(
+        metrics::tracking_metrics(u.unit.index, metrics::unit_time_steps(u.truth, u.more_truth, u.tracks), c));
+  report.multistatic_tracking.reset();
+  if (report.multistatic)
+    report.multistatic_tracking = metrics::tracking_metrics(
+        metrics::kMultistaticTrackingUnit, metrics::multistatic_time_steps(*report.multistatic, r.scene), c);
+}
+
 void finish_report(RunReport& report, const RunSetup& setup) {
   RunResult& result = report.result;
   if (setup.plan.write_h5 || setup.plan.figures) {
@@ -51,6 +64,7 @@ void finish_report(RunReport& report, const RunSetup& setup) {
                                                  setup.radar, setup.tracker.target_altitude_m));
   }
   if (setup.plan.multistatic) add_multistatic(report);
+  add_tracking_metrics(report);
 }
 
 dsp::ChainConfig chain_config(const RunSetup& s, cl::fft::FftBackend fft) {

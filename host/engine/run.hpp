@@ -6,6 +6,7 @@
 #include "engine/run_setup.hpp"
 #include "engine/run_types.hpp"
 #include "metrics/multistatic_errors.hpp"
+#include "metrics/tracking_metrics.hpp"
 #include "metrics/unit_errors.hpp"
 #include "multi/multistatic.hpp"
 
@@ -17,7 +18,15 @@ struct RunReport {
   // Multistatic fusion and tracking (plan.multistatic: more than one unit).
   std::optional<multi::MultistaticResult> multistatic;
   std::optional<metrics::MultistaticErrors> multistatic_errors;
+  // GOSPA, OSPA and SIAP of each unit's confirmed tracks (per unit, in
+  // unit order) and of the multistatic track, against every target.
+  std::vector<metrics::TrackingMetrics> tracking;
+  std::optional<metrics::TrackingMetrics> multistatic_tracking;
 };
+
+// The tracking metrics of a report whose units (and multistatic result,
+// when it has one) are final: fills tracking and multistatic_tracking.
+void add_tracking_metrics(RunReport& report);
 
 // The multistatic fusion, tracking and errors of a run's units: a function
 // of the units' results and the scene only (a campaign or a server can call

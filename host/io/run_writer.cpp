@@ -129,6 +129,21 @@ NumericCsv tracks_multi_table(const engine::RunReport& report) {
   return t;
 }
 
+std::string tracking_unit_name(int unit) {
+  return unit == metrics::kMultistaticTrackingUnit ? std::string("multistatic") : std::to_string(unit);
+}
+
+nlohmann::json gospa_json(const metrics::Gospa& g) {
+  return {{"distance_m", g.distance},
+          {"localisation_m2", g.localisation},
+          {"missed_m2", g.missed},
+          {"false_m2", g.false_tracks}};
+}
+
+void write_tracking_metrics(const RunDirectory& dir, const engine::RunReport& report) {
+  tracking_metrics_table(report).write(dir.file("tracking_metrics.csv"));
+}
+
 void write_tracks_multi(const RunDirectory& dir, const engine::RunReport& report) {
   tracks_multi_table(report).write(dir.file("tracks_multi.csv"));
 }
@@ -150,6 +165,48 @@ NumericCsv errors_table(const engine::RunReport& report) {
                                                 : targets.at(static_cast<std::size_t>(row.target)).name);
   return t;
 }
+
+NumericCsv tracking_metrics_table(const engine::RunReport& report) {
+  NumericCsv t(run_columns::kTrackingMetricsCsv);
+  auto rows = [&](const metrics::TrackingMetrics& m) {
+    for (const auto& f : m.frames)
+      t.row().add(tracking_unit_name(m.unit)).add(f.frame).add(f.time_s).add(f.gospa.distance)
+          .add(f.gospa.localisation).add(f.gospa.missed).add(f.gospa.false_tracks).add(f.ospa).add(f.truths)
+          .add(f.tracks);
+  };
+  for (const auto& m : report.tracking) rows(m);
+  if (report.multistatic_tracking) rows(*report.multistatic_tracking);
+  return t;
+}
+
+namespace {
+
+nlohmann::json tracking_metrics_json(const metrics::TrackingMetrics& m) {
+  const auto& s = m.siap;
+  return {{"frames", m.frames.size()},
+          {"gospa_mean", gospa_json(m.mean_gospa)},
+          {"ospa_mean_m", m.mean_ospa},
+          {"siap",
+           {{"completeness", s.completeness},
+            {"ambiguity", s.ambiguity},
+            {"spuriousness", s.spuriousness},
+            {"position_accuracy_m", s.position_accuracy_m},
+            {"velocity_accuracy_mps", s.velocity_accuracy_mps},
+            {"track_number_change_rate_per_s", s.track_number_change_rate_per_s},
+            {"longest_track_segment", s.longest_track_segment}}}};
+}
+
+nlohmann::json tracking_metrics_definitions(double cutoff_m) {
+  return {{"cutoff_m", cutoff_m},
+          {"p", metrics::kTrackingMetricsP},
+          {"alpha", 2},
+          {"positions", "ground plane (x, y) of tracks.csv / tracks_multi.csv against truth.csv's x_m, y_m"},
+          {"gospa_mean", "mean over the frames of the GOSPA distance and of each part (m^2, Stone Soup's GOSPAMetric)"},
+          {"ospa_mean_m", "mean over the frames of OSPA (Stone Soup's OSPAMetric)"},
+          {"siap", "Stone Soup's SIAPMetrics over TrackToTruth associations (threshold c, 3 pairs to confirm, 2 misses to end)"}};
+}
+
+}  // namespace
 
 void write_errors(const RunDirectory& dir, const engine::RunReport& report) {
   errors_table(report).write(dir.file("errors.csv"));
@@ -250,6 +307,7 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
                       {"merged_measurements", te.merged_measurements}}}});
     je["targets"] = jt;
     ju["errors"] = je;
+    if (i < report.tracking.size()) ju["tracking_metrics"] = tracking_metrics_json(report.tracking[i]);
     nlohmann::json stages;
     stages["host"] = u.host_seconds.all();
     stages["device"] = u.device_seconds;
@@ -270,6 +328,10 @@ nlohmann::json metrics_json(const engine::RunReport& report) {
     j["fixed_point_overflows"] = fixed_point_overflows_json(total);
   }
   j["multistatic"] = multistatic_json(report);  // null with one unit (engine::Plan leaves fusion out)
+  if (j["multistatic"].is_object() && report.multistatic_tracking)
+    j["multistatic"]["tracking_metrics"] = tracking_metrics_json(*report.multistatic_tracking);
+  if (!report.tracking.empty())
+    j["tracking_metrics_definitions"] = tracking_metrics_definitions(r.scene.metrics.gospa_cutoff_m);
   return j;
 }
 
@@ -285,6 +347,7 @@ void write_run(const RunDirectory& dir, const engine::RunReport& report) {
   write_detections(dir, r);
   if (r.plan.tracks_csv) write_tracks(dir, r);
   write_errors(dir, report);
+  if (!report.tracking.empty()) write_tracking_metrics(dir, report);
   if (r.plan.tracks_multi_csv) write_tracks_multi(dir, report);
   if (r.plan.write_h5) write_run_h5(dir.file("run.h5"), report);
   write_metrics(dir, report);

@@ -40,6 +40,8 @@ NumericCsv detections_table(const engine::RunResult& result);
 // tracks.csv (forward filter) or, smoothed, tracks_smoothed.csv (bi_single).
 NumericCsv track_table(const std::vector<engine::UnitResult>& units, bool smoothed);
 NumericCsv errors_table(const engine::RunReport& report);
+// tracking_metrics.csv: each unit's frames, then the multistatic track's.
+NumericCsv tracking_metrics_table(const engine::RunReport& report);
 
 // Everything the plan asks for, in that order.
 void write_run(const RunDirectory& dir, const engine::RunReport& report);

@@ -169,6 +169,11 @@ struct FixedPointSetup {  // [fixed_point], the seed's SignalProcessing_FixedPoi
   FxpScalingChoice fft_scaling = FxpScalingChoice::block_floating_point;
 };
 
+// [metrics]: how every run scores its tracks (metrics/tracking_metrics.hpp).
+struct MetricsSetup {
+  double gospa_cutoff_m = 100.0;  // c of GOSPA and OSPA, and SIAP's association threshold
+};
+
 struct Scene {
   RadarSetup radar;
   SimulationSetup simulation;
@@ -181,6 +186,7 @@ struct Scene {
   std::vector<TargetSetup> more_targets;
   MultiSetup multi;
   FixedPointSetup fixed_point;
+  MetricsSetup metrics;
   std::string source = "<built-in default>";  // file it came from, for messages
 };
 

@@ -18,7 +18,7 @@ Limits speed() { return between(-kMaxSpeed, kMaxSpeed); }
 
 const std::vector<std::string>& section_names() {
   static const std::vector<std::string> names = {"radar", "simulation", "target", "target.rcs", "target.trajectory",
-                                                   "multi", "fixed_point"};
+                                                   "multi", "fixed_point", "metrics"};
   return names;
 }
 
@@ -288,6 +288,12 @@ std::vector<KeySpec> bind_schema(Scene& s) {
         "weighting), \"diagonal\" (the seed's per-component inverse-variance average) or "
         "\"covariance_intersection\" (robust to correlated tracks)",
         choice_field(&u.fusion));
+
+  // [metrics]: the multi-target tracking metrics every run writes (tracking_metrics.csv, metrics.json).
+  added("metrics", "gospa_cutoff_m", "m",
+        "cut-off c of GOSPA (p = 2, alpha = 2) and OSPA (p = 2) between the confirmed tracks and the targets, on "
+        "ground positions; also SIAP's track-to-truth association threshold",
+        &s.metrics.gospa_cutoff_m, between(1e-3, kMaxDistance));
 
   // [fixed_point]: word lengths of the integer chain (simulation.fixed_point = true). A format
   // (word W, fraction F) holds signed integers of W bits worth int * 2^-F; data are in units of
