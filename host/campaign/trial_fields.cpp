@@ -75,6 +75,29 @@ void detection_figures(Row& row, const std::string& prefix, int frames, int with
   else row.none(prefix + "first_track_sim_s");
 }
 
+// The tracking metrics' columns (metrics/tracking_metrics.hpp), after a prefix.
+const std::vector<std::string>& tracking_columns() {
+  static const std::vector<std::string> names = {
+      "gospa_m",          "gospa_localisation_m2", "gospa_missed_m2",          "gospa_false_m2",
+      "ospa_m",           "siap_completeness",     "siap_ambiguity",           "siap_spuriousness",
+      "siap_position_accuracy_m", "siap_velocity_accuracy_mps", "siap_track_number_change_rate_per_s",
+      "siap_longest_track_segment"};
+  return names;
+}
+
+std::vector<double> tracking_values(const metrics::TrackingMetrics& m) {
+  const auto& s = m.siap;
+  return {m.mean_gospa.distance, m.mean_gospa.localisation, m.mean_gospa.missed, m.mean_gospa.false_tracks,
+          m.mean_ospa,           s.completeness,             s.ambiguity,        s.spuriousness,
+          s.position_accuracy_m, s.velocity_accuracy_mps,    s.track_number_change_rate_per_s,
+          s.longest_track_segment};
+}
+
+void tracking_figures(Row& row, const std::string& prefix, const std::vector<double>& values) {
+  const auto& names = tracking_columns();
+  for (std::size_t k = 0; k < names.size(); ++k) row.num(prefix + names[k], values[k]);
+}
+
 }  // namespace
 
 double albersheim_pd(double snr_db, double pfa) {
@@ -143,7 +166,12 @@ bool is_trial_column(const std::string& name) {
         if (n == std::string(prefix) + q) return true;
     return false;
   };
-  if (fixed.count(name) || error_family(name)) return true;
+  const auto tracking_family = [](const std::string& n) {
+    const auto& names = tracking_columns();
+    return std::find(names.begin(), names.end(), n) != names.end();
+  };
+  if (fixed.count(name) || error_family(name) || tracking_family(name)) return true;
+  if (name.rfind("multi_", 0) == 0 && tracking_family(name.substr(6))) return true;
   for (const char* prefix : {"multi_track", "multi_fused"})
     for (const char* q : {"_samples", "_rmse_position_m", "_rmse_velocity_mps", "_nees_position", "_nees_state"})
       if (name == std::string(prefix) + q) return true;
@@ -168,7 +196,7 @@ bool is_trial_column(const std::string& name) {
     while (i < name.size() && i < 6 && std::isdigit(static_cast<unsigned char>(name[i]))) ++i;
     if (i < name.size() && name[i] == '_') {
       const auto rest = name.substr(i + 1);
-      return per_unit.count(rest) || error_family(rest);
+      return per_unit.count(rest) || error_family(rest) || tracking_family(rest);
     }
   }
   return false;
@@ -230,6 +258,15 @@ Fields trial_fields(const Campaign& c, const Point& p, int trial, const engine::
     }
   row.num("predicted_detection_rate_cpi", snr_frames > 0 ? pd_sum / snr_frames : NAN);
   row.num("predicted_crb_range_std_m", snr_frames > 0 ? std::sqrt(crb_sq_sum / snr_frames) : NAN);
+  // GOSPA, OSPA, SIAP: each unit's run means, averaged over the units.
+  if (!report.tracking.empty()) {
+    std::vector<double> mean(tracking_columns().size(), 0.0);
+    for (const auto& m : report.tracking) {
+      const auto v = tracking_values(m);
+      for (std::size_t k = 0; k < v.size(); ++k) mean[k] += v[k] / static_cast<double>(report.tracking.size());
+    }
+    tracking_figures(row, "", mean);
+  }
 
   // Multistatic (more than one unit): the multistatic track against truth, the
   // fused points before its filter, and the NEES of each (metrics/multistatic_errors.hpp).
@@ -254,6 +291,7 @@ Fields trial_fields(const Campaign& c, const Point& p, int trial, const engine::
     else row.none("multi_first_track_sim_s");
     row.count("multi_frames_without_fused_point", m.frames_without_fused_point);
   }
+  if (report.multistatic_tracking) tracking_figures(row, "multi_", tracking_values(*report.multistatic_tracking));
 
   // Per target, pooled over units (several-target scenes only: a one-target
   // trial's row is the unit figures above): t<J>_ for target J of the scene.
@@ -288,6 +326,7 @@ Fields trial_fields(const Campaign& c, const Point& p, int trial, const engine::
                       e.false_measurements, e.first_track_on_target_s.value_or(0), e.first_track_on_target_s.has_value());
     row.count(u + "measurements", static_cast<long long>(res.units[i].measurements.size()));
     row.count(u + "frames_skipped", res.units[i].frames_skipped);
+    if (i < report.tracking.size()) tracking_figures(row, u, tracking_values(report.tracking[i]));
   }
 
   return f;

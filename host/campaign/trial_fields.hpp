@@ -9,6 +9,8 @@
 //   track_*, meas_*, continuity, ...                  pooled over the units
 //   u<N>_track_*, u<N>_meas_*, u<N>_continuity, ...   per unit N
 //   multi_*                                           the multistatic result, when RunReport carries it
+//   gospa_*, ospa_m, siap_* (and u<N>_, multi_ ones)  tracking metrics (metrics/tracking_metrics.hpp):
+//                                                     run means; unprefixed, the mean over the units
 // An empty field is a quantity that does not exist for the trial (an RMSE
 // with no samples, no first track). New quantities are new names: the
 // runner and the merge take the union of the names they find, so adding a
