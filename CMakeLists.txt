@@ -203,6 +203,9 @@ if(SEMTA_BUILD_TESTS)
   # SigMF both ways with the reference Python package; 77: sigmf not installed.
   add_test(NAME sigmf_interop COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/system/sigmf_interop.py $<TARGET_FILE:semta_cli>)
   set_tests_properties(sigmf_interop PROPERTIES LABELS system TIMEOUT 600 SKIP_RETURN_CODE 77)
+  add_test(NAME tracking_metrics_vs_stonesoup COMMAND python3
+           ${CMAKE_SOURCE_DIR}/tests/system/tracking_metrics_vs_stonesoup.py $<TARGET_FILE:semta_cli>)
+  set_tests_properties(tracking_metrics_vs_stonesoup PROPERTIES LABELS system TIMEOUT 600 SKIP_RETURN_CODE 77)
   # The tracking building blocks against the field's references, through a
   # JSON filter (tests/oracle): the assignment solver against scipy's
   # linear_sum_assignment, GOSPA, OSPA and SIAP against Stone Soup's metric

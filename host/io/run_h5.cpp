@@ -218,6 +218,61 @@ void write_errors(H5Writer& h5, const RunReport& report) {
   }
 }
 
+// The rows of tracking_metrics.csv as the datasets of /tracking_metrics
+// (unit: -1 for the multistatic track), and each unit's and the multistatic
+// track's run means and SIAP as attributes of /tracking_metrics/unit_<k> and
+// /tracking_metrics/multistatic.
+void write_tracking_metrics(H5Writer& h5, const RunReport& report) {
+  if (report.tracking.empty()) return;
+  std::vector<const metrics::TrackingMetrics*> all;
+  for (const auto& m : report.tracking) all.push_back(&m);
+  if (report.multistatic_tracking) all.push_back(&*report.multistatic_tracking);
+  h5.group("/tracking_metrics");
+  h5.attribute("/tracking_metrics", "cutoff_m", report.result.scene.metrics.gospa_cutoff_m);
+  h5.attribute("/tracking_metrics", "p", metrics::kTrackingMetricsP);
+  std::vector<double> unit, frame, time, gospa, localisation, missed, false_tracks, ospa, truths, tracks;
+  for (const auto* m : all)
+    for (const auto& f : m->frames) {
+      unit.push_back(m->unit);
+      frame.push_back(f.frame);
+      time.push_back(f.time_s);
+      gospa.push_back(f.gospa.distance);
+      localisation.push_back(f.gospa.localisation);
+      missed.push_back(f.gospa.missed);
+      false_tracks.push_back(f.gospa.false_tracks);
+      ospa.push_back(f.ospa);
+      truths.push_back(f.truths);
+      tracks.push_back(f.tracks);
+    }
+  h5.doubles("/tracking_metrics/unit", unit);
+  h5.doubles("/tracking_metrics/frame", frame);
+  h5.doubles("/tracking_metrics/time_s", time);
+  h5.doubles("/tracking_metrics/gospa_m", gospa);
+  h5.doubles("/tracking_metrics/gospa_localisation_m2", localisation);
+  h5.doubles("/tracking_metrics/gospa_missed_m2", missed);
+  h5.doubles("/tracking_metrics/gospa_false_m2", false_tracks);
+  h5.doubles("/tracking_metrics/ospa_m", ospa);
+  h5.doubles("/tracking_metrics/truths", truths);
+  h5.doubles("/tracking_metrics/tracks", tracks);
+  for (const auto* m : all) {
+    const std::string g = m->unit == metrics::kMultistaticTrackingUnit ? std::string("/tracking_metrics/multistatic")
+                                                                       : "/tracking_metrics/unit_" + std::to_string(m->unit);
+    h5.group(g);
+    h5.attribute(g, "gospa_mean_m", m->mean_gospa.distance);
+    h5.attribute(g, "gospa_localisation_mean_m2", m->mean_gospa.localisation);
+    h5.attribute(g, "gospa_missed_mean_m2", m->mean_gospa.missed);
+    h5.attribute(g, "gospa_false_mean_m2", m->mean_gospa.false_tracks);
+    h5.attribute(g, "ospa_mean_m", m->mean_ospa);
+    h5.attribute(g, "siap_completeness", m->siap.completeness);
+    h5.attribute(g, "siap_ambiguity", m->siap.ambiguity);
+    h5.attribute(g, "siap_spuriousness", m->siap.spuriousness);
+    h5.attribute(g, "siap_position_accuracy_m", m->siap.position_accuracy_m);
+    h5.attribute(g, "siap_velocity_accuracy_mps", m->siap.velocity_accuracy_mps);
+    h5.attribute(g, "siap_track_number_change_rate_per_s", m->siap.track_number_change_rate_per_s);
+    h5.attribute(g, "siap_longest_track_segment", m->siap.longest_track_segment);
+  }
+}
+
 // The multistatic track (/tracks_multi, the rows of tracks_multi.csv plus
 // frame and the full covariance), the fused points before the tracker
 // (/fused) and the multistatic errors (/errors/multistatic).
@@ -349,6 +404,7 @@ void write_run_h5(const std::filesystem::path& path, const RunReport& report) {
     if (r.plan.bidirectional_single) write_tracks(h5, "/tracks_smoothed", r.units, true);
     write_errors(h5, report);
     write_multistatic(h5, report);
+    write_tracking_metrics(h5, report);
     write_frame(h5, r);
     h5.close();
   } catch (...) {
