@@ -139,6 +139,7 @@ PostResult post_process(const std::vector<UnitData>& units) {
   r.report = run_report(units, r.units);
   if (r.report.result.plan.multistatic) {
     engine::add_multistatic(r.report);
+    engine::add_tracking_metrics(r.report);  // the multistatic block's tracking_metrics, as semta run's
     r.multistatic_errors = metrics::multistatic_error_series(r.report.multistatic->track(), scene);
   }
 

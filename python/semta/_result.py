@@ -21,6 +21,7 @@ TABLES = {
     "tracks_smoothed": "tracks_smoothed.csv",
     "tracks_multi": "tracks_multi.csv",
     "errors": "errors.csv",
+    "tracking_metrics": "tracking_metrics.csv",
 }
 CUBES = ("rx_signal", "rx_sum", "correlation_spectrum", "range_cube", "rd_power", "incoherent_power", "hit_mask")
 
@@ -37,7 +38,7 @@ def read_table(source):
 
 class Result:
     """One run: truth, detections, tracks, tracks_smoothed, tracks_multi,
-    errors and units as DataFrames; metrics (dict), radar (dict: metrics.json's
+    errors, tracking_metrics (GOSPA, OSPA per unit and frame) and units as DataFrames; metrics (dict), radar (dict: metrics.json's
     `radar` block), frame (the saved frame's attributes and cubes), scene,
     directory (None unless written or opened)."""
 
@@ -68,6 +69,7 @@ class Result:
     tracks_smoothed = property(lambda self: self.table("tracks_smoothed"))
     tracks_multi = property(lambda self: self.table("tracks_multi"))
     errors = property(lambda self: self.table("errors"))
+    tracking_metrics = property(lambda self: self.table("tracking_metrics"))
     units = property(lambda self: self.table("units"))
 
     @property

@@ -92,6 +92,7 @@ nb::object table(const Report& r, const std::string& name) {
   else if (name == "tracks_smoothed") text = io::track_table(res.units, true).text();
   else if (name == "tracks_multi") text = io::tracks_multi_table(*r.report).text();
   else if (name == "errors") text = io::errors_table(*r.report).text();
+  else if (name == "tracking_metrics") text = io::tracking_metrics_table(*r.report).text();
   else throw InputError("no table " + name);
   return nb::str(text.c_str(), text.size());
 }

@@ -19,7 +19,8 @@ def assert_same_table(a, b):
     pd.testing.assert_frame_equal(a, b, check_exact=True)
 
 
-@pytest.mark.parametrize("name", ["detections", "tracks", "tracks_smoothed", "tracks_multi", "truth", "errors", "units"])
+@pytest.mark.parametrize("name", ["detections", "tracks", "tracks_smoothed", "tracks_multi", "truth", "errors",
+                                  "tracking_metrics", "units"])
 def test_tables_are_the_cli_csv_files_bit_for_bit(short_result, short_cli_dir, name):
     table = short_result.table(name)
     assert len(table) > 0
