@@ -1,4 +1,6 @@
 /* cfar.cl: 2D cell-averaging CFAR on the power cube [doppler][range]
+ * (cfar_type = "ca"; the greatest-of and ordered-statistic variants are
+ * cfar_go_slots and cfar_os_slots at the end of the file)
  * (fftshifted Doppler rows), O(1) work per cell.
  *
  * For the cell under test (d, r), the training cells are the
@@ -194,4 +196,142 @@ __kernel void cfar_detect_slots(__global const real* power, ulong power_stride, 
   cfar_detect_columns(power + s * power_stride, prefix + s * prefix_stride, alpha, noise + s * noise_stride,
                       mask + s * mask_stride, status + s * status_stride, n_s, n_p, guard_r, train_r, guard_d,
                       train_d, gate_first, gate_last, mp, (int)get_global_id(0) * 16);
+}
+
+/* Greatest-of CA-CFAR (cfar_type = "go"; host/dsp/cfar_variant_threshold.hpp
+ * has the halves and the threshold). One range column per work-item, the
+ * same row prefix sums: the lagging half is the window's range bins
+ * [r - Wr, r - 1] over Doppler rows [-Wd, Wd] minus the guard's
+ * [r - Gr, r - 1] over [-Gd, Gd], the leading half the mirror image, both
+ * clipped at the range edges; mu = max of the two means (the one mean when
+ * a half is empty). noise[d][r] = mu; P > alpha[r] mu marks the cell.
+ * Grid (n_s, slots). */
+inline double range_sum(__global const double* prefix, int d, int lo, int hi, int n_s) {
+  return lo > hi ? 0.0 : window_sum(prefix, d, lo, hi, n_s);
+}
+
+inline void cfar_go_column(__global const real* power, __global const double* prefix, __global const double* alpha,
+                           __global real* noise, __global uint* mask, int r, int n_s, int n_p, int guard_r,
+                           int train_r, int guard_d, int train_d, mark_params mp) {
+  const int wr = guard_r + train_r, wd = guard_d + train_d;
+  const int lag_o = max(0, r - wr), lag_g = max(0, r - guard_r);
+  const int lead_o = min(n_s - 1, r + wr), lead_g = min(n_s - 1, r + guard_r);
+  const double n_lag = (double)(2 * wd + 1) * (r - lag_o) - (double)(2 * guard_d + 1) * (r - lag_g);
+  const double n_lead = (double)(2 * wd + 1) * (lead_o - r) - (double)(2 * guard_d + 1) * (lead_g - r);
+  const double a = alpha[r];
+  double lag_outer = 0, lag_inner = 0, lead_outer = 0, lead_inner = 0;
+  for (int j = -wd; j <= wd; ++j) {
+    const int row = (j + n_p) % n_p;
+    lag_outer += range_sum(prefix, row, lag_o, r - 1, n_s);
+    lead_outer += range_sum(prefix, row, r + 1, lead_o, n_s);
+  }
+  for (int j = -guard_d; j <= guard_d; ++j) {
+    const int row = (j + n_p) % n_p;
+    lag_inner += range_sum(prefix, row, lag_g, r - 1, n_s);
+    lead_inner += range_sum(prefix, row, r + 1, lead_g, n_s);
+  }
+  for (int d = 0; d < n_p; ++d) {
+    const double m_lag = n_lag > 0 ? (lag_outer - lag_inner) / n_lag : 0.0;
+    const double m_lead = n_lead > 0 ? (lead_outer - lead_inner) / n_lead : 0.0;
+    const double mu = fmax(m_lag, m_lead);
+    const real p = power[(size_t)d * n_s + r];
+    noise[(size_t)d * n_s + r] = (real)mu;
+    if ((double)p > a * mu) mark_detection(mask, d, r, n_p, n_s, mp);
+    const int enter_o = (d + wd + 1) % n_p, leave_o = (d - wd + n_p) % n_p;
+    const int enter_g = (d + guard_d + 1) % n_p, leave_g = (d - guard_d + n_p) % n_p;
+    lag_outer += range_sum(prefix, enter_o, lag_o, r - 1, n_s) - range_sum(prefix, leave_o, lag_o, r - 1, n_s);
+    lead_outer += range_sum(prefix, enter_o, r + 1, lead_o, n_s) - range_sum(prefix, leave_o, r + 1, lead_o, n_s);
+    lag_inner += range_sum(prefix, enter_g, lag_g, r - 1, n_s) - range_sum(prefix, leave_g, lag_g, r - 1, n_s);
+    lead_inner += range_sum(prefix, enter_g, r + 1, lead_g, n_s) - range_sum(prefix, leave_g, r + 1, lead_g, n_s);
+  }
+}
+
+__kernel void cfar_go_slots(__global const real* power, ulong power_stride, __global const double* prefix,
+                            ulong prefix_stride, __global const double* alpha, __global real* noise,
+                            ulong noise_stride, __global uint* mask, ulong mask_stride, int n_s, int n_p, int guard_r,
+                            int train_r, int guard_d, int train_d, int gate_first, int gate_last, mark_params mp,
+                            __global const slot_entry* restrict slots) {
+  const int r = gate_first + (int)get_global_id(0);
+  if (r > gate_last || r >= n_s) return;
+  const size_t s = (size_t)slots[get_global_id(1)].slot;
+  cfar_go_column(power + s * power_stride, prefix + s * prefix_stride, alpha, noise + s * noise_stride,
+                 mask + s * mask_stride, r, n_s, n_p, guard_r, train_r, guard_d, train_d, mp);
+}
+
+/* Ordered-statistic CFAR (cfar_type = "os"; Rohling 1983): the rank-th
+ * smallest X_(k) of the N training cells of the CA window (same edge
+ * policy), by a partial selection (Hoare's quickselect) over a private copy
+ * of the cells, O(N) per cell on average; N <= SEMTA_OS_MAX_CELLS (the host
+ * checks). table[r] = alpha H, table[n_s + r] = 1 / H and
+ * rank[r] = k (host/dsp/cfar_variant_threshold.hpp): noise[d][r] = X_(k) / H,
+ * the cell is marked when P > (alpha H) (X_(k) / H), i.e. P > alpha X_(k).
+ * A non-finite power reaching a window sets SEMTA_STATUS_NONFINITE_NOISE.
+ * Grid (number of tested range bins, slots), a work-item per range column. */
+#define SEMTA_OS_MAX_CELLS 1024
+
+inline real select_kth(real* v, int n, int k) {
+  int lo = 0, hi = n - 1;
+  while (lo < hi) {
+    const real pivot = v[(lo + hi) >> 1];
+    int i = lo, j = hi;
+    while (i <= j) {
+      while (v[i] < pivot) ++i;
+      while (v[j] > pivot) --j;
+      if (i <= j) {
+        const real t = v[i];
+        v[i] = v[j];
+        v[j] = t;
+        ++i;
+        --j;
+      }
+    }
+    if (k <= j) hi = j;
+    else if (k >= i) lo = i;
+    else return v[k];
+  }
+  return v[k];
+}
+
+inline void cfar_os_column(__global const real* power, __global const double* table, __global const int* rank,
+                           __global real* noise, __global uint* mask, __global uint* status, int r, int n_s, int n_p,
+                           int guard_r, int train_r, int guard_d, int train_d, mark_params mp) {
+  const int wr = guard_r + train_r, wd = guard_d + train_d;
+  const int ro0 = max(0, r - wr), ro1 = min(n_s - 1, r + wr);
+  const double a = table[r], inv_h = table[n_s + r];
+  const int k = rank[r] - 1;
+  real cells[SEMTA_OS_MAX_CELLS];
+  for (int d = 0; d < n_p; ++d) {
+    int n = 0;
+    bool finite = true;
+    for (int j = -wd; j <= wd; ++j) {
+      __global const real* row = power + (size_t)((d + j + n_p) % n_p) * n_s;
+      const bool guard_row = j >= -guard_d && j <= guard_d;
+      for (int rr = ro0; rr <= ro1; ++rr) {
+        if (guard_row && rr >= r - guard_r && rr <= r + guard_r) continue;
+        const real v = row[rr];
+        finite = finite && isfinite(v);
+        cells[n++] = v;
+      }
+    }
+    if (!finite) {
+      atomic_or(status, SEMTA_STATUS_NONFINITE_NOISE);
+      continue;
+    }
+    const double mu = (double)select_kth(cells, n, k) * inv_h;
+    const real p = power[(size_t)d * n_s + r];
+    noise[(size_t)d * n_s + r] = (real)mu;
+    if ((double)p > a * mu) mark_detection(mask, d, r, n_p, n_s, mp);
+  }
+}
+
+__kernel void cfar_os_slots(__global const real* power, ulong power_stride, __global const double* table,
+                            __global const int* rank, __global real* noise, ulong noise_stride, __global uint* mask,
+                            ulong mask_stride, __global uint* status, ulong status_stride, int n_s, int n_p,
+                            int guard_r, int train_r, int guard_d, int train_d, int gate_first, int gate_last,
+                            mark_params mp, __global const slot_entry* restrict slots) {
+  const int r = gate_first + (int)get_global_id(0);
+  if (r > gate_last || r >= n_s) return;
+  const size_t s = (size_t)slots[get_global_id(1)].slot;
+  cfar_os_column(power + s * power_stride, table, rank, noise + s * noise_stride, mask + s * mask_stride,
+                 status + s * status_stride, r, n_s, n_p, guard_r, train_r, guard_d, train_d, mp);
 }

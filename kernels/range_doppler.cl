@@ -95,3 +95,31 @@ __kernel void power_cross_slots(__global const real2* cube, ulong cube_stride, _
                    n_fft, n_p, channels, (e.flags & SEMTA_SLOT_ACCUMULATE) ? 1 : 0,
                    sum_spectra + s * sum_stride + e.offset, keep_sum);
 }
+
+/* pulse_canceller (MTI, between range compression and the Doppler FFT; the
+ * chain runs it only when radar.mti != "none"): along slow time, for every
+ * channel c and fast-time bin f of the range-compressed cube,
+ *   y[p] = g w[p] sum_{k=0}^{L} c_k x[p + k],  p < n_p - L;  y[p] = 0 beyond,
+ * with the binomial weights c = [1, -1] (two-pulse, L = 1) or [1, -2, 1]
+ * (three-pulse, L = 2) (Richards, Fundamentals of Radar Signal Processing,
+ * 2nd ed., sec. 5.2), g = 1 / sqrt(sum c_k^2) (1/sqrt(2), 1/sqrt(6)) so that
+ * white noise keeps its power, and w the d_win Doppler window of the n_p - L
+ * output pulses (spectrum_multiply then weights with ones: the window acts on
+ * the canceller's output, not its input). The last L pulses are zero-filled
+ * so the Doppler FFT keeps its n_p points. In place: a work-item owns one
+ * (channel, bin) column and walks p upwards, reading x[p .. p + L] before
+ * writing y[p]. Grid (n_fft, channels, slabs), slabs slab_reals reals apart. */
+__kernel void pulse_canceller(__global real2* cube, __global const real* window, int n_fft, int channels, int n_p,
+                              int order, ulong slab_reals) {
+  const int f = (int)get_global_id(0), c = (int)get_global_id(1);
+  if (f >= n_fft) return;
+  __global real2* x = cube + (size_t)get_global_id(2) * (size_t)(slab_reals / 2) + (size_t)c * n_fft + f;
+  const size_t pulse = (size_t)channels * n_fft;
+  const real g = order == 1 ? (real)0.70710678118654752 : (real)0.40824829046386302;
+  for (int p = 0; p + order < n_p; ++p) {
+    const real2 a = x[p * pulse], b = x[(p + 1) * pulse];
+    const real2 y = order == 1 ? a - b : a - (real)2 * b + x[(p + 2) * pulse];
+    x[p * pulse] = y * (g * window[p]);
+  }
+  for (int p = max(0, n_p - order); p < n_p; ++p) x[p * pulse] = (real2)(0);
+}

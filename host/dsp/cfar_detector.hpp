@@ -1,10 +1,14 @@
 #pragma once
-// Host side of kernels/cfar.cl: 2D CA-CFAR on a power cube [doppler][range],
+// Host side of kernels/cfar.cl: 2D CFAR on a power cube [doppler][range],
 // marking detections in the hit mask and writing the noise estimate of every
-// tested cell.
+// tested cell. type: cell averaging (cfar_detect_slots), greatest-of
+// (cfar_go_slots) or ordered statistic (cfar_os_slots); the variants have a
+// one-CPI threshold only (dsp/cfar_variant_threshold.hpp), so a GO or OS
+// detector refuses `integrated` when integrated_cpis > 1.
 #include "cl/buffer.hpp"
 #include "cl/context.hpp"
 #include "cl/kernel.hpp"
+#include "core/signal_choices.hpp"
 #include "dsp/cfar_threshold.hpp"
 #include "dsp/mark_params.hpp"
 #include "dsp/buffer_spec.hpp"
@@ -20,6 +24,8 @@ struct CfarConfig {
   int n_s = 0, n_p = 0;
   int gate_first = 0, gate_last = 0;  // range bins tested (rng_limits)
   int integrated_cpis = 1;            // K of the incoherent frames' alpha table
+  CfarType type = CfarType::ca;
+  double os_rank = 0.75;  // OS: k = round(os_rank N) of the N training cells
 };
 
 // A batch's CFAR inputs and outputs, one region per slot (dsp/device_chain.hpp).
@@ -58,8 +64,11 @@ class CfarDetector {
   cl::ClContext& ctx_;
   CfarConfig config_;
   Precision precision_;
+  void detect_variant_slots(const CfarSlots& buffers, const cl::DeviceBuffer& slots, std::size_t entries,
+                            const MarkParams& mark, cl::DeviceTimer* timer);
+
   cl::KernelHandle prefix_slots_, detect_slots_;
-  cl::DeviceBuffer prefix_, noise_, alpha_1_buf_, alpha_k_buf_, one_slot_;
+  cl::DeviceBuffer prefix_, noise_, alpha_1_buf_, alpha_k_buf_, one_slot_, os_rank_buf_;
   std::vector<double> alpha_1_, alpha_k_;
 };
 

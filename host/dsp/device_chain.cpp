@@ -30,6 +30,8 @@ CfarConfig DeviceChain::cfar_config(const ChainConfig& c) {
   f.gate_first = c.radar.range_gate_first;
   f.gate_last = c.radar.range_gate_last;
   f.integrated_cpis = c.radar.cpi_per_frame;
+  f.type = c.processing.cfar_type;
+  f.os_rank = c.processing.cfar_os_rank;
   return f;
 }
 
@@ -53,7 +55,7 @@ BufferList DeviceChain::buffers(const ChainConfig& c) {
     append(b, EchoSynthesizer::buffers(r, c.tables, c.scatterers, c.precision));
     append(b, Beamformer::buffers(r, c.per_element, c.element_cube, c.precision));
   }
-  append(b, RangeDopplerProcessor::buffers(r, c.precision));
+  append(b, RangeDopplerProcessor::buffers(r, c.precision, c.processing.mti_order));
   if (!c.cfar) append(b, ThresholdDetector::buffers());
   else if (!c.fixed_point) append(b, CfarDetector::buffers(cfar_config(c), c.precision));
   if (c.fixed_point)  // the integer chain's own buffers replace the float CFAR's
@@ -212,6 +214,7 @@ void DeviceChain::process_beams_of(std::span<const SlotCpi> cpis) {
   } else {
     range_doppler_.compress_range(s.cube, &s.timer);
   }
+  if (range_doppler_.mti_order() > 0) range_doppler_.cancel_clutter(s.cube, &s.timer);
   range_doppler_.doppler(s.cube);
   const bool incoherent = s.integration == FrameIntegration::incoherent;
   range_doppler_.power_cross(s.cube, s.power_destination(), s.cross_destination(), s.status,

@@ -237,6 +237,7 @@ void DeviceChain::process_batch(std::span<const SlotCpi> cpis) {
   share_batch_timer(cpis);
   range_doppler_.use_slabs(used);
   range_doppler_.compress_range(b.cube.all, &b.timer);
+  if (range_doppler_.mti_order() > 0) range_doppler_.cancel_clutter(b.cube.all, &b.timer);
   range_doppler_.doppler(b.cube.all);
   power_cross_batch(cpis);
   detect_batch(cpis);  // shares among the slots it detects

@@ -23,9 +23,12 @@ struct ProcessingSetup {
   WindowSpec range_window;    // r_win: weights the matched filter
   WindowSpec doppler_window;  // d_win: weights the pulses of the Doppler FFT
   CfarWindow cfar_window;     // num_guard, num_train ([range, Doppler])
-  double pfa = 0.0;           // Pfa of the CA-CFAR
+  double pfa = 0.0;           // Pfa of the CFAR
+  CfarType cfar_type = CfarType::ca;
+  double cfar_os_rank = 0.75;  // OS: k as a fraction of the training cells
   double threshold_db = 0.0;  // thresh_db of the fixed-threshold detector
   int det_m = 0;              // M of the binary M-of-N integration
+  int mti_order = 0;          // MTI pulse canceller: 0 none, 1 two-pulse [1, -1], 2 three-pulse [1, -2, 1]
 };
 
 }  // namespace semta::dsp

@@ -2,6 +2,7 @@
 
 #include "dsp/buffer_names.hpp"
 #include "dsp/waveform.hpp"
+#include "dsp/windows.hpp"
 
 namespace semta::dsp {
 
@@ -13,13 +14,16 @@ std::vector<cl::fft::FftLayout> RangeDopplerProcessor::fft_layouts(const sim::Ra
            dp}};
 }
 
-BufferList RangeDopplerProcessor::buffers(const sim::RadarParameters& radar, Precision precision) {
+BufferList RangeDopplerProcessor::buffers(const sim::RadarParameters& radar, Precision precision, int mti_order) {
   using namespace buffer_names;
   const auto n_fft = static_cast<std::size_t>(radar.n_fft), n_p = static_cast<std::size_t>(radar.n_p);
   BufferList b = {{kReferenceSpectrum, "range processing", shape_of({n_fft}, "complex"),
                    n_fft * complex_bytes(precision), CL_MEM_READ_ONLY},
                   {kDopplerWindow, "doppler processing", shape_of({n_p}, "real"), n_p * real_bytes(precision),
                    CL_MEM_READ_ONLY}};
+  if (mti_order > 0)
+    b.push_back({kMtiWindow, "mti", shape_of({n_p - static_cast<std::size_t>(mti_order)}, "real"),
+                 (n_p - static_cast<std::size_t>(mti_order)) * real_bytes(precision), CL_MEM_READ_ONLY});
   return b;
 }
 
@@ -31,6 +35,7 @@ RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::Rada
       n_p_(radar.n_p),
       n_fft_(radar.n_fft),
       channels_(radar.channels),
+      mti_order_(setup.mti_order),
       backend_(backend),
       slabs_(slabs),
       max_slabs_(slabs),
@@ -47,10 +52,15 @@ RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::Rada
   }
   using namespace buffer_names;
   const auto filter = to_device_complex(range_filter_spectrum(radar, setup), precision);
-  const auto specs = buffers(radar, precision);
+  if (mti_order_ < 0 || mti_order_ > 2 || n_p_ <= mti_order_)
+    throw ConfigError("[radar] mti: a " + std::to_string(mti_order_ + 1) + "-pulse canceller needs more than " +
+                      std::to_string(mti_order_) + " pulses per CPI; n_p = " + std::to_string(n_p_));
+  const auto specs = buffers(radar, precision, mti_order_);
   filter_ = allocate(ctx, specs, kReferenceSpectrum);
   filter_.write_bytes(ctx.queue(), filter.data(), filter.size(), 0, true);
-  const auto window = to_device_reals(doppler_window(radar, setup), precision);
+  // With MTI the d_win weights the canceller's n_p - L output pulses (pulse_canceller), so the multiply weights with ones.
+  const auto window = to_device_reals(
+      mti_order_ > 0 ? std::vector<double>(static_cast<std::size_t>(n_p_), 1.0) : doppler_window(radar, setup), precision);
   window_ = allocate(ctx, specs, kDopplerWindow);
   if (filter.size() != filter_.bytes() || window.size() != window_.bytes())
     throw Error("range/Doppler processor: filter or window size differs from its buffer list");
@@ -58,6 +68,22 @@ RangeDopplerProcessor::RangeDopplerProcessor(cl::ClContext& ctx, const sim::Rada
   const std::string opt = precision_option(precision);
   multiply_ = ctx.create_kernel("range_doppler.cl", "spectrum_multiply", opt);
   power_slots_ = ctx.create_kernel("range_doppler.cl", "power_cross_slots", opt);
+  if (mti_order_ > 0) {
+    const auto w = to_device_reals(make_window(setup.doppler_window, static_cast<std::size_t>(n_p_ - mti_order_)),
+                                   precision);
+    mti_window_ = allocate(ctx, specs, kMtiWindow);
+    mti_window_.write_bytes(ctx.queue(), w.data(), w.size(), 0, true);
+    canceller_ = ctx.create_kernel("range_doppler.cl", "pulse_canceller", opt);
+  }
+}
+
+void RangeDopplerProcessor::cancel_clutter(cl::DeviceBuffer& cube, cl::DeviceTimer* timer) {
+  if (mti_order_ == 0) throw Error("cancel_clutter asked of a range/Doppler processor without MTI");
+  const cl_ulong slab_reals = slabs_ > 1 ? slab_bytes_ / real_bytes(precision_) : 0;
+  cl::set_args(canceller_.get(), cube, mti_window_, n_fft_, channels_, n_p_, mti_order_, slab_reals);
+  cl::launch(ctx_.queue(), canceller_.get(),
+             {static_cast<std::size_t>(n_fft_), static_cast<std::size_t>(channels_), static_cast<std::size_t>(std::max(slabs_, 1))},
+             slabs_ > 1 ? 3 : 2, nullptr, timer);
 }
 
 void RangeDopplerProcessor::correlate_spectrum(cl::DeviceBuffer& cube, cl::DeviceTimer* timer) {

@@ -3,6 +3,8 @@
 // the FFT backends) on the channel cube [pulse][channel][n_fft], which never
 // leaves the device:
 //   compress_range : FFT along bins, X *= conj(H) w_d[p] / n_fft, inverse FFT  (matched filter + d_win)
+//   cancel_clutter : MTI pulse canceller along pulses, d_win on its output  (only when setup.mti_order > 0;
+//                    compress_range then weights with ones)
 //   doppler        : FFT along pulses (in place)
 //   power_cross    : |sum|^2 and Re(delta conj(sum)) into [doppler][range], fftshifted
 #include <memory>
@@ -38,7 +40,7 @@ class RangeDopplerProcessor {
 
   // The device buffers the constructor allocates (engine::Plan lists them;
   // the FFT libraries' plans and workspace are not counted).
-  static BufferList buffers(const sim::RadarParameters& radar, Precision precision);
+  static BufferList buffers(const sim::RadarParameters& radar, Precision precision, int mti_order = 0);
 
   void compress_range(cl::DeviceBuffer& cube, cl::DeviceTimer* timer = nullptr);
   // Forward range FFT and spectrum multiply only (the correlation spectrum
@@ -46,6 +48,11 @@ class RangeDopplerProcessor {
   void correlate_spectrum(cl::DeviceBuffer& cube, cl::DeviceTimer* timer = nullptr);
   void inverse_range(cl::DeviceBuffer& cube);
   void doppler(cl::DeviceBuffer& cube);
+  // The MTI pulse canceller (kernels/range_doppler.cl pulse_canceller) in
+  // place on the range-compressed cube, every slab; between compress_range
+  // and doppler. Refused when the setup has no MTI.
+  void cancel_clutter(cl::DeviceBuffer& cube, cl::DeviceTimer* timer = nullptr);
+  int mti_order() const { return mti_order_; }
   int slabs() const { return slabs_; }
   // Transform only the first n (1 <= n <= the constructor's slabs) slabs from now on.
   void use_slabs(int n);
@@ -71,14 +78,14 @@ class RangeDopplerProcessor {
                           bool use_table, cl_uint one_flags, cl_uint one_offset, cl::DeviceTimer* timer);
 
   cl::ClContext& ctx_;
-  int n_s_, n_p_, n_fft_, channels_;
+  int n_s_, n_p_, n_fft_, channels_, mti_order_;
   cl::fft::FftBackend backend_;
   int slabs_, max_slabs_;
   std::size_t slab_bytes_;
   std::unique_ptr<cl::fft::FftPlan> range_fft_, doppler_fft_;
   Precision precision_;
-  cl::KernelHandle multiply_, power_slots_;
-  cl::DeviceBuffer filter_, window_;
+  cl::KernelHandle multiply_, power_slots_, canceller_;
+  cl::DeviceBuffer filter_, window_, mti_window_;
 };
 
 }  // namespace semta::dsp

@@ -84,14 +84,42 @@ ChainVariant chain_variant(const scenario::SimulationSetup& s) {
   return s.fixed_point ? ChainVariant::fixed_point : ChainVariant::float_chain;
 }
 
+namespace {
+
+// ", cfar_type = ..." in the cfar stage's reason; nothing for the default "ca".
+std::string cfar_variant_text(const scenario::RadarSetup& r) {
+  if (r.cfar_type == CfarType::ca) return "";
+  std::string text = ", cfar_type = " + quoted(r.cfar_type);
+  if (r.cfar_type == CfarType::os) text += ", cfar_os_rank = " + fmt(r.cfar_os_rank);
+  return text;
+}
+
+// The GO and OS thresholds are one-CPI forms (dsp/cfar_variant_threshold.hpp)
+// and only the float chain has those kernels.
+void check_cfar_variant(const scenario::RadarSetup& r, const Plan& p) {
+  if (!p.cfar || r.cfar_type == CfarType::ca || p.chain == ChainVariant::no_simulation) return;
+  if (p.chain == ChainVariant::fixed_point)
+    throw ConfigError("[radar] cfar_type = " + quoted(r.cfar_type) +
+                      ": the fixed-point chain has a CA-CFAR only; expected cfar_type = \"ca\" with fixed_point = true");
+  if (p.incoherent_integration && r.cpi_per_frame > 1)
+    throw ConfigError("[radar] cfar_type = " + quoted(r.cfar_type) + ": its threshold is for one CPI, so it needs "
+                      "int_type = \"binary\" (int_type = " + quoted(r.int_type) + " sums " +
+                      std::to_string(r.cpi_per_frame) + " CPIs); expected int_type = \"binary\" or cfar_type = \"ca\"");
+}
+
+}  // namespace
+
 dsp::ProcessingSetup processing_setup(const scenario::RadarSetup& r) {
   dsp::ProcessingSetup s;
   s.range_window = {r.r_win, r.r_win_sll_db, r.taylor_nbar};
   s.doppler_window = {r.d_win, r.d_win_sll_db, r.taylor_nbar};
   s.cfar_window = {r.num_guard[0], r.num_train[0], r.num_guard[1], r.num_train[1]};
   s.pfa = r.Pfa;
+  s.cfar_type = r.cfar_type;
+  s.cfar_os_rank = r.cfar_os_rank;
   s.threshold_db = r.thresh_db;
   s.det_m = r.det_m;
+  s.mti_order = static_cast<int>(r.mti);  // none 0, two_pulse 1, three_pulse 2: the canceller's order L
   return s;
 }
 
@@ -260,6 +288,17 @@ Plan make_plan(const scenario::Scene& scene) {
         "r_win = " + quoted(r.r_win) + ", FFT length " + std::to_string(radar.n_fft) + " for " +
             std::to_string(radar.samples_per_pri) + " samples + " + std::to_string(radar.pulse_samples) +
             "-sample pulse");
+  // MTI between range compression and the Doppler FFT (float chain only); listed only when on.
+  if (r.mti != scenario::Mti::none && p.chain != ChainVariant::no_simulation) {
+    if (p.chain == ChainVariant::fixed_point)
+      throw ConfigError("[radar] mti = " + quoted(r.mti) +
+                        ": the fixed-point chain has no pulse canceller; expected mti = \"none\" with fixed_point = true");
+    const bool two = r.mti == scenario::Mti::two_pulse;
+    stage("mti", true,
+          "mti = " + quoted(r.mti) + ": " + (two ? "[1, -1] / sqrt(2)" : "[1, -2, 1] / sqrt(6)") +
+              " along the pulses, d_win on its " + std::to_string(radar.n_p - (two ? 1 : 2)) +
+              " output pulses, the last " + (two ? "pulse" : "2 pulses") + " of the Doppler FFT zero-filled");
+  }
   stage("doppler processing", true, "d_win = " + quoted(r.d_win) + ", n_p = " + std::to_string(radar.n_p));
   p.monopulse = radar.n_ant >= 2;
   p.sparse_difference =
@@ -290,7 +329,7 @@ Plan make_plan(const scenario::Scene& scene) {
   stage("cfar", p.cfar,
         p.cfar ? "detect_type = \"CFAR\", Pfa = " + fmt(r.Pfa) + ", guard [" + std::to_string(r.num_guard[0]) + ", " +
                      std::to_string(r.num_guard[1]) + "], train [" + std::to_string(r.num_train[0]) + ", " +
-                     std::to_string(r.num_train[1]) + "]"
+                     std::to_string(r.num_train[1]) + "]" + cfar_variant_text(r)
                : "detect_type = \"threshold\"");
   stage("threshold detector", !p.cfar,
         p.cfar ? "detect_type = \"CFAR\"" : "detect_type = \"threshold\", thresh = " + fmt(r.thresh_db) +
@@ -312,6 +351,7 @@ Plan make_plan(const scenario::Scene& scene) {
         p.binary_integration ? "int_type = " + quoted(r.int_type) + ": " + std::to_string(r.det_m) + " of " +
                                    std::to_string(r.cpi_per_frame) + " CPIs, range-migration compensated"
                              : "int_type = \"incoherent\"");
+  check_cfar_variant(r, p);
   stage("incoherent integration", p.incoherent_integration,
         p.incoherent_integration ? "int_type = " + quoted(r.int_type) + ": sum of " +
                                        std::to_string(r.cpi_per_frame) + " power cubes, then detection"

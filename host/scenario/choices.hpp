@@ -22,6 +22,10 @@ namespace semta::scenario {
 using ::semta::Window;
 // [radar] detect_type.
 enum class Detector { cfar, threshold };
+// [radar] cfar_type (shared with dsp/: core/signal_choices.hpp).
+using ::semta::CfarType;
+// [radar] mti: the pulse canceller before the Doppler FFT.
+enum class Mti { none, two_pulse, three_pulse };
 // [radar] int_type: per frame, automatic follows the tracker's mode
 // (binary in search, incoherent in track).
 enum class IntegrationType { automatic, binary, incoherent };
@@ -69,6 +73,14 @@ struct Choices<Window> {
 template <>
 struct Choices<Detector> {
   static constexpr std::array<std::string_view, 2> names = {"CFAR", "threshold"};
+};
+template <>
+struct Choices<CfarType> {
+  static constexpr std::array<std::string_view, 3> names = {"ca", "go", "os"};
+};
+template <>
+struct Choices<Mti> {
+  static constexpr std::array<std::string_view, 3> names = {"none", "two_pulse", "three_pulse"};
 };
 template <>
 struct Choices<IntegrationType> {

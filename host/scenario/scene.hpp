@@ -41,6 +41,9 @@ struct RadarSetup {  // [radar], SetupRadarScenario.m
   double d_win_sll_db = 35.0;
   int taylor_nbar = 4;
   Detector detect_type = Detector::cfar;
+  CfarType cfar_type = CfarType::ca;
+  double cfar_os_rank = 0.75;  // Rohling's k ~ 3N/4
+  Mti mti = Mti::none;
   double thresh_db = 15.0;
   double Pfa = 1e-8;  // 115k tested cells per frame: < 1 false alarm per 100 incoherent frames needs Pfa < 9e-8
   std::array<int, 2> num_guard = {2, 2};  // [range, Doppler]

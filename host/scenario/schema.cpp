@@ -89,6 +89,11 @@ std::vector<KeySpec> bind_schema(Scene& s) {
         between(13, 200));
   added("radar", "taylor_nbar", "#", "number of nearly constant sidelobes of a taylor window", &r.taylor_nbar,
         between(1, 64));
+  added("radar", "mti", "-",
+        "moving-target indication before the Doppler FFT: none, two_pulse ([1, -1]) or three_pulse ([1, -2, 1]) "
+        "canceller along the pulses, scaled to keep the noise power; the last 1 or 2 pulses of the Doppler FFT are "
+        "zero-filled and d_win weights the canceller's output",
+        choice_field(&r.mti));
   add("radar", "detect_type", "-", "detector on the range-Doppler power cube: 2D CA-CFAR or a fixed threshold",
       choice_field(&r.detect_type));
   add("radar", "thresh", "dB",
@@ -101,6 +106,15 @@ std::vector<KeySpec> bind_schema(Scene& s) {
       "and every detected cell has a monopulse angle",
       &r.Pfa,
       open_between(0, kMaxPfa));
+  added("radar", "cfar_type", "-",
+        "CFAR variant: ca (cell averaging), go (greatest-of the lagging and leading range halves' means) or os "
+        "(ordered statistic, Rohling); go and os have a one-CPI threshold, so they need binary integration "
+        "(int_type = \"binary\")",
+        choice_field(&r.cfar_type));
+  added("radar", "cfar_os_rank", "-",
+        "rank of the ordered-statistic CFAR as a fraction of its N training cells: k = round(cfar_os_rank N), "
+        "at least 1",
+        &r.cfar_os_rank, {0.0, 1.0, true, false});
   add("radar", "num_guard", "#", "CFAR guard cells on each side of the cell under test, [range, Doppler]",
       std::span<int>(r.num_guard), non_negative());
   add("radar", "num_train", "#", "CFAR training cells on each side beyond the guard cells, [range, Doppler]",
