@@ -316,7 +316,11 @@ Plan make_plan(const scenario::Scene& scene) {
         p.incoherent_integration ? "int_type = " + quoted(r.int_type) + ": sum of " +
                                        std::to_string(r.cpi_per_frame) + " power cubes, then detection"
                                  : "int_type = \"binary\"");
-  stage("clustering", true, "Hoshen-Kopelman, 8-connected, Doppler circular");
+  stage("clustering", true,
+        std::string("Hoshen-Kopelman, 8-connected, Doppler circular") +
+            (r.cluster_split == scenario::ClusterSplit::peaks
+                 ? "; cluster_split = \"peaks\": split at peaks kept apart by a saddle >= " + fmt(r.cluster_split_db) + " dB"
+                 : ""));
   stage("estimation", true,
         std::string("power-weighted centroid") + (p.monopulse ? " + monopulse angle" : "") +
             (r.range_off ? ", range offset curve (range_off = true)" : ", no range offset (range_off = false)"));

@@ -77,6 +77,7 @@ UnitResult replay_unit(RecordedUnit& source, dsp::DeviceChain& chain, const RunR
   UnitResult result;
   result.unit = source.unit();
   measure::Clusterer clusterer;
+  auto splitter = peak_splitter(run.scene);
   measure::CentroidEstimator estimator(radar, sim::VarianceModel(radar, sim::ErrorCurves::best_available()),
                                              range_offset_curve(run.scene));
   track::TrackManager tracker(result.unit, tracker_config);
@@ -116,8 +117,10 @@ UnitResult replay_unit(RecordedUnit& source, dsp::DeviceChain& chain, const RunR
       }
       rec.detected_cells = static_cast<int>(cells.size());
       ScopedStage s(result.host_seconds, "clustering + estimation (host)");
-      const auto labels = clusterer.label(cells, static_cast<std::size_t>(radar.n_p),
-                                          static_cast<std::size_t>(radar.samples_per_pri));
+      const auto n_doppler = static_cast<std::size_t>(radar.n_p);
+      const auto n_range = static_cast<std::size_t>(radar.samples_per_pri);
+      const auto labels =
+          splitter ? splitter->split(cells, n_doppler, n_range) : clusterer.label(cells, n_doppler, n_range);
       const auto ms = estimator.estimate(cells, labels, {fr.steer_angle_rad, run.plan.monopulse},
                                          {result.unit.index, fr.frame, fr.time_s});
       result.measurements.insert(result.measurements.end(), ms.begin(), ms.end());

@@ -26,13 +26,19 @@ std::optional<sim::RangeOffsetCurve> range_offset_curve(const scenario::Scene& s
   return curve;
 }
 
+std::optional<measure::PeakSplitter> peak_splitter(const scenario::Scene& scene) {
+  if (scene.radar.cluster_split != scenario::ClusterSplit::peaks) return std::nullopt;
+  return measure::PeakSplitter(scene.radar.cluster_split_db);
+}
+
 UnitRunner::UnitRunner(const RunSetup& setup, dsp::DeviceChain* chain, const sim::RadarUnit& unit)
     : setup_(setup),
       chain_(chain),
       unit_(unit),
       echo_model_(setup.radar, setup.targets, setup.plan.per_element_synthesis),
       estimator_(setup.radar, sim::VarianceModel(setup.radar, sim::ErrorCurves::best_available()),
-                 range_offset_curve(setup.scene)) {}
+                 range_offset_curve(setup.scene)),
+      splitter_(peak_splitter(setup.scene)) {}
 
 dsp::FrameIntegration UnitRunner::integration_for(bool track_mode) const {
   switch (setup_.scene.radar.int_type) {
@@ -126,8 +132,10 @@ void UnitRunner::end_frame(const std::vector<dsp::DetectedCell>& cells) {
     std::vector<measure::Measurement> ms;
     {
       ScopedStage s(result_.host_seconds, "clustering + estimation (host)");
-      const auto labels = clusterer_.label(cells, static_cast<std::size_t>(radar.n_p),
-                                           static_cast<std::size_t>(radar.samples_per_pri));
+      const auto n_doppler = static_cast<std::size_t>(radar.n_p);
+      const auto n_range = static_cast<std::size_t>(radar.samples_per_pri);
+      const auto labels =
+          splitter_ ? splitter_->split(cells, n_doppler, n_range) : clusterer_.label(cells, n_doppler, n_range);
       ms = estimator_.estimate(cells, labels, {steer_, setup_.plan.monopulse}, {unit_.index, f, t_meas_});
     }
     result_.measurements.insert(result_.measurements.end(), ms.begin(), ms.end());

@@ -14,6 +14,7 @@
 
 #include "measure/clustering.hpp"
 #include "measure/estimator.hpp"
+#include "measure/peak_split.hpp"
 #include "dsp/device_chain.hpp"
 #include "engine/recording.hpp"
 #include "engine/run_setup.hpp"
@@ -29,6 +30,8 @@ namespace semta::engine {
 
 // The [radar] range_off curve the estimator applies, if the scene asks for it.
 std::optional<sim::RangeOffsetCurve> range_offset_curve(const scenario::Scene& scene);
+// The cluster splitter of radar.cluster_split = "peaks"; nullopt for "none".
+std::optional<measure::PeakSplitter> peak_splitter(const scenario::Scene& scene);
 
 class UnitRunner {
  public:
@@ -70,6 +73,7 @@ class UnitRunner {
   sim::EchoModel echo_model_;
   measure::Clusterer clusterer_;
   measure::CentroidEstimator estimator_;
+  std::optional<measure::PeakSplitter> splitter_;  // radar.cluster_split = "peaks"
 
   // The loop's state between frames.
   const RunOptions* options_ = nullptr;

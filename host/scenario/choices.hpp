@@ -25,6 +25,9 @@ enum class Detector { cfar, threshold };
 // [radar] int_type: per frame, automatic follows the tracker's mode
 // (binary in search, incoherent in track).
 enum class IntegrationType { automatic, binary, incoherent };
+// [radar] cluster_split: a Hoshen-Kopelman cluster gives one measurement
+// (none) or one per peak of its power (peaks, measure/peak_split.hpp).
+enum class ClusterSplit { none, peaks };
 // [simulation] mode: the seed's FullSystem variant.
 enum class SystemMode { full };
 // [simulation] precision of the kernels (shared with dsp/ too).
@@ -73,6 +76,10 @@ struct Choices<Detector> {
 template <>
 struct Choices<IntegrationType> {
   static constexpr std::array<std::string_view, 3> names = {"auto", "binary", "incoherent"};
+};
+template <>
+struct Choices<ClusterSplit> {
+  static constexpr std::array<std::string_view, 2> names = {"none", "peaks"};
 };
 template <>
 struct Choices<SystemMode> {

@@ -113,6 +113,15 @@ std::vector<KeySpec> bind_schema(Scene& s) {
   added("radar", "int_type", "-",
         "frame integration: auto (binary in search mode, incoherent in track mode), binary or incoherent",
         choice_field(&r.int_type));
+  added("radar", "cluster_split", "-",
+        "measurements per cluster of touching detected cells: \"none\" (one, at the power-weighted centroid) or "
+        "\"peaks\" (one per local maximum of the power, each cell given to the peak it climbs to; two peaks stay "
+        "apart when the saddle between them is at least cluster_split_db below the lower one)",
+        choice_field(&r.cluster_split));
+  added("radar", "cluster_split_db", "dB",
+        "with cluster_split = \"peaks\": depth of the saddle below the lower of two touching peaks that keeps "
+        "them apart (noise ripples on one target's mainlobe are shallower)",
+        &r.cluster_split_db, between(0, 100));
   add("radar", "min_SNR", "dB", "radar-equation SNR below which fast_simulation skips a frame's signal level",
       &r.min_SNR_db, between(-100, 200));
   add("radar", "max_vel", "m/s", "maximum target speed: coarse gate and initial velocity variance", &r.max_vel,
