@@ -50,7 +50,7 @@ struct RadarSetup {  // [radar], SetupRadarScenario.m
   int cpi_per_frame = 4;
   IntegrationType int_type = IntegrationType::automatic;
   ClusterSplit cluster_split = ClusterSplit::none;
-  double cluster_split_db = 3.0;  // saddle depth below the lower peak that keeps two peaks apart
+  double cluster_split_db = 1.0;  // saddle depth below the lower peak that keeps two peaks apart (dB)
   double min_SNR_db = 5.0;
   double max_vel = 100.0;
   double max_acc = 10.0;

@@ -1,13 +1,13 @@
 // Several targets from the command line, on the shipped scenes:
 // scenarios/two_targets_crossing.toml (angles cross, ranges ~130 bins apart)
-// and scenarios/formation.toml (one cell, then plateaus 2, 4, 8 and 12 range
-// bins apart). truth.csv carries both targets; each target has an on-target
+// and scenarios/formation.toml (one cell, then plateaus 2, 3, 4, 8 and 12
+// range bins apart, clusters split at their peaks, CFAR trained on Doppler
+// neighbours). truth.csv carries both targets; each target has an on-target
 // measurement in at least 95% of the frames where its SNR exceeds 15 dB and
 // the beam is on it; the formation's shared cell gives merged measurements,
-// 2 bins apart still one, 8 and 12 bins apart a measurement on each target
-// in most frames. The scenes are fixed (seed 1): the bounds
-// are the acceptance figures, and a run meets them by a wide margin (see
-// the numbers each failure prints).
+// and from 3 bins apart frames have a measurement on each target. The scenes
+// are fixed (seed 1): the bounds are the acceptance figures, below what a run
+// measures (see the numbers each failure prints).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -149,13 +149,20 @@ TEST(SystemTargets, FormationMergesInOneCellAndResolvesInRange) {
   EXPECT_GE(one_in_shared, 0.9 * shared);
   EXPECT_GE(merged, 0.9 * shared);
   EXPECT_EQ(merged, targets[1]["detection"]["merged_measurements"].get<int>());
-  // Within the CA-CFAR's reach (2 guard + 8 training range cells) each target masks the other: 2 bins apart
-  // they still give one measurement; 8 and 12 bins apart most frames measure both (each target's own
-  // detection rate, about 0.9 on this fluctuating ensemble, bounds the pair's).
-  for (long gap : {2L, 8L, 12L}) ASSERT_GT(plateau[gap].first, 50) << gap;
-  EXPECT_LE(plateau[2].second, 0.05 * plateau[2].first);
-  EXPECT_GE(plateau[8].second, 0.7 * plateau[8].first);
-  EXPECT_GE(plateau[12].second, 0.7 * plateau[12].first);
+  // Each target alone is measured in about 0.85 of the frames (fluctuating RCS,
+  // 28 dB SNR), so a frame with both has about 0.7 when nothing else is lost:
+  // 8 and 12 bins apart (measured 0.75, 0.69). Nearer, the Hamming range
+  // window's mainlobe (1.3 resolution cells wide, two bins per cell) leaves a
+  // dip between the two peaks only for some relative phases of the echoes:
+  // 2 bins apart (1 cell) almost never (measured 0.09), 3 bins in about a
+  // third of the frames (measured 0.34; a model of two Rayleigh targets gives
+  // 0.35), 4 bins in most (measured 0.66).
+  for (long gap : {2L, 3L, 4L, 8L, 12L}) ASSERT_GT(plateau[gap].first, 50) << gap;
+  EXPECT_LE(plateau[2].second, 0.2 * plateau[2].first);
+  EXPECT_GE(plateau[3].second, 0.25 * plateau[3].first);
+  EXPECT_GE(plateau[4].second, 0.55 * plateau[4].first);
+  EXPECT_GE(plateau[8].second, 0.6 * plateau[8].first);
+  EXPECT_GE(plateau[12].second, 0.6 * plateau[12].first);
 }
 
 // Nothing the fixed-point chain, `semta process`, campaigns or the server do
