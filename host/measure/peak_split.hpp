@@ -20,12 +20,19 @@
 //      peak, so a chain of shallow ripples on one target's mainlobe folds into
 //      one part (the persistence order of the watershed's saddles).
 // Each part then gives its own measurement through the CentroidEstimator.
-// Why a saddle depth: on one target the sampled compressed pulse falls
-// monotonically from its peak down the mainlobe, so every spurious peak
-// inside a cluster is a noise ripple; its depth is of the order of the
-// power's fluctuation at the cells' SNR (about 4.34 sqrt(2 / SNR) dB rms,
-// 1.3 dB at the 13 dB a CFAR detection needs), which the saddle depth must
-// exceed.
+// Why a saddle depth, and why 1 dB by default: on one target the sampled
+// compressed pulse falls monotonically from its peak down the mainlobe
+// (hamming window, two samples per resolution cell: -1.75 dB half a cell
+// off, -7.4 dB one cell off), so a spurious peak inside a cluster is a noise
+// ripple, of the order of the power's fluctuation at the cell's SNR (about
+// 4.34 sqrt(2 / SNR) dB rms: 0.6 dB at 20 dB, 0.25 dB at 28 dB). Two equal
+// targets 1.5 resolution cells apart (3 bins) dip only about 1 dB between
+// their peaks on average over their relative phase (|0.82 + 0.43 e^{i phi}|^2
+// against 1 at the sampled saddle), 2 cells apart (4 bins) 4.4 dB; a depth
+// of 1 dB keeps the targets whose echoes dip and merges the ripples of a
+// strong mainlobe. Sidelobes are not handled: a target strong enough for
+// its -42.7 dB hamming sidelobes to be detected gives them their own
+// clusters without the split, and their own parts with it.
 #include <cstddef>
 #include <cstdint>
 #include <span>

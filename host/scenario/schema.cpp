@@ -120,7 +120,9 @@ std::vector<KeySpec> bind_schema(Scene& s) {
         choice_field(&r.cluster_split));
   added("radar", "cluster_split_db", "dB",
         "with cluster_split = \"peaks\": depth of the saddle below the lower of two touching peaks that keeps "
-        "them apart (noise ripples on one target's mainlobe are shallower)",
+        "them apart; 1 dB: two equal targets 1.5 resolution cells apart (3 bins at f_s = 2 bw) dip about 1 dB "
+        "between their peaks with the hamming range window, while a cell of one target's mainlobe at >= 20 dB SNR "
+        "fluctuates by < 0.6 dB rms",
         &r.cluster_split_db, between(0, 100));
   add("radar", "min_SNR", "dB", "radar-equation SNR below which fast_simulation skips a frame's signal level",
       &r.min_SNR_db, between(-100, 200));
