@@ -21,16 +21,20 @@ std::set<std::string> kernels_in(const std::string& source) {
 
 TEST(UnitOneKernelPerStage, NoKernelHasAOneCubeTwinOfItsSlotsKernel) {
   const std::string suffix = "_slots";
-  int batched = 0;
+  std::set<std::string> batched;
   for (const char* file : {"echo_synthesis.cl", "beamform.cl", "range_doppler.cl", "cfar.cl", "threshold.cl"}) {
     const auto names = kernels_in(semta::cl::assemble_kernel_source(file));
     for (const auto& n : names) {
       if (n.size() <= suffix.size() || n.compare(n.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
-      ++batched;
+      batched.insert(n);
       EXPECT_FALSE(names.count(n.substr(0, n.size() - suffix.size()))) << file << ": " << n << " has a twin";
     }
   }
-  EXPECT_EQ(batched, 8);  // every per-CPI stage of the float chain that batches
+  // Every per-CPI stage of the float chain that batches (the CFAR's CA, GO and OS variants each one kernel).
+  const std::set<std::string> want = {"synthesize_echo_slots", "beamform_factorised_slots", "power_cross_slots",
+                                      "cfar_row_prefix_slots", "cfar_detect_slots", "cfar_go_slots", "cfar_os_slots",
+                                      "noise_histogram_slots", "noise_floor_slots", "threshold_detect_slots"};
+  EXPECT_EQ(batched, want);
 }
 
 }  // namespace
