@@ -12,6 +12,7 @@
 #include "dsp/detection_compactor.hpp"
 #include "dsp/reference/cfar_reference.hpp"
 #include "support/device.hpp"
+#include "support/false_alarm_count.hpp"
 
 namespace {
 using namespace semta;
@@ -62,24 +63,8 @@ TEST(KernelCfar, FalseAlarmRateWithinFourSigmaInteriorAndEdge) {
   const int n_p = 64, n_s = 128, cubes = 800, wr = 10;
   for (double pfa : {1e-3, 1e-4}) {
     CfarBench bench(n_p, n_s, kDefaultWindow, pfa, 0, n_s - 1);
-    std::mt19937_64 rng(pfa > 5e-4 ? 11 : 12);
-    std::exponential_distribution<double> noise(1.0);
-    std::vector<float> cube(static_cast<std::size_t>(n_p) * n_s);
-    double interior_cells = 0, edge_cells = 0, interior_hits = 0, edge_hits = 0;
-    for (int c = 0; c < cubes; ++c) {
-      for (auto& v : cube) v = static_cast<float>(noise(rng));
-      for (const auto& hit : bench.run(cube)) {
-        const int r = static_cast<int>(hit.cell % n_s);
-        (r < wr || r >= n_s - wr ? edge_hits : interior_hits) += 1;
-      }
-      edge_cells += 2.0 * wr * n_p;
-      interior_cells += (n_s - 2.0 * wr) * n_p;
-    }
-    for (auto [hits, cells, name] : {std::tuple{interior_hits, interior_cells, "interior"},
-                                     std::tuple{edge_hits, edge_cells, "edge"}}) {
-      const double expected = cells * pfa, sigma = std::sqrt(cells * pfa * (1 - pfa));
-      EXPECT_NEAR(hits, expected, 4 * sigma) << name << " cells at Pfa " << pfa << ": " << hits << " of " << cells;
-    }
+    test::expect_false_alarms_within_four_sigma([&](const std::vector<float>& cube) { return bench.run(cube); },
+                                                n_p, n_s, cubes, wr, pfa, pfa > 5e-4 ? 11 : 12, "CA");
   }
 }
 

@@ -14,6 +14,7 @@
 #include "dsp/detection_compactor.hpp"
 #include "dsp/reference/cfar_variant_reference.hpp"
 #include "support/device.hpp"
+#include "support/false_alarm_count.hpp"
 
 namespace {
 using namespace semta;
@@ -75,24 +76,8 @@ TEST(KernelCfarVariant, FalseAlarmRateWithinFourSigmaInteriorAndEdge) {
   for (auto [type, rank, name] : {std::tuple{CfarType::go, 0.75, "GO"}, std::tuple{CfarType::os, 0.75, "OS"},
                                   std::tuple{CfarType::os, 0.5, "OS median"}}) {
     VariantBench bench(type, n_p, n_s, pfa, 0, n_s - 1, rank);
-    std::mt19937_64 rng(31);
-    std::exponential_distribution<double> noise(1.0);
-    std::vector<float> cube(static_cast<std::size_t>(n_p) * n_s);
-    double interior_cells = 0, edge_cells = 0, interior_hits = 0, edge_hits = 0;
-    for (int c = 0; c < cubes; ++c) {
-      for (auto& v : cube) v = static_cast<float>(noise(rng));
-      for (const auto& hit : bench.run(cube)) {
-        const int r = static_cast<int>(hit.cell % n_s);
-        (r < wr || r >= n_s - wr ? edge_hits : interior_hits) += 1;
-      }
-      edge_cells += 2.0 * wr * n_p;
-      interior_cells += (n_s - 2.0 * wr) * n_p;
-    }
-    for (auto [hits, cells, part] : {std::tuple{interior_hits, interior_cells, "interior"},
-                                     std::tuple{edge_hits, edge_cells, "edge"}}) {
-      const double expected = cells * pfa, sigma = std::sqrt(cells * pfa * (1 - pfa));
-      EXPECT_NEAR(hits, expected, 4 * sigma) << name << " " << part << ": " << hits << " of " << cells;
-    }
+    test::expect_false_alarms_within_four_sigma([&](const std::vector<float>& cube) { return bench.run(cube); },
+                                                n_p, n_s, cubes, wr, pfa, 31, name);
     EXPECT_EQ(bench.status(), 0u);
   }
 }
