@@ -23,12 +23,8 @@ void BM_CfarVariant(benchmark::State& state) {
   c.type = type;
   dsp::CfarDetector cfar(ctx, c, dsp::Precision::single);
   const std::size_t cells = static_cast<std::size_t>(n_p) * n_s;
-  cl::DeviceBuffer power(ctx, cells * 4, "power"), mask(ctx, cells * 4, "mask"), status(ctx, 4, "status");
-  std::vector<float> p(cells);
-  for (std::size_t i = 0; i < cells; ++i) p[i] = static_cast<float>((i * 2654435761u) % 1000) * 1e-3f + 0.5f;
-  power.write<float>(ctx.queue(), p);
-  mask.fill_zero(ctx.queue());
-  status.fill_zero(ctx.queue());
+  bench::PowerCube input(ctx, n_p, n_s);
+  auto& [power, mask, status] = input;
   for (auto _ : state) {
     cfar.detect(power, mask, status, dsp::MarkParams{}, false);
     ctx.finish();

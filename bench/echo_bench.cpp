@@ -54,15 +54,7 @@ void BM_EchoSynthesisKernel(benchmark::State& state) {
   const auto echo = cpi.echo(per_element);
   const auto table = sim::build_echo_table(echo, cpi.radar);
   dsp::EchoSynthesizer synth(ctx, cpi.radar, echo.tables, echo.scatterers, dsp::Precision::single);
-  cl::DeviceTimer timer;
-  synth.synthesize(table);
-  ctx.finish();
-  for (auto _ : state) {
-    synth.synthesize(table, &timer);
-    ctx.finish();
-  }
-  timer.resolve();
-  state.counters["device_ms_per_cpi"] = timer.total_seconds() * 1e3 / static_cast<double>(state.iterations());
+  bench::time_synthesis(state, ctx, synth, table);
   report(state, in_window_samples(table), kKernelFlopsPerSample);
   state.SetLabel(per_element ? "per element (8 tables)" : "factorised (1 table)");
 }

@@ -49,15 +49,7 @@ void BM_EchoSynthesisTargets(benchmark::State& state) {
   const auto table = sim::build_echo_table(echo, radar);
   auto& ctx = bench::context();
   dsp::EchoSynthesizer synth(ctx, radar, echo.tables, echo.scatterers, dsp::Precision::single);
-  cl::DeviceTimer timer;
-  synth.synthesize(table);
-  ctx.finish();
-  for (auto _ : state) {
-    synth.synthesize(table, &timer);
-    ctx.finish();
-  }
-  timer.resolve();
-  state.counters["device_ms_per_cpi"] = timer.total_seconds() * 1e3 / static_cast<double>(state.iterations());
+  bench::time_synthesis(state, ctx, synth, table);
   state.counters["scatterers"] = echo.scatterers;
   state.SetLabel(n_targets == 1 ? "one target of 64 scatterers" : "two targets of 32 scatterers");
 }
